@@ -359,10 +359,18 @@ class Radical:
     def __float__(self):
         if self.is_rational():
             return float(self.as_fraction())
+        # A fixed working precision loses everything under cancellation (sqrt(10**40+1) - 10**20
+        # would print as 0.0): x != 0 is known exactly, so raise the precision until the ball
+        # is relatively accurate to well beyond the 53 bits of a float.
         old = flint.ctx.prec
+        prec = 128
         try:
-            flint.ctx.prec = 128
-            return float(_arb_value(self._t).mid())
+            while True:
+                flint.ctx.prec = prec
+                v = _arb_value(self._t)
+                if v.rel_accuracy_bits() >= 64:
+                    return float(v.mid())
+                prec *= 2
         finally:
             flint.ctx.prec = old
 

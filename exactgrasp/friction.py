@@ -1,0 +1,89 @@
+"""Coulomb friction cones at point contacts (eq. 1).
+
+The friction cone of edge i is spanned by e_i1 ∝ n_i - mu_i t_i and e_i2 ∝ n_i + mu_i t_i
+(DESIGN.md; this reproduces the paper's e values of section 5). Internally we use the
+unnormalised rational vectors  ê_i1 = L_i (n_i - mu_i t_i) = inward_i - mu_i d_i  and
+ê_i2 = inward_i + mu_i d_i: scaling a cone edge by a positive factor does not change the set of
+forces. Their length is |ê_ic| = L_i sqrt(1 + mu_i^2), so the paper's unit e_ic = ê_ic / |ê_ic|.
+
+A frictionless edge (mu_i = 0) has a one-ray cone, the inward normal: it contributes a single
+column to E1 (two equal columns would only duplicate every span vector).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Sequence
+
+from exactgrasp.errors import InputError
+from exactgrasp.numbers import Radical, exact, sqrt
+from exactgrasp.polygon import Edge
+
+__all__ = ["ConeEdge", "friction_coefficients", "cone_edges"]
+
+
+@dataclass(frozen=True)
+class ConeEdge:
+    """Cone edge e_ic of edge ``edge`` (c = 1 or 2): rational direction ``v`` = ê_ic."""
+
+    edge: int
+    c: int
+    v: tuple[Fraction, Fraction]
+    mu: Fraction
+    length2: Fraction  # |ê_ic|^2 = L_i^2 (1 + mu^2)
+
+    @property
+    def norm(self) -> Radical:
+        return sqrt(self.length2)
+
+    @property
+    def unit(self) -> tuple[Radical, Radical]:
+        """The paper's unit cone edge e_ic."""
+        r = self.norm
+        return (self.v[0] / r, self.v[1] / r)
+
+    @property
+    def name(self) -> str:
+        return f"k{self.edge}{self.c}"
+
+
+def friction_coefficients(mu: object, n_edges: int, source: str = "mu") -> tuple[Fraction, ...]:
+    """Per-edge exact friction coefficients from one value or a list of one value per edge."""
+    if isinstance(mu, (list, tuple)):
+        if len(mu) != n_edges:
+            raise InputError(f"{source}: a list of friction coefficients needs one value per "
+                             f"edge ({n_edges}), got {len(mu)}")
+        vals = tuple(exact(m, f"{source}, edge {i}") for i, m in enumerate(mu, 1))
+        labels = [f"edge {i}" for i in range(1, n_edges + 1)]
+    else:
+        v = exact(mu, source)
+        vals = (v,) * n_edges
+        labels = ["" for _ in range(n_edges)]
+    for v, lab in zip(vals, labels):
+        if v < 0:
+            where = f", {lab}" if lab else ""
+            raise InputError(f"{source}{where}: the friction coefficient {v} is negative")
+    return vals
+
+
+def cone_edges(edge: Edge, mu: Fraction) -> tuple[ConeEdge, ...]:
+    """The rational cone edges ê_i1, ê_i2 of ``edge`` (one edge, the normal, when mu = 0)."""
+    nx, ny = edge.inward
+    dx, dy = edge.d
+    l2 = edge.length2 * (1 + mu * mu)
+    if mu == 0:
+        return (ConeEdge(edge.label, 1, (nx, ny), mu, l2),)
+    return (ConeEdge(edge.label, 1, (nx - mu * dx, ny - mu * dy), mu, l2),
+            ConeEdge(edge.label, 2, (nx + mu * dx, ny + mu * dy), mu, l2))
+
+
+def cone_columns(edges: Sequence[Edge], mus: Sequence[Fraction]) -> list[ConeEdge]:
+    """The columns of E1 (eq. 5) for a candidate: e_11, e_12, e_21, ... in finger order."""
+    cols: list[ConeEdge] = []
+    for e in edges:
+        cols.extend(cone_edges(e, mus[e.label - 1]))
+    return cols
+
+
+__all__.append("cone_columns")

@@ -1,0 +1,163 @@
+"""Polygons and their edges (paper section 3.1, eq. 9).
+
+Edge i (1-based, as in the paper) runs from vertex i to vertex i+1 in the order given; the last
+edge closes the polygon. With d_i = r_0(i+1) - r_0i (rational), the unit direction is
+t_i = d_i / L_i with L_i = sqrt(d_i . d_i), and the inward unit normal n_i is d_i rotated by
++90 degrees (counter-clockwise polygon) or -90 degrees (clockwise), divided by L_i. The vertex
+order is never changed, so edge labels always match the user's input.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Sequence
+
+from exactgrasp.errors import DegenerateError, InputError
+from exactgrasp.linalg import cross
+from exactgrasp.numbers import Radical, exact, sqrt
+
+__all__ = ["Edge", "Polygon", "make_polygon", "MAX_VERTICES"]
+
+#: Default largest number of vertices accepted (raise with ``make_polygon(..., max_vertices=)``).
+MAX_VERTICES = 64
+
+Vec = tuple[Fraction, Fraction]
+
+
+@dataclass(frozen=True)
+class Edge:
+    """Edge ``label`` from ``start`` (r_0i) to ``end``.
+
+    ``d`` = end - start = L_i t_i and ``inward`` = L_i n_i are rational; ``length2`` = L_i^2.
+    """
+
+    label: int
+    start: Vec
+    end: Vec
+    d: Vec
+    inward: Vec
+    length2: Fraction
+
+    @property
+    def length(self) -> Radical:
+        """L_i, exact (e.g. 5*sqrt(2))."""
+        return sqrt(self.length2)
+
+    @property
+    def t(self) -> tuple[Radical, Radical]:
+        """Unit direction t_i (eq. 9)."""
+        L = self.length
+        return (self.d[0] / L, self.d[1] / L)
+
+    @property
+    def n(self) -> tuple[Radical, Radical]:
+        """Inward unit normal n_i."""
+        L = self.length
+        return (self.inward[0] / L, self.inward[1] / L)
+
+    def point(self, s) -> tuple:
+        """r_0i + s d_i: the point at fraction s of the edge (s = l_i / L_i)."""
+        return (self.start[0] + s * self.d[0], self.start[1] + s * self.d[1])
+
+
+@dataclass(frozen=True)
+class Polygon:
+    """A simple polygon with nonzero area; build it with :func:`make_polygon`."""
+
+    vertices: tuple[Vec, ...]
+    edges: tuple[Edge, ...]
+    orientation: int  # +1 counter-clockwise, -1 clockwise
+    area: Fraction
+
+    def edge(self, label: int) -> Edge:
+        return self.edges[label - 1]
+
+
+def _orient(a: Vec, b: Vec, c: Vec) -> int:
+    v = cross((b[0] - a[0], b[1] - a[1]), (c[0] - a[0], c[1] - a[1]))
+    return (v > 0) - (v < 0)
+
+
+def _on_segment(a: Vec, b: Vec, p: Vec) -> bool:
+    return (min(a[0], b[0]) <= p[0] <= max(a[0], b[0])
+            and min(a[1], b[1]) <= p[1] <= max(a[1], b[1]))
+
+
+def _segments_meet(a: Vec, b: Vec, c: Vec, d: Vec) -> bool:
+    o1, o2, o3, o4 = _orient(a, b, c), _orient(a, b, d), _orient(c, d, a), _orient(c, d, b)
+    if o1 != o2 and o3 != o4 and 0 not in (o1, o2, o3, o4):
+        return True
+    return ((o1 == 0 and _on_segment(a, b, c)) or (o2 == 0 and _on_segment(a, b, d))
+            or (o3 == 0 and _on_segment(c, d, a)) or (o4 == 0 and _on_segment(c, d, b)))
+
+
+def make_polygon(vertices: Sequence[Sequence[object]], *, max_vertices: int = MAX_VERTICES,
+                 source: str = "polygon") -> Polygon:
+    """Validate exact vertices and build the :class:`Polygon`.
+
+    Refuses (InputError naming vertex or edge): fewer than 3 vertices, non-numeric or float
+    coordinates, a repeated consecutive vertex (zero-length edge), a repeated vertex anywhere,
+    a self-intersection (including an edge folding back on its neighbour), and zero area.
+    Collinear consecutive edges pointing the same way are allowed.
+    """
+    if not isinstance(vertices, (list, tuple)):
+        raise InputError(f"{source}: 'vertices' must be a list of [x, y] pairs")
+    N = len(vertices)
+    if N < 3:
+        raise InputError(f"{source}: a polygon needs at least 3 vertices, got {N}")
+    if N > max_vertices:
+        raise InputError(f"{source}: {N} vertices exceed the limit of {max_vertices} "
+                         f"(raise it with --max-vertices)")
+    pts: list[Vec] = []
+    for i, v in enumerate(vertices, 1):
+        if not isinstance(v, (list, tuple)) or len(v) != 2:
+            raise InputError(f"{source}: vertex {i} must be a pair [x, y], got {v!r:.60}")
+        pts.append((exact(v[0], f"{source}: vertex {i}, x"), exact(v[1], f"{source}: vertex {i}, y")))
+    for i in range(N):
+        j = (i + 1) % N
+        if pts[i] == pts[j]:
+            raise DegenerateError(f"{source}: edge {i + 1} has zero length "
+                                  f"(vertex {i + 1} repeats as vertex {j + 1})")
+    seen: dict[Vec, int] = {}
+    for i, p in enumerate(pts, 1):
+        if p in seen:
+            raise DegenerateError(f"{source}: vertex {i} repeats vertex {seen[p]} "
+                                  f"({_fmt(p)}); the polygon touches itself")
+        seen[p] = i
+    twice_area = sum((cross(pts[i], pts[(i + 1) % N]) for i in range(N)), Fraction(0))
+    segs = [(pts[i], pts[(i + 1) % N]) for i in range(N)]
+    for i in range(N):
+        a, b = segs[i]
+        for j in range(i + 1, N):
+            c, d = segs[j]
+            if j == i + 1 or (i == 0 and j == N - 1):
+                # neighbours share one vertex; they may not overlap beyond it
+                shared, other_i, other_j = (b, a, d) if j == i + 1 else (a, b, c)
+                if (_orient(other_i, shared, other_j) == 0
+                        and _dot_sub(other_i, shared, other_j) > 0):
+                    raise DegenerateError(f"{source}: edges {i + 1} and {j + 1} fold back on "
+                                          f"each other at vertex {_fmt(shared)}")
+                continue
+            if _segments_meet(a, b, c, d):
+                raise DegenerateError(f"{source}: edges {i + 1} and {j + 1} intersect; "
+                                      f"the polygon must be simple")
+    if twice_area == 0:
+        raise DegenerateError(f"{source}: the polygon has zero area")
+    orientation = 1 if twice_area > 0 else -1
+    edges = []
+    for i in range(N):
+        a, b = segs[i]
+        d = (b[0] - a[0], b[1] - a[1])
+        inward = (-d[1], d[0]) if orientation > 0 else (d[1], -d[0])
+        edges.append(Edge(i + 1, a, b, d, inward, d[0] * d[0] + d[1] * d[1]))
+    return Polygon(tuple(pts), tuple(edges), orientation, abs(twice_area) / 2)
+
+
+def _dot_sub(p: Vec, o: Vec, q: Vec) -> Fraction:
+    # (p - o) . (q - o): positive when p and q lie on the same side of o
+    return (p[0] - o[0]) * (q[0] - o[0]) + (p[1] - o[1]) * (q[1] - o[1])
+
+
+def _fmt(p: Vec) -> str:
+    return f"({p[0]}, {p[1]})"

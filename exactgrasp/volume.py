@@ -1,0 +1,69 @@
+"""Exact volumes of pieces (eqs. 54-55).
+
+A full-dimensional piece is triangulated by recursive pulling: pick the lexicographically
+smallest vertex v0 (the apex), triangulate every facet not containing v0 the same way, and cone
+each of its simplices from v0. Every face of a piece is cut out by some of its constraints, so
+the faces of a face G are the vertex sets G ∩ {constraint tight} of affine dimension dim G - 1.
+Each simplex contributes |det[1 ...; v_1 ... v_(n+1)]| / n! (eq. 54); the volume is the sum
+(eq. 55). This is done in the rational s-coordinates; since l_i = L_i s_i, the volume in arc
+length is vol_s * prod L_i = vol_s * sqrt(prod L_i^2).
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from functools import lru_cache
+from typing import Sequence
+
+from exactgrasp.linalg import det
+from exactgrasp.numbers import Radical, sqrt
+from exactgrasp.regions import Piece, affine_dimension
+
+__all__ = ["triangulate", "volume_s", "volume_l", "simplex_volume"]
+
+
+def simplex_volume(points: Sequence[Sequence[Fraction]]) -> Fraction:
+    """|det[1 ... 1; v_1 ... v_(n+1)]| / n! for n+1 points of R^n (eq. 54)."""
+    n = len(points) - 1
+    M = [[Fraction(1)] * (n + 1)] + [[p[i] for p in points] for i in range(n)]
+    return abs(det(M)) / math.factorial(n)
+
+
+def triangulate(piece: Piece) -> list[tuple[int, ...]]:
+    """Simplices (tuples of indices into piece.vertices_s) of a pulling triangulation."""
+    verts = piece.vertices_s
+    if not piece.full_dimensional:
+        return []
+    tight = [frozenset(i for i, v in enumerate(verts) if con.slack(v) == 0)
+             for con in piece.constraints]
+
+    @lru_cache(maxsize=None)
+    def tri(face: frozenset, dim: int) -> tuple[tuple[int, ...], ...]:
+        if dim == 0:
+            return ((min(face),),)
+        apex = min(face)  # vertices are sorted, so the smallest index is lexicographically least
+        facets = set()
+        for t in tight:
+            sub = face & t
+            if apex in sub or len(sub) < dim:
+                continue
+            if affine_dimension([verts[i] for i in sorted(sub)]) == dim - 1:
+                facets.add(sub)
+        out = []
+        for f in sorted(facets, key=sorted):
+            out.extend((apex,) + s for s in tri(f, dim - 1))
+        return tuple(out)
+
+    return list(tri(frozenset(range(len(verts))), piece.dimension))
+
+
+def volume_s(piece: Piece) -> Fraction:
+    """Volume of the piece in s-coordinates (rational); 0 unless full-dimensional."""
+    verts = piece.vertices_s
+    return sum((simplex_volume([verts[i] for i in s]) for s in triangulate(piece)), Fraction(0))
+
+
+def volume_l(piece: Piece) -> Radical:
+    """Volume in arc-length coordinates: vol_s * prod L_i (exact)."""
+    return volume_s(piece) * sqrt(math.prod(piece.lengths2))
