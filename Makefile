@@ -1,0 +1,89 @@
+# exactgrasp build / set-up.  GNU make.
+#
+#   make deps     system libraries (libcdd-dev, libgmp-dev, lrslib); apt-get only when missing
+#   make .venv    virtualenv with `pip install -e '.[test]'` (redone only when pyproject.toml changes)
+#   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options)
+#   make demo     the paper's example through the CLI
+#   make proofs   python -m proofs (when proofs/__main__.py exists)
+#   make bench    bench/run.py
+#   make clean    remove .venv and stamp files
+
+PYTHON      ?= python3
+VENV        ?= .venv
+VPY         := $(VENV)/bin/python
+VPIP        := $(VENV)/bin/pip
+STAMP       := $(VENV)/.installed
+PYTEST_ARGS ?=
+# 1: treat pytest's exit status 5 ("no tests collected") as success (.ci/run sets it).
+NO_TESTS_OK ?= 0
+
+# Debian (bookworm) layout: pycddlib 3.0.2 includes <cddlib/cdd.h>, found under /usr/include
+# without extra CFLAGS; gmp.h lives under the multiarch include dir.
+CDD_H       ?= /usr/include/cddlib/cdd.h
+GMP_H       ?= $(firstword $(wildcard /usr/include/gmp.h /usr/include/*/gmp.h))
+LRS         ?= lrs
+APT_PKGS    := libcdd-dev libgmp-dev lrslib
+
+SHELL := /bin/bash
+
+.PHONY: all deps venv .venv setup demo test proofs bench clean
+
+all: setup
+
+# ---------------------------------------------------------------- system packages
+# Idempotent: checks the headers, the libraries and `lrs`; runs apt only when something is missing.
+deps:
+	@missing=""; \
+	[ -f "$(CDD_H)" ] || missing="$$missing libcdd-dev"; \
+	[ -n "$(GMP_H)" ] && [ -f "$(GMP_H)" ] || missing="$$missing libgmp-dev"; \
+	command -v $(LRS) >/dev/null 2>&1 || missing="$$missing lrslib"; \
+	if [ -z "$$missing" ]; then exit 0; fi; \
+	echo "deps: missing:$$missing"; \
+	if [ "$$(id -u)" = "0" ]; then \
+	    set -e; \
+	    apt-get update; \
+	    DEBIAN_FRONTEND=noninteractive apt-get install -y $(APT_PKGS); \
+	elif [ "$$missing" = " lrslib" ]; then \
+	    echo "deps: warning: 'lrs' not on PATH; tests that cross-check volumes with lrs will be skipped."; \
+	    echo "      to install it: sudo apt-get install -y $(APT_PKGS)"; \
+	else \
+	    echo "deps: not root; run this once, then re-run make:"; \
+	    echo "    sudo apt-get install -y $(APT_PKGS)"; \
+	    exit 1; \
+	fi
+
+# ---------------------------------------------------------------- virtualenv
+$(VPY):
+	$(PYTHON) -m venv $(VENV)
+
+# Reinstall only when pyproject.toml changes (deps is order-only: checked, never forces a reinstall).
+$(STAMP): pyproject.toml | deps $(VPY)
+	$(VPIP) install -e '.[test]'
+	@touch $@
+
+setup venv .venv: $(STAMP)
+
+# ---------------------------------------------------------------- use
+demo: setup
+	$(VENV)/bin/exactgrasp paper
+	$(VENV)/bin/exactgrasp analyze examples/paper.json
+
+test: setup
+	@rc=0; $(VPY) -m pytest -q $(PYTEST_ARGS) || rc=$$?; \
+	if [ $$rc -eq 5 ] && [ "$(NO_TESTS_OK)" = "1" ]; then \
+	    echo "test: pytest collected no tests (exit 5); treated as success (NO_TESTS_OK=1)"; rc=0; \
+	fi; \
+	exit $$rc
+
+proofs: setup
+	@if [ -f proofs/__main__.py ]; then \
+	    $(VPY) -m proofs; \
+	else \
+	    echo "proofs: proofs/__main__.py does not exist yet; nothing to run"; \
+	fi
+
+bench: setup
+	$(VPY) bench/run.py
+
+clean:
+	rm -rf $(VENV) *.egg-info build
