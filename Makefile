@@ -86,4 +86,4 @@ bench: setup
 	$(VPY) bench/run.py
 
 clean:
-	rm -rf $(VENV) *.egg-info build
+	rm -rf $(VENV) *.egg-info build .pytest_cache
