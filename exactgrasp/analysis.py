@@ -1,0 +1,145 @@
+"""The whole exact pipeline for one polygon: candidates, span vectors, hyperplanes, pieces,
+balls, volumes, the Stable GFPR per candidate and the best candidate.
+
+Candidates are the combinations of ``fingers`` edges in lexicographic order of their labels
+(or the one combination given with ``edges``). A combination is a candidate (graspable) iff
+{k >= 0 : E1 k = 0} contains a nonzero k (section 2.2), i.e. iff it has a span vector.
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+import math
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Sequence
+
+from exactgrasp.balls import inscribed_ball, paper_ball
+from exactgrasp.cone import extreme_rays_cdd
+from exactgrasp.errors import InputError, LimitError
+from exactgrasp.friction import ConeEdge, cone_columns
+from exactgrasp.hyperplanes import Hyperplane, boundary_hyperplane
+from exactgrasp.numbers import Radical
+from exactgrasp.polygon import Edge, Polygon
+from exactgrasp.regions import Piece, make_pieces
+from exactgrasp.stable import PieceResult, choose_stable, contact_points, rank_key_compare
+from exactgrasp.volume import volume_l
+
+__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "MAX_COMBINATIONS",
+           "MAX_FINGERS"]
+
+#: Default largest number of edge combinations analysed (raise with ``max_combinations``).
+MAX_COMBINATIONS = 500
+#: Default largest number of fingers (raise with ``max_fingers``).
+MAX_FINGERS = 5
+
+
+@dataclass
+class Candidate:
+    """One combination of edges and everything computed for it."""
+
+    edges: tuple[Edge, ...]
+    columns: list[ConeEdge]
+    rays: list[tuple[Fraction, ...]]
+    hyperplanes: list[Hyperplane] = field(default_factory=list)
+    pieces: list[PieceResult] = field(default_factory=list)
+    stable: PieceResult | None = None
+
+    @property
+    def labels(self) -> tuple[int, ...]:
+        return tuple(e.label for e in self.edges)
+
+    @property
+    def graspable(self) -> bool:
+        return bool(self.rays)
+
+    @property
+    def E1(self) -> list[list[Fraction]]:
+        """E1 of eq. (5) in the rational basis (columns ê_ic)."""
+        return [[c.v[0] for c in self.columns], [c.v[1] for c in self.columns]]
+
+    def contact_points(self):
+        if self.stable is None:
+            return None
+        return contact_points(self.edges, self.stable.ball.center_s)
+
+
+@dataclass
+class Analysis:
+    polygon: Polygon
+    mus: tuple[Fraction, ...]
+    fingers: int
+    candidates: list[Candidate]
+
+    @property
+    def ranking(self) -> list[Candidate]:
+        """Graspable candidates with a Stable GFPR, most stable first (stable.py)."""
+        have = [c for c in self.candidates if c.stable is not None]
+        return sorted(have, key=functools.cmp_to_key(
+            lambda a, b: rank_key_compare((a.stable, a.labels), (b.stable, b.labels))))
+
+    @property
+    def best(self) -> Candidate | None:
+        r = self.ranking
+        return r[0] if r else None
+
+
+def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int], *,
+                      pieces: bool = True, method: str = "lp") -> Candidate:
+    """Everything for one combination of edge labels (1-based)."""
+    edges = tuple(polygon.edge(i) for i in labels)
+    cols = cone_columns(edges, mus)
+    rays = extreme_rays_cdd([[c.v[0] for c in cols], [c.v[1] for c in cols]])
+    cand = Candidate(edges, cols, rays)
+    if not rays:
+        return cand
+    cand.hyperplanes = [boundary_hyperplane(j, edges, cols, r) for j, r in enumerate(rays, 1)]
+    if pieces:
+        cand.pieces = [_piece_result(p, method) for p in make_pieces(cand.hyperplanes)]
+        cand.stable = choose_stable(cand.pieces)
+    return cand
+
+
+def _piece_result(piece: Piece, method: str) -> PieceResult:
+    if piece.empty:
+        return PieceResult(piece, Radical(0), None)
+    if method == "paper":
+        ball, counts = paper_ball(piece)
+        return PieceResult(piece, volume_l(piece), ball, counts)
+    return PieceResult(piece, volume_l(piece), inscribed_ball(piece, "lp"))
+
+
+def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
+            edges: Sequence[int] | None = None, *, pieces: bool = True, method: str = "lp",
+            max_combinations: int = MAX_COMBINATIONS, max_fingers: int = MAX_FINGERS) -> Analysis:
+    """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only)."""
+    N = len(polygon.edges)
+    if isinstance(fingers, bool) or not isinstance(fingers, int):
+        raise InputError(f"fingers: {fingers!r} is not a whole number")
+    if fingers < 2:
+        raise InputError(f"fingers: {fingers} is too few; force closure needs at least 2")
+    if fingers > N:
+        raise InputError(f"fingers: {fingers} is more than the {N} edges (one finger per edge)")
+    if fingers > max_fingers:
+        raise LimitError(f"fingers: {fingers} exceeds the limit of {max_fingers} "
+                         f"(raise it with --max-fingers)")
+    if edges is not None:
+        labels = list(edges)
+        if len(labels) != fingers:
+            raise InputError(f"edges: {len(labels)} edges given for {fingers} fingers")
+        for e in labels:
+            if isinstance(e, bool) or not isinstance(e, int) or not 1 <= e <= N:
+                raise InputError(f"edges: {e!r} is not an edge label (1..{N})")
+        if len(set(labels)) != len(labels):
+            raise InputError(f"edges: {labels} names an edge twice (one finger per edge)")
+        combos = [tuple(labels)]
+    else:
+        count = math.comb(N, fingers)
+        if count > max_combinations:
+            raise LimitError(f"fingers: {count} combinations of {fingers} of {N} edges exceed "
+                             f"the limit of {max_combinations} (raise it with "
+                             f"--max-combinations, or choose --edges)")
+        combos = list(itertools.combinations(range(1, N + 1), fingers))
+    cands = [analyze_candidate(polygon, mus, c, pieces=pieces, method=method) for c in combos]
+    return Analysis(polygon, tuple(mus), fingers, cands)

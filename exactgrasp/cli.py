@@ -1,0 +1,105 @@
+"""The ``exactgrasp`` command (also ``python -m exactgrasp``).
+
+    exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
+    exactgrasp paper [--format table|json]
+
+Only this module prints or exits. A bad input ends with exit status 2 and one line on stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from exactgrasp.errors import GraspError, InputError
+
+__all__ = ["main"]
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, status 2, no usage dump
+        raise InputError(f"usage: {message} (see 'exactgrasp --help')")
+
+
+def _edges_arg(text: str) -> list[int]:
+    try:
+        return [int(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise InputError(f"--edges: {text!r} is not a comma-separated list of edge labels") from None
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="exactgrasp", description="Exact analytical grasp planning on polygons.")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    a = sub.add_parser("analyze", help="analyse an input file")
+    a.add_argument("file")
+    a.add_argument("--fingers", type=str, default=None, help="number of fingers (one per edge)")
+    a.add_argument("--edges", type=str, default=None, help="only this combination, e.g. 1,2,4")
+    a.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
+    a.add_argument("--format", choices=["table", "json"], default="table")
+    a.add_argument("--method", choices=["lp", "paper"], default="lp",
+                   help="inscribed balls by the certified LP (default) or the paper's enumeration")
+    a.add_argument("--max-vertices", type=int, default=None)
+    a.add_argument("--max-fingers", type=int, default=None)
+    a.add_argument("--max-combinations", type=int, default=None)
+    pp = sub.add_parser("paper", help="the paper's section 5, printed numbers beside exact ones")
+    pp.add_argument("--format", choices=["table", "json"], default="table")
+    return p
+
+
+def _analyze(args) -> str:
+    from exactgrasp import analysis, inputs, polygon, report
+    from exactgrasp.friction import friction_coefficients
+    from exactgrasp.numbers import exact
+
+    prob = inputs.load_problem(args.file, max_vertices=args.max_vertices or polygon.MAX_VERTICES)
+    mus = prob.mus
+    if args.mu is not None:
+        mus = friction_coefficients(args.mu, len(prob.polygon.edges), source="--mu")
+    fingers = prob.fingers
+    if args.fingers is not None:
+        f = exact(args.fingers, "--fingers")
+        if f.denominator != 1:
+            raise InputError(f"--fingers: {args.fingers} is not a whole number")
+        fingers = int(f)
+    edges = prob.edges
+    if args.edges is not None:
+        edges = tuple(_edges_arg(args.edges))
+        if fingers is None:
+            fingers = len(edges)
+    if fingers is None:
+        fingers = len(edges) if edges else None
+    if fingers is None:
+        raise InputError(f"{args.file}: no 'fingers' given (add it to the file or use --fingers)")
+    res = analysis.analyze(prob.polygon, mus, fingers, edges, method=args.method,
+                           max_combinations=args.max_combinations or analysis.MAX_COMBINATIONS,
+                           max_fingers=args.max_fingers or analysis.MAX_FINGERS)
+    if args.format == "json":
+        return report.analysis_json(res)
+    return report.analysis_table(res)
+
+
+def _paper(args) -> str:
+    from exactgrasp import paper
+
+    return paper.paper_json() if args.format == "json" else paper.paper_table()
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        args = _parser().parse_args(argv)
+        if args.command == "analyze":
+            text = _analyze(args)
+        elif args.command == "paper":
+            text = _paper(args)
+        else:
+            _parser().print_help()
+            return 2
+    except GraspError as e:
+        print(f"exactgrasp: {e}", file=sys.stderr)
+        return 2
+    except RecursionError:
+        print("exactgrasp: the input is nested too deeply", file=sys.stderr)
+        return 2
+    sys.stdout.write(text)
+    return 0

@@ -1,0 +1,213 @@
+"""Output: the JSON document ``exactgrasp.analysis/1`` (DESIGN.md) and the human tables.
+
+Every number in JSON is ``{"exact": "<sympy-parsable>", "float": <number>}``. Lists are in a
+fixed order: edges by label; candidates in lexicographic order of their edge labels; span
+vectors and hyperplanes by their label j (cone.py's canonical order); pieces by (q, r, side);
+vertices of a piece lexicographically. Two runs therefore give byte-identical output.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Iterable, Sequence
+
+from exactgrasp.analysis import Analysis, Candidate
+from exactgrasp.hyperplanes import paper_k
+from exactgrasp.numbers import sqrt
+from exactgrasp.stable import PieceResult, tie_ranked
+
+__all__ = ["num", "analysis_json", "analysis_dict", "analysis_table", "dec", "format_table",
+           "SCHEMA"]
+
+SCHEMA = "exactgrasp.analysis/1"
+
+
+def num(v) -> dict:
+    """The JSON number object {"exact": ..., "float": ...} of an exact value."""
+    if isinstance(v, float):
+        raise TypeError("a float reached the exact report")
+    return {"exact": str(v), "float": float(v)}
+
+
+def _vec(vs: Iterable) -> list[dict]:
+    return [num(v) for v in vs]
+
+
+def _piece_dict(pr: PieceResult, candidate: Candidate) -> dict:
+    p = pr.piece
+    d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty}
+    if p.empty:
+        return d
+    d["dimension"] = p.dimension
+    d["vertices"] = [_vec(v) for v in p.vertices_l]
+    d["volume"] = num(pr.volume)
+    Ls = [sqrt(L2) for L2 in p.lengths2]
+
+    def half(i):
+        con = p.constraints[i]
+        return {"name": con.name, "normal": _vec(ci / L for ci, L in zip(con.c, Ls)),
+                "offset": num(con.c0)}
+
+    # exact irredundant H-representation in l: normal . l + offset >= 0 (or = 0)
+    d["inequalities"] = [half(i) for i in p.facets]
+    d["equalities"] = [half(i) for i in p.equalities]
+    if pr.ball is not None:
+        d["inscribed_ball"] = {"radius": num(pr.ball.radius), "center": _vec(pr.ball.center_l)}
+    if pr.counts is not None:
+        d["enumeration"] = {"tried": pr.counts.tried, "solvable": pr.counts.solvable,
+                            "inscribed": pr.counts.inscribed}
+    return d
+
+
+def candidate_dict(c: Candidate) -> dict:
+    d: dict = {"edges": list(c.labels), "graspable": c.graspable}
+    if not c.graspable:
+        return d
+    d["cone_edges"] = [{"name": col.name, "e": _vec(col.unit)} for col in c.columns]
+    d["span_vectors"] = [{"label": j, "support": [c.columns[i].name for i, x in enumerate(r) if x],
+                          "k": _vec(paper_k(r, c.columns))}
+                         for j, r in enumerate(c.rays, 1)]
+    hyps = []
+    for h in c.hyperplanes:
+        normal, offset = h.unit_form()
+        hyps.append({"label": h.label, "normal": _vec(normal), "offset": num(offset)})
+    d["hyperplanes"] = hyps
+    if c.pieces:
+        d["pieces"] = [_piece_dict(p, c) for p in c.pieces]
+        s = c.stable
+        if s is not None:
+            d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
+                           "radius": num(s.radius), "volume": num(s.volume),
+                           "center": _vec(s.ball.center_l),
+                           "contact_points": [_vec(pt) for pt in c.contact_points()]}
+        else:
+            d["stable"] = None
+    return d
+
+
+def analysis_dict(a: Analysis, *, pieces: bool = True) -> dict:
+    poly = a.polygon
+    mu_list = list(a.mus)
+    out = {
+        "schema": SCHEMA,
+        "input": {"vertices": [_vec(v) for v in poly.vertices], "mu": _vec(mu_list),
+                  "fingers": a.fingers},
+        "edges": [{"label": e.label, "start": _vec(e.start), "end": _vec(e.end),
+                   "length": num(e.length)} for e in poly.edges],
+        "candidates": [candidate_dict(c) for c in a.candidates],
+    }
+    if pieces:
+        b = a.best
+        out["best"] = None if b is None else {
+            "edges": list(b.labels), "q": b.stable.piece.q, "r": b.stable.piece.r,
+            "side": b.stable.piece.side, "radius": num(b.stable.radius)}
+    return out
+
+
+def analysis_json(a: Analysis, *, pieces: bool = True) -> str:
+    return json.dumps(analysis_dict(a, pieces=pieces), indent=1, ensure_ascii=True) + "\n"
+
+
+# --------------------------------------------------------------------------- human tables
+
+def dec(v, places: int = 3) -> str:
+    """A decimal copy for people: fixed 3 places, or scientific for tiny magnitudes."""
+    f = float(v)
+    if f != 0 and abs(f) < 10 ** -places:
+        return f"{f:.{places}e}"
+    return f"{f:.{places}f}"
+
+
+def format_table(header: Sequence[str], rows: Sequence[Sequence[str]], indent: str = "  ") -> str:
+    """Left-aligned text columns padded to the widest cell."""
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    lines = []
+    for row in [header, *rows]:
+        lines.append(indent + "  ".join(str(x).ljust(w) for x, w in zip(row, widths)).rstrip())
+    return "\n".join(lines)
+
+
+def _tuple(vs) -> str:
+    return "(" + ", ".join(str(v) for v in vs) + ")"
+
+
+def _dtuple(vs) -> str:
+    return "(" + ", ".join(dec(v) for v in vs) + ")"
+
+
+def _labels(c: Candidate) -> str:
+    return "-".join(str(x) for x in c.labels)
+
+
+def analysis_table(a: Analysis, *, pieces: bool = True) -> str:
+    poly = a.polygon
+    mus = sorted(set(a.mus))
+    mu_txt = str(mus[0]) if len(mus) == 1 else "[" + ", ".join(str(m) for m in a.mus) + "]"
+    out = [f"exactgrasp analysis: {len(poly.vertices)} vertices "
+           f"({'counter-clockwise' if poly.orientation > 0 else 'clockwise'}), mu = {mu_txt}, "
+           f"{a.fingers} fingers", "", "Edges"]
+    out.append(format_table(["edge", "start", "end", "length", "~"],
+                            [[str(e.label), _tuple(e.start), _tuple(e.end), str(e.length),
+                              dec(e.length)] for e in poly.edges]))
+    for c in a.candidates:
+        out.append("")
+        if not c.graspable:
+            out.append(f"Candidate {_labels(c)}: not graspable (no nonzero k >= 0 with E1 k = 0)")
+            continue
+        out.append(f"Candidate {_labels(c)}: graspable, {len(c.rays)} span vectors")
+        out.append("  span vectors h_1j (unit length in the basis "
+                   + " ".join(col.name for col in c.columns) + ")")
+        out.append(format_table(
+            ["j", "support", "k (exact)", "k ~"],
+            [[f"h{j}", " ".join(c.columns[i].name for i, x in enumerate(r) if x),
+              "[" + ", ".join(str(x) for x in paper_k(r, c.columns)) + "]",
+              "[" + " ".join(dec(x) for x in paper_k(r, c.columns)) + "]"]
+             for j, r in enumerate(c.rays, 1)], indent="    "))
+        out.append("  boundary hyperplanes P_j = {l : normal . l + offset = 0}, unit normal; "
+                   "P_j^+ is >= 0")
+        rows = []
+        for h in c.hyperplanes:
+            normal, offset = h.unit_form()
+            rows.append([f"P{h.label}", "[" + ", ".join(str(x) for x in normal) + "]", str(offset),
+                         "[" + " ".join(dec(x) for x in normal) + "]", dec(offset)])
+        out.append(format_table(["P", "normal", "offset", "normal ~", "offset ~"], rows,
+                                indent="    "))
+        if not pieces or not c.pieces:
+            continue
+        ranked = tie_ranked(c.pieces)
+        empty = [p.piece.name for p in c.pieces if p.piece.empty]
+        flat = [f"{p.piece.name} (dim {p.piece.dimension})" for p in c.pieces
+                if not p.piece.empty and p.ball is None]
+        out.append("  pieces, most stable first (radius, then volume)")
+        out.append(format_table(
+            ["piece", "vertices", "radius ~", "volume ~", "centre l ~", "radius", "volume"],
+            [[p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius), dec(p.volume),
+              _dtuple(p.ball.center_l), str(p.radius), str(p.volume)] for p in ranked],
+            indent="    "))
+        if flat:
+            out.append("    lower-dimensional (radius 0): " + ", ".join(flat))
+        if empty:
+            out.append("    empty: " + ", ".join(empty))
+        s = c.stable
+        if s is not None:
+            out.append(f"  Stable GFPR: {s.piece.name}, radius {s.radius} ~ {dec(s.radius)}, "
+                       f"volume {s.volume} ~ {dec(s.volume)}")
+            out.append(f"    finger positions l = {_tuple(s.ball.center_l)}")
+            out.append(f"                     ~ {_dtuple(s.ball.center_l)}")
+            for e, pt in zip(c.edges, c.contact_points()):
+                out.append(f"    contact on edge {e.label}: {_tuple(pt)} ~ {_dtuple(pt)}")
+        else:
+            out.append("  Stable GFPR: none (no full-dimensional piece)")
+    if pieces:
+        out.append("")
+        b = a.best
+        if b is None:
+            out.append("Best: no candidate has a full-dimensional GFPR piece")
+        else:
+            out.append(f"Best: edges {_labels(b)}, {b.stable.piece.name}, radius "
+                       f"{b.stable.radius} ~ {dec(b.stable.radius)}")
+            rk = a.ranking
+            out.append("Ranking: " + ", ".join(
+                f"{_labels(c)} ({dec(c.stable.radius)})" for c in rk))
+    return "\n".join(out) + "\n"
+

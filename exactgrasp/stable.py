@@ -1,0 +1,86 @@
+"""The Stable GFPR (section 4.3, eq. 53, and the volume tie-break) and the ranking of candidates.
+
+Per candidate, the Stable GFPR is the piece whose largest inscribed ball has the largest radius
+(exact comparison). Pieces whose radii are exactly equal are compared by volume, the larger
+winning (section 4.3); if radius and volume are both exactly equal, the piece with the smallest
+(q, r, side) is taken, so the choice is deterministic. The recommended finger positions are the
+canonical centre of that ball (balls.py), and the contact points r_i = r_0i + l_i t_i (eq. 9).
+
+Across candidates the same order ranks them: larger stable radius first, then larger stable
+volume, then the smaller tuple of edge labels. "best" is the first of that ranking.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from typing import Sequence
+
+from exactgrasp.balls import Ball, EnumerationCounts
+from exactgrasp.numbers import Radical
+from exactgrasp.polygon import Edge
+from exactgrasp.regions import Piece
+
+__all__ = ["PieceResult", "choose_stable", "contact_points", "rank_key_compare"]
+
+
+@dataclass(frozen=True)
+class PieceResult:
+    """A piece with its exact volume (arc length) and largest inscribed ball (None if flat)."""
+
+    piece: Piece
+    volume: Radical
+    ball: Ball | None
+    counts: EnumerationCounts | None = None
+
+    @property
+    def radius(self) -> Radical:
+        return self.ball.radius if self.ball is not None else Radical(0)
+
+
+def _cmp(a, b) -> int:
+    return (a > b) - (a < b)
+
+
+def _compare(x: PieceResult, y: PieceResult) -> int:
+    """Negative when x is the more stable piece (radius, then volume, then (q, r, side))."""
+    c = _cmp(y.radius, x.radius)
+    if c:
+        return c
+    c = _cmp(y.volume, x.volume)
+    if c:
+        return c
+    return _cmp(x.piece.key, y.piece.key)
+
+
+def choose_stable(pieces: Sequence[PieceResult]) -> PieceResult | None:
+    """The Stable GFPR among the pieces, or None when no piece is full-dimensional."""
+    full = [p for p in pieces if p.ball is not None]
+    if not full:
+        return None
+    return sorted(full, key=functools.cmp_to_key(_compare))[0]
+
+
+def tie_ranked(pieces: Sequence[PieceResult]) -> list[PieceResult]:
+    """Full-dimensional pieces from most to least stable (the order of the table)."""
+    return sorted((p for p in pieces if p.ball is not None), key=functools.cmp_to_key(_compare))
+
+
+def contact_points(edges: Sequence[Edge], center_s: Sequence[Radical]) -> list[tuple[Radical, Radical]]:
+    """r_i = r_0i + l_i t_i = r_0i + s_i d_i for the recommended positions (eq. 9)."""
+    return [(Radical(e.start[0]) + s * e.d[0], Radical(e.start[1]) + s * e.d[1])
+            for e, s in zip(edges, center_s)]
+
+
+def rank_key_compare(a: tuple, b: tuple) -> int:
+    """Compare (stable PieceResult or None, edges) pairs for the ranking of candidates."""
+    (pa, ea), (pb, eb) = a, b
+    if pa is None or pb is None:
+        if pa is None and pb is None:
+            return _cmp(ea, eb)
+        return 1 if pa is None else -1
+    c = _cmp(pb.radius, pa.radius) or _cmp(pb.volume, pa.volume)
+    return c or _cmp(ea, eb)
+
+
+__all__.append("tie_ranked")
