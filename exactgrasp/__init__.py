@@ -1,0 +1,27 @@
+"""exactgrasp: exact reference implementation of "An Analytical Grasp Planning on Given Object
+with Multifingered Hand" -- graspable edge candidates, the Graspable Finger Position Region
+(GFPR) and the Stable GFPR of a 2D polygon held by n frictional point fingers, in exact
+arithmetic (rationals and square roots).
+
+Typical use::
+
+    from exactgrasp import make_polygon, friction_coefficients, analyze
+    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+    result = analyze(poly, friction_coefficients("1/2", 4), fingers=3)
+    result.best.stable.radius        # 5*sqrt(2)/4, exact
+"""
+
+from exactgrasp.analysis import Analysis, Candidate, analyze, analyze_candidate
+from exactgrasp.errors import DegenerateError, GraspError, InputError, LimitError
+from exactgrasp.friction import cone_edges, friction_coefficients
+from exactgrasp.inputs import load_problem, parse_problem
+from exactgrasp.numbers import Radical, exact, sqrt
+from exactgrasp.polygon import Polygon, make_polygon
+from exactgrasp.regions import in_gfpr
+
+__all__ = ["Analysis", "Candidate", "analyze", "analyze_candidate", "GraspError", "InputError",
+           "DegenerateError", "LimitError", "cone_edges", "friction_coefficients",
+           "load_problem", "parse_problem", "Radical", "exact", "sqrt", "Polygon",
+           "make_polygon", "in_gfpr"]
+
+__version__ = "0.1.0"
