@@ -22,7 +22,6 @@ The two vertex lists were mangled in print and are read as follows:
 
 from __future__ import annotations
 
-import json
 from fractions import Fraction
 from typing import Sequence
 
@@ -31,7 +30,7 @@ from exactgrasp.friction import friction_coefficients
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.numbers import Radical, exact
 from exactgrasp.polygon import make_polygon
-from exactgrasp.report import format_table
+from exactgrasp.report import dumps, format_table
 
 __all__ = ["PAPER_VERTICES", "PAPER_MU", "paper_rows", "paper_table", "paper_json",
            "paper_analysis", "TOLERANCE_PRINTED"]
@@ -193,7 +192,7 @@ def paper_rows() -> list[dict]:
 
 
 def paper_json() -> str:
-    return json.dumps({"rows": paper_rows()}, indent=1) + "\n"
+    return dumps({"rows": paper_rows()}) + "\n"
 
 
 def paper_table() -> str:

@@ -16,7 +16,7 @@ from exactgrasp.hyperplanes import paper_k
 from exactgrasp.numbers import sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 
-__all__ = ["num", "analysis_json", "analysis_dict", "analysis_table", "dec", "format_table",
+__all__ = ["num", "dumps", "analysis_json", "analysis_dict", "analysis_table", "dec", "format_table",
            "SCHEMA"]
 
 SCHEMA = "exactgrasp.analysis/1"
@@ -104,8 +104,28 @@ def analysis_dict(a: Analysis, *, pieces: bool = True) -> dict:
     return out
 
 
+def _is_leaf(v) -> bool:
+    if isinstance(v, dict):
+        return set(v) == {"exact", "float"}
+    if isinstance(v, list):
+        return all(_is_leaf(x) or not isinstance(x, (dict, list)) for x in v)
+    return True
+
+
+def dumps(obj, indent: int = 0) -> str:
+    """Deterministic JSON: objects one key a line, numbers and short vectors on one line."""
+    pad = " " * (indent + 1)
+    if _is_leaf(obj):
+        return json.dumps(obj, ensure_ascii=True)
+    if isinstance(obj, dict):
+        items = [f"{pad}{json.dumps(k)}: {dumps(v, indent + 1)}" for k, v in obj.items()]
+        return "{\n" + ",\n".join(items) + "\n" + " " * indent + "}"
+    items = [pad + dumps(v, indent + 1) for v in obj]
+    return "[\n" + ",\n".join(items) + "\n" + " " * indent + "]"
+
+
 def analysis_json(a: Analysis, *, pieces: bool = True) -> str:
-    return json.dumps(analysis_dict(a, pieces=pieces), indent=1, ensure_ascii=True) + "\n"
+    return dumps(analysis_dict(a, pieces=pieces)) + "\n"
 
 
 # --------------------------------------------------------------------------- human tables
