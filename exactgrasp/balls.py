@@ -34,7 +34,7 @@ from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.cone import lp_basis_float
-from exactgrasp.linalg import rank, solve
+from exactgrasp.linalg import nullspace, rank, rref, solve
 from exactgrasp.numbers import Radical, sqrt
 from exactgrasp.regions import Piece
 
@@ -82,14 +82,15 @@ def _stage(piece: Piece, nus: Sequence[Radical], fixed: dict[int, Radical],
     for S in itertools.combinations(free, need):
         if counts is not None:
             counts.tried += 1
-        M = [list(cons[e].c) + [Fraction(0)] for e in E] + [list(cons[j].c) + [-nus[j]] for j in S]
+        C = [cons[e].c for e in E] + [cons[j].c for j in S]
+        nu_col = [Radical(0)] * len(E) + [nus[j] for j in S]
         rhs = [nus[e] * fixed[e] - cons[e].c0 for e in E] + [Radical(-cons[j].c0) for j in S]
-        x = solve(M, rhs)
+        x = _solve_basic(C, nu_col, rhs)
         if x is None:
             continue
         if counts is not None:
             counts.solvable += 1
-        s, rho = tuple(x[:n]), x[n]
+        s, rho = x
         if rho < 0:
             continue
         if not all(cons[j].slack(s) - nus[j] * rho >= 0 for j in free):
@@ -100,6 +101,42 @@ def _stage(piece: Piece, nus: Sequence[Radical], fixed: dict[int, Radical],
             counts.inscribed += 1
         out.append(_Basic(s, rho, tuple(S)))
     return out
+
+
+def _solve_basic(C: Sequence[Sequence[Fraction]], nu_col: Sequence[Radical],
+                 rhs: Sequence[Radical]):
+    """Solve C s - nu_col rho = rhs for (s, rho); C is rational (n+1) x n. None if singular.
+
+    The system matrix M = [C | -nu_col] has one irrational column, so we stay rational as long
+    as possible: a left null vector y of C (y^T C = 0) gives -(y . nu_col) rho = y . rhs, i.e.
+    rho = -(y . rhs) / (y . nu_col), and M is singular iff rank C < n or y . nu_col = 0. Then s
+    solves the n rows of C left after dropping one row with y_i != 0 (they are independent).
+    """
+    n = len(C[0])
+    ys = nullspace([[C[i][k] for i in range(n + 1)] for k in range(n)])
+    if len(ys) != 1:
+        return None
+    y = ys[0]
+    D = sum((yi * nu for yi, nu in zip(y, nu_col) if yi), Radical(0))
+    if D.is_zero():
+        return None
+    rho = -sum((yi * b for yi, b in zip(y, rhs) if yi), Radical(0)) / D
+    drop = next(i for i, yi in enumerate(y) if yi)
+    keep = [i for i in range(n + 1) if i != drop]
+    inv = _rational_inverse([C[i] for i in keep])
+    v = [rhs[i] + nu_col[i] * rho for i in keep]
+    s = tuple(sum((inv[k][m] * v[m] for m in range(n) if inv[k][m]), Radical(0))
+              for k in range(n))
+    return s, rho
+
+
+def _rational_inverse(M: Sequence[Sequence[Fraction]]) -> list[list[Fraction]]:
+    n = len(M)
+    R, piv = rref([list(row) + [Fraction(int(i == j)) for j in range(n)]
+                   for i, row in enumerate(M)])
+    if piv[:n] != list(range(n)):
+        raise AssertionError("rows expected independent")
+    return [row[n:] for row in R]
 
 
 def _canonical_center(piece: Piece, nus: Sequence[Radical], sols: list[_Basic]):
@@ -169,10 +206,11 @@ def _certify(piece: Piece, nus: Sequence[Radical], basis: Sequence[int]):
     cons = piece.constraints
     n = len(piece.lengths2)
     G = [list(cons[j].c) + [-nus[j]] for j in basis]
-    x = solve(G, [Radical(-cons[j].c0) for j in basis])
+    x = _solve_basic([cons[j].c for j in basis], [nus[j] for j in basis],
+                     [Radical(-cons[j].c0) for j in basis])
     if x is None:
         return None
-    s, rho = tuple(x[:n]), x[n]
+    s, rho = x
     if not all(c.slack(s) - nu * rho >= 0 for c, nu in zip(cons, nus)):
         return None
     GT = [[G[i][k] for i in range(n + 1)] for k in range(n + 1)]
