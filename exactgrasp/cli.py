@@ -2,6 +2,7 @@
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
     exactgrasp paper [--format table|json]
+    exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
 
 Only this module prints or exits. A bad input ends with exit status 2 and one line on stderr.
 """
@@ -44,6 +45,14 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--max-combinations", type=int, default=None)
     pp = sub.add_parser("paper", help="the paper's section 5, printed numbers beside exact ones")
     pp.add_argument("--format", choices=["table", "json"], default="table")
+    cp = sub.add_parser("compare", help="the float facade against the exact pipeline: errors and "
+                                        "combinatorial disagreements")
+    cp.add_argument("file")
+    cp.add_argument("--fingers", type=str, default=None, help="number of fingers (one per edge)")
+    cp.add_argument("--edges", type=str, default=None, help="only this combination, e.g. 1,2,4")
+    cp.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
+    cp.add_argument("--tol", type=str, default=None, help="the float facade's tolerance (1e-9)")
+    cp.add_argument("--format", choices=["table", "json"], default="table")
     return p
 
 
@@ -79,6 +88,24 @@ def _analyze(args) -> str:
     return report.analysis_table(res)
 
 
+def _compare(args) -> str:
+    from exactgrasp import compare
+
+    tol = compare.DEFAULT_TOL
+    if args.tol is not None:
+        try:
+            tol = float(args.tol)
+        except ValueError:
+            raise InputError(f"--tol: {args.tol!r} is not a number") from None
+        if not tol >= 0 or tol == float("inf"):
+            raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
+    edges = None if args.edges is None else _edges_arg(args.edges)
+    c = compare.compare_file(args.file, fingers=args.fingers, edges=edges, mu=args.mu, tol=tol)
+    if args.format == "json":
+        return compare.comparison_json(c)
+    return compare.comparison_table(c, args.file)
+
+
 def _paper(args) -> str:
     from exactgrasp import paper
 
@@ -92,6 +119,8 @@ def main(argv: list[str] | None = None) -> int:
             text = _analyze(args)
         elif args.command == "paper":
             text = _paper(args)
+        elif args.command == "compare":
+            text = _compare(args)
         else:
             _parser().print_help()
             return 2

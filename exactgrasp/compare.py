@@ -1,0 +1,298 @@
+"""Exact versus float: run the exact pipeline and the float facade on one problem and report
+how far the float numbers are from the exact ones and every decision the floats get wrong.
+
+Errors, per kind of quantity, with the exact value converted to float (``float(Radical)``):
+
+* ``span_vectors``: the unit span vectors k in the paper's basis (eq. 56);
+* ``hyperplanes``: unit normal and offset of each P_j (eqs. 58-61), as one vector;
+* ``vertices``: piece vertices in l, matched one to one (least total max-norm distance);
+* ``radii``, ``volumes``: of pieces full-dimensional on both sides;
+* ``centres``: canonical centres of the largest inscribed balls (both full-dimensional).
+
+For a vector, the absolute error is the largest coordinate difference and the relative error
+that divided by the largest exact coordinate (norm-wise, so exact zeros do not divide); for a
+scalar, |float - exact| and that over |exact|. A kind with nothing comparable reports nulls.
+
+Disagreements (``what``), each with the exact and the float answer: ``graspable``, ``span
+vectors`` (their number), ``span vector supports`` (same number, other supports), ``piece
+empty``, ``piece dimension``, ``piece vertices`` (their number), ``tie`` (the stable radius is
+shared by another piece), ``stable piece`` and ``best candidate``. Piece entries also name the
+piece (``"piece": "V^1_16"``). When the span vectors differ, hyperplane labels cannot be matched:
+that candidate's hyperplanes and pieces are not compared (the disagreement says why). Lower
+entries follow from upper ones only as stated: dimension is compared only when both pieces are
+non-empty, the number of vertices only when the dimensions agree.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Sequence
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_COMBINATIONS, MAX_FINGERS
+from exactgrasp.cone import support
+from exactgrasp.errors import InputError
+from exactgrasp.facade import FloatAnalysis, FloatCandidate, float_analyze
+from exactgrasp.hyperplanes import paper_k
+from exactgrasp.polygon import Polygon
+
+__all__ = ["KINDS", "Comparison", "compare", "compare_file", "comparison_dict",
+           "comparison_json", "comparison_table", "DEFAULT_TOL"]
+
+#: Kinds of quantity, in report order.
+KINDS = ("span_vectors", "hyperplanes", "vertices", "radii", "volumes", "centres")
+#: The facade's tolerance when none is given (the facade's own default).
+DEFAULT_TOL = 1e-9
+
+
+@dataclass
+class _Err:
+    max_abs: float | None = None
+    max_rel: float | None = None
+    count: int = 0
+    worst: str = ""
+
+    def add(self, exact: Sequence[float], flt: Sequence[float], where: str) -> None:
+        e, f = np.asarray(exact, dtype=float), np.asarray(flt, dtype=float)
+        ab = float(np.max(np.abs(f - e)))
+        scale = float(np.max(np.abs(e)))
+        self.count += 1
+        if self.max_abs is None or ab > self.max_abs:
+            self.max_abs, self.worst = ab, where
+        if scale:
+            rel = ab / scale
+            if self.max_rel is None or rel > self.max_rel:
+                self.max_rel = rel
+
+
+@dataclass
+class Comparison:
+    """Both analyses, the errors per kind and the list of disagreements."""
+
+    exact: Analysis
+    float: FloatAnalysis
+    errors: dict[str, _Err] = field(default_factory=lambda: {k: _Err() for k in KINDS})
+    disagreements: list[dict] = field(default_factory=list)
+
+    @property
+    def agree(self) -> bool:
+        return not self.disagreements
+
+    def _dis(self, cand, what, exact, flt, piece=None):
+        d = {"candidate": None if cand is None else list(cand), "what": what}
+        if piece is not None:
+            d["piece"] = piece
+        d["exact"], d["float"] = exact, flt
+        self.disagreements.append(d)
+
+
+def _labels(c) -> tuple[int, ...]:
+    return tuple(c.labels)
+
+
+def _exact_supports(c: Candidate) -> list[str]:
+    return [" ".join(c.columns[i].name for i in support(r)) for r in c.rays]
+
+
+def _float_supports(c: FloatCandidate) -> list[str]:
+    return [" ".join(c.columns[i].name for i in S) for S in c.supports]
+
+
+def _exact_tie(c: Candidate) -> bool:
+    s = c.stable
+    return s is not None and sum(1 for p in c.pieces
+                                 if p.ball is not None and p.radius == s.radius) > 1
+
+
+def _vec(vs) -> list[float]:
+    return [float(v) for v in vs]
+
+
+def _match_vertices(ev: list[list[float]], fv: list[list[float]]):
+    """Pairs (exact, float) of vertices with the least total max-norm distance."""
+    E, F = np.array(ev), np.array(fv)
+    cost = np.max(np.abs(E[:, None, :] - F[None, :, :]), axis=2)
+    rows, cols = linear_sum_assignment(cost)
+    return [(E[i], F[j]) for i, j in zip(rows, cols)]
+
+
+def _compare_candidate(cmp: Comparison, ec: Candidate, fc: FloatCandidate) -> None:
+    lab = _labels(ec)
+    name = "-".join(str(x) for x in lab)
+    if ec.graspable != fc.graspable:
+        cmp._dis(lab, "graspable", ec.graspable, fc.graspable)
+        return
+    if not ec.graspable:
+        return
+    if len(ec.rays) != len(fc.rays):
+        cmp._dis(lab, "span vectors", len(ec.rays), len(fc.rays))
+        return
+    es, fs = _exact_supports(ec), _float_supports(fc)
+    if es != fs:
+        cmp._dis(lab, "span vector supports", es, fs)
+        return
+    err = cmp.errors
+    for j, (r, fk) in enumerate(zip(ec.rays, fc.rays), 1):
+        err["span_vectors"].add(_vec(paper_k(r, ec.columns)), fk, f"{name} h{j}")
+    for eh, fh in zip(ec.hyperplanes, fc.hyperplanes):
+        en, eo = eh.unit_form()
+        fn, fo = fh.unit_form()
+        err["hyperplanes"].add(_vec(en) + [float(eo)], list(fn) + [fo], f"{name} P{eh.label}")
+    for ep, fp in zip(ec.pieces, fc.pieces):
+        p = ep.piece
+        where = f"{name} {p.name}"
+        if p.empty != fp.empty:
+            cmp._dis(lab, "piece empty", p.empty, fp.empty, p.name)
+            continue
+        if p.empty:
+            continue
+        if p.dimension != fp.dimension:
+            cmp._dis(lab, "piece dimension", p.dimension, fp.dimension, p.name)
+            continue
+        if len(p.vertices_s) != len(fp.vertices_l):
+            cmp._dis(lab, "piece vertices", len(p.vertices_s), len(fp.vertices_l), p.name)
+        else:
+            for e, f in _match_vertices([_vec(v) for v in p.vertices_l],
+                                        [list(v) for v in fp.vertices_l]):
+                err["vertices"].add(e, f, where)
+        if ep.ball is not None and fp.center_l is not None:
+            err["radii"].add([float(ep.radius)], [fp.radius], where)
+            err["volumes"].add([float(ep.volume)], [fp.volume], where)
+            err["centres"].add(_vec(ep.ball.center_l), fp.center_l, where)
+    et, ft = _exact_tie(ec), fc.tie
+    if et != ft:
+        cmp._dis(lab, "tie", et, ft)
+    esn = None if ec.stable is None else ec.stable.piece.name
+    fsn = None if fc.stable is None else fc.stable.name
+    if esn != fsn:
+        cmp._dis(lab, "stable piece", esn, fsn)
+
+
+def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
+            edges: Sequence[int] | None = None, *, tol: float = DEFAULT_TOL,
+            max_combinations: int = MAX_COMBINATIONS,
+            max_fingers: int = MAX_FINGERS) -> Comparison:
+    """Run the exact pipeline and the float facade (inputs converted to float) and compare."""
+    ex = analyze(polygon, mus, fingers, edges, max_combinations=max_combinations,
+                 max_fingers=max_fingers)
+    fl = float_analyze([[float(x), float(y)] for x, y in polygon.vertices],
+                       [float(m) for m in mus], fingers, edges, tol=tol)
+    cmp = Comparison(ex, fl)
+    for ec, fc in zip(ex.candidates, fl.candidates):
+        if _labels(ec) != _labels(fc):
+            raise AssertionError("exact and float candidates are not in the same order")
+        _compare_candidate(cmp, ec, fc)
+    eb, fb = ex.best, fl.best
+    eb = None if eb is None else list(eb.labels)
+    fb = None if fb is None else list(fb.labels)
+    if eb != fb:
+        cmp._dis(None, "best candidate", eb, fb)
+    return cmp
+
+
+def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = DEFAULT_TOL,
+                 max_vertices: int | None = None, max_combinations: int = MAX_COMBINATIONS,
+                 max_fingers: int = MAX_FINGERS) -> Comparison:
+    """:func:`compare` on an input file; ``fingers``, ``edges`` (labels) and ``mu`` override it."""
+    from exactgrasp import inputs, polygon as polygon_mod
+    from exactgrasp.friction import friction_coefficients
+    from exactgrasp.numbers import exact
+
+    prob = inputs.load_problem(path, max_vertices=max_vertices or polygon_mod.MAX_VERTICES)
+    mus = prob.mus
+    if mu is not None:
+        mus = friction_coefficients(mu, len(prob.polygon.edges), source="--mu")
+    n = prob.fingers
+    if fingers is not None:
+        f = exact(fingers, "--fingers")
+        if f.denominator != 1:
+            raise InputError(f"--fingers: {fingers} is not a whole number")
+        n = int(f)
+    labels = prob.edges
+    if edges is not None:  # --edges on the command line decides the number of fingers
+        labels = tuple(edges)
+        if fingers is None:
+            n = len(labels)
+    if n is None and labels:
+        n = len(labels)
+    if n is None:
+        raise InputError(f"{path}: no 'fingers' given (add it to the file or use --fingers)")
+    return compare(prob.polygon, mus, n, labels, tol=tol, max_combinations=max_combinations,
+                   max_fingers=max_fingers)
+
+
+# --------------------------------------------------------------------------- output
+
+
+def comparison_dict(c: Comparison) -> dict:
+    """``{"errors": {kind: {"max_abs", "max_rel"}}, "disagreements": [...]}``."""
+    return {"errors": {k: {"max_abs": c.errors[k].max_abs, "max_rel": c.errors[k].max_rel}
+                       for k in KINDS},
+            "disagreements": list(c.disagreements)}
+
+
+def comparison_json(c: Comparison) -> str:
+    d = comparison_dict(c)
+    lines = ["{", ' "errors": {']
+    lines.append(",\n".join(f"  {json.dumps(k)}: {json.dumps(v, allow_nan=False)}"
+                            for k, v in d["errors"].items()))
+    lines.append(" },")
+    if d["disagreements"]:
+        lines.append(' "disagreements": [')
+        lines.append(",\n".join("  " + json.dumps(x, allow_nan=False)
+                                for x in d["disagreements"]))
+        lines.append(" ]")
+    else:
+        lines.append(' "disagreements": []')
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def _g(x: float | None) -> str:
+    return "-" if x is None else f"{x:.3g}"
+
+
+def _show(v) -> str:
+    if isinstance(v, list) and all(isinstance(x, int) for x in v):
+        return "-".join(str(x) for x in v)
+    if isinstance(v, list):
+        return "[" + ", ".join(str(x) for x in v) + "]"
+    return "none" if v is None else str(v)
+
+
+def comparison_table(c: Comparison, source: str = "") -> str:
+    from exactgrasp.report import format_table
+
+    fl = c.float
+    head = "exactgrasp compare" + (f": {source}" if source else "")
+    nc = len(fl.candidates)
+    out = [f"{head}, {fl.fingers} fingers, {nc} candidate{'s' if nc != 1 else ''}, "
+           f"float tol = {fl.tol:g}",
+           "", "Float facade minus exact (exact values converted to float)"]
+    out.append(format_table(
+        ["quantity", "compared", "max abs", "max rel", "largest abs at"],
+        [[k.replace("_", " "), str(c.errors[k].count), _g(c.errors[k].max_abs),
+          _g(c.errors[k].max_rel), c.errors[k].worst or "-"] for k in KINDS]))
+    out.append("")
+    if c.agree:
+        out.append("Combinatorics: exact and float agree (graspable, span vectors, piece empty/"
+                   "dimension/vertices, ties, stable pieces, best candidate)")
+    else:
+        out.append(f"Disagreements: {len(c.disagreements)}")
+        out.append(format_table(
+            ["candidate", "what", "piece", "exact", "float"],
+            [[_show(d["candidate"]) if d["candidate"] else "-", d["what"], d.get("piece", ""),
+              _show(d["exact"]), _show(d["float"])] for d in c.disagreements]))
+    eb, fb = c.exact.best, fl.best
+    out.append("")
+    out.append("Best: exact " + ("none" if eb is None else
+                                 f"{_show(list(eb.labels))} {eb.stable.piece.name} radius "
+                                 f"{eb.stable.radius} ~ {float(eb.stable.radius)!r}"))
+    out.append("      float " + ("none" if fb is None else
+                                 f"{_show(list(fb.labels))} {fb.stable.name} radius "
+                                 f"{fb.stable.radius!r}"))
+    return "\n".join(out) + "\n"

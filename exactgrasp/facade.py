@@ -1,0 +1,492 @@
+"""The whole pipeline in floats (numpy/scipy), for comparison with the exact reference.
+
+This is what a careful float implementation of the paper looks like: the paper's unit cone
+edges e_ic (eq. 1), span vectors h_1j by enumerating supports of size 2 and 3 of E1 (eqs. 4-8)
+with an SVD null space, boundary hyperplanes g_j(l) = (l^T A + b) h_1j in arc length l
+(eqs. 13-21), the pieces V^1_qr, V^2_qr (eqs. 25-26) by vertex enumeration, their volumes by
+qhull (eq. 54), the largest inscribed ball by the Chebyshev LP (eqs. 39-52) solved with HiGHS,
+and the Stable GFPR (eq. 53 and the volume tie-break).
+
+It shares no number code with the exact path: every value is a Python/numpy float, and every
+decision (rank, sign, emptiness, dimension, "same vertex", tie) is a comparison with the one
+explicit tolerance ``tol``. ``tol`` is *absolute*: in arc-length units for distances, radii
+and coordinates, dimensionless for the unit-vector quantities (cone edges, span vectors,
+singular values of E1 and of unit normals, LP duals) and in volume units for the volume
+tie-break. No other tolerance is written in this module (scipy's own solvers keep their
+internal defaults). That is deliberate: the float answers depend on ``tol``, and
+``exactgrasp compare`` shows where.
+
+The public shape mirrors the exact API (analysis.py): :func:`float_analyze` returns a
+:class:`FloatAnalysis` with ``candidates`` (labels, graspable, rays, supports, hyperplanes with
+``unit_form()``, pieces with q, r, side, empty, dimension, vertices_l, volume, radius,
+center_l), ``stable`` per candidate, ``ranking`` and ``best``. Orders are the exact path's:
+span vectors by support size then support (so labels match), pieces by (q, r, side) with
+q < r and side 1, 2, piece vertices lexicographically (in l).
+
+Canonical centre: the same lexicographic max-min centre as balls.py, by successive HiGHS LPs:
+maximise the smallest distance t to the free constraints; constraints with a dual value above
+``tol`` are at distance t from every optimal centre (complementary slackness), so they are
+fixed at t; repeat until the fixed normals have rank n.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Sequence
+
+import numpy as np
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
+
+from exactgrasp.errors import InputError
+
+__all__ = ["FloatEdge", "FloatPolygon", "FloatColumn", "FloatHyperplane", "FloatPiece",
+           "FloatCandidate", "FloatAnalysis", "float_polygon", "float_columns",
+           "float_span_vectors", "float_analyze", "float_analyze_candidate"]
+
+
+def _to_float(x: object, what: str) -> float:
+    """A finite float from a float, int, Fraction or a string such as "1/3" or "0.1"."""
+    if isinstance(x, bool):
+        raise InputError(f"{what}: {x!r} is not a number")
+    try:
+        v = float(Fraction(x)) if isinstance(x, str) else float(x)
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
+        raise InputError(f"{what}: {x!r} is not a number") from None
+    if not math.isfinite(v):
+        raise InputError(f"{what}: {x!r} is not a finite number")
+    return v
+
+
+def _cross(a, b) -> float:
+    return float(a[0] * b[1] - a[1] * b[0])
+
+
+# ------------------------------------------------------------------------------ polygon
+
+
+@dataclass(frozen=True)
+class FloatEdge:
+    """Edge ``label`` from r_0i = ``start``: unit direction t, inward unit normal n, length L."""
+
+    label: int
+    start: np.ndarray
+    end: np.ndarray
+    length: float
+    t: np.ndarray
+    n: np.ndarray
+
+
+@dataclass(frozen=True)
+class FloatPolygon:
+    vertices: tuple[tuple[float, float], ...]
+    edges: tuple[FloatEdge, ...]
+    orientation: int
+    area: float
+
+    def edge(self, label: int) -> FloatEdge:
+        return self.edges[label - 1]
+
+
+def float_polygon(vertices: Sequence[Sequence[object]]) -> FloatPolygon:
+    """Edges of the polygon in the order given (edge i from vertex i to vertex i+1, eq. 9)."""
+    if not isinstance(vertices, (list, tuple)) or len(vertices) < 3:
+        raise InputError("polygon: a polygon needs at least 3 vertices")
+    pts = []
+    for i, v in enumerate(vertices, 1):
+        if not isinstance(v, (list, tuple)) or len(v) != 2:
+            raise InputError(f"polygon: vertex {i} must be a pair [x, y]")
+        pts.append(np.array([_to_float(v[0], f"vertex {i}, x"), _to_float(v[1], f"vertex {i}, y")]))
+    N = len(pts)
+    twice_area = sum(_cross(pts[i], pts[(i + 1) % N]) for i in range(N))
+    if not twice_area:
+        raise InputError("polygon: zero area")
+    orient = 1 if twice_area > 0 else -1
+    edges = []
+    for i in range(N):
+        a, b = pts[i], pts[(i + 1) % N]
+        d = b - a
+        L = float(np.hypot(d[0], d[1]))
+        if not L:
+            raise InputError(f"polygon: edge {i + 1} has zero length")
+        t = d / L
+        n = np.array([-t[1], t[0]]) if orient > 0 else np.array([t[1], -t[0]])
+        edges.append(FloatEdge(i + 1, a, b, L, t, n))
+    return FloatPolygon(tuple((float(p[0]), float(p[1])) for p in pts), tuple(edges), orient,
+                        abs(twice_area) / 2)
+
+
+# ------------------------------------------------------------------------------ cones, rays
+
+
+@dataclass(frozen=True)
+class FloatColumn:
+    """Unit cone edge e_ic of edge ``edge`` (eq. 1): (n -/+ mu t) / sqrt(1 + mu^2)."""
+
+    edge: int
+    c: int
+    e: np.ndarray
+
+    @property
+    def name(self) -> str:
+        return f"k{self.edge}{self.c}"
+
+
+def float_columns(edges: Sequence[FloatEdge], mus: Sequence[float]) -> list[FloatColumn]:
+    """Columns of E1 (eq. 5), finger by finger; a frictionless edge gives only its normal."""
+    cols = []
+    for e in edges:
+        mu = mus[e.label - 1]
+        if mu == 0:
+            cols.append(FloatColumn(e.label, 1, e.n.copy()))
+            continue
+        s = math.sqrt(1 + mu * mu)
+        cols.append(FloatColumn(e.label, 1, (e.n - mu * e.t) / s))
+        cols.append(FloatColumn(e.label, 2, (e.n + mu * e.t) / s))
+    return cols
+
+
+def float_span_vectors(E1: np.ndarray, tol: float) -> list[tuple[tuple[int, ...], np.ndarray]]:
+    """Extreme rays of {k >= 0 : E1 k = 0} as (support, unit k), by supports of size 2 and 3.
+
+    A support S is kept when E1_S has a one-dimensional null space (singular values above tol
+    count as rank) spanned by a vector whose entries all exceed tol in absolute value and share
+    one sign. Order: support size, then support (the exact path's canonical order).
+    """
+    ncols = E1.shape[1]
+    out = []
+    for size in (2, 3):
+        for S in itertools.combinations(range(ncols), size):
+            sub = E1[:, S]
+            _, sv, vt = np.linalg.svd(sub)
+            rank = int(np.sum(sv > tol))
+            if size - rank != 1:
+                continue
+            v = vt[-1]
+            if np.all(v < 0):
+                v = -v
+            if not np.all(v > tol):
+                continue
+            k = np.zeros(ncols)
+            k[list(S)] = v
+            out.append((S, k / np.linalg.norm(k)))
+    return out
+
+
+# ------------------------------------------------------------------------------ hyperplanes
+
+
+@dataclass(frozen=True)
+class FloatHyperplane:
+    """P_j = {l : normal . l + offset = 0}, normal = A h_1j and offset = b h_1j (eqs. 13-19)."""
+
+    label: int
+    normal: np.ndarray
+    offset: float
+
+    def unit_form(self) -> tuple[tuple[float, ...], float]:
+        """(unit normal, offset) as eqs. (58)-(61)."""
+        nrm = float(np.linalg.norm(self.normal))
+        return tuple(float(x) / nrm for x in self.normal), self.offset / nrm
+
+
+def _hyperplane(label: int, edges: Sequence[FloatEdge], cols: Sequence[FloatColumn],
+                k: np.ndarray) -> FloatHyperplane:
+    A = np.zeros((len(edges), len(cols)))
+    b = np.zeros(len(cols))
+    for i, e in enumerate(edges):
+        for c, col in enumerate(cols):
+            if col.edge == e.label:
+                A[i, c] = _cross(e.t, col.e)
+                b[c] = _cross(e.start, col.e)
+    return FloatHyperplane(label, A @ k, float(b @ k))
+
+
+# ------------------------------------------------------------------------------ pieces
+
+
+@dataclass
+class FloatPiece:
+    """V^side_qr in floats: {l : a_j . l + b_j >= 0} with unit a_j (P_q, P_r, then the box).
+
+    ``dimension`` is -1 when empty; ``radius`` and ``center_l`` are the canonical largest
+    inscribed ball (0.0 and None unless full-dimensional); ``volume`` 0.0 unless
+    full-dimensional.
+    """
+
+    q: int
+    r: int
+    side: int
+    a: np.ndarray
+    b: np.ndarray
+    vertices_l: tuple[tuple[float, ...], ...]
+    dimension: int
+    volume: float = 0.0
+    radius: float = 0.0
+    center_l: tuple[float, ...] | None = None
+
+    @property
+    def empty(self) -> bool:
+        return self.dimension < 0
+
+    @property
+    def full_dimensional(self) -> bool:
+        return self.dimension == self.a.shape[1]
+
+    @property
+    def name(self) -> str:
+        return f"V^{self.side}_{self.q}{self.r}"
+
+    @property
+    def key(self) -> tuple[int, int, int]:
+        return (self.q, self.r, self.side)
+
+
+def _lp(a: np.ndarray, b: np.ndarray, fixed: dict[int, float]):
+    """max t s.t. a_j.l + b_j >= t (free j), a_j.l + b_j >= fixed[j]; HiGHS. (t, l, duals, free).
+
+    A fixed row j sits at distance fixed[j] from every optimal centre of the previous stage,
+    and the feasible set is that stage's optimal set, so ">=" here is the "=" of balls.py.
+    """
+    J, n = a.shape
+    free = [j for j in range(J) if j not in fixed]
+    idx = sorted(fixed)
+    cost = np.zeros(n + 1)
+    cost[n] = -1.0
+    A_ub = np.vstack([np.hstack([-a[free], np.ones((len(free), 1))]),
+                      np.hstack([-a[idx], np.zeros((len(idx), 1))])])
+    b_ub = np.concatenate([b[free], np.array([b[j] - fixed[j] for j in idx])])
+    res = linprog(cost, A_ub=A_ub, b_ub=b_ub, bounds=[(None, None)] * (n + 1), method="highs")
+    if res.status != 0:
+        return None
+    return float(-res.fun), res.x[:n], -res.ineqlin.marginals[:len(free)], free
+
+
+def _canonical_ball(a: np.ndarray, b: np.ndarray, tol: float):
+    """(radius, centre) by the lexicographic max-min stages (module docstring), or None."""
+    n = a.shape[1]
+    first = _lp(a, b, {})
+    if first is None:
+        return None
+    radius, x, duals, free = first
+    if radius <= tol:
+        return radius, None
+    fixed: dict[int, float] = {}
+    t = radius
+    while True:
+        for j, y in zip(free, duals):
+            if y > tol:
+                fixed[j] = t
+        if len(fixed) == a.shape[0] or np.linalg.matrix_rank(a[sorted(fixed)], tol=tol) == n:
+            return radius, x
+        nxt = _lp(a, b, fixed)
+        if nxt is None:  # rounding made the optimal face infeasible: keep the last centre
+            return radius, x
+        t, x, duals, free = nxt
+        if not np.any(duals > tol):
+            return radius, x
+
+
+def _merge(points: Sequence[np.ndarray], tol: float) -> list[np.ndarray]:
+    """Points within tol (max-norm) of an earlier one are dropped."""
+    out: list[np.ndarray] = []
+    for x in points:
+        if not any(np.max(np.abs(x - p)) <= tol for p in out):
+            out.append(np.asarray(x, dtype=float))
+    return out
+
+
+def _sorted(points: Sequence[np.ndarray]) -> tuple[tuple[float, ...], ...]:
+    return tuple(sorted(tuple(float(x) for x in p) for p in points))
+
+
+def _vertices(a: np.ndarray, b: np.ndarray, tol: float) -> list[np.ndarray]:
+    """Vertices of {a l + b >= 0}: n-subsets of rows with smallest singular value above tol
+    whose solution violates no row by more than tol; points within tol (max-norm) merged."""
+    J, n = a.shape
+    pts: list[np.ndarray] = []
+    for S in itertools.combinations(range(J), n):
+        M = a[list(S)]
+        if np.linalg.svd(M, compute_uv=False)[-1] <= tol:
+            continue
+        try:
+            x = np.linalg.solve(M, -b[list(S)])
+        except np.linalg.LinAlgError:
+            continue
+        if np.min(a @ x + b) < -tol:
+            continue
+        pts.append(x)
+    return _merge(pts, tol)
+
+
+def _affine_rank(pts: Sequence[np.ndarray], tol: float) -> int:
+    if not pts:
+        return -1
+    if len(pts) == 1:
+        return 0
+    D = np.array([p - pts[0] for p in pts[1:]])
+    return int(np.sum(np.linalg.svd(D, compute_uv=False) > tol))
+
+
+def _piece(hq: FloatHyperplane, hr: FloatHyperplane, side: int, lengths: Sequence[float],
+           tol: float) -> FloatPiece:
+    """V^1_qr = P_q^+ ∩ P_r^- ∩ box or V^2_qr = P_q^- ∩ P_r^+ ∩ box (eqs. 25-26)."""
+    n = len(lengths)
+    sq, sr = (1.0, -1.0) if side == 1 else (-1.0, 1.0)
+    (nq, oq), (nr, orr) = hq.unit_form(), hr.unit_form()
+    rows = [sq * np.array(nq), sr * np.array(nr)]
+    offs = [sq * oq, sr * orr]
+    for i, L in enumerate(lengths):
+        e = np.zeros(n)
+        e[i] = 1.0
+        rows += [e, -e]
+        offs += [0.0, L]
+    a, b = np.array(rows), np.array(offs)
+    ball = _canonical_ball(a, b, tol)
+    if ball is not None and ball[1] is not None:
+        radius, center = ball
+        try:
+            # qhull: the vertices are the dual hull of the half-spaces around an interior point
+            hs = HalfspaceIntersection(np.hstack([-a, -b[:, None]]), center)
+            pts = _merge(list(hs.intersections), tol)
+            volume = float(ConvexHull(np.array(pts)).volume)
+        except (QhullError, ValueError, IndexError):
+            pts, volume = _vertices(a, b, tol), 0.0
+        return FloatPiece(hq.label, hr.label, side, a, b, _sorted(pts), n, volume, radius,
+                          tuple(float(x) for x in center))
+    pts = _vertices(a, b, tol)
+    dim = min(_affine_rank(pts, tol), n - 1)
+    return FloatPiece(hq.label, hr.label, side, a, b, _sorted(pts), dim)
+
+
+# ------------------------------------------------------------------------------ stable, analysis
+
+
+def _choose(items: Sequence, radius, volume, key, tol: float):
+    """Largest radius; radii within tol of it tie and go by volume (within tol tie), then key.
+
+    Returns (chosen, number of items tied on radius).
+    """
+    if not items:
+        return None, 0
+    rmax = max(radius(x) for x in items)
+    tied = [x for x in items if rmax - radius(x) <= tol]
+    vmax = max(volume(x) for x in tied)
+    tied2 = [x for x in tied if vmax - volume(x) <= tol]
+    return min(tied2, key=key), len(tied)
+
+
+@dataclass
+class FloatCandidate:
+    edges: tuple[FloatEdge, ...]
+    columns: list[FloatColumn]
+    supports: list[tuple[int, ...]]
+    rays: list[np.ndarray]
+    hyperplanes: list[FloatHyperplane] = field(default_factory=list)
+    pieces: list[FloatPiece] = field(default_factory=list)
+    stable: FloatPiece | None = None
+    tied: int = 0  # full-dimensional pieces whose radius is within tol of the stable radius
+
+    @property
+    def labels(self) -> tuple[int, ...]:
+        return tuple(e.label for e in self.edges)
+
+    @property
+    def graspable(self) -> bool:
+        return bool(self.rays)
+
+    @property
+    def tie(self) -> bool:
+        return self.tied > 1
+
+    def contact_points(self):
+        """r_i = r_0i + l_i t_i at the stable centre (eq. 9)."""
+        if self.stable is None:
+            return None
+        return [tuple(float(x) for x in e.start + l * e.t)
+                for e, l in zip(self.edges, self.stable.center_l)]
+
+
+@dataclass
+class FloatAnalysis:
+    polygon: FloatPolygon
+    mus: tuple[float, ...]
+    fingers: int
+    tol: float
+    candidates: list[FloatCandidate]
+
+    @property
+    def ranking(self) -> list[FloatCandidate]:
+        """Candidates with a Stable GFPR: larger radius first (ties within tol by volume)."""
+        rest = [c for c in self.candidates if c.stable is not None]
+        out = []
+        while rest:
+            c, _ = _choose(rest, lambda c: c.stable.radius, lambda c: c.stable.volume,
+                           lambda c: c.labels, self.tol)
+            out.append(c)
+            rest.remove(c)
+        return out
+
+    @property
+    def best(self) -> FloatCandidate | None:
+        have = [c for c in self.candidates if c.stable is not None]
+        return _choose(have, lambda c: c.stable.radius, lambda c: c.stable.volume,
+                       lambda c: c.labels, self.tol)[0]
+
+
+def float_analyze_candidate(polygon: FloatPolygon, mus: Sequence[float], labels: Sequence[int],
+                            tol: float) -> FloatCandidate:
+    """Everything for one combination of edge labels, in floats."""
+    edges = tuple(polygon.edge(i) for i in labels)
+    cols = float_columns(edges, mus)
+    E1 = np.array([[c.e[0] for c in cols], [c.e[1] for c in cols]])
+    found = float_span_vectors(E1, tol)
+    cand = FloatCandidate(edges, cols, [s for s, _ in found], [k for _, k in found])
+    if not cand.rays:
+        return cand
+    cand.hyperplanes = [_hyperplane(j, edges, cols, k) for j, k in enumerate(cand.rays, 1)]
+    lengths = [e.length for e in edges]
+    H = cand.hyperplanes
+    cand.pieces = [_piece(H[i], H[j], side, lengths, tol)
+                   for i in range(len(H)) for j in range(i + 1, len(H)) for side in (1, 2)]
+    full = [p for p in cand.pieces if p.full_dimensional]
+    cand.stable, cand.tied = _choose(full, lambda p: p.radius, lambda p: p.volume,
+                                     lambda p: p.key, tol)
+    return cand
+
+
+def float_analyze(vertices: Sequence[Sequence[object]], mu: object, fingers: int,
+                  edges: Sequence[int] | None = None, tol: float = 1e-9) -> FloatAnalysis:
+    """The whole pipeline in floats on every combination of ``fingers`` edges (or ``edges``).
+
+    ``mu`` is one friction coefficient or a list with one per edge; ``tol`` is the one
+    absolute tolerance (module docstring).
+    """
+    tol = _to_float(tol, "tol")
+    if tol < 0:
+        raise InputError(f"tol: {tol} is negative")
+    poly = float_polygon(vertices)
+    N = len(poly.edges)
+    if isinstance(mu, (list, tuple)):
+        if len(mu) != N:
+            raise InputError(f"mu: need one value per edge ({N}), got {len(mu)}")
+        mus = tuple(_to_float(m, f"mu, edge {i}") for i, m in enumerate(mu, 1))
+    else:
+        mus = (_to_float(mu, "mu"),) * N
+    if any(m < 0 for m in mus):
+        raise InputError("mu: a friction coefficient is negative")
+    if isinstance(fingers, bool) or not isinstance(fingers, int) or not 2 <= fingers <= N:
+        raise InputError(f"fingers: {fingers!r} is not a whole number from 2 to {N}")
+    if edges is not None:
+        labels = tuple(edges)
+        if (len(labels) != fingers or len(set(labels)) != fingers
+                or not all(isinstance(e, int) and 1 <= e <= N for e in labels)):
+            raise InputError(f"edges: {list(labels)} is not {fingers} distinct labels in 1..{N}")
+        combos = [labels]
+    else:
+        combos = list(itertools.combinations(range(1, N + 1), fingers))
+    cands = [float_analyze_candidate(poly, mus, c, tol) for c in combos]
+    return FloatAnalysis(poly, mus, fingers, tol, cands)
