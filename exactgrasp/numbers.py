@@ -211,6 +211,9 @@ class Radical:
             if not value.is_rational():
                 raise ValueError(f"sqrt({value}) is not in the square-root extension")
             q = value.as_fraction()
+        elif isinstance(value, Rational) and not isinstance(value, bool):
+            # an intermediate (e.g. L^2 of a valid input) is not held to the input size limits
+            q = Fraction(value.numerator, value.denominator)
         else:
             q = exact(value)
         if q < 0:

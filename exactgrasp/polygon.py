@@ -125,6 +125,11 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, max_vertices: int = MA
             raise DegenerateError(f"{source}: vertex {i} repeats vertex {seen[p]} "
                                   f"({_fmt(p)}); the polygon touches itself")
         seen[p] = i
+    # Checked before the edge pairs: every such polygon also folds back somewhere, but "zero
+    # area" is the clearer message (a simple polygon never has zero area).
+    if all(_orient(pts[0], pts[1], p) == 0 for p in pts[2:]):
+        raise DegenerateError(f"{source}: the polygon has zero area (all {N} vertices lie on "
+                              f"one line)")
     twice_area = sum((cross(pts[i], pts[(i + 1) % N]) for i in range(N)), Fraction(0))
     segs = [(pts[i], pts[(i + 1) % N]) for i in range(N)]
     for i in range(N):
