@@ -3,6 +3,7 @@
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
+    exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
 
 Only this module prints or exits. A bad input ends with exit status 2 and one line on stderr.
 """
@@ -53,6 +54,14 @@ def _parser() -> argparse.ArgumentParser:
     cp.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
     cp.add_argument("--tol", type=str, default=None, help="the float facade's tolerance (1e-9)")
     cp.add_argument("--format", choices=["table", "json"], default="table")
+    pl = sub.add_parser("plot", help="draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)")
+    pl.add_argument("file")
+    pl.add_argument("--fingers", type=str, default=None, help="number of fingers (one per edge)")
+    pl.add_argument("--edges", type=str, default=None,
+                    help="the combination to draw, e.g. 1,2,4 (default: the best candidate)")
+    pl.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
+    pl.add_argument("--out", required=True, help="directory for the figures (created if needed)")
+    pl.add_argument("--format", choices=["png", "svg"], default="png")
     return p
 
 
@@ -88,6 +97,46 @@ def _analyze(args) -> str:
     return report.analysis_table(res)
 
 
+def _plot(args) -> str:
+    from exactgrasp import analysis, inputs, plot
+    from exactgrasp.friction import friction_coefficients
+    from exactgrasp.numbers import exact
+
+    prob = inputs.load_problem(args.file)
+    mus = prob.mus
+    if args.mu is not None:
+        mus = friction_coefficients(args.mu, len(prob.polygon.edges), source="--mu")
+    fingers = prob.fingers
+    if args.fingers is not None:
+        f = exact(args.fingers, "--fingers")
+        if f.denominator != 1:
+            raise InputError(f"--fingers: {args.fingers} is not a whole number")
+        fingers = int(f)
+    edges = prob.edges
+    if args.edges is not None:  # --edges on the command line decides the number of fingers
+        edges = tuple(_edges_arg(args.edges))
+        if args.fingers is None:
+            fingers = len(edges)
+    if fingers is None and edges:
+        fingers = len(edges)
+    if fingers is None:
+        raise InputError(f"{args.file}: no 'fingers' given (add it to the file or use --fingers)")
+    res = analysis.analyze(prob.polygon, mus, fingers, edges)
+    cand = res.best
+    why = "the best candidate" if edges is None else "the chosen edges"
+    if cand is None:  # nothing with a Stable GFPR: draw what there is
+        cand = next((c for c in res.candidates if c.graspable), res.candidates[0])
+        why = "no candidate has a full-dimensional piece"
+    written = plot.write_figures(prob.polygon, cand, args.out, plot.file_stem(args.file, cand),
+                                 args.format)
+    lines = [f"candidate {'-'.join(str(x) for x in cand.labels)} ({why})"]
+    lines += [f"wrote {path}: {what}" for path, what in written]
+    if cand.graspable and len(cand.edges) > 3:
+        lines.append(f"(regions are drawn for 2 and 3 fingers only; {len(cand.edges)} fingers "
+                     f"give a {len(cand.edges)}-dimensional region)")
+    return "\n".join(lines) + "\n"
+
+
 def _compare(args) -> str:
     from exactgrasp import compare
 
@@ -121,6 +170,8 @@ def main(argv: list[str] | None = None) -> int:
             text = _paper(args)
         elif args.command == "compare":
             text = _compare(args)
+        elif args.command == "plot":
+            text = _plot(args)
         else:
             _parser().print_help()
             return 2
