@@ -3,7 +3,7 @@
 #   make deps     system libraries (libcdd-dev, libgmp-dev, lrslib); apt-get only when missing
 #   make .venv    virtualenv with `pip install -e '.[test]'` (redone only when pyproject.toml changes)
 #   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options)
-#   make demo     the paper's example through the CLI
+#   make demo     the paper's example through the CLI; its Figs. 7-10 into out/
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
 #   make bench    bench/run.py
 #   make clean    remove .venv and stamp files
@@ -67,6 +67,8 @@ setup venv .venv: $(STAMP)
 demo: setup
 	$(VENV)/bin/exactgrasp paper
 	$(VENV)/bin/exactgrasp analyze examples/paper.json
+	@echo "demo: the paper's Figs. 7-10, recomputed (edges 1-2-4):"
+	$(VENV)/bin/exactgrasp plot examples/paper.json --edges 1,2,4 --out out
 
 test: setup
 	@rc=0; $(VPY) -m pytest -q $(PYTEST_ARGS) || rc=$$?; \
