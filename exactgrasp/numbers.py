@@ -13,9 +13,10 @@ has no term. The set is a field (closed under + - * /), and its order is decided
 * a nonzero x is evaluated in certified ball arithmetic (python-flint ``arb``) at increasing
   precision until the ball excludes 0 -- this always terminates because x != 0 is known exactly
   beforehand, so no float and no tolerance ever decides a sign;
-* 1/x is computed by multiplying with conjugates, one prime p of the radicands at a time:
-  1/(a + b*sqrt(p)) = (a - b*sqrt(p)) / (a^2 - p*b^2), where a, b and a^2 - p*b^2 no longer
-  contain sqrt(p).
+* 1/x is computed by multiplying with conjugates, one splitting radicand p at a time (a
+  square-free p > 1 dividing each radicand or coprime to it, found by gcds; a prime would do, but
+  factoring is avoided): 1/(a + b*sqrt(p)) = (a - b*sqrt(p)) / (a^2 - p*b^2), where a, b and
+  a^2 - p*b^2 no longer contain sqrt(p).
 
 ``str(x)`` is a sympy-parsable expression such as ``5*sqrt(2)/4`` or ``1/2 - sqrt(3)/2``.
 """
@@ -121,10 +122,6 @@ def _squarefree(n: int) -> tuple[int, int]:
         if e % 2:
             m *= p
     return a, m
-
-
-def _primes(m: int) -> tuple[int, ...]:
-    return tuple(p for p, _ in _factor(m))
 
 
 def _coerce_terms(x: object) -> dict[int, Fraction] | None:
@@ -276,7 +273,7 @@ class Radical:
         return -self if self.sign() < 0 else self
 
     def inverse(self) -> "Radical":
-        """1/self by conjugates, one prime of the radicands at a time (see module doc)."""
+        """1/self by conjugates, one splitting radicand at a time (see module doc)."""
         if not self._t:
             raise ZeroDivisionError("division by an exact zero")
         return Radical._make(_inverse(self._t))
@@ -426,13 +423,33 @@ def _interval_sign(terms: dict[int, Fraction]) -> int:
         flint.ctx.prec = old
 
 
+def _splitting_radicand(terms: dict[int, Fraction]) -> int:
+    """A square-free r > 1 that divides each radicand or is coprime to it (gcds, no factoring).
+
+    Conjugating by sqrt(r) then works as with a prime: x = a + b*sqrt(r) with a, b free of the
+    primes of r, and a - b*sqrt(r) is the image of x under the automorphism flipping the sign of
+    sqrt(q) for one prime q | r, so it is nonzero. Re-factoring product radicands (products of
+    already-factored square roots, e.g. sqrt(p1)*sqrt(p2) with two 30-digit primes) instead would
+    cost seconds to hours.
+    """
+    r = max(terms)
+    changed = True
+    while changed:
+        changed = False
+        for m in terms:
+            g = math.gcd(r, m)
+            if 1 < g < r:
+                r, changed = g, True
+    return r
+
+
 def _inverse(terms: dict[int, Fraction]) -> dict[int, Fraction]:
     if all(m == 1 for m in terms):
         return {1: 1 / terms[1]}
     if len(terms) == 1:  # c*sqrt(m): 1/(c sqrt m) = sqrt(m)/(c m)
         (m, c), = terms.items()
         return {m: 1 / (c * m)}
-    p = max(pr for m in terms for pr in _primes(m))
+    p = _splitting_radicand(terms)
     a = {m: c for m, c in terms.items() if m % p}
     b = {m // p: c for m, c in terms.items() if m % p == 0}
     conj = _add_terms(a, _mul_terms(b, {p: Fraction(1)}), -1)          # a - b sqrt(p)
