@@ -142,7 +142,10 @@ def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
 
     rows = [[float(x) for x in r] for r in ineq] + [[0.0] + [float(x) for x in objective]]
     lp = cdd.linprog_from_array(rows, cdd.LPObjType.MAX)
-    cdd.linprog_solve(lp)
+    try:
+        cdd.linprog_solve(lp)
+    except RuntimeError:  # "Possibly an LP cycling occurs" (float pivoting): no guess, callers
+        return None       # fall back to the exact enumeration (criss-cross only prints noise)
     if lp.status != cdd.LPStatusType.OPTIMAL:
         return None
     return sorted(i for i, _ in lp.dual_solution)
