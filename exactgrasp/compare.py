@@ -174,11 +174,16 @@ def _compare_candidate(cmp: Comparison, ec: Candidate, fc: FloatCandidate) -> No
 
 def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, tol: float = DEFAULT_TOL,
-            max_combinations: int = MAX_COMBINATIONS,
-            max_fingers: int = MAX_FINGERS) -> Comparison:
-    """Run the exact pipeline and the float facade (inputs converted to float) and compare."""
-    ex = analyze(polygon, mus, fingers, edges, max_combinations=max_combinations,
-                 max_fingers=max_fingers)
+            max_combinations: int = MAX_COMBINATIONS, max_fingers: int = MAX_FINGERS,
+            exact: Analysis | None = None) -> Comparison:
+    """Run the exact pipeline and the float facade (inputs converted to float) and compare.
+
+    ``exact`` is an exact analysis of the same problem to reuse (e.g. for a sweep over tol).
+    """
+    ex = exact
+    if ex is None:
+        ex = analyze(polygon, mus, fingers, edges, max_combinations=max_combinations,
+                     max_fingers=max_fingers)
     fl = float_analyze([[float(x), float(y)] for x, y in polygon.vertices],
                        [float(m) for m in mus], fingers, edges, tol=tol)
     cmp = Comparison(ex, fl)

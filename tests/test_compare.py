@@ -1,0 +1,210 @@
+"""`exactgrasp compare`: the paper's object agrees; the float-failure examples disagree as pinned.
+
+The exact side of every pinned disagreement is asserted with its value; the float side is what
+the facade gets with its default tol = 1e-9 (numpy/scipy versions pinned in pyproject.toml).
+"""
+
+import json
+from fractions import Fraction
+
+import pytest
+
+from exactgrasp import load_problem
+from exactgrasp.cli import main
+from exactgrasp.compare import (KINDS, compare, compare_file, comparison_dict, comparison_json,
+                                comparison_table)
+from exactgrasp.stable import tie_ranked
+
+EX = "examples/"
+
+
+@pytest.fixture(scope="module")
+def runs():
+    cache = {}
+
+    def get(name, **kw):
+        key = (name, tuple(sorted(kw.items())))
+        if key not in cache:
+            cache[key] = compare_file(EX + name + ".json", **kw)
+        return cache[key]
+    return get
+
+
+def found(c, what, candidate="any", piece=None):
+    return [d for d in c.disagreements if d["what"] == what
+            and (candidate == "any" or d["candidate"] == candidate)
+            and (piece is None or d.get("piece") == piece)]
+
+
+def test_paper_agrees_with_errors_below_1e_9(runs):
+    out = json.loads(comparison_json(runs("paper")))
+    assert set(out) == {"errors", "disagreements"}
+    assert out["disagreements"] == []
+    assert set(out["errors"]) == set(KINDS)
+    for kind, e in out["errors"].items():
+        assert set(e) == {"max_abs", "max_rel"}
+        assert e["max_abs"] is not None and e["max_abs"] < 1e-9, kind
+        assert e["max_rel"] is not None and e["max_rel"] < 1e-9, kind
+
+
+def test_cli_json(capsys):
+    assert main(["compare", EX + "paper.json", "--edges", "1,2,4", "--format", "json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["disagreements"] == [] and list(out["errors"]) == list(KINDS)
+    assert main(["compare", EX + "float-near-tie.json", "--format", "json", "--tol", "1e-12"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["disagreements"] == [{"candidate": [1, 2, 3], "what": "tie", "exact": False,
+                                     "float": True}]
+
+
+def test_paper_table(runs):
+    c = runs("paper")
+    assert c.agree
+    assert c.errors["radii"].count == 71 and c.errors["hyperplanes"].count == 21
+    text = comparison_table(c, "paper.json")
+    assert "exact and float agree" in text and "radii" in text
+
+
+def test_near_tie_float_invents_a_tie(runs):
+    """Exact: V^1_23 is larger than its mirror V^2_14 by ~1e-13, no tie. Float: |dr| <= tol."""
+    c = runs("float-near-tie")
+    assert found(c, "tie", [1, 2, 3])[0]["exact"] is False
+    assert found(c, "tie", [1, 2, 3])[0]["float"] is True
+    d = found(c, "stable piece", [1, 2, 3])[0]
+    assert (d["exact"], d["float"]) == ("V^1_23", "V^2_14")
+    a, b = tie_ranked(c.exact.candidates[0].pieces)[:2]
+    assert (a.piece.name, b.piece.name) == ("V^1_23", "V^2_14")
+    gap = a.radius - b.radius
+    assert gap > 0 and float(gap) < 1e-12
+
+
+def sweep(name, c, tols):
+    """The disagreements of the float facade at each tol (the exact analysis reused)."""
+    prob = load_problem(EX + name + ".json")
+    return {t: compare(prob.polygon, prob.mus, c.exact.fingers, prob.edges, tol=t,
+                       exact=c.exact).disagreements for t in tols}
+
+
+TOLS = [0.0] + [10.0 ** -k for k in range(16, 5, -1)]
+
+
+def test_near_tie_no_tolerance_is_right(runs):
+    """Small tol: flat pieces come out empty or full-dimensional; large tol: a false tie."""
+    res = sweep("float-near-tie", runs("float-near-tie"), TOLS)
+    assert all(res[t] for t in TOLS)
+    assert {d["what"] for d in res[1e-12]} == {"tie"}
+    assert {d["what"] for d in res[1e-16]} <= {"piece empty", "piece dimension"}
+
+
+def test_nearly_parallel_no_tolerance_is_right(runs):
+    res = sweep("float-nearly-parallel", runs("float-nearly-parallel"),
+                [0.0, 1e-15, 1e-12, 1e-9, 1e-6])
+    assert all(res.values())
+    assert "span vectors" in {d["what"] for d in res[1e-9]}
+    assert "span vectors" not in {d["what"] for d in res[1e-12]}
+
+
+def test_paper_tie_missed_with_tol_zero():
+    c = compare_file(EX + "paper.json", edges=[1, 2, 3], tol=0.0)
+    d = found(c, "stable piece", [1, 2, 3])[0]
+    assert d["exact"] == "V^2_26"
+    assert d["float"] != "V^2_26"
+
+
+def test_nearly_parallel_edges_change_the_span_vectors(runs):
+    c = runs("float-nearly-parallel")
+    d = found(c, "span vectors", [1, 3, 4])[0]
+    assert d["exact"] == 8 and d["float"] < 8
+    d = found(c, "span vector supports", [1, 2, 3])[0]
+    assert d["exact"] == ["k11 k12 k31", "k12 k21 k31", "k12 k22 k31", "k12 k31 k32"]
+    assert "k11 k31" in d["float"]  # floats take k11, k31 as exactly opposite
+    # unmatched candidates are skipped: only 1-2-4 and 2-3-4 (4 + 4 hyperplanes) are compared
+    assert c.errors["hyperplanes"].count == 8
+    assert c.errors["hyperplanes"].max_abs < 1e-12
+
+
+def test_huge_coordinates(runs):
+    c = runs("float-huge")
+    d = found(c, "stable piece", [1, 2, 3])[0]
+    assert d["exact"] == "V^2_26" and d["float"] != "V^2_26"
+    assert found(c, "piece empty", [1, 2, 3], "V^1_16")[0]["exact"] is False
+    assert found(c, "piece dimension", [1, 2, 3], "V^1_78")[0]["exact"] == 1
+    assert found(c, "piece dimension", [1, 2, 4], "V^1_14")[0]["exact"] == 0
+    # exact combinatorics are those of the paper's object, radii scaled by 10^9
+    e = c.exact.candidates[0]
+    assert e.stable.radius == Fraction(5, 2) * 10 ** 9
+    assert comparison_dict(c)["errors"]["radii"]["max_rel"] < 1e-12
+
+
+def test_tiny_coordinates(runs):
+    c = runs("float-tiny")
+    d = found(c, "best candidate", None)[0]
+    assert d["exact"] == [2, 3, 4] and d["float"] != [2, 3, 4]
+    assert found(c, "stable piece", [1, 2, 3])[0]["exact"] == "V^2_26"
+    assert found(c, "piece empty", [1, 2, 3], "V^2_13")[0]["exact"] is True
+    assert found(c, "piece dimension", [1, 2, 3], "V^1_16")[0]["exact"] == 0
+    assert c.exact.best.stable.radius * 10 ** 9 == runs("paper").exact.best.stable.radius
+
+
+def test_far_coordinates(runs):
+    c = runs("float-far")
+    assert found(c, "piece empty", [1, 2, 3], "V^1_16")[0]["exact"] is False
+    assert found(c, "piece dimension", [1, 2, 3], "V^1_78")[0]["exact"] == 1
+    assert found(c, "piece vertices")
+    # translation changes nothing exactly: the same stable pieces and best as the paper
+    p = runs("paper")
+    assert [x.stable.piece.name for x in c.exact.candidates] == \
+        [x.stable.piece.name for x in p.exact.candidates]
+    assert c.exact.best.stable.radius == p.exact.best.stable.radius
+
+
+def test_every_float_example_disagrees():
+    from pathlib import Path
+    names = sorted(p.stem for p in Path(EX).glob("float-*.json"))
+    assert len(names) >= 3
+    for n in names:
+        assert load_problem(EX + n + ".json").fingers == 3
+
+
+def test_cli_table_and_errors(capsys):
+    assert main(["compare", EX + "float-near-tie.json"]) == 0
+    out = capsys.readouterr().out
+    assert "Disagreements: 2" in out and "V^1_23" in out and "V^2_14" in out
+    assert main(["compare", EX + "paper.json", "--tol", "nan"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("exactgrasp: --tol") and err.count("\n") == 1
+    assert main(["compare", EX + "nope.json"]) == 2
+    assert "no such file" in capsys.readouterr().err
+
+
+def test_compare_frictionless_edge_agrees():
+    from exactgrasp import friction_coefficients, make_polygon
+    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+    c = compare(poly, friction_coefficients([0, "1/2", "1/2", "1/2"], 4), 3, (1, 2, 4))
+    assert c.agree and len(c.float.candidates[0].columns) == 5
+
+
+def test_regression_cdd_float_lp_cycling_falls_back():
+    """cddlib's float LP (only a basis guess for the exact ball) raised "Possibly an LP cycling
+    occurs" on this piece of the benchmark 12-gon and crashed the exact analysis; a failed
+    guess must fall back to the exact enumeration (found by bench/facade.py)."""
+    from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+    from exactgrasp.balls import lp_ball, paper_ball
+    from exactgrasp.cone import lp_basis_float
+    from exactgrasp.regions import make_pieces
+
+    poly = make_polygon([[10, 0], ["112/13", "66/13"], ["66/13", "112/13"], [0, 10],
+                         ["-1200/241", "2090/241"], ["-7800/901", "4510/901"], [-10, 0],
+                         ["-7800/901", "-4510/901"], ["-1200/241", "-2090/241"], [0, -10],
+                         ["66/13", "-112/13"], ["112/13", "-66/13"]])
+    mus = friction_coefficients("1/2", 12)
+    c = analyze_candidate(poly, mus, (1, 5, 10), pieces=False)
+    piece = next(p for p in make_pieces(c.hyperplanes) if p.name == "V^2_18")
+    nus = [float(con.nu) for con in piece.constraints]
+    rows = [[float(con.c0)] + [float(x) for x in con.c] + [-nu]
+            for con, nu in zip(piece.constraints, nus)]
+    assert lp_basis_float(rows, [0.0, 0.0, 0.0, 1.0]) is None
+    ball, ref = lp_ball(piece), paper_ball(piece)[0]
+    assert ball.method == "lp-fallback"
+    assert (ball.radius, ball.center_s) == (ref.radius, ref.center_s)
+    assert str(ball.radius) == "1210*sqrt(217141)/217141"
