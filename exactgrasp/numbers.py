@@ -31,14 +31,20 @@ from numbers import Rational
 
 import flint
 
-from exactgrasp.errors import InputError
+from exactgrasp.errors import InputError, LimitError
 
-__all__ = ["exact", "Radical", "sqrt", "to_exact", "is_exact", "MAX_DIGITS", "MAX_EXPONENT"]
+__all__ = ["exact", "Radical", "sqrt", "to_exact", "is_exact", "MAX_DIGITS", "MAX_EXPONENT",
+           "MAX_RADICAND_BITS"]
 
 #: Largest number of digits accepted in one input number (numerator or denominator).
 MAX_DIGITS = 200
 #: Largest absolute decimal exponent accepted in an input such as "1e-9".
 MAX_EXPONENT = 200
+#: sqrt(p/q) needs the square-free part of p*q, i.e. its factorisation. Up to this many bits
+#: (about 60 digits, about a second at worst) it is factored fully; beyond, only when a partial
+#: factorisation leaves proved primes (else LimitError). Edge lengths L_i = sqrt(dx^2 + dy^2)
+#: are the square roots the pipeline takes.
+MAX_RADICAND_BITS = 200
 
 _DECIMAL = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$")
 _FRACTION = re.compile(r"^([+-]?\d+)\s*/\s*([+-]?\d+)$")
@@ -107,10 +113,31 @@ def _parse_string(text: str, what: str) -> Fraction:
 
 @lru_cache(maxsize=None)
 def _factor(n: int) -> tuple[tuple[int, int], ...]:
-    """Prime factorisation of n >= 1 (python-flint), cached."""
+    """Prime factorisation of n >= 1 (python-flint), cached.
+
+    Up to MAX_RADICAND_BITS a full factorisation. Beyond, a partial one (small factors by
+    trial division and ECM); every factor it returns must then be proved prime (or be the
+    square of a proved prime), else a LimitError says so: an unproved composite cofactor would
+    make the square-free part, and so the exact representation, wrong.
+    """
     if n == 1:
         return ()
-    return tuple((int(p), int(e)) for p, e in flint.fmpz(n).factor())
+    z = flint.fmpz(n)
+    if n.bit_length() <= MAX_RADICAND_BITS:
+        return tuple((int(p), int(e)) for p, e in z.factor())
+    out: dict[int, int] = {}
+    for p, e in z.factor_smooth(40):
+        p = int(p)
+        if not flint.fmpz(p).is_prime():
+            r = math.isqrt(p)
+            if r * r == p and flint.fmpz(r).is_prime():
+                p, e = r, 2 * e
+            else:
+                raise LimitError(f"a square root of a {len(str(n))}-digit number needs its "
+                                 f"factorisation, which is beyond the limit of "
+                                 f"{MAX_RADICAND_BITS} bits; give the input with fewer digits")
+        out[p] = out.get(p, 0) + int(e)
+    return tuple(sorted(out.items()))
 
 
 @lru_cache(maxsize=None)
@@ -124,7 +151,12 @@ def _squarefree(n: int) -> tuple[int, int]:
     return a, m
 
 
-def _coerce_terms(x: object) -> dict[int, Fraction] | None:
+# Coefficients are held as python-flint fmpq (exact rationals in C, about ten times faster than
+# Fraction); they never leave this module: terms() and as_fraction() hand out Fractions.
+_Q = flint.fmpq
+
+
+def _coerce_terms(x: object) -> dict[int, "flint.fmpq"] | None:
     if isinstance(x, Radical):
         return x._t
     if isinstance(x, bool):
@@ -132,11 +164,18 @@ def _coerce_terms(x: object) -> dict[int, Fraction] | None:
     if isinstance(x, float):
         raise TypeError(f"exact arithmetic with a float ({x!r}) is refused; use Fraction or str")
     if isinstance(x, int):
-        return {1: Fraction(x)} if x else {}
+        return {1: _Q(x)} if x else {}
+    if isinstance(x, Fraction):
+        return {1: _Q(x.numerator, x.denominator)} if x else {}
+    if isinstance(x, _Q):
+        return {1: x} if x else {}
     if isinstance(x, Rational):
-        q = Fraction(x.numerator, x.denominator)
-        return {1: q} if q else {}
+        return {1: _Q(int(x.numerator), int(x.denominator))} if x else {}
     return None
+
+
+def _fraction(c) -> Fraction:
+    return Fraction(int(c.p), int(c.q))
 
 
 def _mul_terms(a: dict[int, Fraction], b: dict[int, Fraction]) -> dict[int, Fraction]:
@@ -166,7 +205,7 @@ def _add_terms(a: dict[int, Fraction], b: dict[int, Fraction], sign: int = 1) ->
 def _arb_value(terms: dict[int, Fraction]):
     s = flint.arb(0)
     for m, c in terms.items():
-        t = flint.arb(c.numerator) / c.denominator
+        t = flint.arb(c)
         if m != 1:
             t *= flint.arb(m).sqrt()
         s += t
@@ -188,7 +227,7 @@ class Radical:
         if terms is None:
             if isinstance(value, str):
                 q = exact(value)
-                terms = {1: q} if q else {}
+                terms = {1: _Q(q.numerator, q.denominator)} if q else {}
             else:
                 raise TypeError(f"cannot make a Radical from {value!r}")
         self._t = dict(terms)
@@ -217,14 +256,14 @@ class Radical:
             raise ValueError(f"sqrt of a negative number ({q})")
         if q == 0:
             return cls._make({})
-        # sqrt(p/d) = sqrt(p*d)/d
+        # sqrt(p/d) = sqrt(p*d)/d; the square-free part of p*d needs its factorisation
         a, m = _squarefree(q.numerator * q.denominator)
-        return cls._make({m: Fraction(a, q.denominator)})
+        return cls._make({m: _Q(a, q.denominator)})
 
     # -- structure ---------------------------------------------------------------------------
     def terms(self) -> tuple[tuple[int, Fraction], ...]:
         """The (radicand, coefficient) pairs, radicands increasing (1 = rational part)."""
-        return tuple(sorted(self._t.items()))
+        return tuple(sorted((m, _fraction(c)) for m, c in self._t.items()))
 
     def is_rational(self) -> bool:
         return all(m == 1 for m in self._t)
@@ -232,7 +271,8 @@ class Radical:
     def as_fraction(self) -> Fraction:
         if not self.is_rational():
             raise ValueError(f"{self} is not rational")
-        return self._t.get(1, Fraction(0))
+        c = self._t.get(1)
+        return Fraction(0) if c is None else _fraction(c)
 
     def is_zero(self) -> bool:
         return not self._t
@@ -335,7 +375,7 @@ class Radical:
     def __hash__(self):
         if self._hash is None:
             if self.is_rational():
-                self._hash = hash(self._t.get(1, Fraction(0)))
+                self._hash = hash(self.as_fraction())
             else:
                 self._hash = hash(frozenset(self._t.items()))
         return self._hash
@@ -452,7 +492,7 @@ def _inverse(terms: dict[int, Fraction]) -> dict[int, Fraction]:
     p = _splitting_radicand(terms)
     a = {m: c for m, c in terms.items() if m % p}
     b = {m // p: c for m, c in terms.items() if m % p == 0}
-    conj = _add_terms(a, _mul_terms(b, {p: Fraction(1)}), -1)          # a - b sqrt(p)
+    conj = _add_terms(a, _mul_terms(b, {p: _Q(1)}), -1)          # a - b sqrt(p)
     norm = _add_terms(_mul_terms(a, a), {m: c * p for m, c in _mul_terms(b, b).items()}, -1)
     return _mul_terms(conj, _inverse(norm))
 

@@ -649,3 +649,19 @@ def test_prop_root_fractions(n, i):
     s = (a > b) - (a < b)
     assert (sqrt(a) - sqrt(b)).sign() == s
     assert (sqrt(a) > sqrt(b)) == (a > b)
+
+
+def test_sqrt_of_huge_radicand_is_a_clear_limit_error():
+    # exactness needs the square-free part (a factorisation). Beyond MAX_RADICAND_BITS only a
+    # partial factorisation is tried; a remaining composite cofactor is refused clearly
+    # instead of factoring for hours. Perfect squares and smooth numbers are still fine.
+    from exactgrasp.errors import LimitError
+
+    assert sqrt(Fraction(10**80)) == 10**40
+    assert sqrt(Fraction(10**80, 9)) == Fraction(10**40, 3)
+    p, q = 2**127 - 1, 2**521 - 1          # two (Mersenne) primes, far beyond the limit
+    assert sqrt(p * p * 6) == p * sqrt(6)  # cofactor p^2: the square of a proved prime
+    assert sqrt(q * 4) == 2 * sqrt(q)
+    r1, r2 = sympy.nextprime(10**45), sympy.nextprime(10**50)  # ECM can't split their product fast
+    with pytest.raises(LimitError, match="factorisation"):
+        sqrt(r1 * r2 * 3)
