@@ -14,8 +14,6 @@ VPY         := $(VENV)/bin/python
 VPIP        := $(VENV)/bin/pip
 STAMP       := $(VENV)/.installed
 PYTEST_ARGS ?=
-# 1: treat pytest's exit status 5 ("no tests collected") as success (.ci/run sets it).
-NO_TESTS_OK ?= 0
 
 # Debian (bookworm) layout: pycddlib 3.0.2 includes <cddlib/cdd.h>, found under /usr/include
 # without extra CFLAGS; gmp.h lives under the multiarch include dir.
@@ -71,11 +69,7 @@ demo: setup
 	$(VENV)/bin/exactgrasp plot examples/paper.json --edges 1,2,4 --out out
 
 test: setup
-	@rc=0; $(VPY) -m pytest -q $(PYTEST_ARGS) || rc=$$?; \
-	if [ $$rc -eq 5 ] && [ "$(NO_TESTS_OK)" = "1" ]; then \
-	    echo "test: pytest collected no tests (exit 5); treated as success (NO_TESTS_OK=1)"; rc=0; \
-	fi; \
-	exit $$rc
+	$(VPY) -m pytest -q $(PYTEST_ARGS)
 
 proofs: setup
 	@if [ -f proofs/__main__.py ]; then \
