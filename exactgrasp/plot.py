@@ -41,7 +41,8 @@ from exactgrasp.regions import Piece, box_constraints
 from exactgrasp.stable import PieceResult, tie_ranked
 
 __all__ = ["figures", "write_figures", "object_figure", "region_figure", "hyperplanes_figure",
-           "pieces_figure", "balls_figure", "file_stem", "figure_size", "GFPR_COLOUR", "DPI",
+           "pieces_figure", "balls_figure", "file_stem", "figure_size", "GFPR_COLOUR",
+           "BALL_COLOUR", "DPI",
            "FORMATS", "FIGURE_SIZES"]
 
 #: Flat fill of the GFPR in the 2-finger figure (drawn without antialiasing: tests count it).
@@ -64,10 +65,11 @@ DESCRIPTIONS = {
 
 _RC = {"svg.hashsalt": "exactgrasp", "font.size": 10, "axes.titlesize": 10,
        "legend.fontsize": 9, "path.simplify": False}
-_PIECE_CMAP = "tab10"
 _PLANE_COLOURS = ("#e41a1c", "#377eb8", "#984ea3", "#ff7f00", "#a65628", "#f781bf", "#4daf4a",
                   "#999999")
 _DISC = "#c51b7d"
+#: Colour of the inscribed balls in the 3-finger figure (no piece has it).
+BALL_COLOUR = "#d62728"
 _FINGER_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e")
 
 
@@ -151,10 +153,11 @@ def _piece_colours(c: Candidate) -> dict:
     lower-dimensional pieces are black."""
     from matplotlib import colormaps
 
-    cmap = colormaps[_PIECE_CMAP if sum(pr.piece.full_dimensional for pr in c.pieces) <= 10
-                     else "tab20"]
+    tab20 = colormaps["tab20"].colors
+    palette = [tab20[i] for i in range(0, 20, 2) if i != 6] + [tab20[i] for i in range(1, 20, 2)
+                                                             if i != 7]  # no red: balls are red
     keys = [pr.piece.key for pr in c.pieces if pr.piece.full_dimensional]
-    out = {k: cmap(i % cmap.N) for i, k in enumerate(keys)}
+    out = {k: palette[i % len(palette)] for i, k in enumerate(keys)}
     out.update({pr.piece.key: "black" for pr in c.pieces
                 if not pr.piece.empty and not pr.piece.full_dimensional})
     return out
@@ -630,11 +633,13 @@ def balls_figure(candidate: Candidate, count: int = 3):
     fig = _new_figure("balls")
     colours = _piece_colours(candidate)
     for i, pr in enumerate(ranked):
-        ax = fig.add_subplot(1, len(ranked), i + 1, projection="3d")
+        # orthographic, same box and view in every panel: drawn sizes compare like the radii
+        ax = fig.add_subplot(1, len(ranked), i + 1, projection="3d", proj_type="ortho",
+                             computed_zorder=False)  # the ball over its translucent piece
         _box3d(ax, candidate)
         _draw_piece3d(ax, pr, colours[pr.piece.key], alpha=0.16, edge="0.25", lw=0.8)
         centre = [float(x) for x in pr.ball.center_l]
-        _sphere(ax, centre, float(pr.radius), "#d62728")
+        _sphere(ax, centre, float(pr.radius), BALL_COLOUR)
         ax.scatter(*[[c] for c in centre], color="black", s=8, depthshade=False)
         role = "Stable GFPR" if i == 0 else f"rank {i + 1}"
         cs = ", ".join(f"{x:.3f}" for x in centre)
