@@ -1,0 +1,154 @@
+"""Exact piece volumes (volume.py, eqs. 54-55) against Debian's lrs (exact) and scipy's hull.
+
+lrs's input format, as used here (lrslib 7.1):
+
+    name
+    H-representation            (or V-representation)
+    begin
+    m n+1 rational
+    b a_1 ... a_n               one row per inequality  b + a . x >= 0
+    end                         (V-representation rows:  1 x_1 ... x_n  per vertex)
+    volume                      (option line after 'end')
+
+Its 'volume' option works on a V-representation only and prints "*Volume=p/q". Given an
+H-representation it prints "*Pseudovolume=..." instead, which is *not* the volume (pinned
+below). So each piece goes through lrs twice: H-representation (s-coordinates, rebuilt from the
+two hyperplanes and the unit box) -> vertices, then V-representation + volume.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial import ConvexHull
+
+import strategies_geom as sg
+from exactgrasp.numbers import sqrt
+from exactgrasp.regions import make_piece
+from exactgrasp.volume import simplex_volume, triangulate, volume_l, volume_s
+
+F = Fraction
+needs_lrs = pytest.mark.skipif(not sg.lrs_available(),
+                               reason="Debian's lrs (package lrslib) is not on PATH; "
+                                      "install it with `make deps` to cross-check volumes")
+
+SQ2 = sqrt(2)
+
+
+def _hyper(cand):
+    return {h.label: h for h in cand.hyperplanes}
+
+
+def _hull_volume_l(piece) -> float:
+    pts = np.array([[float(x) for x in v] for v in piece.vertices_l])
+    return ConvexHull(pts).volume
+
+
+def _check_piece(piece, hq, hr, use_lrs=True):
+    vs = volume_s(piece)
+    vl = volume_l(piece)
+    assert vl == vs * sqrt(math.prod(piece.lengths2))
+    if not piece.full_dimensional:
+        assert vs == 0 and triangulate(piece) == []
+        return
+    assert vs > 0
+    simplices = triangulate(piece)
+    assert all(simplex_volume([piece.vertices_s[i] for i in S]) > 0 for S in simplices)
+    assert {i for S in simplices for i in S} <= set(range(len(piece.vertices_s)))
+    if use_lrs and sg.lrs_available():
+        assert sg.lrs_volume(sg.halfspaces_s(hq, hr, piece.side)) == vs
+    assert math.isclose(_hull_volume_l(piece), float(vl), rel_tol=1e-9)
+
+
+# -- lrs itself --------------------------------------------------------------------------------
+
+@needs_lrs
+def test_lrs_format():
+    """The box [0,1] x [0,1/2]: H -> V gives its 4 corners; V + volume gives 1/2; H + volume gives
+    a 'Pseudovolume' and no 'Volume=' line."""
+    rows = [((F(1), F(0)), F(0)), ((F(-1), F(0)), F(1)), ((F(0), F(1)), F(0)),
+            ((F(0), F(-1)), F(1, 2))]
+    text = sg.lrs_h_input(rows)
+    assert text.splitlines()[1:4] == ["H-representation", "begin", "4 3 rational"]
+    assert text.splitlines()[4] == "0 1 0"
+    assert sg.lrs_vertices(rows) == [(0, 0), (0, F(1, 2)), (1, 0), (1, F(1, 2))]
+    assert sg.lrs_v_volume(sg.lrs_vertices(rows)) == F(1, 2)
+    out = sg._run_lrs(text + "volume\n")
+    assert "*Pseudovolume=" in out and "*Volume=" not in out
+    # a simplex of volume 1/6 and a non-unimodular one
+    assert sg.lrs_v_volume([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]) == F(1, 6)
+    assert sg.lrs_v_volume([(0, 0), (F(3, 7), 0), (0, F(5, 11))]) == F(15, 154)
+
+
+# -- the paper's object -----------------------------------------------------------------------
+
+def test_v2_12_volume_is_1075_over_8():
+    """By hand: the (l2, l4) pentagon {7/2 <= l2 + l4 <= 17/2} in [0,11] x [0,6] has area
+    (17/2)^2/2 - (5/2)^2/2 - (7/2)^2/2 = 215/8; times L_1 = 5: 1075/8 = 134.375 (eq. 66)."""
+    pr = {p.piece.key: p for p in sg.paper_candidate((1, 2, 4)).pieces}[(1, 2, 2)]
+    assert pr.volume == F(1075, 8)
+    assert volume_s(pr.piece) == F(1075, 8) / (5 * 11 * 6)
+    assert F(17, 2) ** 2 / 2 - F(5, 2) ** 2 / 2 - F(7, 2) ** 2 / 2 == F(215, 8)
+
+
+def test_pinned_volumes_of_124():
+    P = {p.piece.key: p for p in sg.paper_candidate((1, 2, 4)).pieces}
+    assert P[(1, 4, 2)].volume == F(6069, 64)        # paper prints 94.833
+    assert P[(2, 3, 1)].volume == F(35837, 360)      # paper prints 99.532
+    assert P[(3, 4, 2)].volume == F(176551, 2880)
+    # candidate 2-3-4 has L_3 = 5 sqrt(2): the same slab piece has an irrational volume
+    Q = {p.piece.key: p for p in sg.paper_candidate((2, 3, 4)).pieces}
+    assert Q[(1, 2, 2)].volume == F(1075, 8) * SQ2
+
+
+@pytest.mark.parametrize("labels", [(1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)])
+def test_paper_volumes_lrs_and_hull(labels):
+    cand = sg.paper_candidate(labels)
+    H = _hyper(cand)
+    for pr in cand.pieces:
+        p = pr.piece
+        assert pr.volume == volume_l(p)
+        _check_piece(p, H[p.q], H[p.r])
+
+
+# -- random pieces ----------------------------------------------------------------------------
+
+@settings(max_examples=50, deadline=None)
+@given(st.sampled_from([2, 3]).flatmap(sg.hyperplane_pairs), st.sampled_from([1, 2]))
+def test_random_piece_volumes(hh, side):
+    hq, hr = hh
+    _check_piece(make_piece(hq, hr, side), hq, hr)
+
+
+@pytest.mark.parametrize("fingers,convex", [(2, None), (3, True), (3, False)])
+def test_random_candidate_volumes(fingers, convex):
+    @settings(max_examples=15, deadline=None)
+    @given(sg.candidates(fingers, convex=convex), st.data())
+    def check(pmc, data):
+        _, _, cand = pmc
+        H = cand.hyperplanes
+        keys = [(a, b, s) for a in range(len(H)) for b in range(a + 1, len(H)) for s in (1, 2)]
+        for a, b, side in data.draw(st.lists(st.sampled_from(keys), min_size=1, max_size=4,
+                                             unique=True)):
+            _check_piece(make_piece(H[a], H[b], side), H[a], H[b])
+    check()
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(2, 4).flatmap(lambda n: st.lists(
+    st.lists(st.fractions(-3, 3, max_denominator=5), min_size=n, max_size=n),
+    min_size=n + 1, max_size=n + 1)))
+def test_simplex_volume_against_lrs(points):
+    pts = [tuple(p) for p in points]
+    v = simplex_volume(pts)
+    M = np.array([[float(x) for x in p] for p in pts])
+    n = len(pts) - 1
+    assert math.isclose(v, abs(np.linalg.det(M[1:] - M[0])) / math.factorial(n),
+                        rel_tol=1e-9, abs_tol=1e-12)
+    if v > 0 and sg.lrs_available():
+        assert sg.lrs_v_volume(pts) == v
