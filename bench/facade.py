@@ -5,7 +5,8 @@
 Objects: the paper's trapezoid (mu = 1/2) and a 12-gon with rational vertices on the circle of
 radius 10 (mu = 1/2), both at 3 fingers, every combination of edges. Each pipeline runs the
 whole analysis (span vectors, hyperplanes, pieces, balls, volumes, Stable GFPR, best); the
-exact one with the default certified-LP balls. Times are wall-clock, best of N runs.
+exact one with the default certified-LP balls. Times are CPU seconds of this process
+(time.process_time, so other load on the machine matters less), best of N runs.
 """
 
 from __future__ import annotations
@@ -43,9 +44,9 @@ def twelve_gon(radius: int = 10) -> list[list[Fraction]]:
 def best_of(fn, repeat: int) -> tuple[float, object]:
     best, out = math.inf, None
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         out = fn()
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, time.process_time() - t0)
     return best, out
 
 
@@ -75,7 +76,7 @@ def main(argv=None) -> int:
         rows.append(run("paper (4 edges)", PAPER, args.repeat, args.exact_repeat))
     if args.only in (None, "12-gon"):
         rows.append(run("12-gon (rational)", twelve_gon(), args.repeat, args.exact_repeat))
-    head = ["object, 3 fingers", "candidates", "graspable", "pieces", "exact s", "float s",
+    head = ["object, 3 fingers", "candidates", "graspable", "pieces", "exact cpu s", "float cpu s",
             "exact/float", "same best"]
     widths = [max(len(r[i]) for r in rows + [head]) for i in range(len(head))]
     for r in [head] + rows:

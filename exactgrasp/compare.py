@@ -16,7 +16,8 @@ scalar, |float - exact| and that over |exact|. A kind with nothing comparable re
 Disagreements (``what``), each with the exact and the float answer: ``graspable``, ``span
 vectors`` (their number), ``span vector supports`` (same number, other supports), ``piece
 empty``, ``piece dimension``, ``piece vertices`` (their number), ``tie`` (the stable radius is
-shared by another piece), ``stable piece`` and ``best candidate``. Piece entries also name the
+shared by another piece), ``stable piece`` and ``best candidate`` (``"candidate": null``: it
+concerns the whole analysis). Piece entries also name the
 piece (``"piece": "V^1_16"``). When the span vectors differ, hyperplane labels cannot be matched:
 that candidate's hyperplanes and pieces are not compared (the disagreement says why). Lower
 entries follow from upper ones only as stated: dimension is compared only when both pieces are

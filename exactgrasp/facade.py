@@ -3,9 +3,12 @@
 This is what a careful float implementation of the paper looks like: the paper's unit cone
 edges e_ic (eq. 1), span vectors h_1j by enumerating supports of size 2 and 3 of E1 (eqs. 4-8)
 with an SVD null space, boundary hyperplanes g_j(l) = (l^T A + b) h_1j in arc length l
-(eqs. 13-21), the pieces V^1_qr, V^2_qr (eqs. 25-26) by vertex enumeration, their volumes by
-qhull (eq. 54), the largest inscribed ball by the Chebyshev LP (eqs. 39-52) solved with HiGHS,
-and the Stable GFPR (eq. 53 and the volume tie-break).
+(eqs. 13-21), the pieces V^1_qr, V^2_qr (eqs. 25-26), the largest inscribed ball by the
+Chebyshev LP (eqs. 39-52) solved with HiGHS, and the Stable GFPR (eq. 53 and the volume
+tie-break). A piece is full-dimensional when its Chebyshev radius exceeds ``tol``; then qhull
+gives its vertices (half-space intersection around the centre) and volume (eq. 54). Otherwise
+its vertices come from enumerating n-subsets of its constraints, it is empty when there are
+none, and its dimension is the numerical rank of the vertex differences.
 
 It shares no number code with the exact path: every value is a Python/numpy float, and every
 decision (rank, sign, emptiness, dimension, "same vertex", tie) is a comparison with the one
