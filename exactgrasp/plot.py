@@ -47,6 +47,8 @@ __all__ = ["figures", "write_figures", "object_figure", "region_figure", "hyperp
 
 #: Flat fill of the GFPR in the 2-finger figure (drawn without antialiasing: tests count it).
 GFPR_COLOUR = "#66c2a5"
+#: Most pieces drawn one by one in the pieces figure (the most stable ones; the union shows all).
+MAX_PANELS = 15
 #: Resolution of the written files (dots per inch).
 DPI = 100
 FORMATS = ("png", "svg")
@@ -85,8 +87,9 @@ def _mpl():
 
 def _pieces_grid(k: int) -> tuple[int, int]:
     """(rows, columns) of the small panels of the pieces figure for k full-dimensional pieces."""
-    rows = 2 if k <= 10 else 3
-    return rows, max(1, math.ceil(k / rows))
+    shown = min(k, MAX_PANELS)
+    rows = 2 if shown <= 10 else 3
+    return rows, max(1, math.ceil(shown / rows))
 
 
 def figure_size(name: str, candidate: Candidate | None = None) -> tuple[float, float]:
@@ -213,6 +216,13 @@ def _faces(p: Piece) -> list[list[tuple[float, ...]]]:
             normal = [float(ci) / L for ci, L in zip(con.c, Ls)]
             faces.append(_sort_planar(on, normal))
     return faces
+
+
+def _inside(p: Piece, l: Sequence[float]) -> bool:
+    """Float membership of a point (arc length) in a piece: only to place a label."""
+    s = [x / math.sqrt(float(L2)) for x, L2 in zip(l, p.lengths2)]
+    return all(float(con.c0) + sum(float(c) * x for c, x in zip(con.c, s)) >= 0
+               for con in p.constraints)
 
 
 def _box3d(ax, c: Candidate, *, full_labels: bool = True, zoom: float = 0.95) -> None:
@@ -394,8 +404,7 @@ def object_figure(polygon: Polygon, candidate: Candidate | None = None):
     ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0,
-              frameon=False, labelspacing=0.9)
+    fig.legend(handles=handles, loc="outside right upper", frameon=False, labelspacing=0.9)
     return fig
 
 
@@ -469,9 +478,14 @@ def region_figure(candidate: Candidate):
             ux, uy = float(nrm[0]), float(nrm[1])
             ax.annotate("", xy=(mx + 0.07 * ext * ux, my + 0.07 * ext * uy), xytext=(mx, my),
                         arrowprops=dict(arrowstyle="-|>", color=col, lw=1.4), zorder=6)
-            tx, ty = x0 + 0.22 * (x1 - x0), y0 + 0.22 * (y1 - y0)
-            ax.text(tx + 0.03 * ext * ux, ty + 0.03 * ext * uy, f"$P_{{{h.label}}}$", color=col,
-                    fontsize=12, fontweight="bold", ha="center", va="center", zorder=6)
+            # the label goes beside the line, preferably in the box but outside the GFPR
+            spots = [(x0 + t * (x1 - x0) + side * 0.05 * ext * ux,
+                      y0 + t * (y1 - y0) + side * 0.05 * ext * uy)
+                     for t in (0.2, 0.8) for side in (1, -1)]
+            tx, ty = min(spots, key=lambda q: (not (0 <= q[0] <= L[0] and 0 <= q[1] <= L[1]),
+                                               any(_inside(pr.piece, q) for pr in full)))
+            ax.text(tx, ty, f"$P_{{{h.label}}}$", color=col, fontsize=12, fontweight="bold",
+                    ha="center", va="center", zorder=6)
             handles.append(Line2D([], [], color=col, lw=1.8, label=f"$P_{{{h.label}}}$: {eq}"))
         else:
             handles.append(Line2D([], [], color=col, lw=1.8,
@@ -497,10 +511,12 @@ def region_figure(candidate: Candidate):
     ax.set_ylabel(f"{_lname(lb)} (arc length on edge {lb}, 0 to $L_{{{lb}}}$ = "
                   f"{_show(candidate.edges[1].length)})")
     what = f"Stable GFPR {_piece_tex(st.piece)}" if st is not None else "no full-dimensional piece"
+    if len(candidate.hyperplanes) < 2:  # e.g. frictionless: eq. (31) needs two span vectors
+        what += ("\n(one span vector: no pieces, the union of eq. (31) is empty; "
+                 "the positions on $P_1$ balance the object)")
     ax.set_title(f"GFPR of candidate {_labels(candidate)} (2 fingers): boundary lines, pieces, "
                  f"{what}")
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.03, 1.0), borderaxespad=0,
-              frameon=False, labelspacing=0.9)
+    fig.legend(handles=handles, loc="outside right upper", frameon=False, labelspacing=0.9)
     return fig
 
 
@@ -580,16 +596,28 @@ def pieces_figure(candidate: Candidate):
         gx, gy, gz = (sum(v[i] for v in vl) / len(vl) for i in range(3))
         ax.text(gx, gy, gz, "  " + _piece_tex(pr.piece), fontsize=10, ha="left", va="bottom",
                 zorder=10)
+    def listing(prs, word):
+        items = [_piece_tex(pr.piece) + word(pr) for pr in prs[:6]]
+        return ", ".join(items) + (f" and {len(prs) - 6} more" if len(prs) > 6 else "")
+
     notes = []
     if flat:
-        notes.append("lower-dimensional: " + ", ".join(
-            f"{_piece_tex(pr.piece)} ({_dimension_word(pr.piece.dimension)})" for pr in flat))
+        notes.append("lower-dimensional: " + listing(
+            flat, lambda pr: f" ({_dimension_word(pr.piece.dimension)})"))
     if empty:
-        notes.append("empty: " + ", ".join(_piece_tex(pr.piece) for pr in empty))
+        notes.append("empty: " + listing(empty, lambda pr: ""))
+    panels = full
+    if k > MAX_PANELS:
+        keep = {pr.piece.key for pr in tie_ranked(full)[:MAX_PANELS]}
+        panels = [pr for pr in full if pr.piece.key in keep]
+        notes.append(f"right: the {MAX_PANELS} with the largest inscribed balls")
+    if len(candidate.hyperplanes) < 2:
+        notes.append("one span vector: no pieces, the union of eq. (31) is empty; the positions "
+                     "on $P_1$ balance the object")
     ax.set_title("\n".join(textwrap.wrap(
         f"GFPR of candidate {_labels(candidate)}: the union of the {k} full-dimensional pieces"
         + ("; " + "; ".join(notes) if notes else ""), 62)))
-    for i, pr in enumerate(full):
+    for i, pr in enumerate(panels):
         sub = right.add_subplot(nrows, ncols, i + 1, projection="3d")
         _box3d(sub, candidate, full_labels=False, zoom=0.92)
         _draw_piece3d(sub, pr, colours[pr.piece.key], alpha=0.55)
