@@ -14,6 +14,7 @@ Typical use::
 from exactgrasp.analysis import Analysis, Candidate, analyze, analyze_candidate
 from exactgrasp.errors import DegenerateError, GraspError, InputError, LimitError
 from exactgrasp.friction import cone_edges, friction_coefficients
+from exactgrasp.golden import load_analysis
 from exactgrasp.inputs import load_problem, parse_problem
 from exactgrasp.numbers import Radical, exact, sqrt
 from exactgrasp.polygon import Polygon, make_polygon
@@ -22,6 +23,6 @@ from exactgrasp.regions import in_gfpr
 __all__ = ["Analysis", "Candidate", "analyze", "analyze_candidate", "GraspError", "InputError",
            "DegenerateError", "LimitError", "cone_edges", "friction_coefficients",
            "load_problem", "parse_problem", "Radical", "exact", "sqrt", "Polygon",
-           "make_polygon", "in_gfpr"]
+           "make_polygon", "in_gfpr", "load_analysis"]
 
 __version__ = "0.1.0"

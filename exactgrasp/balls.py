@@ -29,6 +29,7 @@ of its constraints.
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
@@ -187,8 +188,13 @@ def lp_ball(piece: Piece) -> Ball | None:
     cons = piece.constraints
     n = len(piece.lengths2)
     nus = _nus(piece)
-    rows = [[float(c.c0)] + [float(x) for x in c.c] + [-float(nu)] for c, nu in zip(cons, nus)]
-    basis = lp_basis_float(rows, [0.0] * n + [1.0])
+    try:
+        rows = [[float(c.c0)] + [float(x) for x in c.c] + [-float(nu)] for c, nu in zip(cons, nus)]
+    except OverflowError:  # beyond the double range: no float guess, the exact fallback decides
+        rows = None
+    basis = None
+    if rows is not None and all(math.isfinite(x) for r in rows for x in r):
+        basis = lp_basis_float(rows, [0.0] * n + [1.0])
     cert = _certify(piece, nus, basis) if basis is not None and len(basis) == n + 1 else None
     if cert is None:
         ball, _ = paper_ball(piece)

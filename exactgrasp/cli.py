@@ -4,6 +4,12 @@
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
     exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
+    exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper]
+
+Limits (analyze and golden; each can be raised by its option): --max-vertices (64),
+--max-fingers (5), --max-combinations (500), --max-digits (200 digits in one input number),
+--max-exponent (200, as in 1e-200), --max-radicand-bits (200: square roots of larger integers
+need a factorisation that may not finish), --max-file-bytes (1000000).
 
 Only this module prints or exits. A bad input ends with exit status 2 and one line on stderr.
 """
@@ -11,6 +17,7 @@ Only this module prints or exits. A bad input ends with exit status 2 and one li
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 
 from exactgrasp.errors import GraspError, InputError
@@ -41,9 +48,7 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--format", choices=["table", "json"], default="table")
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP (default) or the paper's enumeration")
-    a.add_argument("--max-vertices", type=int, default=None)
-    a.add_argument("--max-fingers", type=int, default=None)
-    a.add_argument("--max-combinations", type=int, default=None)
+    _limit_options(a)
     pp = sub.add_parser("paper", help="the paper's section 5, printed numbers beside exact ones")
     pp.add_argument("--format", choices=["table", "json"], default="table")
     cp = sub.add_parser("compare", help="the float facade against the exact pipeline: errors and "
@@ -62,7 +67,97 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
     pl.add_argument("--out", required=True, help="directory for the figures (created if needed)")
     pl.add_argument("--format", choices=["png", "svg"], default="png")
+    g = sub.add_parser("golden", help="write golden analysis files: one per input and finger "
+                                      "count, OUT/<input stem>-<n>f.json")
+    g.add_argument("inputs", nargs="+", metavar="INPUT")
+    g.add_argument("--out", required=True, help="directory for the files (created if needed)")
+    g.add_argument("--fingers", type=str, default="2,3,4",
+                   help="finger counts, comma-separated (default 2,3,4; counts above the "
+                        "number of edges are skipped); every combination of edges is analysed")
+    g.add_argument("--method", choices=["lp", "paper"], default="lp",
+                   help="inscribed balls by the certified LP (default) or the paper's enumeration")
+    _limit_options(g)
     return p
+
+
+def _limit_options(a) -> None:
+    from exactgrasp import analysis, inputs, numbers, polygon
+
+    a.add_argument("--max-vertices", type=int, default=None, metavar="N",
+                   help=f"largest number of polygon vertices (default {polygon.MAX_VERTICES})")
+    a.add_argument("--max-fingers", type=int, default=None, metavar="N",
+                   help=f"largest number of fingers (default {analysis.MAX_FINGERS})")
+    a.add_argument("--max-combinations", type=int, default=None, metavar="N",
+                   help=f"largest number of edge combinations analysed "
+                        f"(default {analysis.MAX_COMBINATIONS})")
+    a.add_argument("--max-digits", type=int, default=None, metavar="N",
+                   help=f"largest number of digits in one input number, numerator or "
+                        f"denominator (default {numbers.MAX_DIGITS})")
+    a.add_argument("--max-exponent", type=int, default=None, metavar="N",
+                   help=f"largest decimal exponent in an input number such as 1e-9 "
+                        f"(default {numbers.MAX_EXPONENT})")
+    a.add_argument("--max-radicand-bits", type=int, default=None, metavar="N",
+                   help=f"largest integer (in bits) whose square root is taken by a full "
+                        f"factorisation (default {numbers.MAX_RADICAND_BITS}; beyond, only "
+                        f"when a partial factorisation suffices)")
+    a.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
+                   help=f"largest input file (default {inputs.MAX_FILE_BYTES})")
+
+
+@contextlib.contextmanager
+def _limits(args):
+    """Raise the module-level size limits for this command only (restored afterwards)."""
+    from exactgrasp import inputs, numbers
+
+    saved = []
+    for opt, mod, name in (("max_digits", numbers, "MAX_DIGITS"),
+                           ("max_exponent", numbers, "MAX_EXPONENT"),
+                           ("max_radicand_bits", numbers, "MAX_RADICAND_BITS"),
+                           ("max_file_bytes", inputs, "MAX_FILE_BYTES")):
+        v = getattr(args, opt, None)
+        if v is not None:
+            if v < 1:
+                raise InputError(f"--{opt.replace('_', '-')}: {v} is not a positive limit")
+            saved.append((mod, name, getattr(mod, name)))
+            setattr(mod, name, v)
+    for opt in ("max_vertices", "max_fingers", "max_combinations"):
+        v = getattr(args, opt, None)
+        if v is not None and v < 1:
+            raise InputError(f"--{opt.replace('_', '-')}: {v} is not a positive limit")
+    # Input numbers are length-checked before int() (MAX_DIGITS), so Python's guard against
+    # slow int <-> str conversions is not needed; it would only turn a long exact result into a
+    # ValueError.
+    old_int = sys.get_int_max_str_digits()
+    sys.set_int_max_str_digits(0)
+    try:
+        yield
+    finally:
+        sys.set_int_max_str_digits(old_int)
+        for mod, name, v in reversed(saved):
+            setattr(mod, name, v)
+
+
+def _golden(args) -> str:
+    from exactgrasp import golden
+
+    try:
+        fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
+    except ValueError:
+        raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
+                         f"finger counts") from None
+    if not fingers:
+        raise InputError("--fingers: no finger count given")
+    done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
+                               max_vertices=args.max_vertices,
+                               max_combinations=args.max_combinations,
+                               max_fingers=args.max_fingers)
+    lines = []
+    for r in done:
+        if r.path is None:
+            lines.append(f"skipped {r.input} at {r.fingers} fingers: {r.skipped}")
+        else:
+            lines.append(f"wrote {r.path} ({r.seconds:.2f} s)")
+    return "\n".join(lines) + "\n"
 
 
 def _analyze(args) -> str:
@@ -164,22 +259,37 @@ def _paper(args) -> str:
 def main(argv: list[str] | None = None) -> int:
     try:
         args = _parser().parse_args(argv)
-        if args.command == "analyze":
-            text = _analyze(args)
-        elif args.command == "paper":
-            text = _paper(args)
-        elif args.command == "compare":
-            text = _compare(args)
-        elif args.command == "plot":
-            text = _plot(args)
-        else:
-            _parser().print_help()
-            return 2
+        with _limits(args):
+            if args.command == "golden":
+                text = _golden(args)
+            elif args.command == "analyze":
+                text = _analyze(args)
+            elif args.command == "paper":
+                text = _paper(args)
+            elif args.command == "compare":
+                text = _compare(args)
+            elif args.command == "plot":
+                text = _plot(args)
+            else:
+                _parser().print_help()
+                return 2
     except GraspError as e:
-        print(f"exactgrasp: {e}", file=sys.stderr)
+        print(f"exactgrasp: {_one_line(str(e))}", file=sys.stderr)
         return 2
     except RecursionError:
         print("exactgrasp: the input is nested too deeply", file=sys.stderr)
         return 2
     sys.stdout.write(text)
     return 0
+
+
+#: Longest error message printed (a message may quote a value from the input).
+MAX_MESSAGE = 1000
+
+
+def _one_line(msg: str) -> str:
+    """The message as one printable line: line breaks and other unprintable characters from
+    quoted input escaped (``\\n``), at most MAX_MESSAGE characters."""
+    out = "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
+                  for c in msg)
+    return out if len(out) <= MAX_MESSAGE else out[:MAX_MESSAGE] + "..."

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from exactgrasp.errors import InputError
 from exactgrasp.friction import friction_coefficients
+from exactgrasp import numbers as _numbers
 from exactgrasp.numbers import exact
 from exactgrasp.polygon import MAX_VERTICES, Polygon, make_polygon
 
@@ -53,8 +54,9 @@ def _pairs(pairs):
 
 
 def _int_text(s: str):
-    if len(s.lstrip("-")) > 200:
-        raise InputError(f"the integer {s[:30]}... has more than 200 digits")
+    # checked before int(): Python's own int-str limit would raise ValueError at 4300 digits
+    if len(s.lstrip("-")) > _numbers.MAX_DIGITS:
+        raise InputError(f"the integer {s[:30]}... has more than {_numbers.MAX_DIGITS} digits")
     return int(s)
 
 

@@ -9,9 +9,11 @@ vertices of a piece lexicographically. Two runs therefore give byte-identical ou
 from __future__ import annotations
 
 import json
+import math
 from typing import Iterable, Sequence
 
 from exactgrasp.analysis import Analysis, Candidate
+from exactgrasp.errors import LimitError
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.numbers import sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
@@ -26,7 +28,20 @@ def num(v) -> dict:
     """The JSON number object {"exact": ..., "float": ...} of an exact value."""
     if isinstance(v, float):
         raise TypeError("a float reached the exact report")
-    return {"exact": str(v), "float": float(v)}
+    return {"exact": str(v), "float": _float(v)}
+
+
+def _float(v) -> float:
+    """The float copy of an exact value; beyond the double range it cannot be written (JSON has
+    no infinity), which is a LimitError rather than an OverflowError traceback."""
+    try:
+        f = float(v)
+    except OverflowError:
+        f = math.inf
+    if math.isinf(f):
+        raise LimitError(f"a result ({str(v)[:40]}...) is beyond the range of a double, so its "
+                         f"float copy cannot be written; scale the polygon down")
+    return f
 
 
 def _vec(vs: Iterable) -> list[dict]:
@@ -132,7 +147,7 @@ def analysis_json(a: Analysis, *, pieces: bool = True) -> str:
 
 def dec(v, places: int = 3) -> str:
     """A decimal copy for people: fixed 3 places, or scientific for tiny magnitudes."""
-    f = float(v)
+    f = _float(v)
     if f != 0 and abs(f) < 10 ** -places:
         return f"{f:.{places}e}"
     return f"{f:.{places}f}"

@@ -1,0 +1,376 @@
+"""Golden-value corpus: analysis files for testing other implementations, and their exact loader.
+
+A golden file is exactly the output of ``exactgrasp analyze FILE --fingers n --format json``
+(schema ``exactgrasp.analysis/1``, JSON Schema ``schemas/analysis-1.json``) for every
+combination of ``n`` edges of the input; it is named ``<input stem>-<n>f.json``. Writing is
+deterministic, so regenerating a corpus gives byte-identical files.
+
+:func:`load_analysis` reads such a file back with every number object ``{"exact", "float"}``
+replaced by its exact value: a :class:`fractions.Fraction` when it is rational, a
+:class:`~exactgrasp.numbers.Radical` otherwise (the two compare exactly with each other). The
+"exact" strings are the ones :class:`Radical` prints (``"-3*sqrt(2)/4 + 1/2"``, ``"5/8"``); a
+small parser reads them without sympy. Other arithmetic spellings of such numbers
+(``"sqrt(1/2)"``, ``"(1 + sqrt(2))/3"``, ``"2**(1/2)"``) go through a small expression parser,
+still without sympy and without eval.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+from pathlib import Path
+from typing import Iterable, Sequence
+
+from exactgrasp.errors import InputError
+from exactgrasp.numbers import Radical, exact, sqrt
+
+__all__ = ["golden_name", "golden_text", "write_golden", "GoldenResult", "load_analysis",
+           "parse_analysis", "parse_exact", "DEFAULT_FINGERS", "CORPUS"]
+
+#: Finger counts written when none are given.
+DEFAULT_FINGERS = (2, 3, 4)
+
+#: The shipped corpus (examples/<stem>.json -> tests/golden/<stem>-<n>f.json). Four fingers only
+#: for the square, the frictionless quadrilateral and the frictionless rectangle: the other
+#: 4-finger analyses take 6 s to minutes each (timings in tests/golden/README.md).
+CORPUS: tuple[tuple[str, tuple[int, ...]], ...] = (
+    ("triangle", (2, 3)),
+    ("square", (2, 3, 4)),
+    ("rectangle", (2, 3)),
+    ("paper", (2, 3)),
+    ("hexagon", (2, 3)),
+    ("l-shape", (2, 3)),
+    ("sliver", (2, 3)),
+    ("parallelogram", (2, 3)),
+    ("frictionless", (2, 3, 4)),
+    ("rectangle-mu0", (2, 3, 4)),
+    ("coords-1e9", (2, 3)),
+    ("coords-1e-9", (2, 3)),
+)
+
+
+# ------------------------------------------------------------------------------ writing
+
+def golden_name(input_path: str | Path, fingers: int) -> str:
+    """The golden file name of ``input_path`` at ``fingers`` fingers: ``<stem>-<n>f.json``."""
+    return f"{Path(input_path).stem}-{fingers}f.json"
+
+
+def golden_text(problem, fingers: int, *, method: str = "lp", max_combinations: int | None = None,
+                max_fingers: int | None = None) -> str:
+    """The analysis JSON of every combination of ``fingers`` edges of ``problem``.
+
+    ``problem`` is an :class:`~exactgrasp.inputs.Problem`; its own ``fingers`` and ``edges`` are
+    ignored (a golden file covers all combinations).
+    """
+    from exactgrasp import analysis, report
+
+    res = analysis.analyze(problem.polygon, problem.mus, fingers, None, method=method,
+                           max_combinations=max_combinations or analysis.MAX_COMBINATIONS,
+                           max_fingers=max_fingers or analysis.MAX_FINGERS)
+    return report.analysis_json(res)
+
+
+@dataclass(frozen=True)
+class GoldenResult:
+    """One (input, finger count): the file written, or why it was skipped, and the time taken."""
+
+    input: str
+    fingers: int
+    path: Path | None
+    seconds: float
+    skipped: str | None = None
+
+
+def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
+                 fingers: Sequence[int] = DEFAULT_FINGERS, *, method: str = "lp",
+                 max_vertices: int | None = None, max_combinations: int | None = None,
+                 max_fingers: int | None = None) -> list[GoldenResult]:
+    """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count.
+
+    A finger count above the number of edges is skipped (reported in the result, no file).
+    Any other problem (bad input, a work limit exceeded) raises, naming the input.
+    """
+    from exactgrasp import inputs as _inputs
+    from exactgrasp.polygon import MAX_VERTICES
+
+    inputs = [str(p) for p in inputs]
+    stems: dict[str, str] = {}
+    for p in inputs:
+        stem = Path(p).stem
+        if stem in stems and stems[stem] != p:
+            raise InputError(f"{p}: same file name stem as {stems[stem]}; the golden files "
+                             f"would overwrite each other")
+        stems[stem] = p
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out: {out} exists and is not a directory")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise InputError(f"--out: cannot create {out} ({e.strerror or e})") from None
+    results = []
+    for p in inputs:
+        prob = _inputs.load_problem(p, max_vertices=max_vertices or MAX_VERTICES)
+        n_edges = len(prob.polygon.edges)
+        for n in fingers:
+            if n > n_edges:
+                results.append(GoldenResult(p, n, None, 0.0,
+                                            f"{n} fingers > {n_edges} edges"))
+                continue
+            t0 = time.perf_counter()
+            text = golden_text(prob, n, method=method, max_combinations=max_combinations,
+                               max_fingers=max_fingers)
+            target = out / golden_name(p, n)
+            try:
+                target.write_text(text, encoding="utf-8", newline="\n")
+            except OSError as e:
+                raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
+            results.append(GoldenResult(p, n, target, time.perf_counter() - t0))
+    return results
+
+
+# ------------------------------------------------------------------------------ exact parsing
+
+_NAT = r"(?:0|[1-9][0-9]*)"
+_POS = r"[1-9][0-9]*"
+# one term of Radical.__str__ (or of str(Fraction)): "p", "p/q", "sqrt(m)", "c*sqrt(m)/q"
+_TERM = re.compile(rf"(?:(?:({_POS})\*)?sqrt\(({_POS})\)|({_NAT}))(?:/({_POS}))?")
+_SEP = re.compile(r" ([+-]) ")
+
+
+def _parse_fast(text: str):
+    """The value of a Radical/Fraction string, or None when it is not in that exact form."""
+    pos, sign, n = 0, 1, len(text)
+    if text.startswith("-"):
+        pos, sign = 1, -1
+    terms: dict[int, Fraction] = {}
+    while True:
+        m = _TERM.match(text, pos)
+        if m is None:
+            return None
+        coeff, radicand, whole, den = m.groups()
+        d = int(den) if den else 1
+        if radicand is None:
+            c, root = Fraction(sign * int(whole), d), 1
+        else:
+            c = Fraction(sign * (int(coeff) if coeff else 1), d)
+            r = sqrt(int(radicand))  # normalises a radicand that is not square-free
+            (root, k), = r.terms()
+            c *= k
+        terms[root] = terms.get(root, 0) + c
+        pos = m.end()
+        if pos == n:
+            break
+        s = _SEP.match(text, pos)
+        if s is None:
+            return None
+        sign = 1 if s.group(1) == "+" else -1
+        pos = s.end()
+    terms = {r: c for r, c in terms.items() if c}
+    if all(r == 1 for r in terms):
+        return terms.get(1, Fraction(0))
+    return sum((c * sqrt(r) if r != 1 else Radical(c) for r, c in terms.items()), Radical(0))
+
+
+_TOKEN = re.compile(r"\s*(?:(\d+(?:\.\d*)?(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)"
+                    r"|(\*\*|[-+*/()])|(sqrt))")
+_MAX_POWER = 64
+
+
+class _Expr:
+    """Recursive descent over + - * / ** ( ) sqrt(...) and decimal numbers, in Radical arithmetic.
+
+    No eval (unlike sympy.sympify), so a file cannot run code; exponents are limited to
+    integers and halves of absolute value <= 64.
+    """
+
+    def __init__(self, text: str):
+        self.toks: list[tuple[str, str]] = []
+        pos = 0
+        text = text.rstrip()
+        while pos < len(text):
+            m = _TOKEN.match(text, pos)
+            if m is None or m.end() == pos:
+                raise ValueError(f"{text!r:.60}: unexpected {text[pos:pos + 10]!r}")
+            num, op, fn = m.groups()
+            self.toks.append(("n", num) if num else ("o", op) if op else ("f", fn))
+            pos = m.end()
+        self.i = 0
+
+    def peek(self):
+        return self.toks[self.i] if self.i < len(self.toks) else ("e", "")
+
+    def take(self, kind=None, value=None):
+        t = self.peek()
+        if t[0] == "e" or (kind and t[0] != kind) or (value and t[1] != value):
+            raise ValueError(f"expected {value or kind or 'more'}, got {t[1] or 'the end'!r}")
+        self.i += 1
+        return t
+
+    def parse(self):
+        v = self.expr()
+        if self.peek()[0] != "e":
+            raise ValueError(f"unexpected {self.peek()[1]!r}")
+        return v
+
+    def expr(self):
+        v = self.term()
+        while self.peek() in (("o", "+"), ("o", "-")):
+            op = self.take()[1]
+            w = self.term()
+            v = v + w if op == "+" else v - w
+        return v
+
+    def term(self):
+        v = self.unary()
+        while self.peek() in (("o", "*"), ("o", "/")):
+            op = self.take()[1]
+            w = self.unary()
+            if op == "*":
+                v = v * w
+            elif w == 0:
+                raise ValueError("division by zero")
+            else:
+                v = Radical(v) / w
+        return v
+
+    def unary(self):
+        if self.peek() in (("o", "+"), ("o", "-")):
+            op = self.take()[1]
+            v = self.unary()
+            return -v if op == "-" else v
+        return self.power()
+
+    def power(self):
+        base = self.atom()
+        if self.peek() != ("o", "**"):
+            return base
+        self.take()
+        e = _rational(self.unary(), "an exponent")
+        if e.denominator not in (1, 2) or abs(e.numerator) > _MAX_POWER:
+            raise ValueError(f"exponent {e} is not an integer or a half of at most {_MAX_POWER}")
+        if e.denominator == 2:
+            base = sqrt(_rational(base, "a square root"))
+        if base == 0 and e < 0:
+            raise ValueError("division by zero")
+        return Radical(base) ** e.numerator
+
+    def atom(self):
+        kind, value = self.take()
+        if kind == "n":
+            return exact(value)
+        if kind == "f":
+            self.take("o", "(")
+            v = _rational(self.expr(), "a square root")
+            self.take("o", ")")
+            return sqrt(v)
+        if value == "(":
+            v = self.expr()
+            self.take("o", ")")
+            return v
+        raise ValueError(f"unexpected {value!r}")
+
+
+def _rational(v, what: str) -> Fraction:
+    if isinstance(v, Radical):
+        if not v.is_rational():
+            raise ValueError(f"{v} under {what} is irrational")
+        v = v.as_fraction()
+    if what == "a square root" and v < 0:
+        raise ValueError(f"square root of a negative number ({v})")
+    return Fraction(v)
+
+
+def parse_exact(text: str):
+    """The exact value of an "exact" string: a Fraction when rational, else a Radical.
+
+    Radical's own format ("-3*sqrt(2)/4 + 1/2") is read by a fast path; anything else must be
+    an arithmetic expression in decimal numbers, + - * / ** ( ) and sqrt of rationals (what
+    sympy prints for such numbers, e.g. "(1 + sqrt(2))/3", "2**(1/2)"), read without sympy
+    and without eval. Raises ValueError otherwise.
+    """
+    if not isinstance(text, str):
+        raise ValueError(f"{text!r} is not a string")
+    v = _parse_fast(text)
+    if v is None:
+        if len(text) > 100_000:
+            raise ValueError(f"{text[:40]}... is too long to parse")
+        try:
+            v = _Expr(text).parse()
+        except RecursionError:
+            raise ValueError(f"{text[:40]!r}... is nested too deeply") from None
+        except ValueError as e:
+            raise ValueError(f"{text!r:.60} is not an exact number ({e})") from None
+    if isinstance(v, Radical):
+        return v.as_fraction() if v.is_rational() else v
+    return Fraction(v)
+
+
+# ------------------------------------------------------------------------------ loading
+
+def _close(x, f: float) -> bool:
+    return math.isclose(float(x), f, rel_tol=1e-12, abs_tol=0.0) or float(x) == f
+
+
+def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False):
+    """An ``exactgrasp.analysis/1`` document (dict or JSON text) with exact numbers.
+
+    Every ``{"exact": s, "float": f}`` becomes the exact value of ``s``; everything else is kept
+    as it is. With ``check_floats``, each ``f`` must agree with the exact value to 1e-12
+    (relative), else InputError.
+    """
+    if isinstance(doc, (str, bytes)):
+        try:
+            doc = json.loads(doc)
+        except (ValueError, RecursionError) as e:
+            raise InputError(f"{source}: invalid JSON ({e})") from None
+    if not isinstance(doc, dict) or doc.get("schema") != "exactgrasp.analysis/1":
+        raise InputError(f"{source}: not an exactgrasp.analysis/1 document (no matching "
+                         f"'schema' field)")
+    cache: dict[str, object] = {}
+
+    def conv(o, where: str):
+        if isinstance(o, dict):
+            if set(o) == {"exact", "float"}:
+                s = o["exact"]
+                v = cache.get(s) if isinstance(s, str) else None
+                if v is None:
+                    try:
+                        v = parse_exact(s)
+                    except ValueError as e:
+                        raise InputError(f"{source}: {where}: {e}") from None
+                    cache[s] = v
+                if check_floats and not (isinstance(o["float"], (int, float))
+                                         and _close(v, o["float"])):
+                    raise InputError(f"{source}: {where}: float {o['float']!r} is not the "
+                                     f"value of {s}")
+                return v
+            return {k: conv(v, f"{where}/{k}") for k, v in o.items()}
+        if isinstance(o, list):
+            return [conv(v, f"{where}/{i}") for i, v in enumerate(o)]
+        return o
+
+    return conv(doc, "")
+
+
+def load_analysis(path: str | Path, *, check_floats: bool = False) -> dict:
+    """Read an analysis JSON file (e.g. a golden file) with every number exact.
+
+    Returns the document as nested dicts and lists, in which each number object
+    ``{"exact": ..., "float": ...}`` is replaced by its exact value (Fraction or Radical)::
+
+        doc = load_analysis("tests/golden/paper-3f.json")
+        c = next(c for c in doc["candidates"] if c["edges"] == [1, 2, 4])
+        c["stable"]["radius"]            # Radical('5*sqrt(2)/4'), the paper's V^2_12
+        c["stable"]["volume"]            # Fraction(1075, 8)
+    """
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise InputError(f"{path}: cannot read ({e})") from None
+    return parse_analysis(text, source=str(path), check_floats=check_floats)

@@ -1,0 +1,368 @@
+"""The golden corpus (issue 4, item 4): examples/, tests/golden/, schemas/analysis-1.json and the
+exact loader ``exactgrasp.load_analysis``.
+
+* the corpus has the required kinds of polygon, each checked from its vertices;
+* every golden file is regenerated and compared byte for byte, and every number in it is
+  compared exactly with the recomputed analysis (the file read back by load_analysis, against
+  the Analysis objects);
+* every golden file, and ``exactgrasp analyze --format json`` output, validates against the JSON
+  Schema; documents that break the format do not;
+* load_analysis gives exact Fractions and Radicals (the paper's 5*sqrt(2)/4), its exact parser
+  reads what Radical prints, and it refuses what is not an analysis.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import math
+from fractions import Fraction
+from pathlib import Path
+
+import jsonschema
+import pytest
+import sympy
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from exactgrasp import analysis, cli, golden, load_analysis, report
+from exactgrasp.errors import InputError
+from exactgrasp.inputs import load_problem
+from exactgrasp.numbers import Radical, sqrt
+
+F = Fraction
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
+GOLDEN = ROOT / "tests" / "golden"
+SCHEMA = json.loads((ROOT / "schemas" / "analysis-1.json").read_text())
+VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
+
+FILES = [(stem, n) for stem, fs in golden.CORPUS for n in fs]
+
+
+def run_cli(*argv) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = cli.main([str(a) for a in argv])
+    return rc, out.getvalue(), err.getvalue()
+
+
+def errors(doc) -> list[str]:
+    return [f"{'/'.join(map(str, e.absolute_path))}: {e.message[:200]}"
+            for e in VALIDATOR.iter_errors(doc)]
+
+
+# ------------------------------------------------------------------------------ the corpus
+
+def _vertices(stem):
+    return load_problem(str(EXAMPLES / f"{stem}.json")).polygon.vertices
+
+
+def _cross(o, a, b):
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def test_corpus_has_the_required_polygons():
+    stems = {s for s, _ in golden.CORPUS}
+    assert len(stems) >= 10
+    assert len(_vertices("triangle")) == 3
+    sq = _vertices("square")
+    assert len(sq) == 4 and len({(a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2
+                                 for a, b in zip(sq, sq[1:] + sq[:1])}) == 1
+    assert load_problem(str(EXAMPLES / "paper.json")).polygon.vertices == (
+        (2, 7), (2, 2), (13, 2), (8, 7))
+    hexa = _vertices("hexagon")
+    assert len(hexa) == 6 and any(c.denominator > 1 for v in hexa for c in v)
+    turns = [_cross(hexa[i - 1], hexa[i], hexa[(i + 1) % 6]) for i in range(6)]
+    assert all(t > 0 for t in turns) or all(t < 0 for t in turns)  # convex
+    ell = _vertices("l-shape")
+    turns = [_cross(ell[i - 1], ell[i], ell[(i + 1) % len(ell)]) for i in range(len(ell))]
+    assert any(t > 0 for t in turns) and any(t < 0 for t in turns)  # non-convex
+    sliver = load_problem(str(EXAMPLES / "sliver.json")).polygon
+    longest2 = max(e.length2 for e in sliver.edges)
+    assert sliver.area / longest2 < F(1, 1000)  # thin
+    par = load_problem(str(EXAMPLES / "parallelogram.json")).polygon.edges
+    assert any(a.d[0] * b.d[1] == a.d[1] * b.d[0] for i, a in enumerate(par) for b in par[i + 1:])
+    assert 0 in load_problem(str(EXAMPLES / "frictionless.json")).mus
+    big = _vertices("coords-1e9")
+    assert min(abs(c) for v in big for c in v) >= 10 ** 9
+    assert any(c.denominator > 1 for v in big for c in v)
+    tiny = _vertices("coords-1e-9")
+    assert max(abs(c) for v in tiny for c in v) <= F(3, 10 ** 9)
+    assert any(c != 0 for v in tiny for c in v)
+    text = (EXAMPLES / "coords-1e-9.json").read_text()
+    assert "e-9" in text and "/1000000000" in text  # given as exact strings both ways
+
+
+def test_golden_directory_is_the_corpus():
+    on_disk = sorted(p.name for p in GOLDEN.glob("*.json"))
+    assert on_disk == sorted(golden.golden_name(s, n) for s, n in FILES)
+    for stem, n in FILES:
+        assert 2 <= n <= len(_vertices(stem))
+
+
+def _exact_tree(res, monkeypatch):
+    """analysis_dict with every number object replaced by the exact value it is made from."""
+    with monkeypatch.context() as m:
+        m.setattr(report, "num", lambda v: v)
+        return report.analysis_dict(res)
+
+
+@pytest.mark.parametrize("stem,n", FILES, ids=[f"{s}-{n}f" for s, n in FILES])
+def test_regenerate_byte_identical_and_exact(stem, n, monkeypatch):
+    path = GOLDEN / golden.golden_name(stem, n)
+    prob = load_problem(str(EXAMPLES / f"{stem}.json"))
+    res = analysis.analyze(prob.polygon, prob.mus, n)
+    assert report.analysis_json(res).encode() == path.read_bytes()
+    # every number of the file, read back exactly, equals the recomputed exact value
+    assert load_analysis(path) == _exact_tree(res, monkeypatch)
+
+
+@pytest.mark.parametrize("stem", ["triangle", "rectangle-mu0"])
+def test_golden_command_writes_the_corpus_files(stem, tmp_path):
+    rc, out, err = run_cli("golden", EXAMPLES / f"{stem}.json", "--out", tmp_path / "g")
+    assert rc == 0 and err == ""  # default --fingers 2,3,4
+    written = sorted(p.name for p in (tmp_path / "g").iterdir())
+    expected = [golden.golden_name(stem, n) for n in (2, 3, 4) if n <= len(_vertices(stem))]
+    assert written == sorted(expected)
+    for name in written:
+        assert (tmp_path / "g" / name).read_bytes() == (GOLDEN / name).read_bytes()
+    if stem == "triangle":
+        assert "skipped" in out and "4 fingers > 3 edges" in out
+    # the same bytes as `analyze --fingers n --format json`
+    rc, out, _ = run_cli("analyze", EXAMPLES / f"{stem}.json", "--fingers", "2", "--format", "json")
+    assert rc == 0 and out.encode() == (GOLDEN / expected[0]).read_bytes()
+
+
+def test_golden_command_errors(tmp_path):
+    tri = EXAMPLES / "triangle.json"
+    (tmp_path / "file").write_text("x")
+    for argv, needle in [
+        (["golden", tri, "--out", tmp_path / "file"], "not a directory"),
+        (["golden", tri, "--out", tmp_path, "--fingers", "2,x"], "--fingers"),
+        (["golden", tri, "--out", tmp_path, "--fingers", ","], "no finger count"),
+        (["golden", tmp_path / "missing.json", "--out", tmp_path], "no such file"),
+        (["golden", tri, tmp_path / "sub" / "triangle.json", "--out", tmp_path], "stem"),
+        (["golden", EXAMPLES / "square.json", "--out", tmp_path, "--max-fingers", "3"],
+         "--max-fingers"),
+        (["golden", tri, "--out", tmp_path, "--max-digits", "0"], "positive"),
+    ]:
+        rc, out, err = run_cli(*argv)
+        assert rc == 2 and needle in err and err.count("\n") == 1, (argv, err)
+
+
+# ------------------------------------------------------------------------------ the schema
+
+def test_schema_is_valid_draft_2020_12():
+    jsonschema.Draft202012Validator.check_schema(SCHEMA)
+    assert SCHEMA["$schema"] == "https://json-schema.org/draft/2020-12/schema"
+
+
+def test_every_golden_file_validates():
+    for stem, n in FILES:
+        doc = json.loads((GOLDEN / golden.golden_name(stem, n)).read_text())
+        assert errors(doc) == [], (stem, n)
+
+
+def test_analyze_output_validates():
+    rc, out, _ = run_cli("analyze", EXAMPLES / "paper.json", "--format", "json")
+    assert rc == 0 and errors(json.loads(out)) == []
+    # the paper's enumeration adds counts to each piece
+    rc, out, _ = run_cli("analyze", EXAMPLES / "paper.json", "--format", "json",
+                         "--method", "paper", "--edges", "1,2,4")
+    doc = json.loads(out)
+    assert rc == 0 and errors(doc) == []
+    assert any("enumeration" in p for p in doc["candidates"][0]["pieces"])
+    rc, out, _ = run_cli("analyze", EXAMPLES / "frictionless.json", "--format", "json",
+                         "--fingers", "2")
+    assert rc == 0 and errors(json.loads(out)) == []
+
+
+def _paper3():
+    return json.loads((GOLDEN / "paper-3f.json").read_text())
+
+
+def _paper2():  # small: the schema checks below stay fast
+    return json.loads((GOLDEN / "paper-2f.json").read_text())
+
+
+def _graspable(doc):
+    return next(c for c in doc["candidates"] if c["graspable"])
+
+
+def _nonempty_piece(doc):
+    return next(p for c in doc["candidates"] if c["graspable"] for p in c["pieces"]
+                if not p["empty"])
+
+
+def _set(path, value):
+    def f(doc):
+        *head, last = path
+        o = doc
+        for k in head:
+            o = o[k]
+        o[last] = value
+    return f
+
+
+BREAKAGES = {
+    "float as string": _set(["edges", 0, "length", "float"], "5.0"),
+    "decimal exact": _set(["edges", 0, "length", "exact"], "5.0"),
+    "exact with spaces": _set(["edges", 0, "length", "exact"], "5*sqrt(2) +1"),
+    "exact float text": _set(["edges", 0, "length", "exact"], "1e-9"),
+    "number as bare float": _set(["edges", 0, "length"], 5.0),
+    "extra top-level field": _set(["extra"], 1),
+    "wrong schema name": _set(["schema"], "exactgrasp.analysis/2"),
+    "fingers 1": _set(["input", "fingers"], 1),
+    "side 3": lambda d: _set(["side"], 3)(_nonempty_piece(d)),
+    "empty piece with vertices": lambda d: next(
+        p for c in d["candidates"] if c["graspable"] for p in c["pieces"] if p["empty"]
+    ).update(vertices=[]),
+    "nonempty piece without volume": lambda d: _nonempty_piece(d).pop("volume"),
+    "not graspable with span vectors": lambda d: _graspable(d).update(graspable=False),
+    "stable without pieces": lambda d: _graspable(d).pop("pieces"),
+    "best without radius": lambda d: d["best"].pop("radius"),
+    "cone edge name": lambda d: _set(["name"], "e11")(_graspable(d)["cone_edges"][0]),
+    "point with 3 coordinates": lambda d: d["edges"][0]["start"].append(d["edges"][0]["start"][0]),
+}
+
+
+@pytest.mark.parametrize("name", list(BREAKAGES))
+def test_schema_refuses_broken_documents(name):
+    doc = _paper2()
+    assert errors(doc) == []
+    BREAKAGES[name](doc)
+    assert errors(doc) != []
+
+
+def test_schema_allows_null_stable_and_best():
+    doc = _paper2()
+    _graspable(doc)["stable"] = None
+    doc["best"] = None
+    assert errors(doc) == []
+    del doc["best"]  # analyses without pieces have no 'best'
+    assert errors(doc) == []
+    mu0 = json.loads((GOLDEN / "rectangle-mu0-2f.json").read_text())
+    assert mu0["best"] is None and errors(mu0) == []
+
+
+# ------------------------------------------------------------------------------ the loader
+
+def test_load_paper_exact_values():
+    doc = load_analysis(GOLDEN / "paper-3f.json")
+    assert doc["schema"] == "exactgrasp.analysis/1" and doc["input"]["fingers"] == 3
+    assert doc["input"]["mu"] == [F(1, 2)] * 4 and type(doc["input"]["mu"][0]) is Fraction
+    assert doc["input"]["vertices"] == [[2, 7], [2, 2], [13, 2], [8, 7]]
+    assert [e["length"] for e in doc["edges"]] == [5, 11, 5 * sqrt(2), 6]
+    assert isinstance(doc["edges"][2]["length"], Radical)
+    c124 = next(c for c in doc["candidates"] if c["edges"] == [1, 2, 4])
+    st_ = c124["stable"]
+    assert (st_["q"], st_["r"], st_["side"]) == (1, 2, 2)  # V^2_12, section 5.2
+    assert isinstance(st_["radius"], Radical) and st_["radius"] == 5 * sqrt(2) / 4
+    assert st_["volume"] == F(1075, 8)
+    assert str(st_["radius"]) == "5*sqrt(2)/4"
+    # the best candidate is the recomputed one, exactly
+    prob = load_problem(str(EXAMPLES / "paper.json"))
+    best = analysis.analyze(prob.polygon, prob.mus, 3, (2, 3, 4)).best
+    assert doc["best"]["edges"] == [2, 3, 4] and doc["best"]["radius"] == best.stable.radius
+    assert doc["best"]["radius"] > st_["radius"]
+
+
+def test_every_float_copy_matches_its_exact_value():
+    for stem, n in FILES:
+        load_analysis(GOLDEN / golden.golden_name(stem, n), check_floats=True)
+
+
+def test_check_floats_catches_a_wrong_copy(tmp_path):
+    doc = _paper3()
+    doc["edges"][2]["length"]["float"] = 7.0711
+    (tmp_path / "bad.json").write_text(json.dumps(doc))
+    load_analysis(tmp_path / "bad.json")  # not checked by default
+    with pytest.raises(InputError, match="edges/2/length"):
+        load_analysis(tmp_path / "bad.json", check_floats=True)
+
+
+def test_load_refusals(tmp_path):
+    with pytest.raises(InputError, match="cannot read"):
+        load_analysis(tmp_path / "missing.json")
+    (tmp_path / "input.json").write_text((EXAMPLES / "paper.json").read_text())
+    with pytest.raises(InputError, match="not an exactgrasp.analysis/1"):
+        load_analysis(tmp_path / "input.json")
+    (tmp_path / "bad.json").write_text("{")
+    with pytest.raises(InputError, match="invalid JSON"):
+        load_analysis(tmp_path / "bad.json")
+    doc = _paper3()
+    doc["candidates"][0]["cone_edges"][0]["e"][1]["exact"] = "2**(1/3)"
+    (tmp_path / "cube.json").write_text(json.dumps(doc))
+    with pytest.raises(InputError, match="candidates/0/cone_edges/0/e/1"):
+        load_analysis(tmp_path / "cube.json")
+
+
+@pytest.mark.parametrize("text,value", [
+    ("0", F(0)), ("7", F(7)), ("-5/7", F(-5, 7)), ("sqrt(2)", sqrt(2)),
+    ("-sqrt(3)/2", -sqrt(3) / 2), ("5*sqrt(2)/4", 5 * sqrt(2) / 4),
+    ("-3*sqrt(2)/4 + 1/2", F(1, 2) - 3 * sqrt(2) / 4),
+    ("783/4 - 135*sqrt(2) + 189*sqrt(17)/4 - 135*sqrt(34)/4",
+     F(783, 4) - 135 * sqrt(2) + 189 * sqrt(17) / 4 - 135 * sqrt(34) / 4),
+    # not Radical's own format: normalised, or read by the expression parser
+    ("sqrt(8)", 2 * sqrt(2)), ("sqrt(2) - sqrt(2)", F(0)), ("(1 + sqrt(2))/3", (1 + sqrt(2)) / 3),
+    ("sqrt(1/2)", sqrt(2) / 2), ("1/sqrt(3)", sqrt(3) / 3), ("0.25", F(1, 4)), ("-007", F(-7)),
+    ("2**(1/2)", sqrt(2)), ("-(2)**-2", F(-1, 4)), ("2**-1/2", F(1, 4)), (" 1e-9 ", F(1, 10 ** 9)),
+    ("(sqrt(2) + 1)**2", 3 + 2 * sqrt(2)), ("sqrt(12)*sqrt(3)", F(6)),
+])
+def test_parse_exact_values(text, value):
+    v = golden.parse_exact(text)
+    assert v == value
+    assert isinstance(v, Fraction) == (not isinstance(value, Radical) or value.is_rational())
+
+
+@pytest.mark.parametrize("text", [
+    "", "x", "2**(1/3)", "1/0", "0**-1", "sqrt(-2)", "nan", "1 +", "pi", "sqrt(1 + sqrt(2))",
+    "9**9**9", "__import__('os').system('echo unsafe')", "(" * 5000 + "1" + ")" * 5000, "1e999"])
+def test_parse_exact_refusals(text):
+    with pytest.raises(ValueError):
+        golden.parse_exact(text)
+
+
+_terms = st.lists(st.tuples(st.sampled_from([1, 2, 3, 5, 6, 7, 10, 30, 2 * 3 * 5 * 7 * 11 * 13]),
+                            st.fractions(max_denominator=10 ** 12)), max_size=5)
+
+
+@settings(max_examples=200, deadline=None)
+@given(_terms)
+def test_parse_exact_reads_what_radical_prints(terms):
+    x = sum((c * sqrt(m) for m, c in terms), Radical(0))
+    v = golden.parse_exact(str(x))
+    assert v == x and str(v) == str(x)
+    assert isinstance(v, Fraction) == x.is_rational()
+    if terms and len(terms) <= 2:
+        assert sympy.simplify(sympy.sympify(str(x)) - x.to_sympy()) == 0
+
+
+def test_readme_example_checks_a_float_implementation():
+    """The README's example, with the float facade standing in for the user's own code."""
+    from exactgrasp.facade import float_analyze
+
+    def my_planner(vertices, mu, edges):
+        res = float_analyze(vertices, mu, len(edges), edges)
+        return res.candidates[0].stable  # .radius, .center_l
+
+    # --- README example (keep in step with the report's README text) ---
+    gold = load_analysis(GOLDEN / "paper-3f.json")
+    vertices = [[float(x), float(y)] for x, y in gold["input"]["vertices"]]
+    mu = [float(m) for m in gold["input"]["mu"]]
+
+    def check(mine, exact, rel=1e-9, abs_=1e-12):
+        assert math.isclose(mine, float(exact), rel_tol=rel, abs_tol=abs_), (mine, exact)
+
+    for e in gold["edges"]:
+        (x0, y0), (x1, y1) = e["start"], e["end"]
+        check(math.hypot(float(x1 - x0), float(y1 - y0)), e["length"])
+    for cand in gold["candidates"]:
+        if not cand["graspable"] or cand.get("stable") is None:
+            continue
+        mine = my_planner(vertices, mu, cand["edges"])
+        check(mine.radius, cand["stable"]["radius"])
+        for a, b in zip(mine.center_l, cand["stable"]["center"]):
+            check(a, b)
