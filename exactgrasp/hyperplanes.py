@@ -38,6 +38,8 @@ class Hyperplane:
     c: tuple[Fraction, ...]
     c0: Fraction
     lengths2: tuple[Fraction, ...]
+    #: the candidate's edge labels (names l_i by edge, as the paper does: l_4 for edge 4)
+    edge_labels: tuple[int, ...] = ()
 
     def g_s(self, s: Sequence) -> object:
         """g_j at fractions s (exact)."""
@@ -86,7 +88,8 @@ def boundary_hyperplane(label: int, edges: Sequence[Edge], cols: Sequence[ConeEd
         fy = sum((k * col.v[1] for k, col in zip(ray, cols) if col.edge == e.label), Fraction(0))
         c.append(cross(e.d, (fx, fy)))
         c0 += cross(e.start, (fx, fy))
-    return Hyperplane(label, tuple(c), c0, tuple(e.length2 for e in edges))
+    return Hyperplane(label, tuple(c), c0, tuple(e.length2 for e in edges),
+                      tuple(e.label for e in edges))
 
 
 def paper_k(ray: Sequence[Fraction], cols: Sequence[ConeEdge]) -> tuple[Radical, ...]:

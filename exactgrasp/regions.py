@@ -62,14 +62,21 @@ class Constraint:
         return (self.c0,) + self.c
 
 
-def box_constraints(lengths2: Sequence[Fraction]) -> list[Constraint]:
-    """l_i >= 0 and l_i <= L_i (eq. 38) as s_i >= 0 and 1 - s_i >= 0; normals have |.| = 1/L_i."""
+def box_constraints(lengths2: Sequence[Fraction],
+                    labels: Sequence[int] = ()) -> list[Constraint]:
+    """l_i >= 0 and l_i <= L_i (eq. 38) as s_i >= 0 and 1 - s_i >= 0; normals have |.| = 1/L_i.
+
+    Named by the edge labels when given (the finger on edge 4 has l4 >= 0, l4 <= L4), else
+    by position.
+    """
     n = len(lengths2)
+    names = list(labels) if len(labels) == n else list(range(1, n + 1))
     out = []
     for i, L2 in enumerate(lengths2):
         e = tuple(Fraction(int(j == i)) for j in range(n))
-        out.append(Constraint(f"l{i + 1}>=0", e, Fraction(0), 1 / L2))
-        out.append(Constraint(f"l{i + 1}<=L{i + 1}", tuple(-x for x in e), Fraction(1), 1 / L2))
+        k = names[i]
+        out.append(Constraint(f"l{k}>=0", e, Fraction(0), 1 / L2))
+        out.append(Constraint(f"l{k}<=L{k}", tuple(-x for x in e), Fraction(1), 1 / L2))
     return out
 
 
@@ -138,7 +145,7 @@ def affine_dimension(points: Sequence[Sequence[Fraction]]) -> int:
 def make_piece(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
     """V^1_qr (side 1: P_q^+ ∩ P_r^-) or V^2_qr (side 2: P_q^- ∩ P_r^+), with the box."""
     sq, sr = (1, -1) if side == 1 else (-1, 1)
-    cons = [_half(hq, sq), _half(hr, sr)] + box_constraints(hq.lengths2)
+    cons = [_half(hq, sq), _half(hr, sr)] + box_constraints(hq.lengths2, hq.edge_labels)
     rows = [con.row() for con in cons]
     verts, rays, lines = matrix_vertices(rows)
     if rays or lines:

@@ -115,7 +115,8 @@ def test_v1_12_empty_and_v2_12_ten_vertices():
     assert sorted(v.vertices_l) == want
     # irredundant H-representation: the two slab walls and the 6 box faces except l2 <= 11
     names = [v.constraints[i].name for i in v.facets]
-    assert sorted(names) == sorted(["P1-", "P2+", "l1>=0", "l1<=L1", "l2>=0", "l3>=0", "l3<=L3"])
+    # (box faces are named by edge label: the finger on edge 4 has l4, as in the paper)
+    assert sorted(names) == sorted(["P1-", "P2+", "l1>=0", "l1<=L1", "l2>=0", "l4>=0", "l4<=L4"])
     assert v.equalities == ()
 
 
