@@ -31,8 +31,10 @@ __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "MAX_COMBINA
 
 #: Default largest number of edge combinations analysed (raise with ``max_combinations``).
 MAX_COMBINATIONS = 500
-#: Default largest number of fingers (raise with ``max_fingers``).
-MAX_FINGERS = 5
+#: Default largest number of fingers (raise with ``max_fingers``). Four fingers already cost
+#: 5 to 100 s per polygon (C(10,5) = 252 bases per 4-dimensional piece, hundreds of pieces per
+#: candidate); five would take hours at the default number of combinations.
+MAX_FINGERS = 4
 
 
 @dataclass

@@ -46,8 +46,9 @@ MAX_EXPONENT = 200
 #: are the square roots the pipeline takes.
 MAX_RADICAND_BITS = 200
 
-_DECIMAL = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$")
-_FRACTION = re.compile(r"^([+-]?\d+)\s*/\s*([+-]?\d+)$")
+# re.ASCII: only the digits 0-9 (Python's \d would also take e.g. Arabic-Indic or full-width ones)
+_DECIMAL = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$", re.ASCII)
+_FRACTION = re.compile(r"^([+-]?\d+)\s*/\s*([+-]?\d+)$", re.ASCII)
 
 
 def _check_size(q: Fraction, what: str, text: object) -> Fraction:

@@ -665,3 +665,10 @@ def test_sqrt_of_huge_radicand_is_a_clear_limit_error():
     r1, r2 = sympy.nextprime(10**45), sympy.nextprime(10**50)  # ECM can't split their product fast
     with pytest.raises(LimitError, match="factorisation"):
         sqrt(r1 * r2 * 3)
+
+
+@pytest.mark.parametrize("text", ["\u0663", "\uff13", "1/\u0663", "\u0661.5"])
+def test_only_ascii_digits_are_numbers(text):
+    # regression: Python's \d matched Arabic-Indic and full-width digits, taking them as 3
+    with pytest.raises(InputError):
+        exact(text)
