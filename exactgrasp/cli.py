@@ -7,7 +7,7 @@
     exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper]
 
 Limits (analyze and golden; each can be raised by its option): --max-vertices (64),
---max-fingers (5), --max-combinations (500), --max-digits (200 digits in one input number),
+--max-fingers (4), --max-combinations (500), --max-digits (200 digits in one input number),
 --max-exponent (200, as in 1e-200), --max-radicand-bits (200: square roots of larger integers
 need a factorisation that may not finish), --max-file-bytes (1000000).
 
@@ -160,12 +160,16 @@ def _golden(args) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _analyze(args) -> str:
-    from exactgrasp import analysis, inputs, polygon, report
+def _problem(args, max_vertices=None):
+    """The input file with the command line's --mu, --fingers and --edges applied.
+
+    --edges on the command line also sets the number of fingers, unless --fingers is given.
+    """
+    from exactgrasp import inputs, polygon
     from exactgrasp.friction import friction_coefficients
     from exactgrasp.numbers import exact
 
-    prob = inputs.load_problem(args.file, max_vertices=args.max_vertices or polygon.MAX_VERTICES)
+    prob = inputs.load_problem(args.file, max_vertices=max_vertices or polygon.MAX_VERTICES)
     mus = prob.mus
     if args.mu is not None:
         mus = friction_coefficients(args.mu, len(prob.polygon.edges), source="--mu")
@@ -178,45 +182,44 @@ def _analyze(args) -> str:
     edges = prob.edges
     if args.edges is not None:
         edges = tuple(_edges_arg(args.edges))
-        if fingers is None:
-            fingers = len(edges)
-    if fingers is None:
-        fingers = len(edges) if edges else None
-    if fingers is None:
-        raise InputError(f"{args.file}: no 'fingers' given (add it to the file or use --fingers)")
-    res = analysis.analyze(prob.polygon, mus, fingers, edges, method=args.method,
-                           max_combinations=args.max_combinations or analysis.MAX_COMBINATIONS,
-                           max_fingers=args.max_fingers or analysis.MAX_FINGERS)
-    if args.format == "json":
-        return report.analysis_json(res)
-    return report.analysis_table(res)
-
-
-def _plot(args) -> str:
-    from exactgrasp import analysis, inputs, plot
-    from exactgrasp.friction import friction_coefficients
-    from exactgrasp.numbers import exact
-
-    prob = inputs.load_problem(args.file)
-    mus = prob.mus
-    if args.mu is not None:
-        mus = friction_coefficients(args.mu, len(prob.polygon.edges), source="--mu")
-    fingers = prob.fingers
-    if args.fingers is not None:
-        f = exact(args.fingers, "--fingers")
-        if f.denominator != 1:
-            raise InputError(f"--fingers: {args.fingers} is not a whole number")
-        fingers = int(f)
-    edges = prob.edges
-    if args.edges is not None:  # --edges on the command line decides the number of fingers
-        edges = tuple(_edges_arg(args.edges))
         if args.fingers is None:
             fingers = len(edges)
     if fingers is None and edges:
         fingers = len(edges)
     if fingers is None:
         raise InputError(f"{args.file}: no 'fingers' given (add it to the file or use --fingers)")
-    res = analysis.analyze(prob.polygon, mus, fingers, edges)
+    return prob, mus, fingers, edges
+
+
+def _run(args, prob, mus, fingers, edges, **kw):
+    """analysis.analyze, with errors about fingers and edges naming the file."""
+    from exactgrasp import analysis
+
+    try:
+        return analysis.analyze(prob.polygon, mus, fingers, edges, **kw)
+    except InputError as e:
+        if str(e).startswith(args.file):
+            raise
+        raise type(e)(f"{args.file}: {e}") from None
+
+
+def _analyze(args) -> str:
+    from exactgrasp import analysis, report
+
+    prob, mus, fingers, edges = _problem(args, args.max_vertices)
+    res = _run(args, prob, mus, fingers, edges, method=args.method,
+               max_combinations=args.max_combinations or analysis.MAX_COMBINATIONS,
+               max_fingers=args.max_fingers or analysis.MAX_FINGERS)
+    if args.format == "json":
+        return report.analysis_json(res)
+    return report.analysis_table(res)
+
+
+def _plot(args) -> str:
+    from exactgrasp import plot
+
+    prob, mus, fingers, edges = _problem(args)
+    res = _run(args, prob, mus, fingers, edges)
     cand = res.best
     why = "the best candidate" if edges is None else "the chosen edges"
     if cand is None:  # nothing with a Stable GFPR: draw what there is

@@ -268,3 +268,21 @@ def test_valid_mu_and_fingers_text_accepted(tmp_path):
 def test_no_command_is_usage_error():
     r = run()
     assert r.returncode == 2 and "Traceback" not in r.stderr
+
+
+def test_edges_option_sets_the_number_of_fingers():
+    # paper.json says 3 fingers; --edges 1,3 on the command line means 2 fingers (as in plot),
+    # unless --fingers says otherwise
+    d = analyze_json("--edges", "1,3")
+    assert d["input"]["fingers"] == 2
+    assert [c["edges"] for c in d["candidates"]] == [[1, 3]]
+    assert d["best"]["edges"] == [1, 3]
+    r = run("analyze", PAPER, "--edges", "1,3", "--fingers", "3")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    assert "paper.json: edges: 2 edges given for 3 fingers" in r.stderr
+
+
+def test_finger_errors_name_the_file():
+    r = run("analyze", PAPER, "--fingers", "7")
+    assert r.returncode == 2
+    assert r.stderr == f"exactgrasp: {PAPER}: fingers: 7 is more than the 4 edges (one finger per edge)\n"

@@ -462,5 +462,6 @@ def test_regression_raised_digit_limit_beyond_python_int_str_limit(tmp_path):
                             f'{{"vertices": [[0, 0], [4, 0], [0, 3]], "mu": 1, "fingers": {big}}}'
                             .encode(), "--max-digits", "5000")
     assert_refused(rc, out, err)  # read as an integer, then refused; the line is cut short
-    assert err.startswith("exactgrasp: fingers: 7777") and err.endswith("...\n")
+    assert err.startswith(f"exactgrasp: {tmp_path / 'x.json'}: fingers: 7777")
+    assert err.endswith("...\n")
     assert sys.get_int_max_str_digits() == INT_STR_LIMIT  # restored
