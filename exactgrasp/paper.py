@@ -198,12 +198,18 @@ def paper_json() -> str:
 def paper_table() -> str:
     rows = paper_rows()
     body = [[r["quantity"], r["equation"], r["paper"], r["exact"],
-             dec_list(r["float"]), r["verdict"] + (f" ({r['difference']})" if "difference" in r else "")]
+             r["exact"] if "." not in r["paper"] and r["float"] is not None else dec_list(r["float"]),
+             r["verdict"] + (f" ({r['difference']})" if "difference" in r else "")]
             for r in rows]
     n_diff = sum(r["verdict"] == "differs" for r in rows)
+    mapping = ", ".join(f"paper {r['quantity'].split()[0]} = exactgrasp {r['note'].split()[-1]}"
+                        for r in rows if r.get("note", "").startswith("matched to"))
     head = ("The paper's section 5 beside the exact values (object (2,7) (2,2) (13,2) (8,7), "
-            "mu = 1/2, 3 fingers)\n"
-            "agrees = within 0.0005 of the printed 3-decimal number (decided exactly)\n\n")
+            "mu = 1/2, 3 fingers, candidate 1-2-4)\n"
+            "agrees = within 0.0005 of the printed 3-decimal number (decided exactly)\n"
+            f"hyperplanes matched by value: {mapping}; the pieces V^s_qr follow them\n"
+            "eq. (63) prints 5 of its 10 vertices; eq. (64) is the 3 x 8 vertex matrix folded in "
+            "two (rows 1-3: vertices 1-4, rows 4-6: vertices 5-8)\n\n")
     table = format_table(["quantity", "eq.", "paper", "exact", "exact ~", "verdict"], body, "")
     return head + table + f"\n\n{len(rows)} numbers compared, {n_diff} differ.\n"
 
