@@ -30,7 +30,8 @@ from exactgrasp.hyperplanes import Hyperplane
 from exactgrasp.linalg import rank
 from exactgrasp.numbers import Radical, sqrt
 
-__all__ = ["Constraint", "Piece", "make_piece", "make_pieces", "in_gfpr", "box_constraints"]
+__all__ = ["Constraint", "Piece", "make_piece", "make_pieces", "make_polytope", "sign_regions",
+           "in_gfpr", "box_constraints"]
 
 
 @dataclass(frozen=True)
@@ -146,6 +147,13 @@ def make_piece(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
     """V^1_qr (side 1: P_q^+ ∩ P_r^-) or V^2_qr (side 2: P_q^- ∩ P_r^+), with the box."""
     sq, sr = (1, -1) if side == 1 else (-1, 1)
     cons = [_half(hq, sq), _half(hr, sr)] + box_constraints(hq.lengths2, hq.edge_labels)
+    return make_polytope(cons, hq.lengths2, (hq.label, hr.label, side))
+
+
+def make_polytope(cons: Sequence[Constraint], lengths2: Sequence[Fraction],
+                  key: tuple[int, int, int] = (0, 0, 0)) -> Piece:
+    """The bounded polytope {c . s + c0 >= 0 for every constraint} as a Piece (exact V- and
+    irredundant H-representation); ``key`` is its (q, r, side) label."""
     rows = [con.row() for con in cons]
     verts, rays, lines = matrix_vertices(rows)
     if rays or lines:
@@ -158,7 +166,17 @@ def make_piece(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
         _, lin, kept = canonical_hrep(rows)
         eqs = tuple(sorted(i for i in kept if _lin_of(i, kept, lin)))
         facets = tuple(sorted(i for i in kept if i not in eqs))
-    return Piece(hq.label, hr.label, side, tuple(cons), hq.lengths2, verts, dim, facets, eqs)
+    return Piece(*key, tuple(cons), tuple(lengths2), verts, dim, facets, eqs)
+
+
+def sign_regions(hyperplanes: Sequence[Hyperplane]) -> tuple[Piece, Piece]:
+    """box ∩ {g_j >= 0 for all j} and box ∩ {g_j <= 0 for all j}: the GFPR (m >= 2) is the box
+    minus the interiors-relative-to-the-box of these two, by the membership criterion above."""
+    h0 = hyperplanes[0]
+    box = box_constraints(h0.lengths2, h0.edge_labels)
+    pos = make_polytope([_half(h, 1) for h in hyperplanes] + box, h0.lengths2)
+    neg = make_polytope([_half(h, -1) for h in hyperplanes] + box, h0.lengths2)
+    return pos, neg
 
 
 def _lin_of(i: int, kept: list[int], lin: set[int]) -> bool:

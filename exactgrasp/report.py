@@ -17,6 +17,7 @@ from exactgrasp.errors import LimitError
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.numbers import sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
+from exactgrasp.volume import gfpr_volume
 
 __all__ = ["num", "dumps", "analysis_json", "analysis_dict", "analysis_table", "dec", "format_table",
            "SCHEMA"]
@@ -97,7 +98,17 @@ def candidate_dict(c: Candidate) -> dict:
                            "contact_points": [_vec(pt) for pt in c.contact_points()]}
         else:
             d["stable"] = None
+    if hasattr(c, "gfpr_ball"):  # set by `analyze --true-ball` (trueball.py)
+        d["gfpr_ball"] = _gfpr_ball_dict(c.gfpr_ball)
     return d
+
+
+def _gfpr_ball_dict(tb) -> dict | None:
+    """The certified largest ball of the whole GFPR (trueball.TrueBall), or None (empty GFPR)."""
+    if tb is None:
+        return None
+    return {"radius_lower": num(tb.radius_lower), "radius_upper": num(tb.radius_upper),
+            "center": _vec(tb.center_l), "in_single_piece": tb.in_single_piece}
 
 
 def analysis_dict(a: Analysis, *, pieces: bool = True) -> dict:
@@ -223,6 +234,8 @@ def analysis_table(a: Analysis, *, pieces: bool = True) -> str:
             out.append("    lower-dimensional (radius 0): " + ", ".join(flat))
         if empty:
             out.append("    empty: " + ", ".join(empty))
+        gv = gfpr_volume(c.hyperplanes)
+        out.append(f"  GFPR (the union of the pieces, eq. 31): volume {gv} ~ {dec(gv)}")
         s = c.stable
         if s is not None:
             out.append(f"  Stable GFPR: {s.piece.name}, radius {s.radius} ~ {dec(s.radius)}, "
@@ -233,6 +246,12 @@ def analysis_table(a: Analysis, *, pieces: bool = True) -> str:
                 out.append(f"    contact on edge {e.label}: {_tuple(pt)} ~ {_dtuple(pt)}")
         else:
             out.append("  Stable GFPR: none (no full-dimensional piece)")
+        if hasattr(c, "gfpr_ball") and c.gfpr_ball is not None:
+            tb = c.gfpr_ball
+            where = "in one piece" if tb.in_single_piece else "in no single piece"
+            out.append(f"  largest GFPR ball ({where}): radius in [{tb.radius_lower}, "
+                       f"{tb.radius_upper}] ~ [{dec(tb.radius_lower, 9)}, {dec(tb.radius_upper, 9)}]")
+            out.append(f"    centre l ~ {_dtuple(tb.center_l)}")
     if pieces:
         out.append("")
         b = a.best

@@ -18,9 +18,10 @@ from typing import Sequence
 
 from exactgrasp.linalg import det
 from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.regions import Piece, affine_dimension
+from exactgrasp.hyperplanes import Hyperplane
+from exactgrasp.regions import Piece, affine_dimension, sign_regions
 
-__all__ = ["triangulate", "volume_s", "volume_l", "simplex_volume"]
+__all__ = ["triangulate", "volume_s", "volume_l", "simplex_volume", "gfpr_volume"]
 
 
 def simplex_volume(points: Sequence[Sequence[Fraction]]) -> Fraction:
@@ -67,3 +68,18 @@ def volume_s(piece: Piece) -> Fraction:
 def volume_l(piece: Piece) -> Radical:
     """Volume in arc-length coordinates: vol_s * prod L_i (exact)."""
     return volume_s(piece) * sqrt(math.prod(piece.lengths2))
+
+
+def gfpr_volume(hyperplanes: Sequence[Hyperplane]) -> Radical:
+    """Exact volume (arc length) of the GFPR, the union of all pieces (eq. 31).
+
+    The pieces overlap, so their volumes do not add up. For m >= 2 the GFPR is the box minus
+    {all g_j > 0} and {all g_j < 0} (regions.py), two disjoint convex sets whose closures have
+    the same volumes, so vol(GFPR) = vol(box) - vol(all g_j >= 0) - vol(all g_j <= 0).
+    For m = 1 the union of eq. (31) is empty: 0.
+    """
+    if len(hyperplanes) < 2:
+        return Radical(0)
+    pos, neg = sign_regions(hyperplanes)
+    vs = Fraction(1) - volume_s(pos) - volume_s(neg)
+    return vs * sqrt(math.prod(hyperplanes[0].lengths2))

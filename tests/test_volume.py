@@ -28,7 +28,7 @@ from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
 import strategies_geom as sg
-from exactgrasp.numbers import sqrt
+from exactgrasp.numbers import Radical, sqrt
 from exactgrasp.regions import make_piece
 from exactgrasp.volume import simplex_volume, triangulate, volume_l, volume_s
 
@@ -152,3 +152,50 @@ def test_simplex_volume_against_lrs(points):
                         rel_tol=1e-9, abs_tol=1e-12)
     if v > 0 and sg.lrs_available():
         assert sg.lrs_v_volume(pts) == v
+
+
+# ------------------------------------------------------------------ the GFPR's own volume
+
+def test_gfpr_volume_of_the_paper_candidate_124():
+    """vol(GFPR) = vol(box) - vol(all g >= 0) - vol(all g <= 0); checked against a float
+    Monte Carlo estimate with the membership criterion min g <= 0 <= max g."""
+    import random
+
+    from exactgrasp.regions import sign_regions
+    from exactgrasp.volume import gfpr_volume
+
+    c = next(c for c in sg.paper_object().candidates if c.labels == (1, 2, 4))
+    pos, neg = sign_regions(c.hyperplanes)
+    assert volume_l(pos) == F(49041, 320) and volume_l(neg) == F(7007, 240)
+    v = gfpr_volume(c.hyperplanes)
+    assert v == F(141649, 960) == 330 - F(49041, 320) - F(7007, 240)
+    # the pieces overlap: their volumes add up to more than the box
+    assert sum((p.volume for p in c.pieces), Radical(0)) == F(283439, 576)
+    rng = random.Random(1)
+    Ls = [5.0, 11.0, 6.0]
+    planes = [([float(a) for a in h.normal_l], float(h.c0)) for h in c.hyperplanes]
+    hits, N = 0, 40000
+    for _ in range(N):
+        l = [rng.uniform(0, L) for L in Ls]
+        g = [sum(a * x for a, x in zip(n, l)) + c0 for n, c0 in planes]
+        hits += min(g) <= 0 <= max(g)
+    est = 330 * hits / N
+    assert abs(est - float(v)) < 0.02 * 330  # 4 sigma is about 0.008 * 330
+
+
+def test_gfpr_volume_with_two_fingers_is_the_sum_of_the_two_pieces():
+    # with two span vectors V^1_12 and V^2_12 meet only on P_1 ∩ P_2 (zero area), so the
+    # union's area is the sum: an independent check of the sign-region construction
+    from exactgrasp.volume import gfpr_volume
+
+    a = sg.paper_object()
+    from exactgrasp import analyze, friction_coefficients, make_polygon
+
+    for poly, mu in ((make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]]), F(1, 3)),
+                     (a.polygon, F(1, 2))):
+        res = analyze(poly, friction_coefficients(mu, len(poly.edges)), 2)
+        for cand in res.candidates:
+            if len(cand.rays) != 2:
+                continue
+            total = sum((p.volume for p in cand.pieces), Radical(0))
+            assert gfpr_volume(cand.hyperplanes) == total, cand.labels
