@@ -1,6 +1,7 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
+                            [--true-ball]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
     exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
@@ -48,6 +49,9 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--format", choices=["table", "json"], default="table")
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP (default) or the paper's enumeration")
+    a.add_argument("--true-ball", action="store_true",
+                   help="also the certified largest ball of the whole GFPR of each candidate "
+                        "(it may lie in no single piece)")
     _limit_options(a)
     pp = sub.add_parser("paper", help="the paper's section 5, printed numbers beside exact ones")
     pp.add_argument("--format", choices=["table", "json"], default="table")
@@ -210,6 +214,12 @@ def _analyze(args) -> str:
     res = _run(args, prob, mus, fingers, edges, method=args.method,
                max_combinations=args.max_combinations or analysis.MAX_COMBINATIONS,
                max_fingers=args.max_fingers or analysis.MAX_FINGERS)
+    if args.true_ball:
+        from exactgrasp import trueball
+
+        for c in res.candidates:
+            if c.graspable and c.pieces:
+                c.gfpr_ball = trueball.candidate_true_ball(c)
     if args.format == "json":
         return report.analysis_json(res)
     return report.analysis_table(res)
