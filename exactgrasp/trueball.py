@@ -25,13 +25,17 @@ radius are then certified by (i)-(iii).
 
 Upper bound (rigorous). Let LB be the lower bound and R* the true largest radius. A centre of a
 ball of radius > LB satisfies LB/L_i < s_i < 1 - LB/L_i; cover that box of centres by cells Z
-(boxes in s with rational corners). On Z the radius function r(c) = min(box_k(c), d+(c), d-(c))
-has affine box_k and convex d± = dist(., K±). For any two of these functions phi, psi and any
+(boxes in s with exact corners, bisected best-first: the cell with the largest bound is split
+next, up to ``max_cells``). On Z the radius function r(c) = min(box_k(c), d+(c), d-(c)) has
+affine box_k and convex d± = dist(., K±). For any two of these functions phi, psi and any
 t ∈ [0, 1], t*phi + (1-t)*psi is convex and >= r, so its maximum over Z, attained at a corner,
 bounds r on Z. Corner values are exact (box functions, distances to a facet) or exact rational
-upper bounds (distances to lower-dimensional faces of K±). Hence
-R* <= max(LB, max over cells of the cell bounds). The floats only choose which cells to split
-and which (phi, psi, t) to use; any choice gives a valid bound.
+upper bounds (distances to lower-dimensional faces of K±), and t is computed exactly. Hence
+R* <= max(LB, max over cells of the cell bounds); when every cell bound is <= LB exactly, the
+lower bound is the true maximum (so for the paper's object the largest piece ball is proved to
+be the largest GFPR ball). The floats only choose which cells to split and which (phi, psi, t)
+to use; any choice gives a valid bound. A bound that differs from LB is rounded up to a
+multiple of 1e-12 for readability.
 """
 
 from __future__ import annotations
