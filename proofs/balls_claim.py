@@ -36,16 +36,15 @@ centre (5/2, 3, 3) the ball touches only P_1 and P_2.
 from __future__ import annotations
 
 import math
-import random
 import time
 from fractions import Fraction
 
 from exactgrasp.analysis import analyze_candidate
 from exactgrasp.balls import lp_ball, paper_ball
 from exactgrasp.friction import friction_coefficients
-from exactgrasp.numbers import Radical, sqrt
+from exactgrasp.linalg import rank
+from exactgrasp.numbers import sqrt
 from exactgrasp.polygon import make_polygon
-from exactgrasp.regions import affine_dimension
 from exactgrasp.trueball import (Obstacle, ball_in_piece, candidate_true_ball, certify_ball,
                                  obstacles, project)
 from proofs.common import Result, paper_candidate, random_instances
@@ -229,7 +228,6 @@ def v212_centres() -> dict:
     tight_corner = [con.name for con in piece.constraints
                     if con.slack(corners_s[0]) == con.nu * r]
     # affine dimension of the rectangle: differences of corners (Radicals) have rank 2
-    from exactgrasp.linalg import rank
     diffs = [[a - b for a, b in zip(c, corners_l[0])] for c in corners_l[1:]]
     dim = rank(diffs)
     _, counts = paper_ball(piece)

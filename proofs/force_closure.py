@@ -52,7 +52,7 @@ from exactgrasp.cone import cdd_lp_feasible
 from exactgrasp.friction import cone_columns, friction_coefficients
 from exactgrasp.linalg import cross, rank
 from exactgrasp.polygon import make_polygon
-from proofs.common import Result, alpha_lp, paper_candidate, random_instances, sample_points
+from proofs.common import Result, paper_candidate, random_instances, sample_points
 
 __all__ = ["wrenches", "force_closure", "paper_force_closure", "predicted", "STEP", "examples",
            "check_random", "run"]

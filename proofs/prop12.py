@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import random
 import time
-from fractions import Fraction
 
 from proofs.common import Result, alpha_lp, paper_candidate, random_instances, sample_points
 

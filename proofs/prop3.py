@@ -20,7 +20,6 @@ the paper's enumeration are singular, and P_2 is redundant in K+ = {all g_j >= 0
 from __future__ import annotations
 
 import time
-from fractions import Fraction
 
 from exactgrasp.cone import matrix_vertices
 from exactgrasp.linalg import rank
