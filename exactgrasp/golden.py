@@ -106,13 +106,7 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
             raise InputError(f"{p}: same file name stem as {stems[stem]}; the golden files "
                              f"would overwrite each other")
         stems[stem] = p
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out: {out} exists and is not a directory")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise InputError(f"--out: cannot create {out} ({e.strerror or e})") from None
+    out = _inputs.output_dir(out_dir)
     results = []
     for p in inputs:
         prob = _inputs.load_problem(p, max_vertices=max_vertices or MAX_VERTICES)

@@ -18,7 +18,7 @@ from exactgrasp import numbers as _numbers
 from exactgrasp.numbers import exact
 from exactgrasp.polygon import MAX_VERTICES, Polygon, make_polygon
 
-__all__ = ["Problem", "load_problem", "parse_problem", "MAX_FILE_BYTES"]
+__all__ = ["Problem", "load_problem", "parse_problem", "output_dir", "MAX_FILE_BYTES"]
 
 #: Largest input file accepted, in bytes.
 MAX_FILE_BYTES = 1_000_000
@@ -131,3 +131,15 @@ def load_problem(path: str, *, max_vertices: int = MAX_VERTICES) -> Problem:
     if not text.strip():
         raise InputError(f"{path}: the file is empty")
     return parse_problem(text, path, max_vertices=max_vertices)
+
+
+def output_dir(path) -> Path:
+    """The directory ``path`` for written files (``--out``), created if needed."""
+    out = Path(path)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out: {out} exists and is not a directory")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise InputError(f"--out: cannot create {out} ({e.strerror or e})") from None
+    return out

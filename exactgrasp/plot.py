@@ -34,6 +34,7 @@ from typing import Sequence
 from exactgrasp.analysis import Candidate
 from exactgrasp.cone import matrix_vertices
 from exactgrasp.errors import InputError
+from exactgrasp.inputs import output_dir
 from exactgrasp.hyperplanes import Hyperplane
 from exactgrasp.numbers import sqrt
 from exactgrasp.polygon import Polygon
@@ -715,13 +716,7 @@ def write_figures(polygon: Polygon, candidate: Candidate, out_dir: str | Path, s
     if fmt not in FORMATS:
         raise InputError(f"--format: {fmt!r} is not one of {', '.join(FORMATS)}")
     matplotlib, _, _ = _mpl()
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out: {out} exists and is not a directory")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise InputError(f"--out: cannot create {out} ({e.strerror or e})") from None
+    out = output_dir(out_dir)
     meta = {"Software": None} if fmt == "png" else {"Date": None, "Creator": None}
     written = []
     with matplotlib.rc_context(_RC):
