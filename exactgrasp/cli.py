@@ -1,24 +1,36 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
-                            [--true-ball]
+                            [--method lp|paper] [--true-ball] [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
+                            [limit options]
     exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
-    exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper]
+                         [limit options]
+    exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [limit options]
+    exactgrasp --version
 
-Limits (analyze and golden; each can be raised by its option): --max-vertices (64),
---max-fingers (4), --max-combinations (500), --max-digits (200 digits in one input number),
---max-exponent (200, as in 1e-200), --max-radicand-bits (200: square roots of larger integers
-need a factorisation that may not finish), --max-file-bytes (1000000).
+FILE ``-`` is standard input. The command line overrides the file (inputs.resolve: --edges sets
+the combination and so the number of fingers; --fingers N drops the file's edges unless they name
+N edges; with neither in the file nor on the command line, 3 fingers).
 
-Only this module prints or exits. A bad input ends with exit status 2 and one line on stderr.
+Limits (each can be raised by its option): --max-vertices (64), --max-fingers (4),
+--max-combinations (500), --max-digits (200 digits in one input number), --max-exponent (200,
+as in 1e-200), --max-radicand-bits (200: square roots of larger integers need a factorisation
+that may not finish), --max-file-bytes (1000000; at most that many bytes plus one are read from
+any source).
+
+Only this module prints or exits. Exit status: 0 done; 2 bad input, bad usage or output that
+cannot be written (one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
+the output went away (a closed pipe; no message, as for a tool stopped by SIGPIPE).
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import os
+import re
 import sys
 
 from exactgrasp.errors import GraspError, InputError
@@ -31,57 +43,143 @@ class _Parser(argparse.ArgumentParser):
         raise InputError(f"usage: {message} (see 'exactgrasp --help')")
 
 
-def _edges_arg(text: str) -> list[int]:
-    try:
-        return [int(x) for x in text.split(",") if x.strip()]
-    except ValueError:
-        raise InputError(f"--edges: {text!r} is not a comma-separated list of edge labels") from None
+_FILE_HELP = """\
+input file (JSON; FILE '-' reads standard input):
+  {"vertices": [[2, 7], [2, 2], [13, 2], [8, 7]], "mu": "1/2", "fingers": 3}
+  vertices  the polygon's corners in order (clockwise or counter-clockwise);
+            edge i runs from vertex i to vertex i+1
+  mu        one friction coefficient, or a list of one per edge
+  fingers   number of fingers, one per edge (optional)
+  edges     one combination of edge labels, e.g. [1, 2, 4] (optional)
+  name      a description (optional)
+  Numbers are JSON integers, JSON decimals (exact from their text: 0.1 is 1/10)
+  or strings ("1/2", "0.5", "3e-9").
+"""
+
+_RULE_HELP = """\
+fingers and edges (the command line overrides the file):
+  --edges chooses one combination and so the number of fingers (--fingers, if
+  also given, must agree); --fingers N alone analyses N fingers and drops the
+  file's 'edges' unless they name N edges; with neither option the file's
+  'fingers' and 'edges' decide (when both are given they must agree); with none
+  of them, 3 fingers (default 3) on every combination of edges. --mu overrides
+  the file's 'mu' on every edge.
+"""
+
+_EXIT_HELP = """\
+exit status: 0 done; 2 bad input, bad usage or output that cannot be written
+(one line on stderr); 130 interrupted; 141 the reader of the output went away.
+"""
+
+#: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
+_VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol")
+
+
+def _join_negative_values(argv: list[str]) -> list[str]:
+    """``--edges -1,2,3`` as ``--edges=-1,2,3``, so that the value is checked, not taken for an
+    unknown option."""
+    out, i = [], 0
+    while i < len(argv):
+        a = argv[i]
+        if a in _VALUE_OPTIONS and i + 1 < len(argv) and re.match(r"-[0-9.]", argv[i + 1]):
+            out.append(f"{a}={argv[i + 1]}")
+            i += 2
+        else:
+            out.append(a)
+            i += 1
+    return out
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="exactgrasp", description="Exact analytical grasp planning on polygons.")
+    from exactgrasp import __version__
+
+    p = _Parser(prog="exactgrasp", description="Exact analytical grasp planning on polygons: "
+                "the method of 'An Analytical Grasp Planning on Given Object with Multifingered "
+                "Hand' in exact arithmetic.", epilog=_EXIT_HELP,
+                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--version", action="version", version=f"exactgrasp {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
-    a = sub.add_parser("analyze", help="analyse an input file")
-    a.add_argument("file")
-    a.add_argument("--fingers", type=str, default=None, help="number of fingers (one per edge)")
-    a.add_argument("--edges", type=str, default=None, help="only this combination, e.g. 1,2,4")
-    a.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
-    a.add_argument("--format", choices=["table", "json"], default="table")
+
+    def command(name, help, description, epilog=_EXIT_HELP):
+        return sub.add_parser(name, help=help, description=description, epilog=epilog,
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+
+    a = command("analyze", "analyse an input file",
+                "Analyse every combination of fingers edges of the polygon (or the one "
+                "combination chosen): graspable candidates, span vectors, boundary "
+                "hyperplanes, the pieces of the GFPR with their inscribed balls and volumes, "
+                "the Stable GFPR and the best candidate, all exact.",
+                _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
+    _input_options(a)
+    a.add_argument("--format", choices=["table", "json"], default="table",
+                   help="a human table or the JSON schema exactgrasp.analysis/1 "
+                        "(default: table)")
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
-                   help="inscribed balls by the certified LP (default) or the paper's enumeration")
+                   help="inscribed balls by the certified LP or the paper's enumeration "
+                        "(default: lp)")
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
     _limit_options(a)
-    pp = sub.add_parser("paper", help="the paper's section 5, printed numbers beside exact ones")
-    pp.add_argument("--format", choices=["table", "json"], default="table")
-    cp = sub.add_parser("compare", help="the float facade against the exact pipeline: errors and "
-                                        "combinatorial disagreements")
-    cp.add_argument("file")
-    cp.add_argument("--fingers", type=str, default=None, help="number of fingers (one per edge)")
-    cp.add_argument("--edges", type=str, default=None, help="only this combination, e.g. 1,2,4")
-    cp.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
-    cp.add_argument("--tol", type=str, default=None, help="the float facade's tolerance (1e-9)")
-    cp.add_argument("--format", choices=["table", "json"], default="table")
-    pl = sub.add_parser("plot", help="draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)")
-    pl.add_argument("file")
-    pl.add_argument("--fingers", type=str, default=None, help="number of fingers (one per edge)")
-    pl.add_argument("--edges", type=str, default=None,
-                    help="the combination to draw, e.g. 1,2,4 (default: the best candidate)")
-    pl.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
+    pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
+                 "Every number printed in the paper's section 5 (its example: the trapezoid "
+                 "(2,7), (2,2), (13,2), (8,7), mu = 1/2, fingers on edges 1, 2, 4) beside the "
+                 "exact value, with a verdict: agrees to the printed 3 decimals, or differs.")
+    pp.add_argument("--format", choices=["table", "json"], default="table",
+                    help="(default: table)")
+    cp = command("compare", "the float facade against the exact pipeline: errors and "
+                            "combinatorial disagreements",
+                 "Run the float pipeline (numpy/scipy, one tolerance) beside the exact one on "
+                 "the same input and report the largest errors per kind of quantity and every "
+                 "decision the floats get wrong; a float pipeline that fails on a valid input "
+                 "is reported as a disagreement.",
+                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
+    _input_options(cp)
+    cp.add_argument("--tol", type=str, default=None,
+                    help="the float facade's tolerance (default: 1e-9)")
+    cp.add_argument("--format", choices=["table", "json"], default="table",
+                    help="(default: table)")
+    _limit_options(cp)
+    pl = command("plot", "draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)",
+                 "Draw one candidate (the chosen edges, or the best candidate): the object with "
+                 "its friction cones and finger ranges, and for 2 or 3 fingers the GFPR, its "
+                 "pieces and their largest balls. A candidate that is not graspable is an "
+                 "error.", _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
+    _input_options(pl, edges_help="the combination to draw, e.g. 1,2,4 (default: the best "
+                                  "candidate)")
     pl.add_argument("--out", required=True, help="directory for the figures (created if needed)")
-    pl.add_argument("--format", choices=["png", "svg"], default="png")
-    g = sub.add_parser("golden", help="write golden analysis files: one per input and finger "
-                                      "count, OUT/<input stem>-<n>f.json")
-    g.add_argument("inputs", nargs="+", metavar="INPUT")
+    pl.add_argument("--format", choices=["png", "svg"], default="png", help="(default: png)")
+    _limit_options(pl)
+    g = command("golden", "write golden analysis files: one per input and finger count, "
+                          "OUT/<input stem>-<n>f.json",
+                "Write one analysis file (exactgrasp.analysis/1, every combination of n edges) "
+                "per input and finger count n, OUT/<input stem>-<n>f.json; the input's own "
+                "'fingers' and 'edges' are ignored. Every input is read and checked before "
+                "anything is written.", _FILE_HELP + "\n" + _EXIT_HELP)
+    g.add_argument("inputs", nargs="+", metavar="INPUT", help="input files ('-': standard input)")
     g.add_argument("--out", required=True, help="directory for the files (created if needed)")
-    g.add_argument("--fingers", type=str, default="2,3,4",
-                   help="finger counts, comma-separated (default 2,3,4; counts above the "
-                        "number of edges are skipped); every combination of edges is analysed")
+    g.add_argument("--fingers", type=str, default=None,
+                   help="finger counts, comma-separated (default 2,3,4); a count above an "
+                        "input's number of edges is skipped for that input; a count given "
+                        "here that is above every input's is an error; every combination of "
+                        "edges is analysed")
     g.add_argument("--method", choices=["lp", "paper"], default="lp",
-                   help="inscribed balls by the certified LP (default) or the paper's enumeration")
+                   help="inscribed balls by the certified LP or the paper's enumeration "
+                        "(default: lp)")
     _limit_options(g)
     return p
+
+
+def _input_options(a, edges_help="only this combination, e.g. 1,2,4 (sets the number of "
+                                 "fingers)") -> None:
+    """FILE, --fingers, --edges, --mu: the options resolved by inputs.resolve."""
+    a.add_argument("file", metavar="FILE", help="input file (JSON, see below; '-': standard "
+                                                "input)")
+    a.add_argument("--fingers", type=str, default=None,
+                   help="number of fingers, one per edge (default: from the file, else 3)")
+    a.add_argument("--edges", type=str, default=None, help=edges_help)
+    a.add_argument("--mu", type=str, default=None,
+                   help="friction coefficient for every edge (overrides the file's 'mu')")
 
 
 def _limit_options(a) -> None:
@@ -141,20 +239,28 @@ def _limits(args):
             setattr(mod, name, v)
 
 
+def _work_limits(args) -> dict:
+    """--max-combinations and --max-fingers as keyword arguments of analyze and compare."""
+    from exactgrasp import analysis
+
+    return {"max_combinations": args.max_combinations or analysis.MAX_COMBINATIONS,
+            "max_fingers": args.max_fingers or analysis.MAX_FINGERS}
+
+
 def _golden(args) -> str:
     from exactgrasp import golden
 
-    try:
-        fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
-    except ValueError:
-        raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
-                         f"finger counts") from None
-    if not fingers:
-        raise InputError("--fingers: no finger count given")
+    fingers = None  # golden.DEFAULT_FINGERS, skipped where an input has fewer edges
+    if args.fingers is not None:
+        try:
+            fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
+        except ValueError:
+            raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
+                             f"finger counts") from None
+        if not fingers:
+            raise InputError("--fingers: no finger count given")
     done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
-                               max_vertices=args.max_vertices,
-                               max_combinations=args.max_combinations,
-                               max_fingers=args.max_fingers)
+                               max_vertices=args.max_vertices, **_work_limits(args))
     lines = []
     for r in done:
         if r.path is None:
@@ -164,56 +270,28 @@ def _golden(args) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _problem(args, max_vertices=None):
-    """The input file with the command line's --mu, --fingers and --edges applied.
-
-    --edges on the command line also sets the number of fingers, unless --fingers is given.
-    """
+def _problem(args):
+    """The input file with the command line's --mu, --fingers and --edges applied, as an
+    inputs.Request (inputs.resolve: the command line overrides the file)."""
     from exactgrasp import inputs, polygon
-    from exactgrasp.friction import friction_coefficients
-    from exactgrasp.numbers import exact
 
-    prob = inputs.load_problem(args.file, max_vertices=max_vertices or polygon.MAX_VERTICES)
-    mus = prob.mus
-    if args.mu is not None:
-        mus = friction_coefficients(args.mu, len(prob.polygon.edges), source="--mu")
-    fingers = prob.fingers
-    if args.fingers is not None:
-        f = exact(args.fingers, "--fingers")
-        if f.denominator != 1:
-            raise InputError(f"--fingers: {args.fingers} is not a whole number")
-        fingers = int(f)
-    edges = prob.edges
-    if args.edges is not None:
-        edges = tuple(_edges_arg(args.edges))
-        if args.fingers is None:
-            fingers = len(edges)
-    if fingers is None and edges:
-        fingers = len(edges)
-    if fingers is None:
-        raise InputError(f"{args.file}: no 'fingers' given (add it to the file or use --fingers)")
-    return prob, mus, fingers, edges
+    prob = inputs.load_problem(args.file, max_vertices=args.max_vertices or polygon.MAX_VERTICES)
+    return inputs.resolve(prob, inputs.source_name(args.file), fingers=args.fingers,
+                          edges=args.edges, mu=args.mu)
 
 
-def _run(args, prob, mus, fingers, edges, **kw):
-    """analysis.analyze, with errors about fingers and edges naming the file."""
-    from exactgrasp import analysis
+def _run(req, **kw):
+    """analysis.analyze on a Request, with errors about fingers and edges naming the file."""
+    from exactgrasp import analysis, inputs
 
-    try:
-        return analysis.analyze(prob.polygon, mus, fingers, edges, **kw)
-    except InputError as e:
-        if str(e).startswith(args.file):
-            raise
-        raise type(e)(f"{args.file}: {e}") from None
+    with inputs.naming(req.source):
+        return analysis.analyze(req.problem.polygon, req.mus, req.fingers, req.edges, **kw)
 
 
 def _analyze(args) -> str:
-    from exactgrasp import analysis, report
+    from exactgrasp import report
 
-    prob, mus, fingers, edges = _problem(args, args.max_vertices)
-    res = _run(args, prob, mus, fingers, edges, method=args.method,
-               max_combinations=args.max_combinations or analysis.MAX_COMBINATIONS,
-               max_fingers=args.max_fingers or analysis.MAX_FINGERS)
+    res = _run(_problem(args), method=args.method, **_work_limits(args))
     if args.true_ball:
         from exactgrasp import trueball
 
@@ -225,21 +303,37 @@ def _analyze(args) -> str:
     return report.analysis_table(res)
 
 
-def _plot(args) -> str:
-    from exactgrasp import plot
+def _plot_candidate(req, res):
+    """The candidate to draw and why; an error when it is not graspable (nothing to draw)."""
+    if req.edges is not None:
+        cand = res.candidates[0]
+        if not cand.graspable:
+            raise InputError(f"{req.source}: candidate {'-'.join(str(x) for x in cand.labels)} "
+                             f"is not graspable (no internal force holds the object); nothing "
+                             f"to draw")
+        if cand.stable is None:
+            return cand, "the chosen edges; no piece is full-dimensional"
+        return cand, "the chosen edges"
+    if res.best is not None:
+        return res.best, "the best candidate"
+    cand = next((c for c in res.candidates if c.graspable), None)
+    if cand is None:
+        raise InputError(f"{req.source}: no combination of {req.fingers} edges is graspable; "
+                         f"nothing to draw")
+    return cand, "the first graspable candidate; no candidate has a full-dimensional piece"
 
-    prob, mus, fingers, edges = _problem(args)
-    res = _run(args, prob, mus, fingers, edges)
-    cand = res.best
-    why = "the best candidate" if edges is None else "the chosen edges"
-    if cand is None:  # nothing with a Stable GFPR: draw what there is
-        cand = next((c for c in res.candidates if c.graspable), res.candidates[0])
-        why = "no candidate has a full-dimensional piece"
-    written = plot.write_figures(prob.polygon, cand, args.out, plot.file_stem(args.file, cand),
-                                 args.format)
+
+def _plot(args) -> str:
+    from exactgrasp import inputs, plot
+
+    req = _problem(args)
+    cand, why = _plot_candidate(req, _run(req, **_work_limits(args)))
+    source = "stdin" if args.file == inputs.STDIN else args.file
+    written = plot.write_figures(req.problem.polygon, cand, args.out,
+                                 plot.file_stem(source, cand), args.format)
     lines = [f"candidate {'-'.join(str(x) for x in cand.labels)} ({why})"]
     lines += [f"wrote {path}: {what}" for path, what in written]
-    if cand.graspable and len(cand.edges) > 3:
+    if len(cand.edges) > 3:
         lines.append(f"(regions are drawn for 2 and 3 fingers only; {len(cand.edges)} fingers "
                      f"give a {len(cand.edges)}-dimensional region)")
     return "\n".join(lines) + "\n"
@@ -256,11 +350,13 @@ def _compare(args) -> str:
             raise InputError(f"--tol: {args.tol!r} is not a number") from None
         if not tol >= 0 or tol == float("inf"):
             raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
-    edges = None if args.edges is None else _edges_arg(args.edges)
-    c = compare.compare_file(args.file, fingers=args.fingers, edges=edges, mu=args.mu, tol=tol)
+    c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
+                             tol=tol, max_vertices=args.max_vertices, **_work_limits(args))
     if args.format == "json":
         return compare.comparison_json(c)
-    return compare.comparison_table(c, args.file)
+    from exactgrasp import inputs
+
+    return compare.comparison_table(c, inputs.source_name(args.file))
 
 
 def _paper(args) -> str:
@@ -270,8 +366,9 @@ def _paper(args) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        args = _parser().parse_args(argv)
+        args = _parser().parse_args(_join_negative_values(argv))
         with _limits(args):
             if args.command == "golden":
                 text = _golden(args)
@@ -286,14 +383,45 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 _parser().print_help()
                 return 2
+        return _emit(text)
     except GraspError as e:
         print(f"exactgrasp: {_one_line(str(e))}", file=sys.stderr)
         return 2
     except RecursionError:
         print("exactgrasp: the input is nested too deeply", file=sys.stderr)
         return 2
-    sys.stdout.write(text)
+    except KeyboardInterrupt:
+        print("exactgrasp: interrupted", file=sys.stderr)
+        return 130
+
+
+def _emit(text: str) -> int:
+    """Write the output: 0 when written; 2 and one line when it cannot be (a full disk); 141
+    and no message when the reader went away (a closed pipe, as for a tool stopped by
+    SIGPIPE)."""
+    try:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        _drop_stdout()
+        return 141
+    except OSError as e:
+        _drop_stdout()
+        print(f"exactgrasp: cannot write the output ({e.strerror or e})", file=sys.stderr)
+        return 2
     return 0
+
+
+def _drop_stdout() -> None:
+    """Point standard output at /dev/null: the interpreter flushes it again at exit, and what
+    could not be written must not fail a second time with a traceback."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # not a real file (a test's StringIO)
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
 
 
 #: Longest error message printed (a message may quote a value from the input).

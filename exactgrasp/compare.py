@@ -22,6 +22,11 @@ piece (``"piece": "V^1_16"``). When the span vectors differ, hyperplane labels c
 that candidate's hyperplanes and pieces are not compared (the disagreement says why). Lower
 entries follow from upper ones only as stated: dimension is compared only when both pieces are
 non-empty, the number of vertices only when the dimensions agree.
+
+A float pipeline that fails on a valid input (its own checks refuse a polygon that rounding made
+degenerate, or numpy/scipy raise) is a disagreement too: ``"what": "float pipeline failed"``,
+``"candidate": null``, ``"exact": "analysed"`` and the float side's error message; the exact
+analysis is kept whole (``Comparison.float`` is then None, nothing is compared).
 """
 
 from __future__ import annotations
@@ -36,7 +41,7 @@ from scipy.optimize import linear_sum_assignment
 
 from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_COMBINATIONS, MAX_FINGERS
 from exactgrasp.cone import support
-from exactgrasp.errors import InputError
+from exactgrasp.errors import GraspError
 from exactgrasp.facade import FloatAnalysis, FloatCandidate, float_analyze
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.polygon import Polygon
@@ -72,12 +77,14 @@ class _Err:
 
 @dataclass
 class Comparison:
-    """Both analyses, the errors per kind and the list of disagreements."""
+    """Both analyses, the errors per kind and the list of disagreements (``float`` is None when
+    the float pipeline failed)."""
 
     exact: Analysis
-    float: FloatAnalysis
+    float: FloatAnalysis | None
     errors: dict[str, _Err] = field(default_factory=lambda: {k: _Err() for k in KINDS})
     disagreements: list[dict] = field(default_factory=list)
+    tol: float = DEFAULT_TOL
 
     @property
     def agree(self) -> bool:
@@ -173,6 +180,12 @@ def _compare_candidate(cmp: Comparison, ec: Candidate, fc: FloatCandidate) -> No
         cmp._dis(lab, "stable piece", esn, fsn)
 
 
+#: What the float pipeline may raise on a valid input: its own input checks (a polygon that
+#: rounding made degenerate), overflow in float(), numpy's LinAlgError (a ValueError) and
+#: scipy's QhullError (a RuntimeError).
+_FLOAT_FAILURES = (GraspError, ArithmeticError, ValueError, RuntimeError)
+
+
 def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, tol: float = DEFAULT_TOL,
             max_combinations: int = MAX_COMBINATIONS, max_fingers: int = MAX_FINGERS,
@@ -185,9 +198,15 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     if ex is None:
         ex = analyze(polygon, mus, fingers, edges, max_combinations=max_combinations,
                      max_fingers=max_fingers)
-    fl = float_analyze([[float(x), float(y)] for x, y in polygon.vertices],
-                       [float(m) for m in mus], fingers, edges, tol=tol)
-    cmp = Comparison(ex, fl)
+    try:
+        fl = float_analyze([[float(x), float(y)] for x, y in polygon.vertices],
+                           [float(m) for m in mus], fingers, edges, tol=tol)
+    except _FLOAT_FAILURES as e:
+        cmp = Comparison(ex, None, tol=tol)
+        why = str(e) if isinstance(e, GraspError) else f"{type(e).__name__}: {e}"
+        cmp._dis(None, "float pipeline failed", "analysed", why)
+        return cmp
+    cmp = Comparison(ex, fl, tol=tol)
     for ec, fc in zip(ex.candidates, fl.candidates):
         if _labels(ec) != _labels(fc):
             raise AssertionError("exact and float candidates are not in the same order")
@@ -203,32 +222,15 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
 def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = DEFAULT_TOL,
                  max_vertices: int | None = None, max_combinations: int = MAX_COMBINATIONS,
                  max_fingers: int = MAX_FINGERS) -> Comparison:
-    """:func:`compare` on an input file; ``fingers``, ``edges`` (labels) and ``mu`` override it."""
+    """:func:`compare` on an input file (``-``: standard input); ``fingers``, ``edges`` (text
+    "1,2,4" or labels) and ``mu`` override it as in ``analyze`` (:func:`inputs.resolve`)."""
     from exactgrasp import inputs, polygon as polygon_mod
-    from exactgrasp.friction import friction_coefficients
-    from exactgrasp.numbers import exact
 
     prob = inputs.load_problem(path, max_vertices=max_vertices or polygon_mod.MAX_VERTICES)
-    mus = prob.mus
-    if mu is not None:
-        mus = friction_coefficients(mu, len(prob.polygon.edges), source="--mu")
-    n = prob.fingers
-    if fingers is not None:
-        f = exact(fingers, "--fingers")
-        if f.denominator != 1:
-            raise InputError(f"--fingers: {fingers} is not a whole number")
-        n = int(f)
-    labels = prob.edges
-    if edges is not None:  # --edges on the command line decides the number of fingers
-        labels = tuple(edges)
-        if fingers is None:
-            n = len(labels)
-    if n is None and labels:
-        n = len(labels)
-    if n is None:
-        raise InputError(f"{path}: no 'fingers' given (add it to the file or use --fingers)")
-    return compare(prob.polygon, mus, n, labels, tol=tol, max_combinations=max_combinations,
-                   max_fingers=max_fingers)
+    req = inputs.resolve(prob, inputs.source_name(path), fingers=fingers, edges=edges, mu=mu)
+    with inputs.naming(req.source):
+        return compare(prob.polygon, req.mus, req.fingers, req.edges, tol=tol,
+                       max_combinations=max_combinations, max_fingers=max_fingers)
 
 
 # --------------------------------------------------------------------------- output
@@ -275,9 +277,9 @@ def comparison_table(c: Comparison, source: str = "") -> str:
 
     fl = c.float
     head = "exactgrasp compare" + (f": {source}" if source else "")
-    nc = len(fl.candidates)
-    out = [f"{head}, {fl.fingers} fingers, {nc} candidate{'s' if nc != 1 else ''}, "
-           f"float tol = {fl.tol:g}",
+    nc = len(c.exact.candidates)
+    out = [f"{head}, {c.exact.fingers} fingers, {nc} candidate{'s' if nc != 1 else ''}, "
+           f"float tol = {c.tol:g}",
            "", "Float facade minus exact (exact values converted to float)"]
     out.append(format_table(
         ["quantity", "compared", "max abs", "max rel", "largest abs at"],
@@ -293,12 +295,12 @@ def comparison_table(c: Comparison, source: str = "") -> str:
             ["candidate", "what", "piece", "exact", "float"],
             [[_show(d["candidate"]) if d["candidate"] else "-", d["what"], d.get("piece", ""),
               _show(d["exact"]), _show(d["float"])] for d in c.disagreements]))
-    eb, fb = c.exact.best, fl.best
+    eb, fb = c.exact.best, None if fl is None else fl.best
     out.append("")
     out.append("Best: exact " + ("none" if eb is None else
                                  f"{_show(list(eb.labels))} {eb.stable.piece.name} radius "
                                  f"{eb.stable.radius} ~ {float(eb.stable.radius)!r}"))
-    out.append("      float " + ("none" if fb is None else
+    out.append("      float " + ("failed" if fl is None else "none" if fb is None else
                                  f"{_show(list(fb.labels))} {fb.stable.name} radius "
                                  f"{fb.stable.radius!r}"))
     return "\n".join(out) + "\n"

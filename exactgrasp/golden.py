@@ -56,8 +56,11 @@ CORPUS: tuple[tuple[str, tuple[int, ...]], ...] = (
 # ------------------------------------------------------------------------------ writing
 
 def golden_name(input_path: str | Path, fingers: int) -> str:
-    """The golden file name of ``input_path`` at ``fingers`` fingers: ``<stem>-<n>f.json``."""
-    return f"{Path(input_path).stem}-{fingers}f.json"
+    """The golden file name of ``input_path`` at ``fingers`` fingers: ``<stem>-<n>f.json``
+    (``stdin-<n>f.json`` for ``-``, standard input)."""
+    from exactgrasp.inputs import source_stem
+
+    return f"{source_stem(input_path)}-{fingers}f.json"
 
 
 def golden_text(problem, fingers: int, *, method: str = "lp", max_combinations: int | None = None,
@@ -87,44 +90,67 @@ class GoldenResult:
 
 
 def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
-                 fingers: Sequence[int] = DEFAULT_FINGERS, *, method: str = "lp",
+                 fingers: Sequence[int] | None = None, *, method: str = "lp",
                  max_vertices: int | None = None, max_combinations: int | None = None,
                  max_fingers: int | None = None) -> list[GoldenResult]:
-    """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count.
+    """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count (default
+    DEFAULT_FINGERS).
 
-    A finger count above the number of edges is skipped (reported in the result, no file).
-    Any other problem (bad input, a work limit exceeded) raises, naming the input.
+    A finger count above the number of edges of an input is skipped for that input (reported in
+    the result, no file); a count given in ``fingers`` that is above the number of edges of
+    every input is an InputError (the default 2, 3, 4 is only skipped on triangles). Any
+    other problem (bad input, a work limit exceeded) raises, naming the input. Every input is
+    read and checked, and every file computed, before the first file is written: an error
+    leaves no partial output.
     """
+    from exactgrasp import analysis
     from exactgrasp import inputs as _inputs
     from exactgrasp.polygon import MAX_VERTICES
 
     inputs = [str(p) for p in inputs]
     stems: dict[str, str] = {}
     for p in inputs:
-        stem = Path(p).stem
+        stem = _inputs.source_stem(p)
         if stem in stems and stems[stem] != p:
-            raise InputError(f"{p}: same file name stem as {stems[stem]}; the golden files "
-                             f"would overwrite each other")
+            raise InputError(f"{_inputs.source_name(p)}: same file name stem as "
+                             f"{_inputs.source_name(stems[stem])}; the golden files would "
+                             f"overwrite each other")
         stems[stem] = p
-    out = _inputs.output_dir(out_dir)
+    problems = [(p, _inputs.load_problem(p, max_vertices=max_vertices or MAX_VERTICES))
+                for p in inputs]
+    most = max(len(prob.polygon.edges) for _, prob in problems)
+    given, fingers = fingers is not None, DEFAULT_FINGERS if fingers is None else fingers
+    for n in fingers:
+        if given and n > most:
+            raise InputError(f"--fingers: {n} is more than the edges of every input "
+                             f"(at most {most})")
+    limits = {"max_combinations": max_combinations or analysis.MAX_COMBINATIONS,
+              "max_fingers": max_fingers or analysis.MAX_FINGERS}
+    plan = [(p, prob, n) for p, prob in problems for n in fingers
+            if n <= len(prob.polygon.edges)]
+    for p, prob, n in plan:  # fail fast: finger counts and work limits, before any analysis
+        with _inputs.naming(_inputs.source_name(p)):
+            analysis.analyze(prob.polygon, prob.mus, n, None, pieces=False, **limits)
+    out = _inputs.output_dir(out_dir)  # before the long part: a bad --out fails at once
+    texts = {}
+    for p, prob, n in plan:
+        t0 = time.perf_counter()
+        with _inputs.naming(_inputs.source_name(p)):
+            texts[p, n] = golden_text(prob, n, method=method, **limits), time.perf_counter() - t0
     results = []
-    for p in inputs:
-        prob = _inputs.load_problem(p, max_vertices=max_vertices or MAX_VERTICES)
-        n_edges = len(prob.polygon.edges)
+    for p, prob in problems:
         for n in fingers:
-            if n > n_edges:
+            if (p, n) not in texts:
                 results.append(GoldenResult(p, n, None, 0.0,
-                                            f"{n} fingers > {n_edges} edges"))
+                                            f"{n} fingers > {len(prob.polygon.edges)} edges"))
                 continue
-            t0 = time.perf_counter()
-            text = golden_text(prob, n, method=method, max_combinations=max_combinations,
-                               max_fingers=max_fingers)
+            text, seconds = texts[p, n]
             target = out / golden_name(p, n)
             try:
                 target.write_text(text, encoding="utf-8", newline="\n")
             except OSError as e:
                 raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
-            results.append(GoldenResult(p, n, target, time.perf_counter() - t0))
+            results.append(GoldenResult(p, n, target, seconds))
     return results
 
 

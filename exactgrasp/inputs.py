@@ -1,13 +1,20 @@
-"""Reading input files (DESIGN.md: ``{"vertices": [[x, y], ...], "mu": M, "fingers": n}``).
+"""Reading input files (docs/design.md: ``{"vertices": [[x, y], ...], "mu": M, "fingers": n}``)
+and applying the command line to them (:func:`resolve`).
 
 JSON numbers are read exactly from their decimal text (0.1 is 1/10); NaN, Infinity, duplicate
 keys, unknown or missing fields, non-UTF-8 bytes and oversized files are refused with an
-InputError naming the file and the field.
+InputError naming the file and the field. A file is any readable path (a regular file, a device,
+a pipe) or ``-`` for standard input; at most MAX_FILE_BYTES + 1 bytes are ever read from it. A
+UTF-8 byte-order mark at the start is skipped.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
+import stat
+import sys
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -18,10 +25,17 @@ from exactgrasp import numbers as _numbers
 from exactgrasp.numbers import exact
 from exactgrasp.polygon import MAX_VERTICES, Polygon, make_polygon
 
-__all__ = ["Problem", "load_problem", "parse_problem", "output_dir", "MAX_FILE_BYTES"]
+__all__ = ["Problem", "Request", "load_problem", "parse_problem", "read_source", "resolve",
+           "naming", "parse_edges", "source_name", "source_stem", "output_dir", "MAX_FILE_BYTES",
+           "DEFAULT_FINGERS", "STDIN"]
 
 #: Largest input file accepted, in bytes.
 MAX_FILE_BYTES = 1_000_000
+#: Number of fingers when neither the file nor the command line gives fingers or edges (the
+#: paper's example holds its object with 3; every polygon has at least 3 edges).
+DEFAULT_FINGERS = 3
+#: The file name that means standard input.
+STDIN = "-"
 
 _FIELDS = {"vertices", "mu", "fingers", "edges", "name"}
 
@@ -92,6 +106,9 @@ def parse_problem(text: str, source: str = "input", *, max_vertices: int = MAX_V
     if edges is not None:
         if not isinstance(edges, list):
             raise InputError(f"{source}: 'edges' must be a list of edge labels")
+        if not edges:
+            raise InputError(f"{source}: edges: the list names no edge (leave 'edges' out to "
+                             f"analyse every combination)")
         edges = tuple(_whole(e, f"{source}: edges") for e in edges)
     name = data.get("name")
     if name is not None and not isinstance(name, str):
@@ -108,29 +125,141 @@ def _whole(v, what: str) -> int:
     return int(q)
 
 
-def load_problem(path: str, *, max_vertices: int = MAX_VERTICES) -> Problem:
-    """Read and validate an input file."""
-    p = Path(path)
+def source_name(path) -> str:
+    """How an input is named in messages: its path, or ``<stdin>`` for ``-``."""
+    return "<stdin>" if str(path) == STDIN else str(path)
+
+
+def source_stem(path) -> str:
+    """The stem of an input for names of written files: ``stdin`` for ``-``."""
+    return "stdin" if str(path) == STDIN else Path(path).stem
+
+
+def read_source(path, limit: int | None = None) -> bytes:
+    """The bytes of ``path`` (``-``: standard input), refused beyond ``limit`` (MAX_FILE_BYTES).
+
+    At most ``limit + 1`` bytes are read from any source, so a device such as /dev/zero or an
+    endless pipe costs no more than a file at the limit.
+    """
+    limit = MAX_FILE_BYTES if limit is None else limit
+    name = source_name(path)
+    raise_it = "(raise the limit with --max-file-bytes)"
     try:
-        size = p.stat().st_size
-        if size > MAX_FILE_BYTES:
-            raise InputError(f"{path}: the file has {size} bytes, more than {MAX_FILE_BYTES}")
-        raw = p.read_bytes()
+        if str(path) == STDIN:
+            if sys.stdin is None:
+                raise InputError(f"{name}: standard input is closed")
+            raw = sys.stdin.buffer.read(limit + 1)
+        else:
+            with open(path, "rb") as f:
+                st = os.fstat(f.fileno())
+                if stat.S_ISREG(st.st_mode) and st.st_size > limit:
+                    raise InputError(f"{name}: the file has {st.st_size} bytes, more than "
+                                     f"{limit} {raise_it}")
+                raw = f.read(limit + 1)
     except FileNotFoundError:
-        raise InputError(f"{path}: no such file") from None
+        raise InputError(f"{name}: no such file") from None
     except IsADirectoryError:
-        raise InputError(f"{path}: is a directory, not an input file") from None
+        raise InputError(f"{name}: is a directory, not an input file") from None
     except PermissionError:
-        raise InputError(f"{path}: permission denied") from None
+        raise InputError(f"{name}: permission denied") from None
     except OSError as e:
-        raise InputError(f"{path}: cannot read ({e.strerror or e})") from None
+        raise InputError(f"{name}: cannot read ({e.strerror or e})") from None
+    if len(raw) > limit:
+        raise InputError(f"{name}: more than {limit} bytes {raise_it}")
+    return raw
+
+
+def load_problem(path: str, *, max_vertices: int = MAX_VERTICES) -> Problem:
+    """Read and validate an input file (``-``: standard input)."""
+    name = source_name(path)
+    raw = read_source(path)
     try:
-        text = raw.decode("utf-8")
+        text = raw.decode("utf-8-sig")  # skips one byte-order mark at the start
     except UnicodeDecodeError as e:
-        raise InputError(f"{path}: not UTF-8 text (byte {e.start})") from None
+        raise InputError(f"{name}: not UTF-8 text (byte {e.start})") from None
     if not text.strip():
-        raise InputError(f"{path}: the file is empty")
-    return parse_problem(text, path, max_vertices=max_vertices)
+        raise InputError(f"{name}: the file is empty")
+    return parse_problem(text, name, max_vertices=max_vertices)
+
+
+# ------------------------------------------------------------------ the command line over the file
+
+@dataclass(frozen=True)
+class Request:
+    """What to analyse: a problem with the command line applied (see :func:`resolve`)."""
+
+    problem: Problem
+    source: str
+    mus: tuple[Fraction, ...]
+    fingers: int
+    edges: tuple[int, ...] | None
+
+
+def parse_edges(text: str) -> tuple[int, ...]:
+    """The labels of ``--edges 1,2,4`` (range and repetition are checked by the analysis)."""
+    parts = [p.strip() for p in text.split(",")]
+    if not any(parts):
+        raise InputError(f"--edges: {text!r} names no edge (e.g. --edges 1,2,4)")
+    try:
+        return tuple(int(p) for p in parts)
+    except ValueError:
+        raise InputError(f"--edges: {text!r} is not a comma-separated list of edge labels "
+                         f"(e.g. --edges 1,2,4)") from None
+
+
+def resolve(problem: Problem, source: str, *, fingers=None, edges=None, mu=None) -> Request:
+    """Apply the command line's ``--fingers``, ``--edges`` and ``--mu`` to ``problem``.
+
+    The command line overrides the file:
+
+    * ``--mu`` replaces the file's ``mu``;
+    * ``--edges`` chooses the one combination and so the number of fingers (``--fingers``, if
+      also given, must agree);
+    * ``--fingers N`` alone analyses N fingers; the file's ``edges`` are kept when they name N
+      edges and dropped otherwise (every combination of N edges);
+    * with neither, the file decides: ``fingers`` and ``edges`` (which must then agree), or
+      ``edges`` alone (their number is the number of fingers), or ``fingers`` alone (every
+      combination); with none of them, DEFAULT_FINGERS (3) fingers on every combination.
+
+    ``edges`` is text (``"1,2,4"``) or a sequence of labels; ``fingers`` and ``mu`` are exact
+    numbers or their text. Labels and finger counts are range-checked by the analysis; run it
+    inside :func:`naming` so that its errors name the file.
+    """
+    with naming(source):
+        return _resolve(problem, source, fingers, edges, mu)
+
+
+def _resolve(problem: Problem, source: str, fingers, edges, mu) -> Request:
+    mus = problem.mus
+    if mu is not None:
+        mus = friction_coefficients(mu, len(problem.polygon.edges), source="--mu")
+    n = None if fingers is None else _whole(fingers, "--fingers")
+    if edges is not None:
+        labels = parse_edges(edges) if isinstance(edges, str) else tuple(edges)
+        if n is not None and n != len(labels):
+            shown = ",".join(str(e) for e in labels)
+            raise InputError(f"--edges {shown} names {len(labels)} edges but --fingers is {n}")
+        return Request(problem, source, mus, len(labels), labels)
+    if n is not None:
+        keep = problem.edges is not None and len(problem.edges) == n
+        return Request(problem, source, mus, n, problem.edges if keep else None)
+    n, labels = problem.fingers, problem.edges
+    if labels is not None and n is not None and n != len(labels):
+        raise InputError(f"'edges' names {len(labels)} edges but 'fingers' is {n}")
+    if n is None:
+        n = len(labels) if labels is not None else DEFAULT_FINGERS
+    return Request(problem, source, mus, n, labels)
+
+
+@contextlib.contextmanager
+def naming(source: str):
+    """Let every InputError raised inside name ``source`` (prefixed unless it already does)."""
+    try:
+        yield
+    except InputError as e:
+        if str(e).startswith(f"{source}: "):
+            raise
+        raise type(e)(f"{source}: {e}") from None
 
 
 def output_dir(path) -> Path:

@@ -207,7 +207,7 @@ FILE_CASES = [
     ("fingers-too-few", '{%s, "mu": 1, "fingers": 1}' % TRI, [], ["fingers", "too few"]),
     ("fingers-too-many", '{%s, "mu": 1, "fingers": 4}' % TRI, [], ["fingers", "more than the 3 edges"]),
     ("fingers-not-integer", '{%s, "mu": 1, "fingers": 2.5}' % TRI, [], ["bad.json", "fingers", "whole number"]),
-    ("no-fingers", '{%s, "mu": 1}' % TRI, [], ["bad.json", "'fingers'"]),
+    ("fingers-edges-disagree", '{%s, "mu": 1, "fingers": 2, "edges": [1, 2, 3]}' % TRI, [], ["bad.json", "'edges' names 3 edges but 'fingers' is 2"]),
     ("edges-bad-label", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--edges", "1,7"], ["edges", "7 is not an edge label (1..3)"]),
     ("edges-duplicate", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--edges", "2,2"], ["edges", "names an edge twice"]),
     ("edges-not-numbers", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--edges", "1,x"], ["--edges", "'1,x'"]),
@@ -271,15 +271,15 @@ def test_no_command_is_usage_error():
 
 
 def test_edges_option_sets_the_number_of_fingers():
-    # paper.json says 3 fingers; --edges 1,3 on the command line means 2 fingers (as in plot),
-    # unless --fingers says otherwise
+    # paper.json says 3 fingers; --edges 1,3 on the command line means 2 fingers (as in plot);
+    # --fingers on the command line as well must agree
     d = analyze_json("--edges", "1,3")
     assert d["input"]["fingers"] == 2
     assert [c["edges"] for c in d["candidates"]] == [[1, 3]]
     assert d["best"]["edges"] == [1, 3]
     r = run("analyze", PAPER, "--edges", "1,3", "--fingers", "3")
     assert r.returncode == 2 and r.stderr.count("\n") == 1
-    assert "paper.json: edges: 2 edges given for 3 fingers" in r.stderr
+    assert "paper.json: --edges 1,3 names 2 edges but --fingers is 3" in r.stderr
 
 
 def test_finger_errors_name_the_file():
