@@ -1,7 +1,7 @@
 """Coulomb friction cones at point contacts (eq. 1).
 
 The friction cone of edge i is spanned by e_i1 ∝ n_i - mu_i t_i and e_i2 ∝ n_i + mu_i t_i
-(DESIGN.md; this reproduces the paper's e values of section 5). Internally we use the
+(docs/design.md; this reproduces the paper's e values of section 5). Internally we use the
 unnormalised rational vectors  ê_i1 = L_i (n_i - mu_i t_i) = inward_i - mu_i d_i  and
 ê_i2 = inward_i + mu_i d_i: scaling a cone edge by a positive factor does not change the set of
 forces. Their length is |ê_ic| = L_i sqrt(1 + mu_i^2), so the paper's unit e_ic = ê_ic / |ê_ic|.

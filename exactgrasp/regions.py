@@ -1,6 +1,6 @@
 """The convex pieces V^1_qr, V^2_qr of the GFPR and GFPR membership (eqs. 22-31).
 
-For boundary hyperplanes P_q, P_r with q < r (DESIGN.md):
+For boundary hyperplanes P_q, P_r with q < r (docs/design.md):
 
     V^1_qr = P_q^+ ∩ P_r^- ∩ box,     V^2_qr = P_q^- ∩ P_r^+ ∩ box,     box = {0 <= l <= L},
 

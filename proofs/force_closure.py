@@ -1,4 +1,4 @@
-"""Force closure versus the GFPR (section 2.1; DESIGN.md "Where the paper needs care").
+"""Force closure versus the GFPR (section 2.1; docs/design.md, "Where the paper needs care").
 
 Force closure (Murray, Li & Sastry 1994, ch. 5; Mishra, Schwartz & Sharir 1987): with the
 friction cones spanned by the edges e_ic (exact polyhedral cones in the plane), a grasp is

@@ -278,8 +278,9 @@ def test_readme_and_docs_stand_alone():
         assert "../shared" not in text and "shared/" not in text, f
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     assert "docs/design.md" in readme
-    assert "An Analytical Grasp Planning on Given Object with Multifingered Hand" in readme
+    assert "An Analytical Grasp Planning on Given Object with Multifingered Hand" in " ".join(
+        readme.split())
     # every relative link of the README resolves inside the repository
-    for target in re.findall(r"\]\(([^)#]+)\)", readme):
+    for target in re.findall(r"\]\(([^)#]+)(?:#[^)]*)?\)", readme):
         if not target.startswith("http"):
             assert (ROOT / target).exists(), target

@@ -1,7 +1,7 @@
 """Tests of exactgrasp.friction: exact friction coefficients and the cone edges e_ic (eq. 1).
 
 Oracles: section 5's printed e_ij (3 decimals, compared exactly: |e - printed| <= 0.0005),
-hand-derived exact unit vectors, and the DESIGN.md formula e_i1/2 = (n_i -/+ mu t_i)/sqrt(1+mu^2)
+hand-derived exact unit vectors, and the docs/design.md formula e_i1/2 = (n_i -/+ mu t_i)/sqrt(1+mu^2)
 evaluated from the polygon's own unit vectors (a different path from the rational ê).
 """
 
