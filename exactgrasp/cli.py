@@ -32,6 +32,7 @@ import contextlib
 import os
 import re
 import sys
+import textwrap
 
 from exactgrasp.errors import GraspError, InputError
 
@@ -62,7 +63,7 @@ fingers and edges (the command line overrides the file):
   also given, must agree); --fingers N alone analyses N fingers and drops the
   file's 'edges' unless they name N edges; with neither option the file's
   'fingers' and 'edges' decide (when both are given they must agree); with none
-  of them, 3 fingers (default 3) on every combination of edges. --mu overrides
+  of them, the default: 3 fingers on every combination of edges. --mu overrides
   the file's 'mu' on every edge.
 """
 
@@ -93,20 +94,21 @@ def _join_negative_values(argv: list[str]) -> list[str]:
 def _parser() -> argparse.ArgumentParser:
     from exactgrasp import __version__
 
-    p = _Parser(prog="exactgrasp", description="Exact analytical grasp planning on polygons: "
-                "the method of 'An Analytical Grasp Planning on Given Object with Multifingered "
-                "Hand' in exact arithmetic.", epilog=_EXIT_HELP,
-                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = _Parser(prog="exactgrasp", description=_wrap(
+                "Exact analytical grasp planning on polygons: the method of 'An Analytical "
+                "Grasp Planning on Given Object with Multifingered Hand' in exact arithmetic."),
+                epilog=_EXIT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"exactgrasp {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     def command(name, help, description, epilog=_EXIT_HELP):
-        return sub.add_parser(name, help=help, description=description, epilog=epilog,
+        # raw: the epilogs' line breaks are kept; so the description is wrapped here
+        return sub.add_parser(name, help=help, description=_wrap(description), epilog=epilog,
                               formatter_class=argparse.RawDescriptionHelpFormatter)
 
     a = command("analyze", "analyse an input file",
-                "Analyse every combination of fingers edges of the polygon (or the one "
-                "combination chosen): graspable candidates, span vectors, boundary "
+                "Analyse every combination of N edges of the polygon, N the number of fingers "
+                "(or the one combination chosen): graspable candidates, span vectors, boundary "
                 "hyperplanes, the pieces of the GFPR with their inscribed balls and volumes, "
                 "the Stable GFPR and the best candidate, all exact.",
                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
@@ -170,15 +172,19 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def _wrap(text: str) -> str:
+    return textwrap.fill(text, 79)
+
+
 def _input_options(a, edges_help="only this combination, e.g. 1,2,4 (sets the number of "
                                  "fingers)") -> None:
     """FILE, --fingers, --edges, --mu: the options resolved by inputs.resolve."""
     a.add_argument("file", metavar="FILE", help="input file (JSON, see below; '-': standard "
                                                 "input)")
-    a.add_argument("--fingers", type=str, default=None,
+    a.add_argument("--fingers", type=str, default=None, metavar="N",
                    help="number of fingers, one per edge (default: from the file, else 3)")
-    a.add_argument("--edges", type=str, default=None, help=edges_help)
-    a.add_argument("--mu", type=str, default=None,
+    a.add_argument("--edges", type=str, default=None, metavar="LABELS", help=edges_help)
+    a.add_argument("--mu", type=str, default=None, metavar="M",
                    help="friction coefficient for every edge (overrides the file's 'mu')")
 
 
@@ -203,7 +209,8 @@ def _limit_options(a) -> None:
                         f"factorisation (default {numbers.MAX_RADICAND_BITS}; beyond, only "
                         f"when a partial factorisation suffices)")
     a.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
-                   help=f"largest input file (default {inputs.MAX_FILE_BYTES})")
+                   help=f"largest input file, in bytes (default {inputs.MAX_FILE_BYTES}); no "
+                        f"more than that plus one byte is read from any file, device or pipe")
 
 
 @contextlib.contextmanager

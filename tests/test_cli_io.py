@@ -9,6 +9,7 @@ Every case runs the real command in a subprocess.
 from __future__ import annotations
 
 import json
+import os
 import resource
 import signal
 import subprocess
@@ -119,13 +120,23 @@ def test_utf8_byte_order_mark_is_accepted(tmp_path):
 
 # ------------------------------------------------------------------ signals and output errors
 
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a running process (/proc/PID/stat fields 14 and 15)."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def test_ctrl_c_is_one_line_and_exit_130():
-    # a 4-finger analysis of the hexagon takes minutes: interrupt it once it is under way
-    p = subprocess.Popen(CMD + ["analyze", "examples/hexagon.json", "--fingers", "4"],
+    # a 4-finger analysis of the hexagon by the paper's enumeration takes minutes: interrupt it
+    # once it is under way (past its imports, which take well under a second of CPU)
+    p = subprocess.Popen(CMD + ["analyze", "examples/hexagon.json", "--fingers", "4",
+                                "--method", "paper"],
                          cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          preexec_fn=_limited)
     try:
-        time.sleep(3)
+        deadline = time.monotonic() + 60
+        while _cpu_seconds(p.pid) < 1.5 and time.monotonic() < deadline:
+            time.sleep(0.1)
         assert p.poll() is None, "finished before it was interrupted"
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=60)

@@ -254,7 +254,7 @@ def test_help_describes_the_input_and_the_defaults(capsys):
     text = _help(capsys, "analyze")
     for needle in ['{"vertices": [[2, 7], [2, 2], [13, 2], [8, 7]], "mu": "1/2", "fingers": 3}',
                    "'-' reads standard input", "(default: table)", "overrides the file",
-                   "default 3", "the command line overrides the file"]:
+                   "the default: 3 fingers", "the command line overrides the file"]:
         assert needle in text, needle
     assert "--max-vertices" in _help(capsys, "compare") and "--max-vertices" in _help(capsys, "plot")
     assert "overrides the file" in _help(capsys, "plot")
