@@ -8,22 +8,32 @@ ball of radius r centred at s lies in the piece iff  c_j . s + c0_j - nu_j r >= 
 (a) :func:`paper_ball` -- the paper's method as written: for every (n+1)-subset of the J
     hyperplanes solve the equal-distance system (48)-(50), t'_j = r; keep the solutions with
     r >= 0 that satisfy (51), r <= t'_j for all j; the radius is their maximum (52).
-(b) :func:`lp_ball` -- the LP  max r  s.t.  c_j . s + c0_j - nu_j r >= 0. cddlib's float LP only
-    proposes an optimal basis; the basic solution is then certified exactly: primal feasibility
-    (all J constraints) and dual feasibility (G_B^T y = -e_r with y >= 0). If certification
-    fails, (a) decides.
+(b) :func:`lp_ball` -- the LP  max r  s.t.  c_j . s + c0_j - nu_j r >= 0, solved as a sequence of
+    certified LP stages (below): cddlib's float LP only *proposes* an optimal basis, and an exact
+    certificate in the square-root field accepts it (primal feasibility of the basic solution,
+    dual feasibility of its multipliers). Where a certificate fails, the exact enumeration of
+    (a) decides (``Ball.method == "lp-fallback"``).
 
-Both are exact: each basic solution is computed in the square-root field (Radical) and every
-comparison is an exact sign. Lower-dimensional pieces have radius 0 and no ball.
+Canonical centre. The Chebyshev centre is often not unique (a slab inside a box), so we take the
+**lexicographic max-min centre of the piece as a point set**, defined on its irredundant
+H-representation (``Piece.facets``; redundant defining constraints, a P_q^+ whose plane does
+not touch the piece, take no part): maximise the radius r_1; among all centres of radius r_1,
+fix the facets that are at distance r_1 from every one of them, and maximise the smallest
+distance r_2 to the remaining facets; repeat until one point remains. Identical pieces get
+identical centres, whatever their defining constraints and their order.
 
-Canonical centre (the Chebyshev centre is often not unique, e.g. a slab inside a box). We take
-the lexicographic max-min centre: maximise the radius r_1; among all centres of radius r_1, fix
-the constraints that are at distance r_1 from every one of them, and maximise the smallest
-distance r_2 to the remaining constraints; repeat until one point remains. Each stage is solved
-exactly by enumerating basic solutions (stage 1 is method (a)); the optimal set of a stage is the
-convex hull of its optimal basic solutions, so "at distance r_k from every optimal centre" is
-"tight at every optimal basic solution". The result depends only on the piece, not on the order
-of its constraints.
+Stage k of (b). With the centres confined to an affine subspace s = p + M u (M rational: the
+fixed facets eliminated), stage k is the LP  max rho  s.t.  a_j . u + b_j - nu_j rho >= 0  over
+the free facets j (a_j = c_j M rational, b_j = c_j . p + c0_j in the square-root field). A basis
+B of n_k + 1 rows is certified by: its basic solution (u*, rho*) is primal feasible, and the
+multipliers y = w / (nu_B . w) are >= 0, where w is the rational left null vector of the
+rational part a_B (so y solves G_B^T y = -e_rho, G_B = [a_B | -nu_B]). The facets tight at
+*every* optimal centre of the stage are decided exactly, without enumerating bases: those with
+y_j > 0 are (complementary slackness); of the others active at u*, exactly the implicit
+equalities of the rational cone {d : a_j . d >= 0, j active} are (the optimal set near u* is
+u* plus that cone; cddlib's exact ``implicit_linearity_rows`` decides them). Those facets are
+fixed, the subspace shrinks to their null space through u*, and the next stage starts; when it
+is a point, that point is the centre.
 """
 
 from __future__ import annotations
@@ -32,24 +42,33 @@ import itertools
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import lru_cache
 from typing import Sequence
 
-from exactgrasp.cone import lp_basis_float
-from exactgrasp.linalg import nullspace, rank, rref, solve
+from exactgrasp.cone import implicit_equalities, lp_basis_float
+from exactgrasp.linalg import nullspace, q_inverse, q_left_null_vector, rank
 from exactgrasp.numbers import Radical, sqrt
 from exactgrasp.regions import Piece
 
-__all__ = ["Ball", "EnumerationCounts", "paper_ball", "lp_ball", "inscribed_ball"]
+__all__ = ["Ball", "EnumerationCounts", "paper_ball", "lp_ball", "inscribed_ball",
+           "enumeration_centre"]
 
 
 @dataclass(frozen=True)
 class Ball:
-    """An inscribed ball of a piece: radius and centre (s- and arc-length coordinates)."""
+    """An inscribed ball of a piece: radius and centre (s- and arc-length coordinates).
+
+    ``method`` says how it was found ("enumeration", "lp" or "lp-fallback"); ``solves`` counts
+    the exact basic solves it took and ``stages`` the LP stages of the canonical centre (work
+    figures for the benchmark, not part of the value: they do not take part in ``==``).
+    """
 
     radius: Radical
     center_s: tuple[Radical, ...]
     center_l: tuple[Radical, ...]
-    method: str = ""  # "enumeration" or "lp"
+    method: str = ""
+    solves: int = field(default=0, compare=False)
+    stages: int = field(default=0, compare=False)
 
 
 @dataclass
@@ -61,19 +80,149 @@ class EnumerationCounts:
     inscribed: int = 0
 
 
-@dataclass
+@lru_cache(maxsize=1 << 14)
+def _sqrt(q: Fraction) -> Radical:
+    # the same nu2 recurs in every piece of a candidate (one per hyperplane and box face)
+    return sqrt(q)
+
+
+def _nus(piece: Piece) -> list[Radical]:
+    return [_sqrt(c.nu2) for c in piece.constraints]
+
+
+# -- one basic solution -----------------------------------------------------------------------
+
+@dataclass(frozen=True)
 class _Basic:
-    s: tuple
+    """Basic solution of the rows B: C u - nu rho = rhs, with w the left null vector of C and
+    D = nu . w (the multipliers of the stage LP are y = w / D)."""
+
+    u: tuple
     rho: Radical
-    rows: tuple[int, ...] = field(default=())
+    w: tuple[Fraction, ...]
+    D: Radical
 
 
-def _stage(piece: Piece, nus: Sequence[Radical], fixed: dict[int, Radical],
-           counts: EnumerationCounts | None = None) -> list[_Basic]:
-    """Feasible basic solutions of: max rho, fixed rows at their radius, others >= nu rho."""
+def _solve_basic(C: Sequence[Sequence[Fraction]], nu_col: Sequence[Radical],
+                 rhs: Sequence[Radical]) -> _Basic | None:
+    """Solve C u - nu_col rho = rhs for (u, rho); C is rational (d+1) x d. None if singular.
+
+    The system matrix M = [C | -nu_col] has one irrational column, so we stay rational as long
+    as possible: the left null vector w of C (w^T C = 0) gives -(w . nu_col) rho = w . rhs, i.e.
+    rho = -(w . rhs) / (w . nu_col), and M is singular iff rank C < d or w . nu_col = 0. Then u
+    solves the d rows of C left after dropping one row with w_i != 0 (they are independent).
+    """
+    d = len(C[0]) if C else 0
+    if d == 0:  # one row, no coordinate left: -nu rho = rhs
+        if not nu_col[0]:
+            return None
+        return _Basic((), -rhs[0] / nu_col[0], (Fraction(1),), nu_col[0])
+    w = q_left_null_vector(C)
+    if w is None:
+        return None
+    D = sum((wi * nu for wi, nu in zip(w, nu_col) if wi), Radical(0))
+    if D.is_zero():
+        return None
+    rho = -sum((wi * b for wi, b in zip(w, rhs) if wi), Radical(0)) / D
+    drop = next(i for i, wi in enumerate(w) if wi)
+    keep = [i for i in range(d + 1) if i != drop]
+    inv = q_inverse([C[i] for i in keep])
+    v = [rhs[i] + nu_col[i] * rho for i in keep]
+    u = tuple(sum((inv[k][m] * v[m] for m in range(d) if inv[k][m]), Radical(0))
+              for k in range(d))
+    return _Basic(u, rho, tuple(w), D)
+
+
+# -- (b) certified LP stages --------------------------------------------------------------------
+
+class _NoCertificate(Exception):
+    """A float proposal that the exact certificate rejects: the enumeration decides."""
+
+
+@dataclass
+class _Work:
+    solves: int = 0
+    stages: int = 0
+
+
+def _dot(a: Sequence[Fraction], x: Sequence) -> object:
+    v = Radical(0)
+    for ai, xi in zip(a, x):
+        if ai:
+            v = v + ai * xi
+    return v
+
+
+def _float_basis(A, B, nus) -> list[int] | None:
+    """cddlib's float LP on max rho s.t. a_j.u + b_j - nu_j rho >= 0: a proposed basis."""
+    try:
+        rows = [[float(b)] + [float(x) for x in a] + [-float(nu)] for a, b, nu in zip(A, B, nus)]
+    except OverflowError:  # beyond the double range: no float guess, the exact fallback decides
+        return None
+    if not all(math.isfinite(x) for r in rows for x in r):
+        return None
+    return lp_basis_float(rows, [0.0] * len(A[0]) + [1.0])
+
+
+def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
+    """Lexicographic max-min centre by certified LP stages (module doc): (s, r_1)."""
     cons = piece.constraints
     n = len(piece.lengths2)
-    free = [j for j in range(len(cons)) if j not in fixed]
+    free = list(piece.facets)
+    p: list = [Radical(0)] * n                          # s = p + M u
+    M = [[Fraction(int(i == k)) for k in range(n)] for i in range(n)]
+    r1 = None
+    while True:
+        work.stages += 1
+        d = len(M[0])
+        A = [tuple(sum((cons[j].c[i] * M[i][k] for i in range(n) if cons[j].c[i]), Fraction(0))
+                   for k in range(d)) for j in free]
+        B = [cons[j].c0 + _dot(cons[j].c, p) for j in free]
+        nu = [nus[j] for j in free]
+        basis = _float_basis(A, B, nu)
+        if basis is None or len(basis) != d + 1:
+            raise _NoCertificate
+        work.solves += 1
+        x = _solve_basic([A[i] for i in basis], [nu[i] for i in basis], [-B[i] for i in basis])
+        if x is None:
+            raise _NoCertificate
+        dsign = x.D.sign()
+        if any(wi * dsign < 0 for wi in x.w):           # a negative multiplier: not optimal
+            raise _NoCertificate
+        slack = [_dot(a, x.u) + b - v * x.rho for a, b, v in zip(A, B, nu)]
+        signs = [sl.sign() for sl in slack]
+        if any(sg < 0 for sg in signs):                 # not primal feasible
+            raise _NoCertificate
+        if r1 is None:
+            r1 = x.rho
+        active = [i for i, sg in enumerate(signs) if sg == 0]
+        surely = {basis[k] for k, wi in enumerate(x.w) if wi}   # y_j > 0: tight at every optimum
+        unsure = [i for i in active if i not in surely]
+        tight = set(surely)
+        if unsure:
+            rows = [A[i] for i in active]
+            lin = {k for k, i in enumerate(active) if i in surely}
+            tight |= {active[k] for k in implicit_equalities(rows, lin)}
+        p = [pi + _dot(row, x.u) for pi, row in zip(p, M)]
+        N = nullspace([A[i] for i in sorted(tight)], d)
+        if not N:
+            return tuple(p), r1
+        M = [[sum((row[k] * v[k] for k in range(d) if row[k]), Fraction(0)) for v in N]
+             for row in M]
+        free = [j for i, j in enumerate(free) if i not in tight]
+        if not free:  # cannot happen for a bounded piece (the optimal set would be unbounded)
+            raise _NoCertificate
+
+
+# -- (a) enumeration ---------------------------------------------------------------------------
+
+def _stage(piece: Piece, nus: Sequence[Radical], rows: Sequence[int], fixed: dict[int, Radical],
+           counts: EnumerationCounts | None = None, work: _Work | None = None) -> list[tuple]:
+    """Feasible basic solutions (s, rho, subset) of: max rho over the constraints ``rows``, the
+    ``fixed`` ones at their radius, the others at distance >= rho (every basis enumerated)."""
+    cons = piece.constraints
+    n = len(piece.lengths2)
+    free = [j for j in rows if j not in fixed]
     E: list[int] = []
     for e in sorted(fixed):
         if rank([list(cons[x].c) for x in E + [e]]) > len(E):
@@ -83,6 +232,8 @@ def _stage(piece: Piece, nus: Sequence[Radical], fixed: dict[int, Radical],
     for S in itertools.combinations(free, need):
         if counts is not None:
             counts.tried += 1
+        if work is not None:
+            work.solves += 1
         C = [cons[e].c for e in E] + [cons[j].c for j in S]
         nu_col = [Radical(0)] * len(E) + [nus[j] for j in S]
         rhs = [nus[e] * fixed[e] - cons[e].c0 for e in E] + [Radical(-cons[j].c0) for j in S]
@@ -91,7 +242,7 @@ def _stage(piece: Piece, nus: Sequence[Radical], fixed: dict[int, Radical],
             continue
         if counts is not None:
             counts.solvable += 1
-        s, rho = x
+        s, rho = x.u, x.rho
         if rho < 0:
             continue
         if not all(cons[j].slack(s) - nus[j] * rho >= 0 for j in free):
@@ -100,130 +251,77 @@ def _stage(piece: Piece, nus: Sequence[Radical], fixed: dict[int, Radical],
             continue
         if counts is not None:
             counts.inscribed += 1
-        out.append(_Basic(s, rho, tuple(S)))
+        out.append((s, rho, tuple(S)))
     return out
 
 
-def _solve_basic(C: Sequence[Sequence[Fraction]], nu_col: Sequence[Radical],
-                 rhs: Sequence[Radical]):
-    """Solve C s - nu_col rho = rhs for (s, rho); C is rational (n+1) x n. None if singular.
+def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
+                       work: _Work | None = None):
+    """The lexicographic max-min centre (module doc) by enumerating every basis of every stage,
+    on the irredundant H-representation: (s, r_1). The independent check of the LP stages.
 
-    The system matrix M = [C | -nu_col] has one irrational column, so we stay rational as long
-    as possible: a left null vector y of C (y^T C = 0) gives -(y . nu_col) rho = y . rhs, i.e.
-    rho = -(y . rhs) / (y . nu_col), and M is singular iff rank C < n or y . nu_col = 0. Then s
-    solves the n rows of C left after dropping one row with y_i != 0 (they are independent).
+    Each stage's optimal set is the convex hull of its optimal basic solutions, so "at distance
+    r_k from every optimal centre" is "tight at every optimal basic solution".
     """
-    n = len(C[0])
-    ys = nullspace([[C[i][k] for i in range(n + 1)] for k in range(n)])
-    if len(ys) != 1:
-        return None
-    y = ys[0]
-    D = sum((yi * nu for yi, nu in zip(y, nu_col) if yi), Radical(0))
-    if D.is_zero():
-        return None
-    rho = -sum((yi * b for yi, b in zip(y, rhs) if yi), Radical(0)) / D
-    drop = next(i for i, yi in enumerate(y) if yi)
-    keep = [i for i in range(n + 1) if i != drop]
-    inv = _rational_inverse([C[i] for i in keep])
-    v = [rhs[i] + nu_col[i] * rho for i in keep]
-    s = tuple(sum((inv[k][m] * v[m] for m in range(n) if inv[k][m]), Radical(0))
-              for k in range(n))
-    return s, rho
-
-
-def _rational_inverse(M: Sequence[Sequence[Fraction]]) -> list[list[Fraction]]:
-    n = len(M)
-    R, piv = rref([list(row) + [Fraction(int(i == j)) for j in range(n)]
-                   for i, row in enumerate(M)])
-    if piv[:n] != list(range(n)):
-        raise AssertionError("rows expected independent")
-    return [row[n:] for row in R]
-
-
-def _canonical_center(piece: Piece, nus: Sequence[Radical], sols: list[_Basic]):
-    """Lexicographic max-min centre from the stage-1 basic solutions (see module doc)."""
+    nus = _nus(piece) if nus is None else nus
+    rows = list(piece.facets)
     fixed: dict[int, Radical] = {}
-    n_rows = len(piece.constraints)
+    r1 = None
     while True:
-        rho = max(b.rho for b in sols)
-        opt = [b for b in sols if b.rho == rho]
-        points = list({b.s for b in opt})
+        sols = _stage(piece, nus, rows, fixed, work=work)
+        if work is not None:
+            work.stages += 1
+        rho = max(b[1] for b in sols)
+        r1 = rho if r1 is None else r1
+        points = list({b[0] for b in sols if b[1] == rho})
         if len(points) == 1:
-            return points[0]
-        tight = [j for j in range(n_rows) if j not in fixed
+            return points[0], r1
+        tight = [j for j in rows if j not in fixed
                  and all(piece.constraints[j].slack(p) == nus[j] * rho for p in points)]
         if not tight:  # cannot happen for a bounded piece (the optimal face is proper)
             raise AssertionError("optimal face without tight constraints")
         for j in tight:
             fixed[j] = rho
-        sols = _stage(piece, nus, fixed)
 
 
-def _nus(piece: Piece) -> list[Radical]:
-    return [sqrt(c.nu2) for c in piece.constraints]
-
-
-def _ball(piece: Piece, s, rho, method) -> Ball:
-    Ls = [sqrt(L2) for L2 in piece.lengths2]
-    return Ball(rho, tuple(s), tuple(L * x for L, x in zip(Ls, s)), method)
+def _ball(piece: Piece, s, rho, method, work: _Work | None = None) -> Ball:
+    Ls = [_sqrt(L2) for L2 in piece.lengths2]
+    w = work or _Work()
+    return Ball(rho, tuple(s), tuple(L * x for L, x in zip(Ls, s)), method, w.solves, w.stages)
 
 
 def paper_ball(piece: Piece) -> tuple[Ball | None, EnumerationCounts]:
-    """Method (a): the paper's (n+1)-hyperplane enumeration, eqs. (47)-(52)."""
+    """Method (a): the paper's (n+1)-hyperplane enumeration over all J hyperplanes of the piece,
+    eqs. (47)-(52), for the radius (and the counts); the canonical centre by enumeration on the
+    irredundant H-representation."""
     counts = EnumerationCounts()
     if not piece.full_dimensional:
         return None, counts
     nus = _nus(piece)
-    sols = _stage(piece, nus, {}, counts)
+    work = _Work()
+    sols = _stage(piece, nus, range(len(piece.constraints)), {}, counts, work)
     if not sols:
         raise AssertionError(f"{piece.name}: no inscribed ball found for a full-dimensional piece")
-    center = _canonical_center(piece, nus, sols)
-    return _ball(piece, center, max(b.rho for b in sols), "enumeration"), counts
+    radius = max(b[1] for b in sols)
+    centre, r1 = enumeration_centre(piece, nus, work)
+    if r1 != radius:  # redundant constraints cannot change the largest radius
+        raise AssertionError(f"{piece.name}: radius {radius} over all hyperplanes, {r1} on facets")
+    return _ball(piece, centre, radius, "enumeration", work), counts
 
 
 def lp_ball(piece: Piece) -> Ball | None:
-    """Method (b): float LP for the basis, exact certificate; falls back to (a) when needed."""
+    """Method (b): certified LP stages; the enumeration decides where a certificate fails."""
     if not piece.full_dimensional:
         return None
-    cons = piece.constraints
-    n = len(piece.lengths2)
     nus = _nus(piece)
+    work = _Work()
     try:
-        rows = [[float(c.c0)] + [float(x) for x in c.c] + [-float(nu)] for c, nu in zip(cons, nus)]
-    except OverflowError:  # beyond the double range: no float guess, the exact fallback decides
-        rows = None
-    basis = None
-    if rows is not None and all(math.isfinite(x) for r in rows for x in r):
-        basis = lp_basis_float(rows, [0.0] * n + [1.0])
-    cert = _certify(piece, nus, basis) if basis is not None and len(basis) == n + 1 else None
-    if cert is None:
-        ball, _ = paper_ball(piece)
-        return Ball(ball.radius, ball.center_s, ball.center_l, "lp-fallback")
-    s, rho, unique = cert
-    if unique:
-        return _ball(piece, s, rho, "lp")
-    # several optimal centres: the canonical one needs the enumeration of optimal bases
-    sols = _stage(piece, nus, {})
-    return _ball(piece, _canonical_center(piece, nus, sols), rho, "lp")
-
-
-def _certify(piece: Piece, nus: Sequence[Radical], basis: Sequence[int]):
-    """Exact primal/dual check of a basis; returns (s, rho, unique optimum?) or None."""
-    cons = piece.constraints
-    n = len(piece.lengths2)
-    G = [list(cons[j].c) + [-nus[j]] for j in basis]
-    x = _solve_basic([cons[j].c for j in basis], [nus[j] for j in basis],
-                     [Radical(-cons[j].c0) for j in basis])
-    if x is None:
-        return None
-    s, rho = x
-    if not all(c.slack(s) - nu * rho >= 0 for c, nu in zip(cons, nus)):
-        return None
-    GT = [[G[i][k] for i in range(n + 1)] for k in range(n + 1)]
-    y = solve(GT, [Fraction(0)] * n + [Fraction(-1)])
-    if y is None or any(v < 0 for v in y):
-        return None
-    return s, rho, all(v > 0 for v in y)
+        centre, radius = _lp_stages(piece, nus, work)
+        method = "lp"
+    except _NoCertificate:
+        centre, radius = enumeration_centre(piece, nus, work)
+        method = "lp-fallback"
+    return _ball(piece, centre, radius, method, work)
 
 
 def inscribed_ball(piece: Piece, method: str = "lp") -> Ball | None:

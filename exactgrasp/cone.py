@@ -152,3 +152,20 @@ def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
 
 
 __all__.append("lp_basis_float")
+
+
+def implicit_equalities(rows: Sequence[Sequence[Fraction]], lin: set[int] = frozenset()) -> set[int]:
+    """Implicit equalities of the rational cone {d : a_j . d >= 0 (j not in lin), a_j . d = 0
+    (j in lin)}: the rows j not in ``lin`` with a_j . d = 0 for every d of the cone (exact,
+    cddlib's ``implicit_linearity_rows``). A zero row is always one."""
+    zero = {j for j, a in enumerate(rows) if j not in lin and not any(a)}
+    keep = [j for j in range(len(rows)) if j not in zero]
+    if not keep:
+        return zero
+    mat = cddg.matrix_from_array([[0] + list(rows[j]) for j in keep],
+                                 lin_set={k for k, j in enumerate(keep) if j in lin},
+                                 rep_type=cddg.RepType.INEQUALITY)
+    return zero | {keep[k] for k in cddg.implicit_linearity_rows(mat)}
+
+
+__all__.append("implicit_equalities")

@@ -1,8 +1,13 @@
 """Small exact dense linear algebra over any ordered field.
 
 Entries may be :class:`fractions.Fraction` or :class:`exactgrasp.numbers.Radical` (or ints); the
-routines only use + - * / and the exact test ``x == 0`` (never a tolerance). Matrices are lists
-of rows. Nothing here knows which field it works in.
+generic routines only use + - * / and the exact test ``x == 0`` (never a tolerance). Matrices are
+lists of rows. Nothing here knows which field it works in.
+
+Rational matrices (every entry an int or a Fraction, the common case: cone rays, piece
+constraints in s-coordinates, simplex determinants) take a fast path through python-flint's
+``fmpq_mat`` (exact rationals in C); results are handed back as Fractions, so callers see the
+same values either way.
 """
 
 from __future__ import annotations
@@ -10,7 +15,61 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Sequence
 
-__all__ = ["det", "solve", "rank", "nullspace", "rref", "dot", "cross"]
+import flint
+
+__all__ = ["det", "solve", "rank", "nullspace", "rref", "dot", "cross", "is_rational_matrix",
+           "q_inverse", "q_left_null_vector"]
+
+_QTYPES = (int, Fraction)
+
+
+def is_rational_matrix(M: Sequence[Sequence]) -> bool:
+    """True when every entry is an int or a Fraction (bools excluded)."""
+    return all(type(x) in _QTYPES for row in M for x in row)
+
+
+def _fmpq(x) -> "flint.fmpq":
+    if type(x) is int:
+        return flint.fmpq(x)
+    return flint.fmpq(x.numerator, x.denominator)
+
+
+def _qmat(M: Sequence[Sequence]) -> "flint.fmpq_mat":
+    rows, cols = len(M), len(M[0])
+    return flint.fmpq_mat(rows, cols, [_fmpq(x) for row in M for x in row])
+
+
+def _frac(x: "flint.fmpq") -> Fraction:
+    return Fraction(int(x.p), int(x.q))
+
+
+def _q_rref(M: Sequence[Sequence]) -> tuple[list[list[Fraction]], list[int]]:
+    R, rk = _qmat(M).rref()
+    cols = R.ncols()
+    out = [[_frac(R[i, j]) for j in range(cols)] for i in range(R.nrows())]
+    piv = []
+    for i in range(rk):
+        piv.append(next(j for j in range(cols) if out[i][j] != 0))
+    return out, piv
+
+
+def q_inverse(M: Sequence[Sequence]) -> list[list[Fraction]] | None:
+    """The inverse of a square rational matrix (Fractions), or None when it is singular."""
+    try:
+        inv = _qmat(M).inv()
+    except ZeroDivisionError:
+        return None
+    n = len(M)
+    return [[_frac(inv[i, j]) for j in range(n)] for i in range(n)]
+
+
+def q_left_null_vector(M: Sequence[Sequence]) -> list[Fraction] | None:
+    """For a rational (k+1) x k matrix M of rank k: the y != 0 with y^T M = 0 (unique up to
+    scale; scaled so that its last nonzero entry is 1). None when rank M < k."""
+    ns = nullspace([list(col) for col in zip(*M)]) if M and M[0] else None
+    if ns is None or len(ns) != 1:
+        return None
+    return ns[0]
 
 
 def _copy(M: Sequence[Sequence]) -> list[list]:
@@ -19,6 +78,8 @@ def _copy(M: Sequence[Sequence]) -> list[list]:
 
 def rref(M: Sequence[Sequence]) -> tuple[list[list], list[int]]:
     """Reduced row echelon form and the pivot columns (Gauss-Jordan, exact)."""
+    if M and M[0] and is_rational_matrix(M):
+        return _q_rref(M)
     A = _copy(M)
     rows = len(A)
     cols = len(A[0]) if rows else 0
@@ -46,11 +107,15 @@ def rank(M: Sequence[Sequence]) -> int:
     """Rank of M."""
     if not M or not M[0]:
         return 0
+    if is_rational_matrix(M):
+        return _qmat(M).rank()
     return len(rref(M)[1])
 
 
 def det(M: Sequence[Sequence]):
     """Determinant of a square matrix (Gaussian elimination with exact pivots)."""
+    if M and is_rational_matrix(M):
+        return _frac(_qmat(M).det())
     A = _copy(M)
     n = len(A)
     d = Fraction(1)

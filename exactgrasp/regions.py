@@ -21,16 +21,20 @@ V^1_qr (q < r) or V^2_rq (q > r). Hence, for m >= 2,
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import itertools
+import math
+from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
+
+import flint
 
 from exactgrasp.cone import canonical_hrep, matrix_vertices
 from exactgrasp.hyperplanes import Hyperplane
 from exactgrasp.linalg import rank
 from exactgrasp.numbers import Radical, sqrt
 
-__all__ = ["Constraint", "Piece", "make_piece", "make_pieces", "make_polytope", "sign_regions",
+__all__ = ["Constraint", "Piece", "BoxCuts", "make_piece", "make_piece_cdd", "make_pieces", "make_polytope", "sign_regions",
            "in_gfpr", "box_constraints"]
 
 
@@ -106,6 +110,9 @@ class Piece:
     dimension: int
     facets: tuple[int, ...]
     equalities: tuple[int, ...]
+    #: per constraint, the bit mask of the vertices (indices into vertices_s) where it is tight;
+    #: the face lattice for volume.py (a derived value: not part of ``==``)
+    tight_masks: tuple[int, ...] = field(default=(), compare=False, repr=False)
 
     @property
     def empty(self) -> bool:
@@ -145,6 +152,11 @@ def affine_dimension(points: Sequence[Sequence[Fraction]]) -> int:
 
 def make_piece(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
     """V^1_qr (side 1: P_q^+ ∩ P_r^-) or V^2_qr (side 2: P_q^- ∩ P_r^+), with the box."""
+    return BoxCuts([hq, hr]).piece(0, 1, side, (hq.label, hr.label, side))
+
+
+def make_piece_cdd(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
+    """The same piece by cddlib's double description (the independent method of the tests)."""
     sq, sr = (1, -1) if side == 1 else (-1, 1)
     cons = [_half(hq, sq), _half(hr, sr)] + box_constraints(hq.lengths2, hq.edge_labels)
     return make_polytope(cons, hq.lengths2, (hq.label, hr.label, side))
@@ -186,12 +198,178 @@ def _lin_of(i: int, kept: list[int], lin: set[int]) -> bool:
 
 def make_pieces(hyperplanes: Sequence[Hyperplane]) -> list[Piece]:
     """Every piece V^1_qr, V^2_qr for q < r, ordered by (q, r, side)."""
+    cuts = BoxCuts(hyperplanes)
     out = []
     for a in range(len(hyperplanes)):
         for b in range(a + 1, len(hyperplanes)):
             for side in (1, 2):
-                out.append(make_piece(hyperplanes[a], hyperplanes[b], side))
+                out.append(cuts.piece(a, b, side))
     return out
+
+
+class BoxCuts:
+    """The pieces of one candidate as cuts of the unit cube by two half-spaces, in integers.
+
+    A vertex of V = cube ∩ {σ_q g_q >= 0} ∩ {σ_r g_r >= 0} has n independent tight constraints,
+    k of them cube facets. k = n: a cube vertex satisfying both signs. k = n - 1: a point of a
+    cube edge on P_q (or P_r) satisfying the other sign (P_q crosses the edge where g_q changes
+    sign strictly; a cube vertex with g_q = 0 is a case k = n). k = n - 2: the point of a 2-face
+    where P_q and P_r meet, when their restrictions to the face are independent. So the vertex
+    set is the union of these, filtered by sign, and it is computed once per candidate: the
+    integer values of every g_j at the 2^n cube vertices, the crossings of every P_j with the
+    n 2^(n-1) edges, and per pair the meets on the C(n, 2) 2^(n-2) 2-faces. Points are kept
+    homogeneous, (D, x_1, ..., x_n) with integers D > 0, s = x / D, so that every sign is an
+    integer sign. A full-dimensional piece's facets are the inclusion-maximal sets of tight
+    vertices (every proper face lies in a facet, and a facet is the tight set of some
+    constraint); of constraints with the same facet the first is kept, as cddlib does. Flat
+    pieces (rare) take their H-representation from cddlib.
+    """
+
+    def __init__(self, hyperplanes: Sequence[Hyperplane]):
+        self.hyperplanes = list(hyperplanes)
+        h0 = self.hyperplanes[0]
+        self.n = n = len(h0.c)
+        self.lengths2 = tuple(h0.lengths2)
+        self.box = box_constraints(h0.lengths2, h0.edge_labels)
+        self.halves = [(_half(h, 1), _half(h, -1)) for h in self.hyperplanes]
+        # g_j(s) = (a0_j + a_j . x) / D at a point (D, x): integer rows, positive scale
+        self.rows = [_int_row(h.c0, h.c) for h in self.hyperplanes]
+        # values at the cube vertices, vertex mask v (bit i set: s_i = 1)
+        self.val = [[a0 + sum(a[i] for i in range(n) if v >> i & 1) for v in range(1 << n)]
+                    for a0, a in self.rows]
+        self._edges = [self._crossings(j) for j in range(len(self.hyperplanes))]
+        self._meet_cache: tuple = (None, None)
+
+    def _crossings(self, j: int) -> list[tuple[int, ...]]:
+        """Points where P_j crosses a cube edge strictly inside it (homogeneous)."""
+        n, val = self.n, self.val[j]
+        out = []
+        for k in range(n):
+            bit = 1 << k
+            for v in range(1 << n):
+                if v & bit:
+                    continue
+                g0, g1 = val[v], val[v | bit]
+                if (g0 > 0 > g1) or (g0 < 0 < g1):
+                    D = g0 - g1
+                    xk = g0
+                    if D < 0:
+                        D, xk = -D, -xk
+                    out.append(_norm((D,) + tuple(xk if i == k else (D if v >> i & 1 else 0)
+                                                   for i in range(n))))
+        return out
+
+    def _g(self, j: int, pt: tuple[int, ...]) -> int:
+        a0, a = self.rows[j]
+        v = a0 * pt[0]
+        for ai, xi in zip(a, pt[1:]):
+            if ai and xi:
+                v += ai * xi
+        return v
+
+    def _meets(self, q: int, r: int) -> list[tuple[int, ...]]:
+        """Points where P_q and P_r meet inside a 2-face of the cube (homogeneous)."""
+        n = self.n
+        aq, ar = self.rows[q][1], self.rows[r][1]
+        vq, vr = self.val[q], self.val[r]
+        out = []
+        for k1, k2 in itertools.combinations(range(n), 2):
+            det = aq[k1] * ar[k2] - aq[k2] * ar[k1]
+            if not det:
+                continue
+            mask = (1 << k1) | (1 << k2)
+            for v in range(1 << n):
+                if v & mask:
+                    continue
+                # aq1 x + aq2 y = -vq[v], ar1 x + ar2 y = -vr[v]  (x = s_k1, y = s_k2)
+                bq, br = -vq[v], -vr[v]
+                x = bq * ar[k2] - br * aq[k2]
+                y = aq[k1] * br - ar[k1] * bq
+                D = det
+                if D < 0:
+                    D, x, y = -D, -x, -y
+                if not (0 <= x <= D and 0 <= y <= D):
+                    continue
+                pt = tuple(x if i == k1 else y if i == k2 else (D if v >> i & 1 else 0)
+                           for i in range(n))
+                out.append(_norm((D,) + pt))
+        return out
+
+    def piece(self, a: int, b: int, side: int, key: tuple[int, int, int] | None = None) -> Piece:
+        """V^side of hyperplanes a < b (indices), with the constraints in the documented order."""
+        hq, hr = self.hyperplanes[a], self.hyperplanes[b]
+        sq, sr = (1, -1) if side == 1 else (-1, 1)
+        cons = (self.halves[a][0 if sq > 0 else 1], self.halves[b][0 if sr > 0 else 1],
+                *self.box)
+        key = key or (hq.label, hr.label, side)
+        n = self.n
+        vq, vr = self.val[a], self.val[b]
+        pts = set()
+        for v in range(1 << n):
+            if sq * vq[v] >= 0 and sr * vr[v] >= 0:
+                pts.add((1,) + tuple(v >> i & 1 for i in range(n)))
+        for pt in self._edges[a]:
+            if sr * self._g(b, pt) >= 0:
+                pts.add(pt)
+        for pt in self._edges[b]:
+            if sq * self._g(a, pt) >= 0:
+                pts.add(pt)
+        if self._meet_cache[0] != (a, b):  # both sides of a pair share the meets
+            self._meet_cache = ((a, b), self._meets(a, b))
+        pts.update(self._meet_cache[1])
+        if not pts:
+            return Piece(*key, cons, self.lengths2, (), -1, (), ())
+        order = sorted(pts, key=_as_fractions)
+        verts = tuple(_as_fractions(p) for p in order)
+        dim = flint.fmpz_mat([list(p) for p in order]).rank() - 1
+        if dim < n:  # flat: cddlib's canonical form for the facets and the implicit equalities
+            flat = make_polytope(cons, self.lengths2, key)
+            return flat
+        # tight masks: P_q, P_r, then s_i >= 0, 1 - s_i >= 0
+        masks = [0] * (2 + 2 * n)
+        for idx, p in enumerate(order):
+            bit = 1 << idx
+            if self._g(a, p) == 0:
+                masks[0] |= bit
+            if self._g(b, p) == 0:
+                masks[1] |= bit
+            D = p[0]
+            for i in range(n):
+                if p[1 + i] == 0:
+                    masks[2 + 2 * i] |= bit
+                elif p[1 + i] == D:
+                    masks[3 + 2 * i] |= bit
+        facets = _maximal(masks)
+        return Piece(*key, cons, self.lengths2, verts, dim, facets, (), tuple(masks))
+
+
+def _int_row(c0: Fraction, c: Sequence[Fraction]) -> tuple[int, tuple[int, ...]]:
+    den = math.lcm(c0.denominator, *(x.denominator for x in c))
+    return int(c0 * den), tuple(int(x * den) for x in c)
+
+
+def _norm(pt: tuple[int, ...]) -> tuple[int, ...]:
+    g = math.gcd(*pt)
+    return pt if g == 1 else tuple(x // g for x in pt)
+
+
+def _as_fractions(pt: tuple[int, ...]) -> tuple[Fraction, ...]:
+    D = pt[0]
+    return tuple(Fraction(x, D) for x in pt[1:])
+
+
+def _maximal(masks: Sequence[int]) -> tuple[int, ...]:
+    """Indices of the inclusion-maximal nonzero masks; of equal masks the first index."""
+    out = []
+    for j, m in enumerate(masks):
+        if not m:
+            continue
+        if any(masks[i] == m for i in range(j)):
+            continue
+        if any(o != m and o & m == m for o in masks):
+            continue
+        out.append(j)
+    return tuple(out)
 
 
 def in_gfpr(hyperplanes: Sequence[Hyperplane], l: Sequence) -> bool:

@@ -16,6 +16,8 @@ from fractions import Fraction
 from functools import lru_cache
 from typing import Sequence
 
+import flint
+
 from exactgrasp.linalg import det
 from exactgrasp.numbers import Radical, sqrt
 from exactgrasp.hyperplanes import Hyperplane
@@ -31,38 +33,62 @@ def simplex_volume(points: Sequence[Sequence[Fraction]]) -> Fraction:
     return abs(det(M)) / math.factorial(n)
 
 
-def triangulate(piece: Piece) -> list[tuple[int, ...]]:
-    """Simplices (tuples of indices into piece.vertices_s) of a pulling triangulation."""
+def _tight_masks(piece: Piece) -> list[int]:
+    """Per constraint, the bit mask of the piece's vertices where it is tight."""
+    if piece.tight_masks:
+        return list(piece.tight_masks)
     verts = piece.vertices_s
+    return [sum(1 << i for i, v in enumerate(verts) if con.slack(v) == 0)
+            for con in piece.constraints]
+
+
+def triangulate(piece: Piece) -> list[tuple[int, ...]]:
+    """Simplices (tuples of indices into piece.vertices_s) of a pulling triangulation.
+
+    Faces are vertex bit masks. The facets of a face F are the inclusion-maximal proper
+    nonempty sets F ∩ T_j (T_j: the vertices where constraint j is tight): every proper face of
+    F lies in a facet of F, and each facet of F is F ∩ T_j for a constraint j tight on it and
+    not on F. So the face lattice needs no rank computation.
+    """
     if not piece.full_dimensional:
         return []
-    tight = [frozenset(i for i, v in enumerate(verts) if con.slack(v) == 0)
-             for con in piece.constraints]
+    tight = [t for t in set(_tight_masks(piece)) if t]
 
     @lru_cache(maxsize=None)
-    def tri(face: frozenset, dim: int) -> tuple[tuple[int, ...], ...]:
+    def tri(face: int, dim: int) -> tuple[tuple[int, ...], ...]:
+        apex = (face & -face).bit_length() - 1  # lowest index = lexicographically least vertex
         if dim == 0:
-            return ((min(face),),)
-        apex = min(face)  # vertices are sorted, so the smallest index is lexicographically least
-        facets = set()
-        for t in tight:
-            sub = face & t
-            if apex in sub or len(sub) < dim:
-                continue
-            if affine_dimension([verts[i] for i in sorted(sub)]) == dim - 1:
-                facets.add(sub)
+            return ((apex,),)
+        subs = {face & t for t in tight}
+        subs.discard(face)
+        subs.discard(0)
+        facets = [f for f in subs if not any(g != f and g & f == f for g in subs)]
         out = []
-        for f in sorted(facets, key=sorted):
+        for f in sorted((f for f in facets if not f >> apex & 1), key=_bits):
             out.extend((apex,) + s for s in tri(f, dim - 1))
         return tuple(out)
 
-    return list(tri(frozenset(range(len(verts))), piece.dimension))
+    return list(tri((1 << len(piece.vertices_s)) - 1, piece.dimension))
+
+
+def _bits(mask: int) -> list[int]:
+    return [i for i in range(mask.bit_length()) if mask >> i & 1]
 
 
 def volume_s(piece: Piece) -> Fraction:
     """Volume of the piece in s-coordinates (rational); 0 unless full-dimensional."""
-    verts = piece.vertices_s
-    return sum((simplex_volume([verts[i] for i in s]) for s in triangulate(piece)), Fraction(0))
+    simplices = triangulate(piece)
+    if not simplices:
+        return Fraction(0)
+    n = len(piece.lengths2)
+    one = flint.fmpq(1)
+    rows = [[one] + [flint.fmpq(x.numerator, x.denominator) for x in v] for v in piece.vertices_s]
+    total = flint.fmpq(0)
+    for S in simplices:
+        d = flint.fmpq_mat([rows[i] for i in S]).det()
+        total += d if d >= 0 else -d
+    total /= math.factorial(n)
+    return Fraction(int(total.p), int(total.q))
 
 
 def volume_l(piece: Piece) -> Radical:
