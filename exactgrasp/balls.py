@@ -45,6 +45,8 @@ from fractions import Fraction
 from functools import lru_cache
 from typing import Sequence
 
+import flint
+
 from exactgrasp.cone import implicit_equalities, lp_basis_float
 from exactgrasp.linalg import nullspace, q_inverse, q_left_null_vector, rank
 from exactgrasp.numbers import Radical, sqrt
@@ -170,17 +172,24 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
     n = len(piece.lengths2)
     free = list(piece.facets)
     p: list = [Radical(0)] * n                          # s = p + M u
-    M = [[Fraction(int(i == k)) for k in range(n)] for i in range(n)]
+    M = None                                            # None: the identity (stage 1)
     r1 = None
+    filt = _ArbFilter()
     while True:
         work.stages += 1
-        d = len(M[0])
-        A = [tuple(sum((cons[j].c[i] * M[i][k] for i in range(n) if cons[j].c[i]), Fraction(0))
-                   for k in range(d)) for j in free]
-        B = [cons[j].c0 + _dot(cons[j].c, p) for j in free]
+        if M is None:
+            d = n
+            A = [cons[j].c for j in free]
+            B = [Radical(cons[j].c0) for j in free]
+        else:
+            d = len(M[0])
+            A = [tuple(sum((cons[j].c[i] * M[i][k] for i in range(n) if cons[j].c[i]),
+                           Fraction(0)) for k in range(d)) for j in free]
+            B = [cons[j].c0 + _dot(cons[j].c, p) for j in free]
         nu = [nus[j] for j in free]
         basis = _float_basis(A, B, nu)
-        if basis is None or len(basis) != d + 1:
+        if (basis is None or len(set(basis)) != d + 1
+                or not all(0 <= i < len(free) for i in basis)):
             raise _NoCertificate
         work.solves += 1
         x = _solve_basic([A[i] for i in basis], [nu[i] for i in basis], [-B[i] for i in basis])
@@ -189,29 +198,89 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
         dsign = x.D.sign()
         if any(wi * dsign < 0 for wi in x.w):           # a negative multiplier: not optimal
             raise _NoCertificate
-        slack = [_dot(a, x.u) + b - v * x.rho for a, b, v in zip(A, B, nu)]
-        signs = [sl.sign() for sl in slack]
-        if any(sg < 0 for sg in signs):                 # not primal feasible
-            raise _NoCertificate
+        # primal feasibility; basis rows hold with equality by construction
+        in_basis = set(basis)
+        active = sorted(in_basis)
+        ua, ra = [filt(v) for v in x.u], filt(x.rho)
+        for i in range(len(free)):
+            if i in in_basis:
+                continue
+            sg = filt.sign(A[i], B[i], nu[i], ua, ra,
+                           lambda i=i: _dot(A[i], x.u) + B[i] - nu[i] * x.rho)
+            if sg < 0:                                  # not primal feasible
+                raise _NoCertificate
+            if sg == 0:
+                active.append(i)
         if r1 is None:
             r1 = x.rho
-        active = [i for i, sg in enumerate(signs) if sg == 0]
         surely = {basis[k] for k, wi in enumerate(x.w) if wi}   # y_j > 0: tight at every optimum
-        unsure = [i for i in active if i not in surely]
         tight = set(surely)
-        if unsure:
+        if len(surely) < len(active):
             rows = [A[i] for i in active]
             lin = {k for k, i in enumerate(active) if i in surely}
             tight |= {active[k] for k in implicit_equalities(rows, lin)}
-        p = [pi + _dot(row, x.u) for pi, row in zip(p, M)]
+        if M is None:
+            p = list(x.u)
+        else:
+            p = [pi + _dot(row, x.u) for pi, row in zip(p, M)]
         N = nullspace([A[i] for i in sorted(tight)], d)
         if not N:
             return tuple(p), r1
-        M = [[sum((row[k] * v[k] for k in range(d) if row[k]), Fraction(0)) for v in N]
-             for row in M]
+        if M is None:
+            M = [[v[i] for v in N] for i in range(n)]
+        else:
+            M = [[sum((row[k] * v[k] for k in range(d) if row[k]), Fraction(0)) for v in N]
+                 for row in M]
         free = [j for i, j in enumerate(free) if i not in tight]
         if not free:  # cannot happen for a bounded piece (the optimal set would be unbounded)
             raise _NoCertificate
+
+
+class _ArbFilter:
+    """Certified ball enclosures (python-flint ``arb``) of exact values, to decide most signs
+    of slacks without exact arithmetic: a ball that excludes 0 decides; one that contains 0
+    hands the sign to the exact value (computed only then). A filter, never a guess."""
+
+    PREC = 128
+
+    def __init__(self):
+        self.roots: dict[int, object] = {}
+
+    def __call__(self, x) -> "flint.arb":
+        old = flint.ctx.prec
+        flint.ctx.prec = self.PREC
+        try:
+            if not isinstance(x, Radical):
+                x = Radical(x)
+            v = flint.arb(0)
+            for m, c in x.terms():
+                t = flint.arb(flint.fmpq(c.numerator, c.denominator))
+                if m != 1:
+                    r = self.roots.get(m)
+                    if r is None:
+                        r = self.roots[m] = flint.arb(m).sqrt()
+                    t *= r
+                v += t
+            return v
+        finally:
+            flint.ctx.prec = old
+
+    def sign(self, a, b, nu, ua, ra, exact) -> int:
+        """Sign of a . u + b - nu rho, from the enclosures ua, ra, or else from exact()."""
+        old = flint.ctx.prec
+        flint.ctx.prec = self.PREC
+        try:
+            v = self(b) - self(nu) * ra
+            for ak, uk in zip(a, ua):
+                if ak:
+                    v += flint.arb(flint.fmpq(ak.numerator, ak.denominator)) * uk
+            if v > 0:
+                return 1
+            if v < 0:
+                return -1
+        finally:
+            flint.ctx.prec = old
+        return exact().sign()
 
 
 # -- (a) enumeration ---------------------------------------------------------------------------

@@ -334,6 +334,18 @@ def _affine_rank(pts: Sequence[np.ndarray], tol: float) -> int:
     return int(np.sum(np.linalg.svd(D, compute_uv=False) > tol))
 
 
+def _facet_rows(a: np.ndarray, b: np.ndarray, pts: Sequence[np.ndarray], tol: float) -> list[int]:
+    """Rows whose tight vertices (within tol) span a facet (affine rank n - 1): the irredundant
+    H-representation up to repeated rows (repeats do not move the canonical centre)."""
+    n = a.shape[1]
+    out = []
+    for j in range(a.shape[0]):
+        on = [p for p in pts if abs(float(a[j] @ p) + b[j]) <= tol * max(1.0, abs(b[j]))]
+        if len(on) >= n and _affine_rank(on, tol) == n - 1:
+            out.append(j)
+    return out
+
+
 def _piece(hq: FloatHyperplane, hr: FloatHyperplane, side: int, lengths: Sequence[float],
            tol: float) -> FloatPiece:
     """V^1_qr = P_q^+ ∩ P_r^- ∩ box or V^2_qr = P_q^- ∩ P_r^+ ∩ box (eqs. 25-26)."""
@@ -348,18 +360,22 @@ def _piece(hq: FloatHyperplane, hr: FloatHyperplane, side: int, lengths: Sequenc
         rows += [e, -e]
         offs += [0.0, L]
     a, b = np.array(rows), np.array(offs)
-    ball = _canonical_ball(a, b, tol)
-    if ball is not None and ball[1] is not None:
-        radius, center = ball
+    first = _lp(a, b, {})
+    if first is not None and first[0] > tol:
         try:
             # qhull: the vertices are the dual hull of the half-spaces around an interior point
-            hs = HalfspaceIntersection(np.hstack([-a, -b[:, None]]), center)
+            hs = HalfspaceIntersection(np.hstack([-a, -b[:, None]]), first[1])
             pts = _merge(list(hs.intersections), tol)
             volume = float(ConvexHull(np.array(pts)).volume)
         except (QhullError, ValueError, IndexError):
             pts, volume = _vertices(a, b, tol), 0.0
-        return FloatPiece(hq.label, hr.label, side, a, b, _sorted(pts), n, volume, radius,
-                          tuple(float(x) for x in center))
+        # the canonical centre is defined on the irredundant H-representation (balls.py)
+        facets = _facet_rows(a, b, pts, tol)
+        ball = _canonical_ball(a[facets], b[facets], tol) if facets else None
+        if ball is not None and ball[1] is not None:
+            radius, center = ball
+            return FloatPiece(hq.label, hr.label, side, a, b, _sorted(pts), n, volume, radius,
+                              tuple(float(x) for x in center))
     pts = _vertices(a, b, tol)
     dim = min(_affine_rank(pts, tol), n - 1)
     return FloatPiece(hq.label, hr.label, side, a, b, _sorted(pts), dim)

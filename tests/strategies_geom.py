@@ -250,8 +250,11 @@ def chebyshev_float(hq: Hyperplane, hr: Hyperplane, side: int):
     return float(res.x[-1]), res.x[:n]
 
 
-def lexicographic_centre_float(hq: Hyperplane, hr: Hyperplane, side: int, tol: float = 1e-7):
-    """The lexicographic max-min centre (balls.py) recomputed with scipy LPs, in l-coordinates.
+def lexicographic_centre_float(hq: Hyperplane, hr: Hyperplane, side: int, tol: float = 1e-7,
+                               rows=None):
+    """The lexicographic max-min centre (balls.py) recomputed with scipy LPs, in l-coordinates,
+    over the constraints ``rows`` (indices in the order of halfspaces_l_float; the piece's
+    irredundant ones, ``Piece.facets``, for the canonical centre; default all).
 
     Stage k: maximise t subject to the fixed rows at their distances and the free rows at
     distance >= t; a free row is fixed at t_k when its distance cannot exceed t_k on the optimal
@@ -260,6 +263,8 @@ def lexicographic_centre_float(hq: Hyperplane, hr: Hyperplane, side: int, tol: f
     import numpy as np
     from scipy.optimize import linprog
     A, b = halfspaces_l_float(hq, hr, side)
+    if rows is not None:
+        A, b = A[list(rows)], b[list(rows)]
     nrm = np.linalg.norm(A, axis=1)
     J, n = A.shape
     fixed: dict[int, float] = {}

@@ -68,10 +68,11 @@ def _same_ball(a, b) -> bool:
     return a.radius == b.radius and a.center_s == b.center_s and a.center_l == b.center_l
 
 
-def _check_float(hq, hr, side, ball):
+def _check_float(hq, hr, side, ball, piece=None):
     r, _ = sg.chebyshev_float(hq, hr, side)
     assert math.isclose(r, float(ball.radius), rel_tol=1e-7, abs_tol=1e-12)
-    radii, centre = sg.lexicographic_centre_float(hq, hr, side)
+    piece = piece or make_piece(hq, hr, side)
+    radii, centre = sg.lexicographic_centre_float(hq, hr, side, rows=piece.facets)
     exact_centre = np.array([float(v) for v in ball.center_l])
     assert np.max(np.abs(centre - exact_centre)) <= 1e-6 * max(1.0, np.max(np.abs(exact_centre)))
 
@@ -216,9 +217,14 @@ def test_lower_dimensional_pieces_have_no_ball():
 
 
 def _shuffled(piece, rng):
-    cons = list(piece.constraints)
-    rng.shuffle(cons)
-    return dataclasses.replace(piece, constraints=tuple(cons))
+    perm = list(range(len(piece.constraints)))
+    rng.shuffle(perm)  # new position k holds old constraint perm[k]
+    where = {old: new for new, old in enumerate(perm)}
+    return dataclasses.replace(piece, constraints=tuple(piece.constraints[i] for i in perm),
+                               facets=tuple(sorted(where[i] for i in piece.facets)),
+                               equalities=tuple(sorted(where[i] for i in piece.equalities)),
+                               tight_masks=tuple(piece.tight_masks[i] for i in perm)
+                               if piece.tight_masks else ())
 
 
 def test_centre_independent_of_constraint_order_paper():
@@ -252,12 +258,16 @@ def test_lp_falls_back_to_enumeration_when_the_float_basis_is_wrong(monkeypatch)
             assert got.method == "lp-fallback"
             assert _same_ball(got, want)
     monkeypatch.undo()
-    # a basis that is primal feasible but not optimal must not be certified
+    # a basis that is primal feasible but not optimal must not be certified: of the 4-subsets
+    # of V^2_14's facets, only its tight set (found in sympy above) passes the certificate
     piece = P[(1, 4, 2)].piece
-    nus = [sqrt(c.nu2) for c in piece.constraints]
-    certified = [B for B in itertools.combinations(range(8), 4)
-                 if balls._certify(piece, nus, B) is not None]
-    assert certified == [(0, 1, 3, 6)]  # exactly the tight set found in sympy above
+    certified = []
+    for B in itertools.combinations(range(len(piece.facets)), 4):
+        monkeypatch.setattr(balls, "lp_basis_float", lambda rows, obj, B=B: list(B))
+        if lp_ball(piece).method == "lp":
+            certified.append(tuple(piece.facets[i] for i in B))
+    monkeypatch.undo()
+    assert certified == [(0, 1, 3, 6)]
 
 
 def test_inscribed_ball_dispatch():
