@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import itertools
 import math
+import os
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
@@ -31,10 +32,41 @@ __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "MAX_COMBINA
 
 #: Default largest number of edge combinations analysed (raise with ``max_combinations``).
 MAX_COMBINATIONS = 500
-#: Default largest number of fingers (raise with ``max_fingers``). Four fingers already cost
-#: 5 to 100 s per polygon (C(10,5) = 252 bases per 4-dimensional piece, hundreds of pieces per
-#: candidate); five would take hours at the default number of combinations.
-MAX_FINGERS = 4
+#: Default largest number of fingers (raise with ``max_fingers``).
+MAX_FINGERS = 6
+#: With the default combination limit, a job whose estimated CPU time (below) exceeds this
+#: many seconds is refused too, so that the default limits never start a job of hours; an
+#: explicit ``max_combinations`` lifts it.
+MAX_ESTIMATED_SECONDS = 1800
+
+#: Measured by ``make bench`` on a 2-core machine (December 2026): typical pieces per graspable
+#: candidate and CPU seconds per piece at n fingers. Used only to estimate refused jobs.
+PIECES_PER_CANDIDATE = {2: 6, 3: 25, 4: 160, 5: 700, 6: 2500}
+SECONDS_PER_PIECE = {2: 0.0002, 3: 0.0012, 4: 0.0025, 5: 0.006, 6: 0.015}
+
+
+def estimated_seconds(fingers: int, combinations: int) -> float:
+    """A rough CPU-time estimate of analysing ``combinations`` candidates of ``fingers`` edges
+    (the bench's typical pieces per candidate times its cost per piece)."""
+    k = min(max(fingers, 2), 6)
+    return combinations * PIECES_PER_CANDIDATE[k] * SECONDS_PER_PIECE[k] * (
+        4 ** max(0, fingers - 6))
+
+
+def _duration(seconds: float) -> str:
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 5400:
+        return f"{seconds / 60:.0f} min"
+    return f"{seconds / 3600:.1f} h"
+
+
+def default_jobs() -> int:
+    """The number of cores this process may use (the default of ``--jobs``)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
 
 
 @dataclass
@@ -114,8 +146,14 @@ def _piece_result(piece: Piece, method: str) -> PieceResult:
 
 def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, pieces: bool = True, method: str = "lp",
-            max_combinations: int = MAX_COMBINATIONS, max_fingers: int = MAX_FINGERS) -> Analysis:
-    """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only)."""
+            max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
+            jobs: int = 1, progress=None) -> Analysis:
+    """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
+
+    ``jobs`` > 1 analyses the candidates in that many worker processes; the result (and so
+    every output) is the same for every ``jobs``: candidates are independent and are collected
+    in their order. ``progress``, if given, is called with each finished Candidate.
+    """
     N = len(polygon.edges)
     if isinstance(fingers, bool) or not isinstance(fingers, int):
         raise InputError(f"fingers: {fingers!r} is not a whole number")
@@ -138,10 +176,35 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
         combos = [tuple(labels)]
     else:
         count = math.comb(N, fingers)
-        if count > max_combinations:
-            raise LimitError(f"fingers: {count} combinations of {fingers} of {N} edges exceed "
-                             f"the limit of {max_combinations} (raise it with "
-                             f"--max-combinations, or choose --edges)")
+        limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
+        est = estimated_seconds(fingers, count) if pieces else 0.0
+        if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
+            raise LimitError(f"fingers: {count} combinations of {fingers} of {N} edges would "
+                             f"take about {_duration(est)} of CPU (the limit is {limit} "
+                             f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
+                             f"with --max-combinations, or choose --edges)")
         combos = list(itertools.combinations(range(1, N + 1), fingers))
-    cands = [analyze_candidate(polygon, mus, c, pieces=pieces, method=method) for c in combos]
+    work = [(polygon, tuple(mus), c, pieces, method) for c in combos]
+    cands: list[Candidate] = []
+    if jobs > 1 and len(combos) > 1:
+        import concurrent.futures
+        import multiprocessing
+
+        # fork: the workers inherit the loaded modules (and the limits set for this command)
+        ctx = multiprocessing.get_context("fork")
+        with concurrent.futures.ProcessPoolExecutor(min(jobs, len(combos)), mp_context=ctx) as ex:
+            for cand in ex.map(_candidate_job, work, chunksize=1):
+                cands.append(cand)
+                if progress is not None:
+                    progress(cand)
+    else:
+        for job in work:
+            cands.append(_candidate_job(job))
+            if progress is not None:
+                progress(cands[-1])
     return Analysis(polygon, tuple(mus), fingers, cands)
+
+
+def _candidate_job(job) -> Candidate:
+    polygon, mus, labels, pieces, method = job
+    return analyze_candidate(polygon, mus, labels, pieces=pieces, method=method)

@@ -49,6 +49,11 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--format", choices=["table", "json"], default="table")
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP (default) or the paper's enumeration")
+    a.add_argument("--detail", choices=["summary", "pieces", "full"], default="full",
+                   help="JSON output: 'full' (default) every piece with its vertices and "
+                        "H-representation; 'pieces' each piece's radius, centre and volume; "
+                        "'summary' candidates, stable pieces, balls and the ranking only")
+    _jobs_option(a)
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
@@ -63,6 +68,7 @@ def _parser() -> argparse.ArgumentParser:
     cp.add_argument("--mu", type=str, default=None, help="friction coefficient for every edge")
     cp.add_argument("--tol", type=str, default=None, help="the float facade's tolerance (1e-9)")
     cp.add_argument("--format", choices=["table", "json"], default="table")
+    _jobs_option(cp)
     pl = sub.add_parser("plot", help="draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)")
     pl.add_argument("file")
     pl.add_argument("--fingers", type=str, default=None, help="number of fingers (one per edge)")
@@ -80,8 +86,15 @@ def _parser() -> argparse.ArgumentParser:
                         "number of edges are skipped); every combination of edges is analysed")
     g.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP (default) or the paper's enumeration")
+    _jobs_option(g)
     _limit_options(g)
     return p
+
+
+def _jobs_option(a) -> None:
+    a.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="worker processes for the candidates (default: the number of cores); "
+                        "the output is the same for every N")
 
 
 def _limit_options(a) -> None:
@@ -152,6 +165,7 @@ def _golden(args) -> str:
     if not fingers:
         raise InputError("--fingers: no finger count given")
     done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
+                               jobs=_jobs(args),
                                max_vertices=args.max_vertices,
                                max_combinations=args.max_combinations,
                                max_fingers=args.max_fingers)
@@ -211,9 +225,13 @@ def _analyze(args) -> str:
     from exactgrasp import analysis, report
 
     prob, mus, fingers, edges = _problem(args, args.max_vertices)
-    res = _run(args, prob, mus, fingers, edges, method=args.method,
-               max_combinations=args.max_combinations or analysis.MAX_COMBINATIONS,
-               max_fingers=args.max_fingers or analysis.MAX_FINGERS)
+    with _progress() as progress:
+        if progress is not None:
+            progress.total = _combinations(prob, fingers, edges)
+        res = _run(args, prob, mus, fingers, edges, method=args.method,
+                   max_combinations=args.max_combinations,
+                   max_fingers=args.max_fingers or analysis.MAX_FINGERS,
+                   jobs=_jobs(args), progress=progress)
     if args.true_ball:
         from exactgrasp import trueball
 
@@ -221,8 +239,61 @@ def _analyze(args) -> str:
             if c.graspable and c.pieces:
                 c.gfpr_ball = trueball.candidate_true_ball(c)
     if args.format == "json":
-        return report.analysis_json(res)
+        return report.analysis_json(res, detail=args.detail)
     return report.analysis_table(res)
+
+
+def _jobs(args) -> int:
+    from exactgrasp import analysis
+
+    if getattr(args, "jobs", None) is None:
+        return analysis.default_jobs()
+    if args.jobs < 1:
+        raise InputError(f"--jobs: {args.jobs} is not a positive number of processes")
+    return args.jobs
+
+
+@contextlib.contextmanager
+def _progress():
+    """A progress bar on stderr (tqdm) when stderr is a terminal; nothing otherwise, so that
+    scripts, pipes and golden files see no difference. Yields the per-candidate callback."""
+    if not sys.stderr.isatty():
+        yield None
+        return
+    import os
+
+    from tqdm import tqdm
+
+    try:
+        width, height = os.get_terminal_size(sys.stderr.fileno())
+    except OSError:
+        width = height = 0
+    # a terminal of unknown size reports 0 x 0, and tqdm hides bars below the last row
+    bar = tqdm(desc="candidates", unit="cand", file=sys.stderr, leave=False,
+               ncols=width or 80, nrows=height or 24)
+    pieces = [0]
+
+    def tick(cand):
+        if bar.total is None and tick.total:
+            bar.total = tick.total
+        pieces[0] += len(cand.pieces)
+        bar.update(1)
+        bar.set_postfix(pieces=pieces[0], refresh=False)
+
+    tick.total = None
+    try:
+        yield tick
+    finally:
+        bar.close()
+
+
+def _combinations(prob, fingers, edges) -> int | None:
+    import math
+
+    if edges is not None:
+        return 1
+    n = len(prob.polygon.edges)
+    return math.comb(n, fingers) if isinstance(fingers, int) and 0 <= fingers <= n else None
 
 
 def _plot(args) -> str:
@@ -257,7 +328,8 @@ def _compare(args) -> str:
         if not tol >= 0 or tol == float("inf"):
             raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
     edges = None if args.edges is None else _edges_arg(args.edges)
-    c = compare.compare_file(args.file, fingers=args.fingers, edges=edges, mu=args.mu, tol=tol)
+    c = compare.compare_file(args.file, fingers=args.fingers, edges=edges, mu=args.mu, tol=tol,
+                             jobs=_jobs(args))
     if args.format == "json":
         return compare.comparison_json(c)
     return compare.comparison_table(c, args.file)

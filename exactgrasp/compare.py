@@ -34,7 +34,7 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_COMBINATIONS, MAX_FINGERS
+from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_FINGERS
 from exactgrasp.cone import support
 from exactgrasp.errors import InputError
 from exactgrasp.facade import FloatAnalysis, FloatCandidate, float_analyze
@@ -175,8 +175,8 @@ def _compare_candidate(cmp: Comparison, ec: Candidate, fc: FloatCandidate) -> No
 
 def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, tol: float = DEFAULT_TOL,
-            max_combinations: int = MAX_COMBINATIONS, max_fingers: int = MAX_FINGERS,
-            exact: Analysis | None = None) -> Comparison:
+            max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
+            exact: Analysis | None = None, jobs: int = 1) -> Comparison:
     """Run the exact pipeline and the float facade (inputs converted to float) and compare.
 
     ``exact`` is an exact analysis of the same problem to reuse (e.g. for a sweep over tol).
@@ -184,7 +184,7 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     ex = exact
     if ex is None:
         ex = analyze(polygon, mus, fingers, edges, max_combinations=max_combinations,
-                     max_fingers=max_fingers)
+                     max_fingers=max_fingers, jobs=jobs)
     fl = float_analyze([[float(x), float(y)] for x, y in polygon.vertices],
                        [float(m) for m in mus], fingers, edges, tol=tol)
     cmp = Comparison(ex, fl)
@@ -201,8 +201,8 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
 
 
 def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = DEFAULT_TOL,
-                 max_vertices: int | None = None, max_combinations: int = MAX_COMBINATIONS,
-                 max_fingers: int = MAX_FINGERS) -> Comparison:
+                 max_vertices: int | None = None, max_combinations: int | None = None,
+                 max_fingers: int = MAX_FINGERS, jobs: int = 1) -> Comparison:
     """:func:`compare` on an input file; ``fingers``, ``edges`` (labels) and ``mu`` override it."""
     from exactgrasp import inputs, polygon as polygon_mod
     from exactgrasp.friction import friction_coefficients
@@ -228,7 +228,7 @@ def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = D
     if n is None:
         raise InputError(f"{path}: no 'fingers' given (add it to the file or use --fingers)")
     return compare(prob.polygon, mus, n, labels, tol=tol, max_combinations=max_combinations,
-                   max_fingers=max_fingers)
+                   max_fingers=max_fingers, jobs=jobs)
 
 
 # --------------------------------------------------------------------------- output

@@ -338,9 +338,11 @@ def _facet_rows(a: np.ndarray, b: np.ndarray, pts: Sequence[np.ndarray], tol: fl
     """Rows whose tight vertices (within tol) span a facet (affine rank n - 1): the irredundant
     H-representation up to repeated rows (repeats do not move the canonical centre)."""
     n = a.shape[1]
+    eps = max(tol, 64 * np.finfo(float).eps)  # no tighter than the rounding of the vertices
     out = []
     for j in range(a.shape[0]):
-        on = [p for p in pts if abs(float(a[j] @ p) + b[j]) <= tol * max(1.0, abs(b[j]))]
+        on = [p for p in pts if abs(float(a[j] @ p) + b[j])
+              <= eps * max(1.0, abs(b[j]), float(np.abs(a[j]) @ np.abs(p)))]
         if len(on) >= n and _affine_rank(on, tol) == n - 1:
             out.append(j)
     return out
@@ -371,9 +373,11 @@ def _piece(hq: FloatHyperplane, hr: FloatHyperplane, side: int, lengths: Sequenc
             pts, volume = _vertices(a, b, tol), 0.0
         # the canonical centre is defined on the irredundant H-representation (balls.py)
         facets = _facet_rows(a, b, pts, tol)
-        ball = _canonical_ball(a[facets], b[facets], tol) if facets else None
+        if len(facets) <= n:  # a bounded piece has n + 1 facets at least: not resolved
+            facets = list(range(a.shape[0]))
+        ball = _canonical_ball(a[facets], b[facets], tol)
         if ball is not None and ball[1] is not None:
-            radius, center = ball
+            radius, center = first[0], ball[1]  # the radius does not depend on redundant rows
             return FloatPiece(hq.label, hr.label, side, a, b, _sorted(pts), n, volume, radius,
                               tuple(float(x) for x in center))
     pts = _vertices(a, b, tol)

@@ -61,7 +61,7 @@ def golden_name(input_path: str | Path, fingers: int) -> str:
 
 
 def golden_text(problem, fingers: int, *, method: str = "lp", max_combinations: int | None = None,
-                max_fingers: int | None = None) -> str:
+                max_fingers: int | None = None, jobs: int = 1) -> str:
     """The analysis JSON of every combination of ``fingers`` edges of ``problem``.
 
     ``problem`` is an :class:`~exactgrasp.inputs.Problem`; its own ``fingers`` and ``edges`` are
@@ -70,8 +70,8 @@ def golden_text(problem, fingers: int, *, method: str = "lp", max_combinations: 
     from exactgrasp import analysis, report
 
     res = analysis.analyze(problem.polygon, problem.mus, fingers, None, method=method,
-                           max_combinations=max_combinations or analysis.MAX_COMBINATIONS,
-                           max_fingers=max_fingers or analysis.MAX_FINGERS)
+                           max_combinations=max_combinations,
+                           max_fingers=max_fingers or analysis.MAX_FINGERS, jobs=jobs)
     return report.analysis_json(res)
 
 
@@ -89,7 +89,7 @@ class GoldenResult:
 def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
                  fingers: Sequence[int] = DEFAULT_FINGERS, *, method: str = "lp",
                  max_vertices: int | None = None, max_combinations: int | None = None,
-                 max_fingers: int | None = None) -> list[GoldenResult]:
+                 max_fingers: int | None = None, jobs: int = 1) -> list[GoldenResult]:
     """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count.
 
     A finger count above the number of edges is skipped (reported in the result, no file).
@@ -118,7 +118,7 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
                 continue
             t0 = time.perf_counter()
             text = golden_text(prob, n, method=method, max_combinations=max_combinations,
-                               max_fingers=max_fingers)
+                               max_fingers=max_fingers, jobs=jobs)
             target = out / golden_name(p, n)
             try:
                 target.write_text(text, encoding="utf-8", newline="\n")

@@ -221,8 +221,8 @@ class BoxCuts:
     homogeneous, (D, x_1, ..., x_n) with integers D > 0, s = x / D, so that every sign is an
     integer sign. A full-dimensional piece's facets are the inclusion-maximal sets of tight
     vertices (every proper face lies in a facet, and a facet is the tight set of some
-    constraint); of constraints with the same facet the first is kept, as cddlib does. Flat
-    pieces (rare) take their H-representation from cddlib.
+    constraint). Where two constraints share a facet, and for flat pieces (both rare), the
+    H-representation is cddlib's, so that it is the same whichever way a piece is built.
     """
 
     def __init__(self, hyperplanes: Sequence[Hyperplane]):
@@ -340,6 +340,9 @@ class BoxCuts:
                 elif p[1 + i] == D:
                     masks[3 + 2 * i] |= bit
         facets = _maximal(masks)
+        if facets is None:
+            _, lin, kept = canonical_hrep([con.row() for con in cons])
+            facets = tuple(sorted(kept))
         return Piece(*key, cons, self.lengths2, verts, dim, facets, (), tuple(masks))
 
 
@@ -358,16 +361,17 @@ def _as_fractions(pt: tuple[int, ...]) -> tuple[Fraction, ...]:
     return tuple(Fraction(x, D) for x in pt[1:])
 
 
-def _maximal(masks: Sequence[int]) -> tuple[int, ...]:
-    """Indices of the inclusion-maximal nonzero masks; of equal masks the first index."""
+def _maximal(masks: Sequence[int]) -> tuple[int, ...] | None:
+    """Indices of the inclusion-maximal nonzero masks, or None when two constraints share one
+    (two copies of a facet: which copy cddlib keeps depends on its LPs, so it decides)."""
     out = []
     for j, m in enumerate(masks):
         if not m:
             continue
-        if any(masks[i] == m for i in range(j)):
-            continue
         if any(o != m and o & m == m for o in masks):
             continue
+        if any(masks[i] == m for i in out):
+            return None
         out.append(j)
     return tuple(out)
 

@@ -49,13 +49,19 @@ def _vec(vs: Iterable) -> list[dict]:
     return [num(v) for v in vs]
 
 
-def _piece_dict(pr: PieceResult, candidate: Candidate) -> dict:
+#: JSON detail levels (``analyze --detail``): every piece whole; pieces without their vertices
+#: and H-representations; candidates, stable pieces, balls and the ranking only.
+DETAILS = ("full", "pieces", "summary")
+
+
+def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> dict:
     p = pr.piece
     d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty}
     if p.empty:
         return d
     d["dimension"] = p.dimension
-    d["vertices"] = [_vec(v) for v in p.vertices_l]
+    if detail == "full":
+        d["vertices"] = [_vec(v) for v in p.vertices_l]
     d["volume"] = num(pr.volume)
     Ls = [sqrt(L2) for L2 in p.lengths2]
 
@@ -65,8 +71,9 @@ def _piece_dict(pr: PieceResult, candidate: Candidate) -> dict:
                 "offset": num(con.c0)}
 
     # exact irredundant H-representation in l: normal . l + offset >= 0 (or = 0)
-    d["inequalities"] = [half(i) for i in p.facets]
-    d["equalities"] = [half(i) for i in p.equalities]
+    if detail == "full":
+        d["inequalities"] = [half(i) for i in p.facets]
+        d["equalities"] = [half(i) for i in p.equalities]
     if pr.ball is not None:
         d["inscribed_ball"] = {"radius": num(pr.ball.radius), "center": _vec(pr.ball.center_l)}
     if pr.counts is not None:
@@ -75,7 +82,7 @@ def _piece_dict(pr: PieceResult, candidate: Candidate) -> dict:
     return d
 
 
-def candidate_dict(c: Candidate) -> dict:
+def candidate_dict(c: Candidate, detail: str = "full") -> dict:
     d: dict = {"edges": list(c.labels), "graspable": c.graspable}
     if not c.graspable:
         return d
@@ -89,7 +96,8 @@ def candidate_dict(c: Candidate) -> dict:
         hyps.append({"label": h.label, "normal": _vec(normal), "offset": num(offset)})
     d["hyperplanes"] = hyps
     if c.pieces:
-        d["pieces"] = [_piece_dict(p, c) for p in c.pieces]
+        if detail != "summary":
+            d["pieces"] = [_piece_dict(p, c, detail) for p in c.pieces]
         s = c.stable
         if s is not None:
             d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
@@ -111,7 +119,9 @@ def _gfpr_ball_dict(tb) -> dict | None:
             "center": _vec(tb.center_l), "in_single_piece": tb.in_single_piece}
 
 
-def analysis_dict(a: Analysis, *, pieces: bool = True) -> dict:
+def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full") -> dict:
+    if detail not in DETAILS:
+        raise ValueError(f"detail: {detail!r} is not one of {DETAILS}")
     poly = a.polygon
     mu_list = list(a.mus)
     out = {
@@ -120,8 +130,10 @@ def analysis_dict(a: Analysis, *, pieces: bool = True) -> dict:
                   "fingers": a.fingers},
         "edges": [{"label": e.label, "start": _vec(e.start), "end": _vec(e.end),
                    "length": num(e.length)} for e in poly.edges],
-        "candidates": [candidate_dict(c) for c in a.candidates],
+        "candidates": [candidate_dict(c, detail) for c in a.candidates],
     }
+    if detail != "full":  # additive: a file without "detail" is a full one
+        out["detail"] = detail
     if pieces:
         b = a.best
         out["best"] = None if b is None else {
@@ -150,8 +162,8 @@ def dumps(obj, indent: int = 0) -> str:
     return "[\n" + ",\n".join(items) + "\n" + " " * indent + "]"
 
 
-def analysis_json(a: Analysis, *, pieces: bool = True) -> str:
-    return dumps(analysis_dict(a, pieces=pieces)) + "\n"
+def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full") -> str:
+    return dumps(analysis_dict(a, pieces=pieces, detail=detail)) + "\n"
 
 
 # --------------------------------------------------------------------------- human tables
