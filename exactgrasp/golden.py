@@ -34,14 +34,14 @@ __all__ = ["golden_name", "golden_text", "write_golden", "GoldenResult", "load_a
 #: Finger counts written when none are given.
 DEFAULT_FINGERS = (2, 3, 4)
 
-#: The shipped corpus (examples/<stem>.json -> tests/golden/<stem>-<n>f.json). Four fingers only
-#: for the square, the frictionless quadrilateral and the frictionless rectangle: the other
-#: 4-finger analyses take 6 s to minutes each (timings in tests/golden/README.md).
+#: The shipped corpus (examples/<stem>.json -> tests/golden/<stem>-<n>f.json). "redundant-facets"
+#: has pieces whose defining constraints include redundant ones that used to move the
+#: canonical centre (issue 9).
 CORPUS: tuple[tuple[str, tuple[int, ...]], ...] = (
     ("triangle", (2, 3)),
     ("square", (2, 3, 4)),
     ("rectangle", (2, 3)),
-    ("paper", (2, 3)),
+    ("paper", (2, 3, 4)),
     ("hexagon", (2, 3)),
     ("l-shape", (2, 3)),
     ("sliver", (2, 3)),
@@ -50,6 +50,7 @@ CORPUS: tuple[tuple[str, tuple[int, ...]], ...] = (
     ("rectangle-mu0", (2, 3, 4)),
     ("coords-1e9", (2, 3)),
     ("coords-1e-9", (2, 3)),
+    ("redundant-facets", (2, 3)),
 )
 
 
