@@ -9,8 +9,7 @@
 
 Limits (analyze and golden; each can be raised by its option): --max-vertices (64),
 --max-fingers (4), --max-combinations (500), --max-digits (200 digits in one input number),
---max-exponent (200, as in 1e-200), --max-radicand-bits (200: square roots of larger integers
-need a factorisation that may not finish), --max-file-bytes (1000000).
+--max-exponent (200, as in 1e-200), --max-file-bytes (1000000).
 
 Only this module prints or exits. A bad input ends with exit status 2 and one line on stderr.
 """
@@ -100,10 +99,6 @@ def _limit_options(a) -> None:
     a.add_argument("--max-exponent", type=int, default=None, metavar="N",
                    help=f"largest decimal exponent in an input number such as 1e-9 "
                         f"(default {numbers.MAX_EXPONENT})")
-    a.add_argument("--max-radicand-bits", type=int, default=None, metavar="N",
-                   help=f"largest integer (in bits) whose square root is taken by a full "
-                        f"factorisation (default {numbers.MAX_RADICAND_BITS}; beyond, only "
-                        f"when a partial factorisation suffices)")
     a.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
                    help=f"largest input file (default {inputs.MAX_FILE_BYTES})")
 
@@ -116,7 +111,6 @@ def _limits(args):
     saved = []
     for opt, mod, name in (("max_digits", numbers, "MAX_DIGITS"),
                            ("max_exponent", numbers, "MAX_EXPONENT"),
-                           ("max_radicand_bits", numbers, "MAX_RADICAND_BITS"),
                            ("max_file_bytes", inputs, "MAX_FILE_BYTES")):
         v = getattr(args, opt, None)
         if v is not None:

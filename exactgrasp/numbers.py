@@ -4,19 +4,49 @@ Number model (DESIGN.md). Combinatorics is rational (:class:`fractions.Fraction`
 quantities (edge lengths L_i, unit normals, inscribed radii, volumes) need square roots; they are
 :class:`Radical` values, finite sums
 
-    x = sum_m  c_m * sqrt(m),    c_m in Q \\ {0},  m >= 1 square-free integers, pairwise distinct.
+    x = sum_S  c_S * sqrt(b_S),    c_S in Q \\ {0},   b_S = prod_{b in S} b,
 
-Square roots of distinct square-free integers are linearly independent over Q (Besicovitch), so
-this representation is unique: equality and hashing compare the terms, and x == 0 exactly when it
-has no term. The set is a field (closed under + - * /), and its order is decided exactly:
+over distinct subsets S of the **coprime base** B = {b_1, ..., b_k}: pairwise coprime integers
+> 1, none a perfect power (in particular none a perfect square). b_{} = 1 is the rational part.
+
+Why the representation is unique. (i) No b_S with S nonempty is a square: a prime p dividing
+some b in S divides no other element of B, so v_p(b_S) = v_p(b); were b_S a square, every b in S
+would be one. (ii) So the classes of b_1, ..., b_k in Q*/Q*^2 are independent over F_2, and by
+Kummer theory [Q(sqrt b_1, ..., sqrt b_k) : Q] = 2^k; the 2^k products sqrt(b_S) span that field,
+so they are a basis over Q. Hence the coefficients c_S are unique: equality and hashing compare
+the terms, x == 0 exactly when it has no term, and no factorisation is ever needed. Products stay
+in the form: for keys m1 = b_S, m2 = b_T, gcd(m1, m2) = b_{S & T} (the elements are coprime), so
+sqrt(m1)*sqrt(m2) = g * sqrt((m1/g)*(m2/g)) with g = gcd(m1, m2), exactly as for square-free
+integers.
+
+The base grows (see :func:`_refine`). sqrt(n) pulls out the primes below :data:`TRIAL_BOUND` by
+trial division (so ordinary radicands print square-free, e.g. ``5*sqrt(2)/4``) and splits a
+word-size cofactor completely; a larger cofactor c is merged into B by gcds: every element b
+sharing a factor with c, and c, are replaced by a coprime base of them (a gcd-free basis, found by
+splitting two numbers by their gcd until all are pairwise coprime), elements that are perfect
+powers replaced by their roots. An element b that was split, b = prod c_j^e_j in the new
+elements, is rewritten in every key containing it as
+
+    sqrt(b) = prod c_j^(e_j // 2) * sqrt(prod_{e_j odd} c_j)
+
+(some e_j is odd, as b is no square). Values made before a refinement are rewritten lazily: each
+carries the version of B it is written in, and the log of splits takes it to the current
+version before it is combined, compared or printed (values made after sqrt(6) and before
+sqrt(10), or sqrt(p^3) before sqrt(p), compare equal to the same numbers made later). A
+rewrite maps each term to one term of the same value, so the multiset of squared terms
+{(sign c_S, c_S^2 b_S)} does not depend on the version: the hash is computed from it and stays
+valid. A pickled Radical is sent as (radicand, numerator, denominator) integers and rebuilt in
+the receiving process through sqrt, i.e. in that process's own base.
+
+Order and division:
 
 * a nonzero x is evaluated in certified ball arithmetic (python-flint ``arb``) at increasing
   precision until the ball excludes 0 -- this always terminates because x != 0 is known exactly
   beforehand, so no float and no tolerance ever decides a sign;
-* 1/x is computed by multiplying with conjugates, one splitting radicand p at a time (a
-  square-free p > 1 dividing each radicand or coprime to it, found by gcds; a prime would do, but
-  factoring is avoided): 1/(a + b*sqrt(p)) = (a - b*sqrt(p)) / (a^2 - p*b^2), where a, b and
-  a^2 - p*b^2 no longer contain sqrt(p).
+* 1/x is computed by multiplying with conjugates, one splitting radicand r at a time (a product
+  of base elements dividing each key or coprime to it, found by gcds):
+  1/(a + b*sqrt(r)) = (a - b*sqrt(r)) / (a^2 - r*b^2), where a, b and a^2 - r*b^2 no longer
+  contain the elements of r.
 
 ``str(x)`` is a sympy-parsable expression such as ``5*sqrt(2)/4`` or ``1/2 - sqrt(3)/2``.
 """
@@ -25,26 +55,25 @@ from __future__ import annotations
 
 import math
 import re
+import threading
 from fractions import Fraction
-from functools import lru_cache
 from numbers import Rational
 
 import flint
 
-from exactgrasp.errors import InputError, LimitError
+from exactgrasp.errors import InputError
 
 __all__ = ["exact", "Radical", "sqrt", "to_exact", "is_exact", "MAX_DIGITS", "MAX_EXPONENT",
-           "MAX_RADICAND_BITS"]
+           "TRIAL_BOUND"]
 
 #: Largest number of digits accepted in one input number (numerator or denominator).
 MAX_DIGITS = 200
 #: Largest absolute decimal exponent accepted in an input such as "1e-9".
 MAX_EXPONENT = 200
-#: sqrt(p/q) needs the square-free part of p*q, i.e. its factorisation. Up to this many bits
-#: (about 60 digits, about a second at worst) it is factored fully; beyond, only when a partial
-#: factorisation leaves proved primes (else LimitError). Edge lengths L_i = sqrt(dx^2 + dy^2)
-#: are the square roots the pipeline takes.
-MAX_RADICAND_BITS = 200
+#: sqrt(n) divides out the primes below this bound (trial division, by gcds with their product),
+#: so their squares are pulled out of every radicand and the output reads as the square-free form.
+#: Larger prime factors never need to be found: the coprime base keeps the representation unique.
+TRIAL_BOUND = 1 << 12
 
 # re.ASCII: only the digits 0-9 (Python's \d would also take e.g. Arabic-Indic or full-width ones)
 _DECIMAL = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$", re.ASCII)
@@ -112,44 +141,217 @@ def _parse_string(text: str, what: str) -> Fraction:
     raise InputError(f"{what}: {text!r} is not a number (expected an integer, 'p/q' or a decimal)")
 
 
-@lru_cache(maxsize=None)
-def _factor(n: int) -> tuple[tuple[int, int], ...]:
-    """Prime factorisation of n >= 1 (python-flint), cached.
+# =============================================================================================
+# The coprime base (module doc): small primes by trial division, larger parts by gcds
+# =============================================================================================
 
-    Up to MAX_RADICAND_BITS a full factorisation. Beyond, a partial one (small factors by
-    trial division and ECM); every factor it returns must then be proved prime (or be the
-    square of a proved prime), else a LimitError says so: an unproved composite cofactor would
-    make the square-free part, and so the exact representation, wrong.
-    """
-    if n == 1:
-        return ()
-    z = flint.fmpz(n)
-    if n.bit_length() <= MAX_RADICAND_BITS:
-        return tuple((int(p), int(e)) for p, e in z.factor())
-    out: dict[int, int] = {}
-    for p, e in z.factor_smooth(40):
+def _primes_below(n: int) -> tuple[int, ...]:
+    sieve = bytearray([1]) * n
+    sieve[:2] = b"\0\0"
+    for p in range(2, math.isqrt(n - 1) + 1):
+        if sieve[p]:
+            sieve[p * p::p] = bytes(len(range(p * p, n, p)))
+    return tuple(i for i in range(n) if sieve[i])
+
+
+_SMALL_PRIMES = _primes_below(TRIAL_BOUND)
+_PRIMORIAL = flint.fmpz(math.prod(_SMALL_PRIMES))
+# a cofactor below 2^64 (no prime factor below TRIAL_BOUND) is split completely by FLINT's
+# word-size factoring, which takes microseconds; only larger ones go to the coprime base unsplit
+_WORD = 1 << 64
+
+# The large elements of the base: pairwise coprime, no prime factor below TRIAL_BOUND, none a
+# perfect power. (The small primes that occur are the other elements; they never split.)
+_BIG: set[int] = set()
+# an integer with exactly the prime factors of the elements of _BIG (a multiple of their product),
+# so that gcd(c, _BIG_PRIMES) == 1 says in one gcd that c is coprime to every element
+_BIG_PRIMES = flint.fmpz(1)
+# _LOG[v] = {b: ((c, e), ...)}: the elements b split on going from version v to v + 1, each with
+# its factorisation b = prod c^e over the elements of version v + 1
+_LOG: list[dict[int, tuple[tuple[int, int], ...]]] = []
+#: The version of the base (== len(_LOG)); a Radical written in an older version is rewritten.
+_VERSION = 0
+_LOCK = threading.RLock()
+# sqrt of integers: n -> (version, a, key) with sqrt(n) = a*sqrt(key) in that version
+_ROOTS: dict[int, tuple[int, int, int]] = {}
+_ROOTS_MAX = 1 << 16
+
+
+def _small_part(n: int) -> tuple[int, int, int]:
+    """n = a^2 * k * c with k a product of distinct primes < TRIAL_BOUND and c free of them."""
+    g = _PRIMORIAL.gcd(n)
+    a = k = 1
+    if g == 1:
+        return a, k, n
+    # g is a product of distinct primes < TRIAL_BOUND: FLINT's trial division splits it at once
+    for p, _ in g.factor():
         p = int(p)
-        if not flint.fmpz(p).is_prime():
-            r = math.isqrt(p)
-            if r * r == p and flint.fmpz(r).is_prime():
-                p, e = r, 2 * e
-            else:
-                raise LimitError(f"a square root of a {len(str(n))}-digit number needs its "
-                                 f"factorisation, which is beyond the limit of "
-                                 f"{MAX_RADICAND_BITS} bits; give the input with fewer digits")
-        out[p] = out.get(p, 0) + int(e)
-    return tuple(sorted(out.items()))
+        e = 1
+        n //= p
+        while n % p == 0:
+            n //= p
+            e += 1
+        a *= p ** (e >> 1)
+        if e & 1:
+            k *= p
+    return a, k, n
 
 
-@lru_cache(maxsize=None)
-def _squarefree(n: int) -> tuple[int, int]:
-    """n = a^2 * m with m square-free; returns (a, m)."""
-    a, m = 1, 1
-    for p, e in _factor(n):
-        a *= p ** (e // 2)
-        if e % 2:
-            m *= p
+def _perfect_root(x: int) -> tuple[int, int]:
+    """(r, j) with x = r^j, j as large as possible (x > 1)."""
+    j = 1
+    while x > 1 and flint.fmpz(x).is_perfect_power():
+        z = flint.fmpz(x)
+        for p in _SMALL_PRIMES:  # 2 first: an element is never a square
+            r = int(z.root(p))
+            if r ** p == x:
+                x, j = r, j * p
+                break
+        else:  # an odd power beyond the table: not a square, a valid element as it is
+            break
+    return x, j
+
+
+def _coprime_base(nums: list[int]) -> list[int]:
+    """A coprime base of nums: pairwise coprime integers > 1, none a perfect power, such that
+    every number in nums is a product of powers of them.
+
+    Invariant: every input is a product of powers of the numbers in out + todo. Replacing two
+    numbers x, y with g = gcd(x, y) > 1 by g, x/g, y/g keeps it and lowers the product of all
+    numbers (x*y/g < x*y), so the loop ends; a number is moved to out only when coprime to all
+    of out, and replacing it by its root keeps that.
+    """
+    out: list[int] = []
+    todo = [x for x in nums if x > 1]
+    while todo:
+        x = todo.pop()
+        if x == 1:
+            continue
+        for i, y in enumerate(out):
+            g = math.gcd(x, y)
+            if g > 1:
+                out[i] = out[-1]
+                out.pop()
+                todo += (g, y // g, x // g)
+                break
+        else:
+            out.append(_perfect_root(x)[0])
+    return out
+
+
+def _exponents(x: int, elements) -> tuple[tuple[int, int], ...]:
+    """x = prod c^e over the given pairwise coprime elements (x is known to be such a product)."""
+    out = []
+    for c in elements:
+        if x % c:
+            continue
+        e = 0
+        while x % c == 0:
+            x //= c
+            e += 1
+        out.append((c, e))
+    assert x == 1, "not a product of the base elements"
+    return tuple(out)
+
+
+def _refine(nums: list[int]) -> list[tuple[tuple[int, int], ...]]:
+    """Merge pairwise coprime integers > 1 free of small primes into the base; return each one
+    as ((element, exponent), ...) over the new base.
+
+    The elements sharing a factor with one of nums, and nums, are replaced by a coprime base of
+    them (the other elements are coprime to all of it); each replaced element is logged with its
+    factorisation in the new elements, and the version goes up.
+    """
+    global _BIG_PRIMES, _VERSION
+    with _LOCK:
+        if all(x in _BIG for x in nums):  # e.g. word-size primes seen before
+            return [((x, 1),) for x in nums]
+        gs = [int(_BIG_PRIMES.gcd(x)) for x in nums]
+        if all(g == 1 for g in gs):
+            out = []
+            for x in nums:
+                r, j = _perfect_root(x)
+                _BIG.add(r)
+                out.append(((r, j),))
+            _BIG_PRIMES *= math.prod(nums)
+            return out
+        shared = math.prod(g for g in gs if g > 1)
+        touched = [b for b in _BIG if math.gcd(b, shared) > 1]
+        pieces = _coprime_base(touched + list(nums))
+        new = set(pieces)
+        split = {b: _exponents(b, pieces) for b in touched if b not in new}
+        _BIG.difference_update(touched)
+        _BIG.update(pieces)
+        _BIG_PRIMES *= math.prod(x // g for x, g in zip(nums, gs))
+        if split:
+            _LOG.append(split)
+            _VERSION = len(_LOG)
+        return [_exponents(x, pieces) for x in nums]
+
+
+def _rewrite_key(m: int, v: int) -> tuple[int, int]:
+    """A key m of version v in the current version: sqrt(m) = a*sqrt(key); returns (a, key)."""
+    a = 1
+    for split in _LOG[v:]:
+        for b, parts in split.items():
+            if m % b:
+                continue
+            m //= b
+            for c, e in parts:
+                if e > 1:
+                    a *= c ** (e >> 1)
+                if e & 1:
+                    m *= c
     return a, m
+
+
+def _split(n: int) -> tuple[int, int, list[tuple[int, int]]]:
+    """n = a^2 * k * prod c^e over the returned parts: k a product of distinct primes below
+    TRIAL_BOUND, the parts free of them: primes when that rest is below 2^64 (FLINT splits a
+    word in microseconds), else the rest itself with e = 1."""
+    if n < _WORD:
+        a = k = 1
+        parts = []
+        for p, e in flint.fmpz(n).factor():
+            p, e = int(p), int(e)
+            if p >= TRIAL_BOUND:
+                parts.append((p, e))
+                continue
+            a *= p ** (e >> 1)
+            if e & 1:
+                k *= p
+        return a, k, parts
+    a, k, c = _small_part(n)
+    if c == 1:
+        return a, k, []
+    if c < _WORD:
+        return a, k, [(int(p), int(e)) for p, e in flint.fmpz(c).factor()]
+    return a, k, [(c, 1)]
+
+
+def _root_int(n: int) -> tuple[int, int]:
+    """sqrt(n) = a*sqrt(key) for an integer n >= 1, key a product of distinct current elements."""
+    hit = _ROOTS.get(n)
+    if hit is not None:
+        v, a, key = hit
+        if v == _VERSION:
+            return a, key
+        a2, key = _rewrite_key(key, v)
+        a *= a2
+    else:
+        a, key, parts = _split(n)
+        if parts:
+            for (_, e), factors in zip(parts, _refine([p for p, _ in parts])):
+                for b, j in factors:
+                    j *= e
+                    if j > 1:
+                        a *= b ** (j >> 1)
+                    if j & 1:
+                        key *= b
+        if len(_ROOTS) >= _ROOTS_MAX:
+            _ROOTS.clear()
+    _ROOTS[n] = (_VERSION, a, key)
+    return a, key
 
 
 # Coefficients are held as python-flint fmpq (exact rationals in C, about ten times faster than
@@ -159,6 +361,8 @@ _Q = flint.fmpq
 
 def _coerce_terms(x: object) -> dict[int, "flint.fmpq"] | None:
     if isinstance(x, Radical):
+        if x._v != _VERSION:
+            x._rewrite()
         return x._t
     if isinstance(x, bool):
         return None
@@ -183,7 +387,7 @@ def _mul_terms(a: dict[int, Fraction], b: dict[int, Fraction]) -> dict[int, Frac
     out: dict[int, Fraction] = {}
     for m1, c1 in a.items():
         for m2, c2 in b.items():
-            # sqrt(m1)*sqrt(m2) = g*sqrt((m1/g)*(m2/g)) with g = gcd; the result is square-free.
+            # sqrt(b_S)*sqrt(b_T) = b_{S&T} * sqrt(b_{S^T}), and gcd(b_S, b_T) = b_{S&T}
             g = math.gcd(m1, m2)
             m = (m1 // g) * (m2 // g)
             c = c1 * c2 * g
@@ -213,15 +417,52 @@ def _arb_value(terms: dict[int, Fraction]):
     return s
 
 
+def _square_key(m: int, c) -> tuple[int, int]:
+    """c*|c|*m in lowest terms (numerator, denominator): the signed square of the term
+    c*sqrt(m), the same in every version of the base; integers, as hashing fmpq is slow."""
+    p, q = int(c.p), int(c.q)
+    q2 = q * q
+    g = math.gcd(m, q2)
+    return (p * abs(p) * m // g, q2 // g)
+
+
+def _sqrt_terms(q: Fraction) -> dict[int, "flint.fmpq"]:
+    """sqrt(q) for a rational q > 0: sqrt(n/d) = sqrt(n)*sqrt(d)/d, both roots in the base."""
+    n, d = q.numerator, q.denominator
+    a, k = _root_int(n)
+    if d == 1:
+        return {k: _Q(a)}
+    v = _VERSION
+    b, k2 = _root_int(d)
+    if _VERSION != v:  # sqrt(d) refined the base: write sqrt(n) in the new version too
+        a2, k = _rewrite_key(k, v)
+        a *= a2
+    g = math.gcd(k, k2)
+    return {(k // g) * (k2 // g): _Q(a * b * g, d)}
+
+
+def _rebuild(items: tuple[tuple[int, int, int], ...]) -> "Radical":
+    """Unpickling: the sum of p/q * sqrt(m), each sqrt taken in this process's base (a later
+    sqrt may refine the base; the sum then rewrites the earlier terms)."""
+    r = Radical._make({})
+    for m, p, q in items:
+        a, k = (1, 1) if m == 1 else _root_int(m)
+        r = r + Radical._make({k: _Q(p * a, q)})
+    return r
+
+
 class Radical:
-    """An exact real number sum_m c_m sqrt(m): rational c_m, square-free m (see module doc).
+    """An exact real number sum_S c_S sqrt(b_S) over subsets of the coprime base (module doc).
 
     Build one with ``Radical(q)`` for a rational q or :func:`sqrt` / ``Radical.sqrt(q)`` for the
     square root of a nonnegative rational; combine with + - * / and integer powers; compare with
     < <= == (exact). Mixing with a Python float raises TypeError.
+
+    Invariant: ``_t`` maps keys b_S (products of distinct elements of the base of version ``_v``)
+    to nonzero fmpq coefficients; every public operation first rewrites it to the current version.
     """
 
-    __slots__ = ("_t", "_hash")
+    __slots__ = ("_t", "_v", "_hash")
 
     def __init__(self, value: object = 0):
         terms = _coerce_terms(value)
@@ -232,14 +473,29 @@ class Radical:
             else:
                 raise TypeError(f"cannot make a Radical from {value!r}")
         self._t = dict(terms)
+        self._v = _VERSION
         self._hash = None
 
     @classmethod
     def _make(cls, terms: dict[int, Fraction]) -> "Radical":
         r = object.__new__(cls)
         r._t = terms
+        r._v = _VERSION
         r._hash = None
         return r
+
+    def _rewrite(self) -> None:
+        """Bring the keys to the current version of the base (module doc); same value."""
+        v = self._v
+        t = {}
+        for m, c in self._t.items():
+            if m == 1:
+                t[1] = c
+            else:
+                a, k = _rewrite_key(m, v)
+                t[k] = c * a if a != 1 else c
+        self._t = t
+        self._v = _VERSION
 
     @classmethod
     def sqrt(cls, value: object) -> "Radical":
@@ -257,16 +513,27 @@ class Radical:
             raise ValueError(f"sqrt of a negative number ({q})")
         if q == 0:
             return cls._make({})
-        # sqrt(p/d) = sqrt(p*d)/d; the square-free part of p*d needs its factorisation
-        a, m = _squarefree(q.numerator * q.denominator)
-        return cls._make({m: _Q(a, q.denominator)})
+        return cls._make(_sqrt_terms(q))
+
+    def __reduce__(self):
+        # integers only: the receiving process rebuilds the keys in its own base
+        if self._v != _VERSION:
+            self._rewrite()
+        return (_rebuild, (tuple((m, int(c.p), int(c.q)) for m, c in self._t.items()),))
 
     # -- structure ---------------------------------------------------------------------------
     def terms(self) -> tuple[tuple[int, Fraction], ...]:
-        """The (radicand, coefficient) pairs, radicands increasing (1 = rational part)."""
+        """The (radicand, coefficient) pairs, radicands increasing (1 = rational part).
+
+        A radicand is a product of distinct base elements; it is square-free whenever its
+        square factors are primes below TRIAL_BOUND or were exposed by the base.
+        """
+        if self._v != _VERSION:
+            self._rewrite()
         return tuple(sorted((m, _fraction(c)) for m, c in self._t.items()))
 
     def is_rational(self) -> bool:
+        # a key never becomes 1 by a rewrite (a split element keeps an odd exponent)
         return all(m == 1 for m in self._t)
 
     def as_fraction(self) -> Fraction:
@@ -280,20 +547,28 @@ class Radical:
 
     # -- arithmetic --------------------------------------------------------------------------
     def __add__(self, other):
+        if self._v != _VERSION:
+            self._rewrite()
         t = _coerce_terms(other)
         return NotImplemented if t is None else Radical._make(_add_terms(self._t, t))
 
     __radd__ = __add__
 
     def __sub__(self, other):
+        if self._v != _VERSION:
+            self._rewrite()
         t = _coerce_terms(other)
         return NotImplemented if t is None else Radical._make(_add_terms(self._t, t, -1))
 
     def __rsub__(self, other):
+        if self._v != _VERSION:
+            self._rewrite()
         t = _coerce_terms(other)
         return NotImplemented if t is None else Radical._make(_add_terms(t, self._t, -1))
 
     def __mul__(self, other):
+        if self._v != _VERSION:
+            self._rewrite()
         t = _coerce_terms(other)
         if t is None:
             return NotImplemented
@@ -305,6 +580,8 @@ class Radical:
     __rmul__ = __mul__
 
     def __neg__(self):
+        if self._v != _VERSION:
+            self._rewrite()
         return Radical._make({m: -c for m, c in self._t.items()})
 
     def __pos__(self):
@@ -317,9 +594,13 @@ class Radical:
         """1/self by conjugates, one splitting radicand at a time (see module doc)."""
         if not self._t:
             raise ZeroDivisionError("division by an exact zero")
+        if self._v != _VERSION:
+            self._rewrite()
         return Radical._make(_inverse(self._t))
 
     def __truediv__(self, other):
+        if self._v != _VERSION:
+            self._rewrite()
         t = _coerce_terms(other)
         if t is None:
             return NotImplemented
@@ -351,7 +632,10 @@ class Radical:
 
     # -- order -------------------------------------------------------------------------------
     def sign(self) -> int:
-        """Exact sign: -1, 0 or 1 (certified intervals, never a float guess)."""
+        """Exact sign: -1, 0 or 1 (certified intervals, never a float guess).
+
+        The value of each term does not depend on the version of the base, so no rewrite.
+        """
         t = self._t
         if not t:
             return 0
@@ -361,6 +645,8 @@ class Radical:
         return _interval_sign(t)
 
     def _cmp(self, other) -> int:
+        if self._v != _VERSION:
+            self._rewrite()
         t = _coerce_terms(other)
         if t is None:
             raise TypeError(f"cannot compare a Radical with {other!r}")
@@ -371,14 +657,22 @@ class Radical:
             t = _coerce_terms(other)
         except TypeError:
             return NotImplemented
-        return NotImplemented if t is None else self._t == t
+        if t is None:
+            return NotImplemented
+        if self._v != _VERSION:
+            self._rewrite()
+        return self._t == t
 
     def __hash__(self):
+        # from the squared terms (sign c, c^2 * m), which no rewrite of the base changes; a
+        # rational equals its Fraction and hashes like it (hash(fmpq) == hash(Fraction))
         if self._hash is None:
-            if self.is_rational():
-                self._hash = hash(self.as_fraction())
+            t = self._t
+            if all(m == 1 for m in t):
+                c = t.get(1)
+                self._hash = hash(0 if c is None else _fraction(c))
             else:
-                self._hash = hash(frozenset(self._t.items()))
+                self._hash = hash(frozenset(_square_key(m, c) for m, c in t.items()))
         return self._hash
 
     def __lt__(self, other):
@@ -465,13 +759,13 @@ def _interval_sign(terms: dict[int, Fraction]) -> int:
 
 
 def _splitting_radicand(terms: dict[int, Fraction]) -> int:
-    """A square-free r > 1 that divides each radicand or is coprime to it (gcds, no factoring).
+    """A key r > 1 that divides each key or is coprime to it (gcds, no factoring).
 
-    Conjugating by sqrt(r) then works as with a prime: x = a + b*sqrt(r) with a, b free of the
-    primes of r, and a - b*sqrt(r) is the image of x under the automorphism flipping the sign of
-    sqrt(q) for one prime q | r, so it is nonzero. Re-factoring product radicands (products of
-    already-factored square roots, e.g. sqrt(p1)*sqrt(p2) with two 30-digit primes) instead would
-    cost seconds to hours.
+    r is then a product b_R of base elements and every key is b_S with R inside S or disjoint
+    from it, so x = a + b*sqrt(r) with a, b free of the elements of R, and a - b*sqrt(r) is the
+    image of x under the automorphism flipping the sign of sqrt(b) for one b in R (it exists as
+    the sqrt(b_i) are independent, module doc), so it is nonzero. Taking a single element for r
+    would do as well; the gcds find one of the products without looking the base up.
     """
     r = max(terms)
     changed = True

@@ -390,13 +390,13 @@ def test_limit_options(tmp_path):
                                 b' "fingers": 2}'),
         (["--max-exponent", "3"], b'{"vertices": [[0, 0], ["1e-3", 0], [0, 3]], "mu": 1,'
                                   b' "fingers": 2}'),
-        (["--max-file-bytes", "1000", "--max-radicand-bits", "100"], dump(BASE)),
+        (["--max-file-bytes", "1000"], dump(BASE)),
     ]:
         rc, out, err = run_main(tri, content, *argv)
         assert rc == 0 and err == "", (argv, err)
     # and are restored afterwards
     assert numbers.MAX_DIGITS == 200 and numbers.MAX_EXPONENT == 200
-    assert numbers.MAX_RADICAND_BITS == 200 and inputs.MAX_FILE_BYTES == 1_000_000
+    assert inputs.MAX_FILE_BYTES == 1_000_000
 
 
 def test_default_limits_are_documented_in_help(capsys):
@@ -405,7 +405,7 @@ def test_default_limits_are_documented_in_help(capsys):
     text = " ".join(capsys.readouterr().out.split())
     for opt, default in [("--max-vertices", 64), ("--max-fingers", 4),
                          ("--max-combinations", 500), ("--max-digits", 200),
-                         ("--max-exponent", 200), ("--max-radicand-bits", 200),
+                         ("--max-exponent", 200),
                          ("--max-file-bytes", 1000000)]:
         assert opt in text and f"(default {default}" in text, opt
 

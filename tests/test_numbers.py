@@ -651,20 +651,21 @@ def test_prop_root_fractions(n, i):
     assert (sqrt(a) > sqrt(b)) == (a > b)
 
 
-def test_sqrt_of_huge_radicand_is_a_clear_limit_error():
-    # exactness needs the square-free part (a factorisation). Beyond MAX_RADICAND_BITS only a
-    # partial factorisation is tried; a remaining composite cofactor is refused clearly
-    # instead of factoring for hours. Perfect squares and smooth numbers are still fine.
-    from exactgrasp.errors import LimitError
-
+def test_sqrt_of_huge_radicand_needs_no_factorisation():
+    # regression (issue 10): beyond 200 bits sqrt needed a factorisation and refused
+    # ("... needs its factorisation, which is beyond the limit of 200 bits"). The coprime base
+    # takes any radicand; perfect squares and smooth numbers still reduce.
     assert sqrt(Fraction(10**80)) == 10**40
     assert sqrt(Fraction(10**80, 9)) == Fraction(10**40, 3)
-    p, q = 2**127 - 1, 2**521 - 1          # two (Mersenne) primes, far beyond the limit
-    assert sqrt(p * p * 6) == p * sqrt(6)  # cofactor p^2: the square of a proved prime
+    p, q = 2**127 - 1, 2**521 - 1          # two (Mersenne) primes
+    assert sqrt(p * p * 6) == p * sqrt(6)
+    assert str(sqrt(p * p * 6)) == f"{p}*sqrt(6)"
     assert sqrt(q * 4) == 2 * sqrt(q)
     r1, r2 = sympy.nextprime(10**45), sympy.nextprime(10**50)  # ECM can't split their product fast
-    with pytest.raises(LimitError, match="factorisation"):
-        sqrt(r1 * r2 * 3)
+    x = sqrt(r1 * r2 * 3)
+    assert x.terms() == ((3 * r1 * r2, F(1)),)
+    assert x * x == 3 * r1 * r2 and x * sqrt(3) == 3 * sqrt(r1 * r2)
+    assert x == sqrt(r1) * sqrt(3 * r2) and (x - sqrt(r1) * sqrt(r2) * sqrt(3)).is_zero()
 
 
 @pytest.mark.parametrize("text", ["\u0663", "\uff13", "1/\u0663", "\u0661.5"])
