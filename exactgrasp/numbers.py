@@ -53,6 +53,7 @@ Order and division:
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 import threading
@@ -793,7 +794,18 @@ def _inverse(terms: dict[int, Fraction]) -> dict[int, Fraction]:
 
 
 def sqrt(value: object) -> Radical:
-    """The exact square root of a nonnegative rational, as a :class:`Radical`."""
+    """The exact square root of a nonnegative rational, as a :class:`Radical`.
+
+    Square roots of ints and Fractions are cached: the same L_i^2 and |normal|^2 recur in every
+    piece of a candidate (Radicals are immutable, so sharing them is safe).
+    """
+    if type(value) is Fraction or type(value) is int:
+        return _sqrt_cached(value)
+    return Radical.sqrt(value)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _sqrt_cached(value) -> Radical:
     return Radical.sqrt(value)
 
 

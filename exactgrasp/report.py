@@ -8,6 +8,7 @@ vertices of a piece lexicographically. Two runs therefore give byte-identical ou
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from typing import Iterable, Sequence
@@ -26,10 +27,34 @@ SCHEMA = "exactgrasp.analysis/1"
 
 
 def num(v) -> dict:
-    """The JSON number object {"exact": ..., "float": ...} of an exact value."""
+    """The JSON number object {"exact": ..., "float": ...} of an exact value.
+
+    Cached by value (vertices, normals and radii recur across the pieces of a candidate); the
+    returned dict is shared, so callers must not change it.
+    """
     if isinstance(v, float):
         raise TypeError("a float reached the exact report")
-    return {"exact": str(v), "float": _float(v)}
+    try:
+        return _num_cached(v)
+    except TypeError:  # unhashable
+        return _Num(exact=str(v), float=_float(v))
+
+
+class _Num(dict):
+    """A number object {"exact": ..., "float": ...}; it also keeps its JSON text (dumps)."""
+
+    __slots__ = ("_text",)
+
+    def json(self) -> str:
+        t = getattr(self, "_text", None)
+        if t is None:
+            t = self._text = json.dumps(self, ensure_ascii=True)
+        return t
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _num_cached(v) -> dict:
+    return _Num(exact=str(v), float=_float(v))
 
 
 def _float(v) -> float:
@@ -150,11 +175,20 @@ def _is_leaf(v) -> bool:
     return True
 
 
+def _leaf(obj) -> str:
+    """json.dumps(obj, ensure_ascii=True) of a leaf, reusing the number objects' texts."""
+    if type(obj) is _Num:
+        return obj.json()
+    if isinstance(obj, list):
+        return "[" + ", ".join(_leaf(x) for x in obj) + "]"
+    return json.dumps(obj, ensure_ascii=True)
+
+
 def dumps(obj, indent: int = 0) -> str:
     """Deterministic JSON: objects one key a line, numbers and short vectors on one line."""
     pad = " " * (indent + 1)
     if _is_leaf(obj):
-        return json.dumps(obj, ensure_ascii=True)
+        return _leaf(obj)
     if isinstance(obj, dict):
         items = [f"{pad}{json.dumps(k)}: {dumps(v, indent + 1)}" for k, v in obj.items()]
         return "{\n" + ",\n".join(items) + "\n" + " " * indent + "}"
