@@ -113,6 +113,9 @@ class Piece:
     #: per constraint, the bit mask of the vertices (indices into vertices_s) where it is tight;
     #: the face lattice for volume.py (a derived value: not part of ``==``)
     tight_masks: tuple[int, ...] = field(default=(), compare=False, repr=False)
+    #: the vertices as primitive integer rows (D, x_1, ..., x_n), s = x / D, D > 0, when known
+    #: (volume.py's determinants in integers; derived, not part of ``==``)
+    vertices_h: tuple[tuple[int, ...], ...] = field(default=(), compare=False, repr=False)
 
     @property
     def empty(self) -> bool:
@@ -319,8 +322,9 @@ class BoxCuts:
         pts.update(self._meet_cache[1])
         if not pts:
             return Piece(*key, cons, self.lengths2, (), -1, (), ())
-        order = sorted(pts, key=_as_fractions)
-        verts = tuple(_as_fractions(p) for p in order)
+        pairs = sorted((_as_fractions(p), p) for p in pts)
+        verts = tuple(v for v, _ in pairs)
+        order = [p for _, p in pairs]
         dim = flint.fmpz_mat([list(p) for p in order]).rank() - 1
         if dim < n:  # flat: cddlib's canonical form for the facets and the implicit equalities
             flat = make_polytope(cons, self.lengths2, key)
@@ -343,7 +347,8 @@ class BoxCuts:
         if facets is None:
             _, lin, kept = canonical_hrep([con.row() for con in cons])
             facets = tuple(sorted(kept))
-        return Piece(*key, cons, self.lengths2, verts, dim, facets, (), tuple(masks))
+        return Piece(*key, cons, self.lengths2, verts, dim, facets, (), tuple(masks),
+                     tuple(order))
 
 
 def _int_row(c0: Fraction, c: Sequence[Fraction]) -> tuple[int, tuple[int, ...]]:

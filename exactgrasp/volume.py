@@ -64,15 +64,11 @@ def triangulate(piece: Piece) -> list[tuple[int, ...]]:
         subs.discard(0)
         facets = [f for f in subs if not any(g != f and g & f == f for g in subs)]
         out = []
-        for f in sorted((f for f in facets if not f >> apex & 1), key=_bits):
+        for f in sorted(f for f in facets if not f >> apex & 1):  # any fixed order will do
             out.extend((apex,) + s for s in tri(f, dim - 1))
         return tuple(out)
 
     return list(tri((1 << len(piece.vertices_s)) - 1, piece.dimension))
-
-
-def _bits(mask: int) -> list[int]:
-    return [i for i in range(mask.bit_length()) if mask >> i & 1]
 
 
 def volume_s(piece: Piece) -> Fraction:
@@ -81,14 +77,22 @@ def volume_s(piece: Piece) -> Fraction:
     if not simplices:
         return Fraction(0)
     n = len(piece.lengths2)
-    one = flint.fmpq(1)
-    rows = [[one] + [flint.fmpq(x.numerator, x.denominator) for x in v] for v in piece.vertices_s]
+    # det[1 ...; v_1 ... v_(n+1)] = det[D_i; x_i] / prod D_i with integer rows (D_i, x_i)
+    rows = list(piece.vertices_h) or [_homogeneous(v) for v in piece.vertices_s]
     total = flint.fmpq(0)
     for S in simplices:
-        d = flint.fmpq_mat([rows[i] for i in S]).det()
-        total += d if d >= 0 else -d
+        d = flint.fmpz_mat([rows[i] for i in S]).det()
+        den = 1
+        for i in S:
+            den *= rows[i][0]
+        total += flint.fmpq(abs(int(d)), den)
     total /= math.factorial(n)
     return Fraction(int(total.p), int(total.q))
+
+
+def _homogeneous(v: Sequence[Fraction]) -> list[int]:
+    D = math.lcm(*(x.denominator for x in v))
+    return [D] + [int(x * D) for x in v]
 
 
 def volume_l(piece: Piece) -> Radical:
