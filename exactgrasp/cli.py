@@ -16,9 +16,8 @@ N edges; with neither in the file nor on the command line, 3 fingers).
 
 Limits (each can be raised by its option): --max-vertices (64), --max-fingers (4),
 --max-combinations (500), --max-digits (200 digits in one input number), --max-exponent (200,
-as in 1e-200), --max-radicand-bits (200: square roots of larger integers need a factorisation
-that may not finish), --max-file-bytes (1000000; at most that many bytes plus one are read from
-any source).
+as in 1e-200), --max-file-bytes (1000000; at most that many bytes plus one are read from any
+source).
 
 Only this module prints or exits. Exit status: 0 done; 2 bad input, bad usage or output that
 cannot be written (one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
@@ -119,6 +118,11 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP or the paper's enumeration "
                         "(default: lp)")
+    a.add_argument("--detail", choices=["summary", "pieces", "full"], default="full",
+                   help="JSON output: 'full' (default) every piece with its vertices and "
+                        "H-representation; 'pieces' each piece's radius, centre and volume; "
+                        "'summary' candidates, stable pieces, balls and the ranking only")
+    _jobs_option(a)
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
@@ -141,6 +145,7 @@ def _parser() -> argparse.ArgumentParser:
                     help="the float facade's tolerance (default: 1e-9)")
     cp.add_argument("--format", choices=["table", "json"], default="table",
                     help="(default: table)")
+    _jobs_option(cp)
     _limit_options(cp)
     pl = command("plot", "draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)",
                  "Draw one candidate (the chosen edges, or the best candidate): the object with "
@@ -168,6 +173,7 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP or the paper's enumeration "
                         "(default: lp)")
+    _jobs_option(g)
     _limit_options(g)
     return p
 
@@ -188,6 +194,12 @@ def _input_options(a, edges_help="only this combination, e.g. 1,2,4 (sets the nu
                    help="friction coefficient for every edge (overrides the file's 'mu')")
 
 
+def _jobs_option(a) -> None:
+    a.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="worker processes for the candidates (default: the number of cores); "
+                        "the output is the same for every N")
+
+
 def _limit_options(a) -> None:
     from exactgrasp import analysis, inputs, numbers, polygon
 
@@ -204,10 +216,6 @@ def _limit_options(a) -> None:
     a.add_argument("--max-exponent", type=int, default=None, metavar="N",
                    help=f"largest decimal exponent in an input number such as 1e-9 "
                         f"(default {numbers.MAX_EXPONENT})")
-    a.add_argument("--max-radicand-bits", type=int, default=None, metavar="N",
-                   help=f"largest integer (in bits) whose square root is taken by a full "
-                        f"factorisation (default {numbers.MAX_RADICAND_BITS}; beyond, only "
-                        f"when a partial factorisation suffices)")
     a.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
                    help=f"largest input file, in bytes (default {inputs.MAX_FILE_BYTES}); no "
                         f"more than that plus one byte is read from any file, device or pipe")
@@ -221,7 +229,6 @@ def _limits(args):
     saved = []
     for opt, mod, name in (("max_digits", numbers, "MAX_DIGITS"),
                            ("max_exponent", numbers, "MAX_EXPONENT"),
-                           ("max_radicand_bits", numbers, "MAX_RADICAND_BITS"),
                            ("max_file_bytes", inputs, "MAX_FILE_BYTES")):
         v = getattr(args, opt, None)
         if v is not None:
@@ -250,7 +257,8 @@ def _work_limits(args) -> dict:
     """--max-combinations and --max-fingers as keyword arguments of analyze and compare."""
     from exactgrasp import analysis
 
-    return {"max_combinations": args.max_combinations or analysis.MAX_COMBINATIONS,
+    # max_combinations None: the default limit and analysis's CPU-time estimate
+    return {"max_combinations": args.max_combinations,
             "max_fingers": args.max_fingers or analysis.MAX_FINGERS}
 
 
@@ -267,7 +275,8 @@ def _golden(args) -> str:
         if not fingers:
             raise InputError("--fingers: no finger count given")
     done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
-                               max_vertices=args.max_vertices, **_work_limits(args))
+                               jobs=_jobs(args), max_vertices=args.max_vertices,
+                               **_work_limits(args))
     lines = []
     for r in done:
         if r.path is None:
@@ -298,7 +307,12 @@ def _run(req, **kw):
 def _analyze(args) -> str:
     from exactgrasp import report
 
-    res = _run(_problem(args), method=args.method, **_work_limits(args))
+    req = _problem(args)
+    with _progress() as progress:
+        if progress is not None:
+            progress.total = _combinations(req.problem, req.fingers, req.edges)
+        res = _run(req, method=args.method, jobs=_jobs(args), progress=progress,
+                   **_work_limits(args))
     if args.true_ball:
         from exactgrasp import trueball
 
@@ -306,7 +320,7 @@ def _analyze(args) -> str:
             if c.graspable and c.pieces:
                 c.gfpr_ball = trueball.candidate_true_ball(c)
     if args.format == "json":
-        return report.analysis_json(res)
+        return report.analysis_json(res, detail=args.detail)
     return report.analysis_table(res)
 
 
@@ -328,6 +342,59 @@ def _plot_candidate(req, res):
         raise InputError(f"{req.source}: no combination of {req.fingers} edges is graspable; "
                          f"nothing to draw")
     return cand, "the first graspable candidate; no candidate has a full-dimensional piece"
+
+
+def _jobs(args) -> int:
+    from exactgrasp import analysis
+
+    if getattr(args, "jobs", None) is None:
+        return analysis.default_jobs()
+    if args.jobs < 1:
+        raise InputError(f"--jobs: {args.jobs} is not a positive number of processes")
+    return args.jobs
+
+
+@contextlib.contextmanager
+def _progress():
+    """A progress bar on stderr (tqdm) when stderr is a terminal; nothing otherwise, so that
+    scripts, pipes and golden files see no difference. Yields the per-candidate callback."""
+    if not sys.stderr.isatty():
+        yield None
+        return
+    import os
+
+    from tqdm import tqdm
+
+    try:
+        width, height = os.get_terminal_size(sys.stderr.fileno())
+    except OSError:
+        width = height = 0
+    # a terminal of unknown size reports 0 x 0, and tqdm hides bars below the last row
+    bar = tqdm(desc="candidates", unit="cand", file=sys.stderr, leave=False,
+               ncols=width or 80, nrows=height or 24)
+    pieces = [0]
+
+    def tick(cand):
+        if bar.total is None and tick.total:
+            bar.total = tick.total
+        pieces[0] += len(cand.pieces)
+        bar.update(1)
+        bar.set_postfix(pieces=pieces[0], refresh=False)
+
+    tick.total = None
+    try:
+        yield tick
+    finally:
+        bar.close()
+
+
+def _combinations(prob, fingers, edges) -> int | None:
+    import math
+
+    if edges is not None:
+        return 1
+    n = len(prob.polygon.edges)
+    return math.comb(n, fingers) if isinstance(fingers, int) and 0 <= fingers <= n else None
 
 
 def _plot(args) -> str:
@@ -358,7 +425,8 @@ def _compare(args) -> str:
         if not tol >= 0 or tol == float("inf"):
             raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
-                             tol=tol, max_vertices=args.max_vertices, **_work_limits(args))
+                             tol=tol, max_vertices=args.max_vertices, jobs=_jobs(args),
+                             **_work_limits(args))
     if args.format == "json":
         return compare.comparison_json(c)
     from exactgrasp import inputs

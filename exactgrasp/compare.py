@@ -39,7 +39,7 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_COMBINATIONS, MAX_FINGERS
+from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_FINGERS
 from exactgrasp.cone import support
 from exactgrasp.errors import GraspError
 from exactgrasp.facade import FloatAnalysis, FloatCandidate, float_analyze
@@ -188,8 +188,8 @@ _FLOAT_FAILURES = (GraspError, ArithmeticError, ValueError, RuntimeError)
 
 def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, tol: float = DEFAULT_TOL,
-            max_combinations: int = MAX_COMBINATIONS, max_fingers: int = MAX_FINGERS,
-            exact: Analysis | None = None) -> Comparison:
+            max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
+            exact: Analysis | None = None, jobs: int = 1) -> Comparison:
     """Run the exact pipeline and the float facade (inputs converted to float) and compare.
 
     ``exact`` is an exact analysis of the same problem to reuse (e.g. for a sweep over tol).
@@ -197,7 +197,7 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     ex = exact
     if ex is None:
         ex = analyze(polygon, mus, fingers, edges, max_combinations=max_combinations,
-                     max_fingers=max_fingers)
+                     max_fingers=max_fingers, jobs=jobs)
     try:
         fl = float_analyze([[float(x), float(y)] for x, y in polygon.vertices],
                            [float(m) for m in mus], fingers, edges, tol=tol)
@@ -220,8 +220,8 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
 
 
 def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = DEFAULT_TOL,
-                 max_vertices: int | None = None, max_combinations: int = MAX_COMBINATIONS,
-                 max_fingers: int = MAX_FINGERS) -> Comparison:
+                 max_vertices: int | None = None, max_combinations: int | None = None,
+                 max_fingers: int = MAX_FINGERS, jobs: int = 1) -> Comparison:
     """:func:`compare` on an input file (``-``: standard input); ``fingers``, ``edges`` (text
     "1,2,4" or labels) and ``mu`` override it as in ``analyze`` (:func:`inputs.resolve`)."""
     from exactgrasp import inputs, polygon as polygon_mod
@@ -230,7 +230,7 @@ def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = D
     req = inputs.resolve(prob, inputs.source_name(path), fingers=fingers, edges=edges, mu=mu)
     with inputs.naming(req.source):
         return compare(prob.polygon, req.mus, req.fingers, req.edges, tol=tol,
-                       max_combinations=max_combinations, max_fingers=max_fingers)
+                       max_combinations=max_combinations, max_fingers=max_fingers, jobs=jobs)
 
 
 # --------------------------------------------------------------------------- output
