@@ -120,31 +120,39 @@ def test_utf8_byte_order_mark_is_accepted(tmp_path):
 
 # ------------------------------------------------------------------ signals and output errors
 
-def _cpu_seconds(pid: int) -> float:
-    """User + system CPU time of a running process (/proc/PID/stat fields 14 and 15)."""
+def _under_way(pid: int) -> bool:
+    """Past its imports (which take well under a second of CPU): 1.5 s of CPU used, or worker
+    processes started (--jobs)."""
     fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    cpu = (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")  # utime + stime
+    children = Path(f"/proc/{pid}/task/{pid}/children").read_text().split()
+    return cpu >= 1.5 or bool(children)
 
 
-def test_ctrl_c_is_one_line_and_exit_130():
-    # a 4-finger analysis of the hexagon by the paper's enumeration takes minutes: interrupt it
-    # once it is under way (past its imports, which take well under a second of CPU)
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_ctrl_c_is_one_line_and_exit_130(jobs):
+    # a 4-finger analysis of the hexagon by the paper's enumeration takes minutes; Ctrl-C in a
+    # terminal signals the whole process group (the workers of --jobs too); it must end at once
     p = subprocess.Popen(CMD + ["analyze", "examples/hexagon.json", "--fingers", "4",
-                                "--method", "paper"],
+                                "--method", "paper", "--jobs", jobs],
                          cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         preexec_fn=_limited)
+                         preexec_fn=_limited, start_new_session=True)
     try:
         deadline = time.monotonic() + 60
-        while _cpu_seconds(p.pid) < 1.5 and time.monotonic() < deadline:
+        while not _under_way(p.pid) and time.monotonic() < deadline:
             time.sleep(0.1)
+        time.sleep(0.5)
         assert p.poll() is None, "finished before it was interrupted"
-        p.send_signal(signal.SIGINT)
+        os.killpg(p.pid, signal.SIGINT)
+        t0 = time.monotonic()
         out, err = p.communicate(timeout=60)
+        took = time.monotonic() - t0
     finally:
         if p.poll() is None:
-            p.kill()
+            os.killpg(p.pid, signal.SIGKILL)
             p.wait()
     assert (p.returncode, out, err) == (130, b"", b"exactgrasp: interrupted\n")
+    assert took < 10  # the pool's queued candidates are not run first
 
 
 def test_full_disk_is_one_line_and_exit_2():
