@@ -222,7 +222,7 @@ def _analyze(args) -> str:
                 c.gfpr_ball = trueball.candidate_true_ball(c)
     if args.format == "json":
         return report.analysis_json(res)
-    return report.analysis_table(res)
+    return report.analysis_table(res, name=prob.name)
 
 
 def _plot(args) -> str:

@@ -22,6 +22,7 @@ The two vertex lists were mangled in print and are read as follows:
 
 from __future__ import annotations
 
+import textwrap
 from fractions import Fraction
 from typing import Sequence
 
@@ -30,7 +31,7 @@ from exactgrasp.friction import friction_coefficients
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.numbers import Radical, exact
 from exactgrasp.polygon import make_polygon
-from exactgrasp.report import dumps, format_table
+from exactgrasp.report import CUT, CUT_NOTE, WIDTH, dumps, format_table
 
 __all__ = ["PAPER_VERTICES", "PAPER_MU", "paper_rows", "paper_table", "paper_json",
            "paper_analysis", "TOLERANCE_PRINTED"]
@@ -195,23 +196,51 @@ def paper_json() -> str:
     return dumps({"rows": paper_rows()}) + "\n"
 
 
+#: Sections of the side-by-side table: (title, equations of its rows).
+_SECTIONS = [("the object and the friction cones (sec. 5)", {"sec. 5"}),
+             ("graspable candidates and the span vectors of 1-2-4 (sec. 5.1, eq. 56)",
+              {"sec. 5.1", "56"}),
+             ("boundary hyperplanes (eqs. 58-61)", {"58", "59", "60", "61"}),
+             ("pieces (eqs. 62-64)", {"62", "63", "64"}),
+             ("inscribed balls, volumes and the Stable GFPR (eqs. 66-68, sec. 5.2)",
+              {"66", "67", "68", "sec. 5.2"})]
+
+
+def _approx(r: dict) -> str:
+    """The exact value to 3 decimals, or "same" where that is how the paper prints it."""
+    if r["float"] is None:
+        return ""
+    mine = r["exact"] if "." not in r["paper"] else dec_list(r["float"])
+    return "same" if mine == r["paper"].replace(", ", " ") else mine
+
+
 def paper_table() -> str:
+    """The side-by-side report for people: one table per step of section 5, decimal columns
+    first (the paper's number, ours), the verdict, then the exact value (shortened with the
+    report's CUT only if a line would pass report.WIDTH)."""
     rows = paper_rows()
-    body = [[r["quantity"], r["equation"], r["paper"], r["exact"],
-             r["exact"] if "." not in r["paper"] and r["float"] is not None else dec_list(r["float"]),
-             r["verdict"] + (f" ({r['difference']})" if "difference" in r else "")]
-            for r in rows]
     n_diff = sum(r["verdict"] == "differs" for r in rows)
     mapping = ", ".join(f"paper {r['quantity'].split()[0]} = exactgrasp {r['note'].split()[-1]}"
                         for r in rows if r.get("note", "").startswith("matched to"))
-    head = ("The paper's section 5 beside the exact values (object (2,7) (2,2) (13,2) (8,7), "
-            "mu = 1/2, 3 fingers, candidate 1-2-4)\n"
-            "agrees = within 0.0005 of the printed 3-decimal number (decided exactly)\n"
-            f"hyperplanes matched by value: {mapping}; the pieces V^s_qr follow them\n"
-            "eq. (63) prints 5 of its 10 vertices; eq. (64) is the 3 x 8 vertex matrix folded in "
-            "two (rows 1-3: vertices 1-4, rows 4-6: vertices 5-8)\n\n")
-    table = format_table(["quantity", "eq.", "paper", "exact", "exact ~", "verdict"], body, "")
-    return head + table + f"\n\n{len(rows)} numbers compared, {n_diff} differ.\n"
+    head = [
+        "The paper's section 5 beside the exact values (object (2,7) (2,2) (13,2) (8,7), "
+        "mu = 1/2, 3 fingers, candidate 1-2-4)",
+        "agrees = within 0.0005 of the printed 3-decimal number (decided exactly); exact ~ = the "
+        "exact value to 3 decimals, \"same\" where it prints as the paper's number",
+        *textwrap.wrap(f"hyperplanes matched by value: {mapping}; the pieces V^s_qr follow them",
+                       120),
+        "eq. (63) prints 5 of its 10 vertices; eq. (64) is the 3 x 8 vertex matrix folded in "
+        "two (rows 1-3: vertices 1-4, rows 4-6: vertices 5-8)"]
+    out = ["\n".join(head)]
+    for title, eqs in _SECTIONS:
+        body = [[r["quantity"], r["equation"], r["paper"].replace(", ", " "), _approx(r),
+                 r["verdict"] + (f" ({r['difference']})" if "difference" in r else ""),
+                 r["exact"]]
+                for r in rows if r["equation"] in eqs]
+        out.append(title + "\n" + format_table(
+            ["quantity", "eq.", "paper", "exact ~", "verdict", "exact"], body, "  ", exact=1))
+    text = "\n\n".join(out) + f"\n\n{len(rows)} numbers compared, {n_diff} differ.\n"
+    return text + (f"\n{CUT_NOTE}\n" if CUT in text else "")
 
 
 def dec_list(v) -> str:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+from fractions import Fraction
 from typing import Iterable, Sequence
 
 from exactgrasp.analysis import Analysis, Candidate
@@ -19,8 +20,8 @@ from exactgrasp.numbers import sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
-__all__ = ["num", "dumps", "analysis_json", "analysis_dict", "analysis_table", "dec", "format_table",
-           "SCHEMA"]
+__all__ = ["num", "dumps", "analysis_json", "analysis_dict", "analysis_table", "dec", "dec_directed",
+           "format_table", "shorten", "SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
 
 SCHEMA = "exactgrasp.analysis/1"
 
@@ -155,22 +156,165 @@ def analysis_json(a: Analysis, *, pieces: bool = True) -> str:
 
 
 # --------------------------------------------------------------------------- human tables
+#
+# Layout: in every table the decimal columns come first, padded and aligned; the exact columns
+# come last. An exact value that would make a line wider than WIDTH characters is shortened and
+# ends with CUT; the JSON (``--format json``) always has it whole.
+
+#: Widest line of a human table (characters).
+WIDTH = 160
+#: Marks an exact value shortened to fit a line.
+CUT = "…"
+#: Fewest characters an exact cell keeps when it is shortened.
+MIN_EXACT = 16
+#: Decimals of magnitude at least this print in scientific notation (bounded width).
+_SCIENTIFIC_ABOVE = 1e15
+CUT_NOTE = (f"({CUT} marks an exact value shortened to fit a line of {WIDTH} characters; "
+            f"--format json has every value whole)")
+
 
 def dec(v, places: int = 3) -> str:
-    """A decimal copy for people: fixed 3 places, or scientific for tiny magnitudes."""
+    """A decimal copy for people: fixed 3 places, or scientific for tiny or huge magnitudes."""
     f = _float(v)
-    if f != 0 and abs(f) < 10 ** -places:
+    if f != 0 and (abs(f) < 10 ** -places or abs(f) >= _SCIENTIFIC_ABOVE):
         return f"{f:.{places}e}"
     return f"{f:.{places}f}"
 
 
-def format_table(header: Sequence[str], rows: Sequence[Sequence[str]], indent: str = "  ") -> str:
-    """Left-aligned text columns padded to the widest cell."""
-    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
-    lines = []
-    for row in [header, *rows]:
-        lines.append(indent + "  ".join(str(x).ljust(w) for x, w in zip(row, widths)).rstrip())
+def _floor_div(v, scale: Fraction) -> int:
+    """floor(v / scale) for an exact v (int, Fraction or Radical) and a rational scale > 0, decided
+    by exact comparisons (a float only proposes where to look)."""
+    if isinstance(v, (int, Fraction)):
+        return math.floor(Fraction(v) / scale)
+    if v.is_rational():
+        return math.floor(v.as_fraction() / scale)
+    guess = _float(v) / float(scale)
+    if not math.isfinite(guess):
+        raise LimitError(f"a result ({str(v)[:40]}...) is beyond the range of a double")
+    n = math.floor(guess)
+    step = int(abs(guess) * 2.0 ** -40) + 2
+    lo, hi = n - step, n + step  # invariant sought: lo * scale <= v < hi * scale
+    while v < lo * scale:
+        lo -= 2 * (hi - lo)
+    while v >= hi * scale:
+        hi += 2 * (hi - lo)
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if v >= mid * scale:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def _decimal_text(n: int, e: int) -> str:
+    """n * 10^e as decimal text with -e places (e <= 0)."""
+    sign, digits = ("-" if n < 0 else ""), str(abs(n)).rjust(1 - e, "0")
+    if e == 0:
+        return sign + digits
+    return f"{sign}{digits[:e]}.{digits[e:]}"
+
+
+def _exponent10(v) -> int:
+    """floor(log10 |v|) of an exact nonzero v, exactly."""
+    a = abs(v)
+    k = math.floor(math.log10(_float(a))) if _float(a) > 0 else 0
+    while a < Fraction(10) ** k:
+        k -= 1
+    while a >= Fraction(10) ** (k + 1):
+        k += 1
+    return k
+
+
+def dec_directed(v, places: int = 3, *, up: bool) -> str:
+    """A decimal of ``places`` places (scientific with ``places`` digits after the point for tiny
+    or huge magnitudes, as :func:`dec`) rounded exactly towards -inf (``up=False``: the printed
+    number is <= v) or +inf (``up=True``: >= v). For printing certified lower and upper bounds."""
+    if v == 0:
+        return f"{0:.{places}f}"
+    f = _float(v)
+    scientific = abs(f) < 10 ** -places or abs(f) >= _SCIENTIFIC_ABOVE
+    e = (_exponent10(v) - places) if scientific else -places
+    scale = Fraction(10) ** e
+    n = _floor_div(v, scale)
+    if up and not n * scale == v:
+        n += 1
+    if not scientific:
+        return _decimal_text(n, e)
+    digits = str(abs(n))
+    exp = e + len(digits) - 1
+    mant = digits[0] + "." + digits[1:places + 1]  # an extra digit (9.99.. -> 10.0..) is a 0
+    return f"{'-' if n < 0 else ''}{mant}e{'-' if exp < 0 else '+'}{abs(exp):02d}"
+
+
+def shorten(text: str, width: int) -> str:
+    """``text`` itself when it has at most ``width`` characters, else its first characters and
+    CUT, ``width`` characters in all."""
+    if len(text) <= width:
+        return text
+    return text[:max(width - 1, 1)].rstrip() + CUT
+
+
+def _fit(natural: Sequence[int], budget: int) -> list[int]:
+    """Widths for the exact columns: each its natural width if all fit in ``budget``, else the
+    narrow ones whole and the rest sharing what is left equally (at least MIN_EXACT each)."""
+    caps = [0] * len(natural)
+    left = budget
+    order = sorted(range(len(natural)), key=lambda i: natural[i])
+    for k, i in enumerate(order):
+        share = max(left // (len(natural) - k), MIN_EXACT)
+        caps[i] = min(natural[i], share)
+        left -= caps[i]
+    return caps
+
+
+def format_table(header: Sequence[str] | None, rows: Sequence[Sequence[str]], indent: str = "  ",
+                 *, exact: int = 0, width: int = WIDTH) -> str:
+    """Left-aligned text columns padded to the widest cell.
+
+    The last ``exact`` columns hold exact values: when a row would be wider than ``width``
+    characters, they are shortened (:func:`shorten`) to share what the other columns leave.
+    ``header`` None prints no header row.
+    """
+    table = [list(map(str, r)) for r in ([header] if header is not None else []) + list(rows)]
+    if not table:
+        return ""
+    ncol = len(table[0])
+    widths = [max(len(r[i]) for r in table) for i in range(ncol)]
+    if exact:
+        first = ncol - exact
+        budget = width - len(indent) - sum(widths[:first]) - 2 * (ncol - 1)
+        caps = _fit(widths[first:], budget)
+        for r in table[1 if header is not None else 0:]:
+            for i in range(first, ncol):
+                r[i] = shorten(r[i], caps[i - first])
+        widths = [max(len(r[i]) for r in table) for i in range(ncol)]
+    lines = [indent + "  ".join(x.ljust(w) for x, w in zip(r, widths)).rstrip() for r in table]
     return "\n".join(lines)
+
+
+def _line(prefix: str, exact_text: str, width: int = WIDTH) -> str:
+    """``prefix`` followed by an exact value, shortened to keep the line within ``width``."""
+    return prefix + shorten(exact_text, max(width - len(prefix), MIN_EXACT))
+
+
+def _wrap(prefix: str, items: Sequence[str], indent: str, width: int = WIDTH) -> list[str]:
+    """``prefix`` and the comma-separated ``items``, broken into lines of at most ``width``."""
+    lines, cur = [], prefix
+    for k, item in enumerate(items):
+        piece = item + ("," if k < len(items) - 1 else "")
+        if cur.strip() and len(cur) + 1 + len(piece) > width:
+            lines.append(cur)
+            cur = indent + piece
+        else:
+            cur = f"{cur} {piece}" if cur.strip() else cur + piece
+    return lines + [cur]
+
+
+def _printable(text: str) -> str:
+    """Text from the input file as one line (control characters escaped)."""
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
+                   for c in text)
 
 
 def _tuple(vs) -> str:
@@ -181,87 +325,136 @@ def _dtuple(vs) -> str:
     return "(" + ", ".join(dec(v) for v in vs) + ")"
 
 
+def _dlist(vs) -> str:
+    return "[" + " ".join(dec(v) for v in vs) + "]"
+
+
+def _elist(vs) -> str:
+    return "[" + ", ".join(str(v) for v in vs) + "]"
+
+
 def _labels(c: Candidate) -> str:
     return "-".join(str(x) for x in c.labels)
 
 
-def analysis_table(a: Analysis, *, pieces: bool = True) -> str:
+def _plural(n: int, word: str) -> str:
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"
+
+
+def _mu_text(mus: Sequence) -> str:
+    """'mu = 1/2', 'mu ~ 1.000e-150 (exact 1/1000…)' or the list of per-edge values."""
+    if len(set(mus)) == 1:
+        s = str(mus[0])
+        return f"mu = {s}" if len(s) <= 12 else f"mu ~ {dec(mus[0])} (exact {shorten(s, 40)})"
+    return "mu = " + shorten(_elist(mus), 100)
+
+
+def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
+    out = []
+    if not c.graspable:
+        return [f"Candidate {_labels(c)}: not graspable (no nonzero k >= 0 with E1 k = 0)"]
+    out.append(f"Candidate {_labels(c)}: graspable, {_plural(len(c.rays), 'span vector')}")
+    out.append("  span vectors h_1j (unit length in the basis "
+               + " ".join(col.name for col in c.columns) + ")")
+    out.append(format_table(
+        ["j", "support", "k ~", "k"],
+        [[f"h{j}", " ".join(c.columns[i].name for i, x in enumerate(r) if x),
+          _dlist(paper_k(r, c.columns)), _elist(paper_k(r, c.columns))]
+         for j, r in enumerate(c.rays, 1)], indent="    ", exact=1))
+    out.append("  boundary hyperplanes P_j = {l : normal . l + offset = 0}, unit normal; "
+               "P_j^+ is >= 0")
+    rows = []
+    for h in c.hyperplanes:
+        normal, offset = h.unit_form()
+        rows.append([f"P{h.label}", _dlist(normal), dec(offset), _elist(normal), str(offset)])
+    out.append(format_table(["P", "normal ~", "offset ~", "normal", "offset"], rows,
+                            indent="    ", exact=2))
+    if not pieces:
+        return out
+    if not c.pieces:
+        h = c.hyperplanes[0].label if c.hyperplanes else 1
+        out.append(f"  no pieces: with one span vector there is no pair q < r, so eq. (31) gives "
+                   f"no piece V^s_qr and the GFPR is empty;")
+        out.append(f"    the positions on P{h} balance the object, with h{h} as the only "
+                   f"internal force")
+        out.append("  Stable GFPR: none (no pieces)")
+        return out
+    ranked = tie_ranked(c.pieces)
+    empty = [p.piece.name for p in c.pieces if p.piece.empty]
+    flat = [f"{p.piece.name} (dim {p.piece.dimension})" for p in c.pieces
+            if not p.piece.empty and p.ball is None]
+    counted = any(p.counts is not None for p in ranked)
+    out.append("  pieces, most stable first (radius, then volume)")
+    if counted:
+        out.append("    the paper's enumeration (eqs. 39-52): tried = sets of n+1 constraints "
+                   "tried, solvable = with a unique solution, inscribed = giving a ball in the piece")
+    head = ["piece", "vertices", "radius ~", "volume ~", "centre l ~"]
+    if counted:
+        head += ["tried", "solvable", "inscribed"]
+    body = []
+    for p in ranked:
+        row = [p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius), dec(p.volume),
+               _dtuple(p.ball.center_l)]
+        if counted:
+            k = p.counts
+            row += ["", "", ""] if k is None else [str(k.tried), str(k.solvable), str(k.inscribed)]
+        body.append(row + [str(p.radius), str(p.volume)])
+    out.append(format_table(head + ["radius", "volume"], body, indent="    ", exact=2))
+    if flat:
+        out += _wrap("    lower-dimensional (radius 0):", flat, "      ")
+    if empty:
+        out += _wrap("    empty:", empty, "      ")
+    gv = gfpr_volume(c.hyperplanes)
+    out.append(_line(f"  GFPR (the union of the pieces, eq. 31): volume ~ {dec(gv)} = ", str(gv)))
+    s = c.stable
+    if s is None:
+        out.append("  Stable GFPR: none (no full-dimensional piece)")
+    else:
+        out.append(f"  Stable GFPR: {s.piece.name}")
+        rows = [["radius", dec(s.radius), str(s.radius)], ["volume", dec(s.volume), str(s.volume)],
+                ["finger positions l", _dtuple(s.ball.center_l), _tuple(s.ball.center_l)]]
+        rows += [[f"contact on edge {e.label}", _dtuple(pt), _tuple(pt)]
+                 for e, pt in zip(c.edges, c.contact_points())]
+        out.append(format_table(["", "~", "exact"], rows, indent="    ", exact=1))
+    tb = getattr(c, "gfpr_ball", None)  # set by `analyze --true-ball` (trueball.py)
+    if tb is not None:
+        where = "in one piece" if tb.in_single_piece else "in no single piece"
+        out.append(f"  largest GFPR ball ({where}): radius in [{dec_directed(tb.radius_lower, 9, up=False)}, "
+                   f"{dec_directed(tb.radius_upper, 9, up=True)}] (certified bounds, rounded outwards)")
+        out.append(_line("    exact bounds: ", f"[{tb.radius_lower}, {tb.radius_upper}]"))
+        out.append(f"    centre l ~ {_dtuple(tb.center_l)}")
+    return out
+
+
+def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None) -> str:
+    """The analysis for people: one section per candidate, decimal columns first and exact
+    values last (shortened with CUT when a line would pass WIDTH; see the note it then ends
+    with). ``name`` is the input file's ``name`` field, shown in the header."""
     poly = a.polygon
-    mus = sorted(set(a.mus))
-    mu_txt = str(mus[0]) if len(mus) == 1 else "[" + ", ".join(str(m) for m in a.mus) + "]"
     out = [f"exactgrasp analysis: {len(poly.vertices)} vertices "
-           f"({'counter-clockwise' if poly.orientation > 0 else 'clockwise'}), mu = {mu_txt}, "
-           f"{a.fingers} fingers", "", "Edges"]
-    out.append(format_table(["edge", "start", "end", "length", "~"],
-                            [[str(e.label), _tuple(e.start), _tuple(e.end), str(e.length),
-                              dec(e.length)] for e in poly.edges]))
+           f"({'counter-clockwise' if poly.orientation > 0 else 'clockwise'}), "
+           f"{_mu_text(a.mus)}, {a.fingers} fingers"]
+    if name:
+        out.append(_line("name: ", _printable(name)))
+    out += ["", "Edges"]
+    out.append(format_table(["edge", "start ~", "end ~", "length ~", "start", "end", "length"],
+                            [[str(e.label), _dtuple(e.start), _dtuple(e.end), dec(e.length),
+                              _tuple(e.start), _tuple(e.end), str(e.length)]
+                             for e in poly.edges], exact=3))
     for c in a.candidates:
         out.append("")
-        if not c.graspable:
-            out.append(f"Candidate {_labels(c)}: not graspable (no nonzero k >= 0 with E1 k = 0)")
-            continue
-        out.append(f"Candidate {_labels(c)}: graspable, {len(c.rays)} span vectors")
-        out.append("  span vectors h_1j (unit length in the basis "
-                   + " ".join(col.name for col in c.columns) + ")")
-        out.append(format_table(
-            ["j", "support", "k (exact)", "k ~"],
-            [[f"h{j}", " ".join(c.columns[i].name for i, x in enumerate(r) if x),
-              "[" + ", ".join(str(x) for x in paper_k(r, c.columns)) + "]",
-              "[" + " ".join(dec(x) for x in paper_k(r, c.columns)) + "]"]
-             for j, r in enumerate(c.rays, 1)], indent="    "))
-        out.append("  boundary hyperplanes P_j = {l : normal . l + offset = 0}, unit normal; "
-                   "P_j^+ is >= 0")
-        rows = []
-        for h in c.hyperplanes:
-            normal, offset = h.unit_form()
-            rows.append([f"P{h.label}", "[" + ", ".join(str(x) for x in normal) + "]", str(offset),
-                         "[" + " ".join(dec(x) for x in normal) + "]", dec(offset)])
-        out.append(format_table(["P", "normal", "offset", "normal ~", "offset ~"], rows,
-                                indent="    "))
-        if not pieces or not c.pieces:
-            continue
-        ranked = tie_ranked(c.pieces)
-        empty = [p.piece.name for p in c.pieces if p.piece.empty]
-        flat = [f"{p.piece.name} (dim {p.piece.dimension})" for p in c.pieces
-                if not p.piece.empty and p.ball is None]
-        out.append("  pieces, most stable first (radius, then volume)")
-        out.append(format_table(
-            ["piece", "vertices", "radius ~", "volume ~", "centre l ~", "radius", "volume"],
-            [[p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius), dec(p.volume),
-              _dtuple(p.ball.center_l), str(p.radius), str(p.volume)] for p in ranked],
-            indent="    "))
-        if flat:
-            out.append("    lower-dimensional (radius 0): " + ", ".join(flat))
-        if empty:
-            out.append("    empty: " + ", ".join(empty))
-        gv = gfpr_volume(c.hyperplanes)
-        out.append(f"  GFPR (the union of the pieces, eq. 31): volume {gv} ~ {dec(gv)}")
-        s = c.stable
-        if s is not None:
-            out.append(f"  Stable GFPR: {s.piece.name}, radius {s.radius} ~ {dec(s.radius)}, "
-                       f"volume {s.volume} ~ {dec(s.volume)}")
-            out.append(f"    finger positions l = {_tuple(s.ball.center_l)}")
-            out.append(f"                     ~ {_dtuple(s.ball.center_l)}")
-            for e, pt in zip(c.edges, c.contact_points()):
-                out.append(f"    contact on edge {e.label}: {_tuple(pt)} ~ {_dtuple(pt)}")
-        else:
-            out.append("  Stable GFPR: none (no full-dimensional piece)")
-        if hasattr(c, "gfpr_ball") and c.gfpr_ball is not None:
-            tb = c.gfpr_ball
-            where = "in one piece" if tb.in_single_piece else "in no single piece"
-            out.append(f"  largest GFPR ball ({where}): radius in [{tb.radius_lower}, "
-                       f"{tb.radius_upper}] ~ [{dec(tb.radius_lower, 9)}, {dec(tb.radius_upper, 9)}]")
-            out.append(f"    centre l ~ {_dtuple(tb.center_l)}")
+        out += _candidate_table(c, pieces)
     if pieces:
         out.append("")
         b = a.best
         if b is None:
             out.append("Best: no candidate has a full-dimensional GFPR piece")
         else:
-            out.append(f"Best: edges {_labels(b)}, {b.stable.piece.name}, radius "
-                       f"{b.stable.radius} ~ {dec(b.stable.radius)}")
-            rk = a.ranking
-            out.append("Ranking: " + ", ".join(
-                f"{_labels(c)} ({dec(c.stable.radius)})" for c in rk))
-    return "\n".join(out) + "\n"
-
+            out.append(_line(f"Best: edges {_labels(b)}, {b.stable.piece.name}, radius ~ "
+                             f"{dec(b.stable.radius)} = ", str(b.stable.radius)))
+            out += _wrap("Ranking:", [f"{_labels(c)} ({dec(c.stable.radius)})"
+                                      for c in a.ranking], "  ")
+    text = "\n".join(out) + "\n"
+    if CUT in text:
+        text += "\n" + CUT_NOTE + "\n"
+    return text

@@ -162,9 +162,11 @@ def test_table_format():
     assert "5*sqrt(2)" in edge3 and "7.071" in edge3
     p4 = next(line for line in lines if line.strip().startswith("P4"))
     assert "-61*sqrt(2)/20" in p4 and "-4.313" in p4 and "0.566" in p4
-    # the columns are aligned: the header's "length" starts where "5*sqrt(2)" starts
+    # the columns are aligned, decimals first: "length ~" is above 7.071, the exact "length"
+    # (the last column) above "5*sqrt(2)"
     header = next(line for line in lines if line.strip().startswith("edge"))
-    assert header.index("length") == edge3.index("5*sqrt(2)")
+    assert header.index("length ~") == edge3.index("7.071")
+    assert header.rindex("length") == edge3.index("5*sqrt(2)")
 
 
 # ------------------------------------------------------------------------------ errors

@@ -217,4 +217,6 @@ def test_cli_true_ball_json_field(tmp_path):
 def test_cli_true_ball_table_line():
     r = _cli("analyze", "examples/paper.json", "--edges", "1,2,4", "--true-ball")
     assert r.returncode == 0, r.stderr
-    assert "largest GFPR ball (in one piece): radius in [5*sqrt(2)/4, 5*sqrt(2)/4]" in r.stdout
+    # decimal bounds rounded outwards (test_report.py), then the exact ones
+    assert "largest GFPR ball (in one piece): radius in [1.767766952, 1.767766953]" in r.stdout
+    assert "exact bounds: [5*sqrt(2)/4, 5*sqrt(2)/4]" in r.stdout
