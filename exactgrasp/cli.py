@@ -236,7 +236,7 @@ def _plot(args) -> str:
         cand = next((c for c in res.candidates if c.graspable), res.candidates[0])
         why = "no candidate has a full-dimensional piece"
     written = plot.write_figures(prob.polygon, cand, args.out, plot.file_stem(args.file, cand),
-                                 args.format)
+                                 args.format, name=prob.name)
     lines = [f"candidate {'-'.join(str(x) for x in cand.labels)} ({why})"]
     lines += [f"wrote {path}: {what}" for path, what in written]
     if cand.graspable and len(cand.edges) > 3:

@@ -26,7 +26,6 @@ dpi, no dates in the files.
 from __future__ import annotations
 
 import math
-import re
 import textwrap
 from pathlib import Path
 from typing import Sequence
@@ -39,6 +38,7 @@ from exactgrasp.hyperplanes import Hyperplane
 from exactgrasp.numbers import sqrt
 from exactgrasp.polygon import Polygon
 from exactgrasp.regions import Piece, box_constraints
+from exactgrasp.report import dec
 from exactgrasp.stable import PieceResult, tie_ranked
 
 __all__ = ["figures", "write_figures", "object_figure", "region_figure", "hyperplanes_figure",
@@ -50,6 +50,8 @@ __all__ = ["figures", "write_figures", "object_figure", "region_figure", "hyperp
 GFPR_COLOUR = "#66c2a5"
 #: Most pieces drawn one by one in the pieces figure (the most stable ones; the union shows all).
 MAX_PANELS = 15
+#: Longest exact volume written in a small panel of the pieces figure (characters).
+PANEL_EXACT = 22
 #: Resolution of the written files (dots per inch).
 DPI = 100
 FORMATS = ("png", "svg")
@@ -110,30 +112,38 @@ def _new_figure(name: str, candidate: Candidate | None = None):
 
 
 def _show(v, width: int = 48, indent: str = "    ") -> str:
-    """An exact value as text with its decimal (none for an integer); long values are broken
-    into lines of at most ``width`` characters between their terms."""
+    """An exact value as text with its decimal (none for an integer) where the exact text fits in
+    ``width`` characters (on the same line, or the decimal on a second line); a longer value as
+    its decimal only: figures show decimals, the table and the JSON have every value whole."""
     s = str(v)
-    if s.lstrip("-").isdigit():
+    if s.lstrip("-").isdigit() and len(s) <= width:
         return s
-    approx = f"≈ {float(v):.3f}"
+    approx = f"≈ {dec(v)}"
     if len(s) + 1 + len(approx) <= width:
         return f"{s} {approx}"
     if len(s) <= width:
         return f"{s}\n{indent}{approx}"
-    lines = [""]
-    for term in re.split(r"(?= [+-] )", s):
-        if lines[-1] and len(lines[-1]) + len(term) > width:
-            lines.append(term.lstrip())
-        else:
-            lines[-1] += term
-    lines[-1] += f" {approx}"
-    return ("\n" + indent).join(lines)
+    return approx
+
+
+def _equals(label: str, v, width: int = 48, indent: str = "    ") -> str:
+    """'label = <exact> ≈ <decimal>' (:func:`_show`), or 'label ≈ <decimal>' for a long value."""
+    shown = _show(v, width, indent)
+    return f"{label} {shown}" if shown.startswith("≈") else f"{label} = {shown}"
 
 
 def _short(v, limit: int = 12) -> str:
     """The exact value when it is short, else its decimal (for coordinates in legends)."""
     s = str(v)
-    return s if len(s) <= limit else f"≈{float(v):.3f}"
+    return s if len(s) <= limit else f"≈{dec(v)}"
+
+
+def _title_name(name: str | None, width: int = 64) -> str:
+    """The input's ``name`` as the first line of a title ("" when there is none)."""
+    if not name:
+        return ""
+    text = "".join(c if c.isprintable() else " " for c in name)
+    return (text if len(text) <= width else text[:width - 1].rstrip() + "…") + "\n"
 
 
 def _labels(c: Candidate) -> str:
@@ -240,16 +250,21 @@ def _box3d(ax, c: Candidate, *, full_labels: bool = True, zoom: float = 0.95) ->
     ax.set_box_aspect(L, zoom=zoom)
     labs = c.labels
     if full_labels:
+        from matplotlib.ticker import MaxNLocator
+
         ax.set_xlabel(f"{_lname(labs[0])} (arc length)")
         ax.set_ylabel(f"{_lname(labs[1])} (arc length)")
         ax.set_zlabel(f"{_lname(labs[2])} (arc length)")
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # few ticks: labels of 3D axes collide
+            axis.set_major_locator(MaxNLocator(nbins=7, steps=[1, 2, 5, 10]))
     else:
+        # the far end of each axis only: "0" of one axis sits at the end of the next
         ax.set_xlabel(_lname(labs[0]), labelpad=-8)
         ax.set_ylabel(_lname(labs[1]), labelpad=-8)
         ax.set_zlabel(_lname(labs[2]), labelpad=-8)
-        ax.set_xticks([0, L[0]], ["0", f"{L[0]:.4g}"])
-        ax.set_yticks([0, L[1]], ["0", f"{L[1]:.4g}"])
-        ax.set_zticks([0, L[2]], ["0", f"{L[2]:.4g}"])
+        ax.set_xticks([0, L[0]], ["", f"{L[0]:.4g}"])
+        ax.set_yticks([0, L[1]], ["", f"{L[1]:.4g}"])
+        ax.set_zticks([0, L[2]], ["", f"{L[2]:.4g}"])
         ax.tick_params(labelsize=7, pad=-2)
     ax.view_init(elev=22, azim=-58)
 
@@ -286,8 +301,9 @@ def _align(ox: float, oy: float) -> dict:
             "va": "top" if oy < -0.35 else "bottom" if oy > 0.35 else "center"}
 
 
-def _equation(h: Hyperplane) -> str:
-    """'[n_1, n_2]·l - c = 0': P_j in the unit normal form of eqs. (58)-(61)."""
+def _equation(h: Hyperplane, width: int = 60) -> str:
+    """'[n_1, n_2]·l - c = 0': P_j in the unit normal form of eqs. (58)-(61); in decimals
+    ('≈ [0.707, 0.707]·l - 3.536 = 0') when the exact form is longer than ``width``."""
     nrm, off = h.unit_form()
     s = str(off)
     if off == 0:
@@ -298,7 +314,12 @@ def _equation(h: Hyperplane) -> str:
         tail = f" + ({s})"
     else:
         tail = f" + {s}"
-    return f"[{', '.join(str(x) for x in nrm)}]·l{tail} = 0"
+    text = f"[{', '.join(str(x) for x in nrm)}]·l{tail} = 0"
+    if len(text) <= width:
+        return text
+    d = dec(off)
+    tail = "" if off == 0 else f" - {d[1:]}" if d.startswith("-") else f" + {d}"
+    return f"≈ [{', '.join(dec(x) for x in nrm)}]·l{tail} = 0"
 
 
 def _dimension_word(d: int) -> str:
@@ -307,19 +328,22 @@ def _dimension_word(d: int) -> str:
 
 # ---------------------------------------------------------------------------- the object
 
-def object_figure(polygon: Polygon, candidate: Candidate | None = None):
+def object_figure(polygon: Polygon, candidate: Candidate | None = None, name: str | None = None):
     """The polygon, edge labels and directions, and the candidate's fingers (Fig. 7).
 
     For each finger of the candidate's Stable GFPR: the contact point r_0i + l_i t_i (eq. 9) with
     the friction cone spanned by the unit cone edges e_i1, e_i2 (eq. 1), and the segment
     [l_i - r, l_i + r] ∩ [0, L_i] of the edge, r the stable radius: moving one finger within it
-    (the others at the centre) keeps the fingers inside the stable ball.
+    (the others at the centre) keeps the fingers inside the stable ball. ``name`` (the input's
+    name field) heads the title.
     """
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     from matplotlib.patches import Polygon as MplPolygon
 
     fig = _new_figure("object")
+    # the layout leaves the y label no margin when the equal aspect narrows the axes' height
+    fig.get_layout_engine().set(rect=(0.012, 0, 0.988, 1))
     ax = fig.add_subplot()
     xs = [float(v[0]) for v in polygon.vertices]
     ys = [float(v[1]) for v in polygon.vertices]
@@ -350,11 +374,11 @@ def object_figure(polygon: Polygon, candidate: Candidate | None = None):
         ox, oy = ox / norm, oy / norm
         px, py = float(v[0]) + 0.025 * size * ox, float(v[1]) + 0.025 * size * oy
         ax.plot([float(v[0])], [float(v[1])], "o", color="black", ms=3, zorder=4)
-        ax.text(px, py, f"$r_{{0{i + 1}}}$ ({v[0]}, {v[1]})", fontsize=8.5, color="0.2",
+        ax.text(px, py, f"$r_{{0{i + 1}}}$ ({_short(v[0])}, {_short(v[1])})", fontsize=8.5, color="0.2",
                 zorder=4, **_align(ox, oy))
     handles.append(Line2D([], [], color="0.35", marker=">", lw=1.2,
                           label="edge direction $t_i$ ($l_i = 0$ at $r_{0i}$)"))
-    title = f"Object ({N} edges, {'counter-clockwise' if polygon.orientation > 0 else 'clockwise'})"
+    title = _title_name(name) + f"Object ({N} edges, {'counter-clockwise' if polygon.orientation > 0 else 'clockwise'})"
     if candidate is not None:
         title += f", candidate {_labels(candidate)}"
         st = candidate.stable
@@ -363,8 +387,9 @@ def object_figure(polygon: Polygon, candidate: Candidate | None = None):
         elif st is None:
             title += ": no full-dimensional piece, no recommended contacts"
         else:
-            title += (f"\nStable GFPR {_piece_tex(st.piece)}, radius r = "
-                      f"{_show(st.radius, 60, '')}\nrecommended contacts and finger ranges")
+            title += (f"\nStable GFPR {_piece_tex(st.piece)}, "
+                      f"{_equals('radius r', st.radius, 60, '')}\n"
+                      "recommended contacts and finger ranges")
             r = float(st.radius)
             pts = candidate.contact_points()
             cone_len = 0.16 * size
@@ -391,7 +416,7 @@ def object_figure(polygon: Polygon, candidate: Candidate | None = None):
                                 arrowprops=dict(arrowstyle="-|>", color="#b35806", lw=1.2))
                 ax.plot([px], [py], "o", color="black", mec="white", ms=7, zorder=5)
                 handles.append(Line2D([], [], color=colour, lw=7, alpha=0.75, label=(
-                    f"finger on edge {e.label}: {_lname(e.label)} = {_show(lc, 34)}\n"
+                    f"finger on edge {e.label}: {_equals(_lname(e.label), lc, 34)}\n"
                     f"  contact ({_short(pt[0])}, {_short(pt[1])})\n"
                     f"  may move in [{a:.3f}, {b:.3f}]  ($l_{{{e.label}}}$ ± r)")))
             mus = sorted({str(col.mu) for col in candidate.columns})
@@ -502,15 +527,15 @@ def region_figure(candidate: Candidate):
         ax.plot([cx], [cy], "x", color=_DISC, ms=8, mew=2, zorder=7)
         centre = ", ".join(_short(x) for x in st.ball.center_l)
         handles.append(Line2D([], [], color=_DISC, lw=2.0, label=(
-            f"largest inscribed disc, in {_piece_tex(st.piece)}:\n  r = {_show(st.radius, 36)}\n"
+            f"largest inscribed disc, in {_piece_tex(st.piece)}:\n  {_equals('r', st.radius, 36)}\n"
             f"  centre ({centre})")))
     ax.set_xlim(0, L[0])
     ax.set_ylim(0, L[1])
     ax.set_aspect("equal")
-    ax.set_xlabel(f"{_lname(la)} (arc length on edge {la}, 0 to $L_{{{la}}}$ = "
-                  f"{_show(candidate.edges[0].length)})")
-    ax.set_ylabel(f"{_lname(lb)} (arc length on edge {lb}, 0 to $L_{{{lb}}}$ = "
-                  f"{_show(candidate.edges[1].length)})")
+    ax.set_xlabel(f"{_lname(la)} (arc length on edge {la}, 0 to "
+                  f"{_equals(f'$L_{{{la}}}$', candidate.edges[0].length)})")
+    ax.set_ylabel(f"{_lname(lb)} (arc length on edge {lb}, 0 to "
+                  f"{_equals(f'$L_{{{lb}}}$', candidate.edges[1].length)})")
     what = f"Stable GFPR {_piece_tex(st.piece)}" if st is not None else "no full-dimensional piece"
     if len(candidate.hyperplanes) < 2:  # e.g. frictionless: eq. (31) needs two span vectors
         what += ("\n(one span vector: no pieces, the union of eq. (31) is empty; "
@@ -560,7 +585,7 @@ def hyperplanes_figure(candidate: Candidate):
         else:
             handles.append(Patch(facecolor="none", edgecolor=col,
                                  label=f"$P_{{{h.label}}}$: {eq} (does not cut the box)"))
-    box = ", ".join(f"$0 \\leq {_lname(e.label)[1:-1]} \\leq$ {_show(e.length)}"
+    box = ", ".join(f"$0 \\leq {_lname(e.label)[1:-1]} \\leq$ {_show(e.length, 24)}"
                     for e in candidate.edges)
     handles.append(Patch(facecolor="none", edgecolor="0.55", label=f"edge bounds: {box}"))
     ax.set_title(f"Boundary hyperplanes of candidate {_labels(candidate)} in the box of finger "
@@ -579,7 +604,8 @@ def pieces_figure(candidate: Candidate):
 
     _require(candidate, 3, "pieces")
     fig = _new_figure("pieces", candidate)
-    fig.get_layout_engine().set(w_pad=0.15)  # room for the 3D z labels, which overhang
+    # room for the 3D z labels, which overhang their axes (the last column's at the right edge)
+    fig.get_layout_engine().set(w_pad=0.15, rect=(0, 0, 0.985, 1))
     colours = _piece_colours(candidate)
     full = [pr for pr in candidate.pieces if pr.piece.full_dimensional]
     flat = [pr for pr in candidate.pieces if not pr.piece.empty and not pr.piece.full_dimensional]
@@ -622,13 +648,13 @@ def pieces_figure(candidate: Candidate):
         sub = right.add_subplot(nrows, ncols, i + 1, projection="3d")
         _box3d(sub, candidate, full_labels=False, zoom=0.92)
         _draw_piece3d(sub, pr, colours[pr.piece.key], alpha=0.55)
-        exact_v = _show(pr.volume, 26, "")
-        if "\n" not in exact_v:
-            exact_v = exact_v.replace(" ≈", "\n≈") if "≈" in exact_v else exact_v
-        sub.set_title(f"{_piece_tex(pr.piece)}\nvolume {exact_v}", fontsize=8.5)
+        # a panel is about 24 characters wide: the decimal, then the exact value if it fits
+        exact_v = str(pr.volume)
+        sub.set_title(f"{_piece_tex(pr.piece)}\nvolume ≈ {dec(pr.volume)}"
+                      + (f"\n= {exact_v}" if len(exact_v) <= PANEL_EXACT else ""), fontsize=8.5)
     handles = [Patch(facecolor=GFPR_COLOUR, alpha=0.35, edgecolor="#1b7837",
                      label="left: every piece drawn translucent, so overlaps look darker; "
-                           "right: each full-dimensional piece with its exact volume")]
+                           "right: each full-dimensional piece with its volume (exact where it fits)")]
     fig.legend(handles=handles, loc="outside lower center", frameon=False)
     fig.suptitle(f"Pieces $V^1_{{qr}}$ = $P_q^+ \\cap P_r^- \\cap$ box, "
                  f"$V^2_{{qr}}$ = $P_q^- \\cap P_r^+ \\cap$ box (q < r) and their union, the GFPR",
@@ -672,7 +698,7 @@ def balls_figure(candidate: Candidate, count: int = 3):
         ax.scatter(*[[c] for c in centre], color="black", s=8, depthshade=False)
         role = "Stable GFPR" if i == 0 else f"rank {i + 1}"
         cs = ", ".join(f"{x:.3f}" for x in centre)
-        ax.set_title(f"{_piece_tex(pr.piece)} ({role})\nr = {_show(pr.radius, 46, '')}\n"
+        ax.set_title(f"{_piece_tex(pr.piece)} ({role})\n{_equals('r', pr.radius, 46, '')}\n"
                      f"volume {_show(pr.volume, 46, '')}\ncentre ≈ ({cs})", fontsize=9.5)
     fig.suptitle(f"Largest inscribed balls of the {len(ranked)} pieces with the largest radii, "
                  f"candidate {_labels(candidate)} (red: ball; translucent: its piece)",
@@ -682,13 +708,14 @@ def balls_figure(candidate: Candidate, count: int = 3):
 
 # ---------------------------------------------------------------------------- all of them
 
-def figures(polygon: Polygon, candidate: Candidate) -> list[tuple[str, object]]:
+def figures(polygon: Polygon, candidate: Candidate,
+            name: str | None = None) -> list[tuple[str, object]]:
     """(name, Figure) for every figure that can be drawn for the candidate.
 
     The object always; with 2 fingers the region; with 3 fingers hyperplanes, pieces and balls
     (balls only when some piece is full-dimensional). More fingers: the object only.
     """
-    out = [("object", object_figure(polygon, candidate))]
+    out = [("object", object_figure(polygon, candidate, name))]
     if not candidate.graspable:
         return out
     n = len(candidate.edges)
@@ -708,7 +735,7 @@ def file_stem(source: str | Path, candidate: Candidate) -> str:
 
 
 def write_figures(polygon: Polygon, candidate: Candidate, out_dir: str | Path, stem: str,
-                  fmt: str = "png") -> list[tuple[Path, str]]:
+                  fmt: str = "png", name: str | None = None) -> list[tuple[Path, str]]:
     """Draw :func:`figures` and write them as ``out_dir/<stem>_<name>.<fmt>``.
 
     Returns (path, description) per file, in drawing order. Creates ``out_dir`` if needed.
@@ -720,11 +747,11 @@ def write_figures(polygon: Polygon, candidate: Candidate, out_dir: str | Path, s
     meta = {"Software": None} if fmt == "png" else {"Date": None, "Creator": None}
     written = []
     with matplotlib.rc_context(_RC):
-        for name, fig in figures(polygon, candidate):
-            path = out / f"{stem}_{name}.{fmt}"
+        for what, fig in figures(polygon, candidate, name):
+            path = out / f"{stem}_{what}.{fmt}"
             try:
                 fig.savefig(path, format=fmt, dpi=DPI, metadata=meta)
             except OSError as e:
                 raise InputError(f"--out: cannot write {path} ({e.strerror or e})") from None
-            written.append((path, DESCRIPTIONS[name]))
+            written.append((path, DESCRIPTIONS[what]))
     return written

@@ -268,3 +268,112 @@ def test_cli_plot_out_is_a_file(tmp_path, capsys):
 def test_cli_plot_requires_out(capsys):
     assert main(["plot", str(ROOT / "examples" / "paper.json")]) == 2
     assert "--out" in capsys.readouterr().err
+
+
+# ------------------------------------------------------------------ readable text (issue 10)
+
+def _long_expression_figures(name: str, labels):
+    """The figures of a shipped example whose exact values are long, built as write_figures
+    builds them (same rc settings), and drawn."""
+    from exactgrasp.inputs import load_problem
+
+    prob = load_problem(ROOT / "examples" / f"{name}.json")
+    cand = analyze_candidate(prob.polygon, prob.mus, labels)
+    with matplotlib.rc_context(plot._RC):
+        figs = plot.figures(prob.polygon, cand, prob.name)
+        for _, fig in figs:
+            fig.canvas.draw()
+    return figs
+
+
+def _text_boxes(fig):
+    """(Text, window extent) of the texts whose extent is known before a 3D projection: titles,
+    legends, axis labels, tick labels within the view limits, 2D annotations."""
+    r = fig.canvas.get_renderer()
+    texts = [t for t in [fig._suptitle] if t is not None]
+    texts += [t for leg in fig.legends for t in leg.get_texts()]
+    for ax in fig.get_axes():
+        texts.append(ax.title)
+        axes = [ax.xaxis, ax.yaxis] + ([ax.zaxis] if hasattr(ax, "zaxis") else [])
+        for axis in axes:
+            lo, hi = sorted(axis.get_view_interval())
+            texts.append(axis.label)
+            texts += [t.label1 for t in axis.get_major_ticks()
+                      if lo - 1e-9 <= t.get_loc() <= hi + 1e-9 and t.label1.get_visible()]
+        if not hasattr(ax, "zaxis"):
+            texts += ax.texts
+    return [(t, t.get_window_extent(r)) for t in texts if t.get_visible() and t.get_text().strip()]
+
+
+def _overlap(a, b, slack: float = 1.0) -> bool:
+    return (min(a.x1, b.x1) - max(a.x0, b.x0) > slack) and (min(a.y1, b.y1) - max(a.y0, b.y0) > slack)
+
+
+@pytest.fixture(scope="module", params=[("float-nearly-parallel", (1, 3, 4)),
+                                        ("hexagon", (1, 3, 5))], ids=lambda p: p[0])
+def long_figures(request):
+    return _long_expression_figures(*request.param)
+
+
+def test_long_expressions_give_short_text_inside_the_figure(long_figures):
+    """Before: legends of 150-character expressions filled the figure and ran off its edges."""
+    for what, fig in long_figures:
+        W, H = fig.canvas.get_width_height()
+        for t, bb in _text_boxes(fig):
+            assert bb.width <= 0.6 * W and bb.height <= 0.3 * H, (what, t.get_text())
+            assert bb.x0 >= -2 and bb.y0 >= -2 and bb.x1 <= W + 2 and bb.y1 <= H + 2, (
+                what, t.get_text(), bb)
+
+
+def test_titles_and_tick_labels_do_not_collide(long_figures):
+    """Before: the pieces figure's panel titles overlapped, and 3D tick labels met at the
+    corners ('1.8030')."""
+    for what, fig in long_figures:
+        r = fig.canvas.get_renderer()
+        titles = [ax.title for ax in fig.get_axes() if ax.title.get_text()]
+        boxes = [t.get_window_extent(r) for t in titles]
+        for i in range(len(boxes)):
+            for j in range(i + 1, len(boxes)):
+                assert not _overlap(boxes[i], boxes[j]), (what, titles[i].get_text(),
+                                                          titles[j].get_text())
+        for ax in fig.get_axes():
+            axes = [ax.xaxis, ax.yaxis] + ([ax.zaxis] if hasattr(ax, "zaxis") else [])
+            ticks = []
+            for axis in axes:
+                lo, hi = sorted(axis.get_view_interval())
+                ticks += [t.label1.get_window_extent(r) for t in axis.get_major_ticks()
+                          if lo - 1e-9 <= t.get_loc() <= hi + 1e-9 and t.label1.get_visible()
+                          and t.label1.get_text()]
+            for i in range(len(ticks)):
+                for j in range(i + 1, len(ticks)):
+                    assert not _overlap(ticks[i], ticks[j], 0.5), (what, ax.get_title())
+
+
+def test_object_figure_is_not_a_thumbnail(long_figures):
+    what, fig = long_figures[0]
+    assert what == "object"
+    ax = fig.get_axes()[0]
+    W, H = fig.canvas.get_width_height()
+    bb = ax.get_window_extent()
+    assert bb.width >= 0.4 * W and bb.height >= 0.6 * H
+    # decimals where the exact values are long, exact ones where they fit; the input's name
+    title = ax.get_title()
+    assert "≈" in title and "sqrt(" not in title or len(title.splitlines()[2]) <= 60
+    legend = " ".join(t.get_text() for t in fig.legends[0].get_texts())
+    assert "≈" in legend
+
+
+def test_input_name_heads_the_object_title():
+    figs = _long_expression_figures("frictionless", (1, 3))
+    title = figs[0][1].get_axes()[0].get_title()
+    assert title.splitlines()[0] == "quadrilateral with a frictionless edge 2 (mu = 0)"
+    poly, cand = _candidate(PAPER, "1/2", (1, 2, 4))
+    assert plot.object_figure(poly, cand).get_axes()[0].get_title().startswith("Object")
+
+
+def test_show_gives_decimals_for_long_values():
+    assert plot._show(sqrt(2) * Fraction(5, 4)) == "5*sqrt(2)/4 ≈ 1.768"
+    assert plot._show(Radical(7)) == "7"
+    long = sqrt(10 ** 22 + 1) / 10 ** 11
+    assert plot._show(long, 24) == "≈ 1.000" and plot._equals("r", long, 24) == "r ≈ 1.000"
+    assert plot._equals("r", sqrt(2), 24) == "r = sqrt(2) ≈ 1.414"
