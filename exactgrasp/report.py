@@ -226,14 +226,16 @@ def _exponent10(v) -> int:
     return k
 
 
-def dec_directed(v, places: int = 3, *, up: bool) -> str:
+def dec_directed(v, places: int = 3, *, up: bool, scientific: bool | None = None) -> str:
     """A decimal of ``places`` places (scientific with ``places`` digits after the point for tiny
-    or huge magnitudes, as :func:`dec`) rounded exactly towards -inf (``up=False``: the printed
-    number is <= v) or +inf (``up=True``: >= v). For printing certified lower and upper bounds."""
+    or huge magnitudes, as :func:`dec`, or when ``scientific`` says so) rounded exactly towards
+    -inf (``up=False``: the printed number is <= v) or +inf (``up=True``: >= v). For printing
+    certified lower and upper bounds."""
     if v == 0:
         return f"{0:.{places}f}"
     f = _float(v)
-    scientific = abs(f) < 10 ** -places or abs(f) >= _SCIENTIFIC_ABOVE
+    if scientific is None:
+        scientific = abs(f) < 10 ** -places or abs(f) >= _SCIENTIFIC_ABOVE
     e = (_exponent10(v) - places) if scientific else -places
     scale = Fraction(10) ** e
     n = _floor_div(v, scale)
@@ -245,6 +247,12 @@ def dec_directed(v, places: int = 3, *, up: bool) -> str:
     exp = e + len(digits) - 1
     mant = digits[0] + "." + digits[1:places + 1]  # an extra digit (9.99.. -> 10.0..) is a 0
     return f"{'-' if n < 0 else ''}{mant}e{'-' if exp < 0 else '+'}{abs(exp):02d}"
+
+
+def _bound(v, up: bool) -> str:
+    """A certified bound to 9 places, or 10 significant digits below 1e-3, rounded outwards."""
+    f = abs(_float(v))
+    return dec_directed(v, 9, up=up, scientific=0 < f < 1e-3)
 
 
 def shorten(text: str, width: int) -> str:
@@ -419,8 +427,8 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
     tb = getattr(c, "gfpr_ball", None)  # set by `analyze --true-ball` (trueball.py)
     if tb is not None:
         where = "in one piece" if tb.in_single_piece else "in no single piece"
-        out.append(f"  largest GFPR ball ({where}): radius in [{dec_directed(tb.radius_lower, 9, up=False)}, "
-                   f"{dec_directed(tb.radius_upper, 9, up=True)}] (certified bounds, rounded outwards)")
+        out.append(f"  largest GFPR ball ({where}): radius in [{_bound(tb.radius_lower, False)}, "
+                   f"{_bound(tb.radius_upper, True)}] (certified bounds, rounded outwards)")
         out.append(_line("    exact bounds: ", f"[{tb.radius_lower}, {tb.radius_upper}]"))
         out.append(f"    centre l ~ {_dtuple(tb.center_l)}")
     return out

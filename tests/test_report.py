@@ -186,6 +186,20 @@ def test_true_ball_bounds_printed_outwards(tmp_path):
     assert f"[{gb['radius_lower']['exact']}, {gb['radius_upper']['exact']}]" in text
 
 
+def test_true_ball_tiny_bounds_keep_their_digits():
+    # the paper's object scaled by 10^-9: 9 fixed places printed the lower bound as 0.000000001
+    argv = ("analyze", "examples/float-tiny.json", "--edges", "1,2,4", "--true-ball")
+    text = run(*argv)
+    gb = json.loads(run(*argv, "--format", "json"))["candidates"][0]["gfpr_ball"]
+    m = re.search(r"radius in \[(\S+), (\S+)\]", text)
+    assert m.group(1) == "1.767766952e-09"  # the lower bound 5*sqrt(2)/4 * 10^-9, rounded down
+    assert gb["radius_lower"]["exact"] == "sqrt(2)/800000000"
+    assert Fraction(m.group(1)) <= sqrt(2) / 800000000
+    assert Fraction(m.group(2)) >= Fraction(gb["radius_upper"]["exact"])
+    assert re.fullmatch(r"\d\.\d{9}e-09", m.group(2))
+    assert dec_directed(Fraction(1, 400000000), 9, up=False, scientific=True) == "2.500000000e-09"
+
+
 def test_true_ball_equal_bounds():
     text = run("analyze", "examples/paper.json", "--edges", "1,2,4", "--true-ball")
     assert "largest GFPR ball (in one piece): radius in [1.767766952, 1.767766953]" in text
