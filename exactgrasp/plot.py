@@ -533,9 +533,9 @@ def region_figure(candidate: Candidate):
     ax.set_ylim(0, L[1])
     ax.set_aspect("equal")
     ax.set_xlabel(f"{_lname(la)} (arc length on edge {la}, 0 to "
-                  f"{_equals(f'$L_{{{la}}}$', candidate.edges[0].length)})")
+                  f"{_equals(f'$L_{{{la}}}$', candidate.edges[0].length, 28)})")
     ax.set_ylabel(f"{_lname(lb)} (arc length on edge {lb}, 0 to "
-                  f"{_equals(f'$L_{{{lb}}}$', candidate.edges[1].length)})")
+                  f"{_equals(f'$L_{{{lb}}}$', candidate.edges[1].length, 28)})")
     what = f"Stable GFPR {_piece_tex(st.piece)}" if st is not None else "no full-dimensional piece"
     if len(candidate.hyperplanes) < 2:  # e.g. frictionless: eq. (31) needs two span vectors
         what += ("\n(one span vector: no pieces, the union of eq. (31) is empty; "
