@@ -68,11 +68,12 @@ def _child(name: str, mode: str) -> dict:
         jobs = 2 if mode == "exact2" else 1
         res = analysis.analyze(prob.polygon, prob.mus, fingers, max_fingers=6,
                                max_combinations=10**6, jobs=jobs)
-        text = report.analysis_json(res)
+        # the JSON as analyze writes it (in chunks), its size counted, not kept
+        size = sum(len(t) for t in report.analysis_json_chunks(res))
         if mode == "exact":
-            out["bytes"] = {"full": len(text.encode())}
+            out["bytes"] = {"full": size}
             for d in ("pieces", "summary"):
-                out["bytes"][d] = len(report.analysis_json(res, detail=d).encode())
+                out["bytes"][d] = sum(len(t) for t in report.analysis_json_chunks(res, detail=d))
             balls = [pr.ball for c in res.candidates for pr in c.pieces if pr.ball is not None]
             out["pieces"] = sum(len(c.pieces) for c in res.candidates)
             out["full"] = len(balls)

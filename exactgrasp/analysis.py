@@ -8,6 +8,7 @@ Candidates are the combinations of ``fingers`` edges in lexicographic order of t
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import itertools
 import math
@@ -138,10 +139,14 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
 def _piece_result(piece: Piece, method: str) -> PieceResult:
     if piece.empty:
         return PieceResult(piece, Radical(0), None)
+    volume = volume_l(piece)
+    # the face masks and integer vertex rows served the volume; the result keeps the piece
+    # itself (its value is unchanged: they take no part in ==), at a third of the memory
+    lean = dataclasses.replace(piece, tight_masks=(), vertices_h=())
     if method == "paper":
         ball, counts = paper_ball(piece)
-        return PieceResult(piece, volume_l(piece), ball, counts)
-    return PieceResult(piece, volume_l(piece), inscribed_ball(piece, "lp"))
+        return PieceResult(lean, volume, ball, counts)
+    return PieceResult(lean, volume, inscribed_ball(piece, "lp"))
 
 
 def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,

@@ -155,15 +155,28 @@ def _dot(a: Sequence[Fraction], x: Sequence) -> object:
     return v
 
 
-def _float_basis(A, B, nus) -> list[int] | None:
-    """cddlib's float LP on max rho s.t. a_j.u + b_j - nu_j rho >= 0: a proposed basis."""
+def _float_basis(A, Bf, nuf) -> list[int] | None:
+    """cddlib's float LP on max rho s.t. a_j.u + b_j - nu_j rho >= 0: a proposed basis (Bf and
+    nuf are float copies of b and nu, for the proposal only)."""
     try:
-        rows = [[float(b)] + [float(x) for x in a] + [-float(nu)] for a, b, nu in zip(A, B, nus)]
+        rows = [[b] + [float(x) for x in a] + [-nu] for a, b, nu in zip(A, Bf, nuf)]
     except OverflowError:  # beyond the double range: no float guess, the exact fallback decides
         return None
     if not all(math.isfinite(x) for r in rows for x in r):
         return None
     return lp_basis_float(rows, [0.0] * len(A[0]) + [1.0])
+
+
+def _float(x) -> float:
+    try:
+        return float(x)
+    except OverflowError:
+        return math.inf
+
+
+def _qmat(rows) -> "flint.fmpq_mat":
+    return flint.fmpq_mat(len(rows), len(rows[0]),
+                          [flint.fmpq(x.numerator, x.denominator) for r in rows for x in r])
 
 
 def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
@@ -175,24 +188,40 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
     M = None                                            # None: the identity (stage 1)
     r1 = None
     filt = _ArbFilter()
+    nuf_all = {j: _float(nus[j]) for j in free}
     while True:
         work.stages += 1
+        nu = [nus[j] for j in free]
+        nuf = [nuf_all[j] for j in free]
         if M is None:
             d = n
             A = [cons[j].c for j in free]
-            B = [Radical(cons[j].c0) for j in free]
+            Bf = [_float(cons[j].c0) for j in free]
+            B = {i: Radical(cons[j].c0) for i, j in enumerate(free)}
+            Ba = None
         else:
             d = len(M[0])
-            A = [tuple(sum((cons[j].c[i] * M[i][k] for i in range(n) if cons[j].c[i]),
-                           Fraction(0)) for k in range(d)) for j in free]
-            B = [cons[j].c0 + _dot(cons[j].c, p) for j in free]
-        nu = [nus[j] for j in free]
-        basis = _float_basis(A, B, nu)
+            prod = _qmat([cons[j].c for j in free]) * _qmat(M)
+            A = [tuple(Fraction(int(prod[i, k].p), int(prod[i, k].q)) for k in range(d))
+                 for i in range(len(free))]
+            pf = [_float(x) for x in p]
+            Bf = [_float(cons[j].c0) + sum(float(ci) * x for ci, x in zip(cons[j].c, pf) if ci)
+                  for j in free]
+            B = {}  # exact b_j = c0_j + c_j . p, made only where needed
+            pa = [filt(x) for x in p]
+            Ba = [filt.affine(cons[j].c, cons[j].c0, pa) for j in free]
+
+        def b(i):
+            if i not in B:
+                B[i] = cons[free[i]].c0 + _dot(cons[free[i]].c, p)
+            return B[i]
+
+        basis = _float_basis(A, Bf, nuf)
         if (basis is None or len(set(basis)) != d + 1
                 or not all(0 <= i < len(free) for i in basis)):
             raise _NoCertificate
         work.solves += 1
-        x = _solve_basic([A[i] for i in basis], [nu[i] for i in basis], [-B[i] for i in basis])
+        x = _solve_basic([A[i] for i in basis], [nu[i] for i in basis], [-b(i) for i in basis])
         if x is None:
             raise _NoCertificate
         dsign = x.D.sign()
@@ -205,8 +234,9 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
         for i in range(len(free)):
             if i in in_basis:
                 continue
-            sg = filt.sign(A[i], B[i], nu[i], ua, ra,
-                           lambda i=i: _dot(A[i], x.u) + B[i] - nu[i] * x.rho)
+            bi = filt(b(i)) if Ba is None else Ba[i]
+            sg = filt.sign(A[i], bi, nu[i], ua, ra,
+                           lambda i=i: _dot(A[i], x.u) + b(i) - nu[i] * x.rho)
             if sg < 0:                                  # not primal feasible
                 raise _NoCertificate
             if sg == 0:
@@ -215,7 +245,7 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
             r1 = x.rho
         surely = {basis[k] for k, wi in enumerate(x.w) if wi}   # y_j > 0: tight at every optimum
         tight = set(surely)
-        if len(surely) < len(active):
+        if len(surely) < len(active) and rank([A[i] for i in sorted(surely)]) < d:
             rows = [A[i] for i in active]
             lin = {k for k, i in enumerate(active) if i in surely}
             tight |= {active[k] for k in implicit_equalities(rows, lin)}
@@ -229,8 +259,9 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
         if M is None:
             M = [[v[i] for v in N] for i in range(n)]
         else:
-            M = [[sum((row[k] * v[k] for k in range(d) if row[k]), Fraction(0)) for v in N]
-                 for row in M]
+            prod = _qmat(M) * _qmat([list(col) for col in zip(*N)])
+            M = [[Fraction(int(prod[i, k].p), int(prod[i, k].q)) for k in range(len(N))]
+                 for i in range(n)]
         free = [j for i, j in enumerate(free) if i not in tight]
         if not free:  # cannot happen for a bounded piece (the optimal set would be unbounded)
             raise _NoCertificate
@@ -243,34 +274,34 @@ class _ArbFilter:
 
     PREC = 128
 
-    def __init__(self):
-        self.roots: dict[int, object] = {}
-
     def __call__(self, x) -> "flint.arb":
         old = flint.ctx.prec
         flint.ctx.prec = self.PREC
         try:
-            if not isinstance(x, Radical):
-                x = Radical(x)
-            v = flint.arb(0)
-            for m, c in x.terms():
-                t = flint.arb(flint.fmpq(c.numerator, c.denominator))
-                if m != 1:
-                    r = self.roots.get(m)
-                    if r is None:
-                        r = self.roots[m] = flint.arb(m).sqrt()
-                    t *= r
-                v += t
+            return (x if isinstance(x, Radical) else Radical(x)).enclosure()
+        finally:
+            flint.ctx.prec = old
+
+    def affine(self, c, c0, xa) -> "flint.arb":
+        """An enclosure of c0 + c . x (rational c0, c) from enclosures xa of x."""
+        old = flint.ctx.prec
+        flint.ctx.prec = self.PREC
+        try:
+            v = flint.arb(flint.fmpq(c0.numerator, c0.denominator))
+            for ci, xi in zip(c, xa):
+                if ci:
+                    v += flint.arb(flint.fmpq(ci.numerator, ci.denominator)) * xi
             return v
         finally:
             flint.ctx.prec = old
 
     def sign(self, a, b, nu, ua, ra, exact) -> int:
-        """Sign of a . u + b - nu rho, from the enclosures ua, ra, or else from exact()."""
+        """Sign of a . u + b - nu rho from the enclosures b (an arb), ua and ra, or else from
+        exact()."""
         old = flint.ctx.prec
         flint.ctx.prec = self.PREC
         try:
-            v = self(b) - self(nu) * ra
+            v = b - self(nu) * ra
             for ak, uk in zip(a, ua):
                 if ak:
                     v += flint.arb(flint.fmpq(ak.numerator, ak.denominator)) * uk

@@ -233,7 +233,7 @@ def _analyze(args) -> str:
             if c.graspable and c.pieces:
                 c.gfpr_ball = trueball.candidate_true_ball(c)
     if args.format == "json":
-        return report.analysis_json(res, detail=args.detail)
+        return report.analysis_json_chunks(res, detail=args.detail)
     return report.analysis_table(res, name=prob.name)
 
 
@@ -352,13 +352,16 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 _parser().print_help()
                 return 2
+            # a large JSON analysis comes in chunks (one candidate each), written as made,
+            # under the same limits
+            for chunk in ([text] if isinstance(text, str) else text):
+                sys.stdout.write(chunk)
     except GraspError as e:
         print(f"exactgrasp: {_one_line(str(e))}", file=sys.stderr)
         return 2
     except RecursionError:
         print("exactgrasp: the input is nested too deeply", file=sys.stderr)
         return 2
-    sys.stdout.write(text)
     return 0
 
 

@@ -53,6 +53,26 @@ def _q_rref(M: Sequence[Sequence]) -> tuple[list[list[Fraction]], list[int]]:
     return out, piv
 
 
+def _q_nullspace(M: Sequence[Sequence]) -> list[list[Fraction]]:
+    # nullspace() on rationals: fmpq rref, converting only the entries the basis needs
+    R, rk = _qmat(M).rref()
+    cols = R.ncols()
+    piv = []
+    for i in range(rk):
+        piv.append(next(j for j in range(cols) if R[i, j] != 0))
+    zero, one = Fraction(0), Fraction(1)
+    basis = []
+    for f in (c for c in range(cols) if c not in piv):
+        v = [zero] * cols
+        v[f] = one
+        for i, pc in enumerate(piv):
+            x = R[i, f]
+            if x != 0:
+                v[pc] = -_frac(x)
+        basis.append(v)
+    return basis
+
+
 def q_inverse(M: Sequence[Sequence]) -> list[list[Fraction]] | None:
     """The inverse of a square rational matrix (Fractions), or None when it is singular."""
     try:
@@ -150,6 +170,8 @@ def nullspace(M: Sequence[Sequence], ncols: int | None = None) -> list[list]:
     if not M:
         return [[Fraction(int(i == j)) for i in range(ncols or 0)] for j in range(ncols or 0)]
     cols = len(M[0])
+    if is_rational_matrix(M):
+        return _q_nullspace(M)
     R, piv = rref(M)
     free = [c for c in range(cols) if c not in piv]
     basis = []

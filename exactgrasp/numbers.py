@@ -410,12 +410,19 @@ def _add_terms(a: dict[int, Fraction], b: dict[int, Fraction], sign: int = 1) ->
 
 def _arb_value(terms: dict[int, Fraction]):
     s = flint.arb(0)
+    prec = flint.ctx.prec
     for m, c in terms.items():
         t = flint.arb(c)
         if m != 1:
-            t *= flint.arb(m).sqrt()
+            t *= _arb_sqrt(m, prec)
         s += t
     return s
+
+
+@functools.lru_cache(maxsize=1 << 14)
+def _arb_sqrt(m: int, prec: int):
+    # the caller's working precision is flint.ctx.prec == prec
+    return flint.arb(m).sqrt()
 
 
 def _square_key(m: int, c) -> tuple[int, int]:
@@ -532,6 +539,11 @@ class Radical:
         if self._v != _VERSION:
             self._rewrite()
         return tuple(sorted((m, _fraction(c)) for m, c in self._t.items()))
+
+    def enclosure(self) -> "flint.arb":
+        """A certified ball (python-flint ``arb``) that contains the value, at the working
+        precision of ``flint.ctx``: for filters that decide a sign when the ball excludes 0."""
+        return _arb_value(self._t)
 
     def is_rational(self) -> bool:
         # a key never becomes 1 by a rewrite (a split element keeps an odd exponent)

@@ -21,7 +21,7 @@ from exactgrasp.numbers import sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
-__all__ = ["num", "dumps", "analysis_json", "analysis_dict", "analysis_table", "dec", "dec_directed",
+__all__ = ["num", "dumps", "analysis_json", "analysis_json_chunks", "analysis_dict", "analysis_table", "dec", "dec_directed",
            "format_table", "shorten", "SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
 
 SCHEMA = "exactgrasp.analysis/1"
@@ -145,7 +145,8 @@ def _gfpr_ball_dict(tb) -> dict | None:
             "center": _vec(tb.center_l), "in_single_piece": tb.in_single_piece}
 
 
-def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full") -> dict:
+def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
+                  _candidates: bool = True) -> dict:
     if detail not in DETAILS:
         raise ValueError(f"detail: {detail!r} is not one of {DETAILS}")
     poly = a.polygon
@@ -156,7 +157,7 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full") -> 
                   "fingers": a.fingers},
         "edges": [{"label": e.label, "start": _vec(e.start), "end": _vec(e.end),
                    "length": num(e.length)} for e in poly.edges],
-        "candidates": [candidate_dict(c, detail) for c in a.candidates],
+        "candidates": [candidate_dict(c, detail) for c in a.candidates] if _candidates else None,
     }
     if detail != "full":  # additive: a file without "detail" is a full one
         out["detail"] = detail
@@ -198,7 +199,25 @@ def dumps(obj, indent: int = 0) -> str:
 
 
 def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full") -> str:
-    return dumps(analysis_dict(a, pieces=pieces, detail=detail)) + "\n"
+    return "".join(analysis_json_chunks(a, pieces=pieces, detail=detail))
+
+
+def analysis_json_chunks(a: Analysis, *, pieces: bool = True, detail: str = "full"):
+    """The text of :func:`analysis_json` in pieces, one candidate at a time, so that a large
+    analysis is written without holding its whole JSON tree (or text) in memory."""
+    top = analysis_dict(a, pieces=pieces, detail=detail, _candidates=False)
+    yield "{\n"
+    for k, (key, v) in enumerate(top.items()):
+        if k:
+            yield ",\n"
+        if key != "candidates":
+            yield f" {json.dumps(key)}: {dumps(v, 1)}"
+            continue
+        yield ' "candidates": [\n'
+        for i, c in enumerate(a.candidates):
+            yield ("  " if i == 0 else ",\n  ") + dumps(candidate_dict(c, detail), 2)
+        yield "\n ]"
+    yield "\n}\n"
 
 
 # --------------------------------------------------------------------------- human tables
