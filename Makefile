@@ -5,7 +5,7 @@
 #   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options)
 #   make demo     the paper's example through the CLI; its Figs. 7-10 into out/
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
-#   make bench    bench/run.py (stages, LP vs paper enumeration) and bench/facade.py (exact vs float)
+#   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers)
 #   make clean    remove .venv and stamp files
 
 PYTHON      ?= python3
@@ -81,6 +81,7 @@ proofs: setup
 bench: setup
 	$(VPY) bench/run.py
 	$(VPY) bench/facade.py
+	$(VPY) bench/scale.py
 
 clean:
 	rm -rf $(VENV) *.egg-info build .pytest_cache

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import shutil
 import sys
 
 from exactgrasp.errors import GraspError, InputError
@@ -352,17 +353,33 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 _parser().print_help()
                 return 2
-            # a large JSON analysis comes in chunks (one candidate each), written as made,
-            # under the same limits
-            for chunk in ([text] if isinstance(text, str) else text):
-                sys.stdout.write(chunk)
+            if not isinstance(text, str):
+                text = _spool(text)
     except GraspError as e:
         print(f"exactgrasp: {_one_line(str(e))}", file=sys.stderr)
         return 2
     except RecursionError:
         print("exactgrasp: the input is nested too deeply", file=sys.stderr)
         return 2
+    if isinstance(text, str):
+        sys.stdout.write(text)
+    else:
+        shutil.copyfileobj(text, sys.stdout)
     return 0
+
+
+def _spool(chunks):
+    """Collect a large output (JSON chunks, one candidate each) in a temporary file that stays
+    in memory up to 64 MB: the whole text is made before anything is written, so an error
+    leaves no partial output, and memory stays bounded."""
+    import tempfile
+
+    buf = tempfile.SpooledTemporaryFile(max_size=64 << 20, mode="w+", encoding="utf-8",
+                                        newline="")
+    for chunk in chunks:
+        buf.write(chunk)
+    buf.seek(0)
+    return buf
 
 
 #: Longest error message printed (a message may quote a value from the input).

@@ -403,7 +403,7 @@ def test_default_limits_are_documented_in_help(capsys):
     with pytest.raises(SystemExit):
         cli.main(["analyze", "--help"])
     text = " ".join(capsys.readouterr().out.split())
-    for opt, default in [("--max-vertices", 64), ("--max-fingers", 4),
+    for opt, default in [("--max-vertices", 64), ("--max-fingers", 6),
                          ("--max-combinations", 500), ("--max-digits", 200),
                          ("--max-exponent", 200),
                          ("--max-file-bytes", 1000000)]:
