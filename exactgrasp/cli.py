@@ -30,6 +30,7 @@ import argparse
 import contextlib
 import os
 import re
+import shutil
 import sys
 import textwrap
 
@@ -320,8 +321,8 @@ def _analyze(args) -> str:
             if c.graspable and c.pieces:
                 c.gfpr_ball = trueball.candidate_true_ball(c)
     if args.format == "json":
-        return report.analysis_json(res, detail=args.detail)
-    return report.analysis_table(res)
+        return report.analysis_json_chunks(res, detail=args.detail)
+    return report.analysis_table(res, name=req.problem.name)
 
 
 def _plot_candidate(req, res):
@@ -404,7 +405,8 @@ def _plot(args) -> str:
     cand, why = _plot_candidate(req, _run(req, **_work_limits(args)))
     source = "stdin" if args.file == inputs.STDIN else args.file
     written = plot.write_figures(req.problem.polygon, cand, args.out,
-                                 plot.file_stem(source, cand), args.format)
+                                 plot.file_stem(source, cand), args.format,
+                                 name=req.problem.name)
     lines = [f"candidate {'-'.join(str(x) for x in cand.labels)} ({why})"]
     lines += [f"wrote {path}: {what}" for path, what in written]
     if len(cand.edges) > 3:
@@ -458,6 +460,8 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 _parser().print_help()
                 return 2
+            if not isinstance(text, str):
+                text = _spool(text)
         return _emit(text)
     except GraspError as e:
         print(f"exactgrasp: {_one_line(str(e))}", file=sys.stderr)
@@ -507,12 +511,15 @@ def _interruptible():
         threading.excepthook = old_hook
 
 
-def _emit(text: str) -> int:
-    """Write the output: 0 when written; 2 and one line when it cannot be (a full disk); 141
+def _emit(text) -> int:
+    """Write the output (text, or a file from _spool): 0 when written; 2 and one line when it cannot be (a full disk); 141
     and no message when the reader went away (a closed pipe, as for a tool stopped by
     SIGPIPE)."""
     try:
-        sys.stdout.write(text)
+        if isinstance(text, str):
+            sys.stdout.write(text)
+        else:  # a spooled file (_spool)
+            shutil.copyfileobj(text, sys.stdout)
         sys.stdout.flush()
     except BrokenPipeError:
         _drop_stdout()
@@ -534,6 +541,20 @@ def _drop_stdout() -> None:
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, fd)
     os.close(devnull)
+
+
+def _spool(chunks):
+    """Collect a large output (JSON chunks, one candidate each) in a temporary file that stays
+    in memory up to 64 MB: the whole text is made before anything is written, so an error
+    leaves no partial output, and memory stays bounded."""
+    import tempfile
+
+    buf = tempfile.SpooledTemporaryFile(max_size=64 << 20, mode="w+", encoding="utf-8",
+                                        newline="")
+    for chunk in chunks:
+        buf.write(chunk)
+    buf.seek(0)
+    return buf
 
 
 #: Longest error message printed (a message may quote a value from the input).
