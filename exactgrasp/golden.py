@@ -101,8 +101,9 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     the result, no file); a count given in ``fingers`` that is above the number of edges of
     every input is an InputError (the default 2, 3, 4 is only skipped on triangles). Any
     other problem (bad input, a work limit exceeded) raises, naming the input. Every input is
-    read and checked, and every file computed, before the first file is written: an error
-    leaves no partial output.
+    read and checked before anything is computed, and every file is computed (under a
+    temporary name in ``out_dir``) before the first one takes its name: an error or an
+    interruption leaves no partial output.
     """
     from exactgrasp import analysis
     from exactgrasp import inputs as _inputs
@@ -133,27 +134,41 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
         with _inputs.naming(_inputs.source_name(p)):
             analysis.analyze(prob.polygon, prob.mus, n, None, pieces=False, **limits)
     out = _inputs.output_dir(out_dir)  # before the long part: a bad --out fails at once
-    texts = {}
-    for p, prob, n in plan:
-        t0 = time.perf_counter()
-        with _inputs.naming(_inputs.source_name(p)):
-            text = golden_text(prob, n, method=method, jobs=jobs, **limits)
-        texts[p, n] = text, time.perf_counter() - t0
-    results = []
-    for p, prob in problems:
-        for n in fingers:
-            if (p, n) not in texts:
-                results.append(GoldenResult(p, n, None, 0.0,
-                                            f"{n} fingers > {len(prob.polygon.edges)} edges"))
-                continue
-            text, seconds = texts[p, n]
-            target = out / golden_name(p, n)
-            try:
-                target.write_text(text, encoding="utf-8", newline="\n")
-            except OSError as e:
-                raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
-            results.append(GoldenResult(p, n, target, seconds))
+    staged: dict[tuple[str, int], tuple[Path, float]] = {}
+    try:
+        for p, prob, n in plan:  # each file under a temporary name: memory stays bounded
+            t0 = time.perf_counter()
+            with _inputs.naming(_inputs.source_name(p)):
+                text = golden_text(prob, n, method=method, jobs=jobs, **limits)
+            part = out / f".{golden_name(p, n)}.partial"
+            _write(part, text, out / golden_name(p, n))
+            staged[p, n] = part, time.perf_counter() - t0
+        results = []
+        for p, prob in problems:
+            for n in fingers:
+                if (p, n) not in staged:
+                    results.append(GoldenResult(p, n, None, 0.0,
+                                                f"{n} fingers > {len(prob.polygon.edges)} "
+                                                f"edges"))
+                    continue
+                part, seconds = staged[p, n]
+                target = out / golden_name(p, n)
+                try:
+                    part.replace(target)
+                except OSError as e:
+                    raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
+                results.append(GoldenResult(p, n, target, seconds))
+    finally:  # an error or Ctrl-C on the way leaves no partial output
+        for part, _ in staged.values():
+            part.unlink(missing_ok=True)
     return results
+
+
+def _write(path: Path, text: str, target: Path) -> None:
+    try:
+        path.write_text(text, encoding="utf-8", newline="\n")
+    except OSError as e:
+        raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
 
 
 # ------------------------------------------------------------------------------ exact parsing

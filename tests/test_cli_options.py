@@ -211,6 +211,28 @@ def test_golden_validates_every_input_before_writing(capsys, tmp_path):
     assert not (tmp_path / "h").exists() or list((tmp_path / "h").iterdir()) == []
 
 
+def test_golden_failure_while_computing_leaves_no_file(capsys, tmp_path, monkeypatch):
+    from exactgrasp import golden
+    from exactgrasp.errors import LimitError
+
+    real, calls = golden.golden_text, []
+
+    def failing_second(problem, n, **kw):
+        calls.append(n)
+        if len(calls) == 2:
+            raise LimitError("a limit met while computing")
+        return real(problem, n, **kw)
+
+    monkeypatch.setattr(golden, "golden_text", failing_second)
+    line = refused(capsys, "golden", PAPER, "--fingers", "2,3", "--out", tmp_path / "g")
+    assert line == f"exactgrasp: {PAPER}: a limit met while computing"
+    assert calls == [2, 3] and list((tmp_path / "g").iterdir()) == []  # no file, no .partial
+    monkeypatch.setattr(golden, "golden_text", real)
+    rc, out, err = main(capsys, "golden", PAPER, "--fingers", "2", "--out", tmp_path / "g")
+    assert (rc, err) == (0, "")
+    assert [f.name for f in (tmp_path / "g").iterdir()] == ["paper-2f.json"]
+
+
 # ------------------------------------------------------------------ plot: not graspable
 
 def test_plot_non_graspable_edges_is_an_error(capsys, tmp_path):
