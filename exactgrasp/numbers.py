@@ -360,6 +360,16 @@ _Q = flint.fmpq
 
 
 def _coerce_terms(x: object) -> dict[int, "flint.fmpq"] | None:
+    # the hot path: exact type tests first (a bool is not an int here, as type(True) is bool)
+    tp = type(x)
+    if tp is Radical:
+        if x._v != _VERSION:
+            x._rewrite()
+        return x._t
+    if tp is Fraction:
+        return {1: _Q(x.numerator, x.denominator)} if x else {}
+    if tp is int:
+        return {1: _Q(x)} if x else {}
     if isinstance(x, Radical):
         if x._v != _VERSION:
             x._rewrite()
