@@ -35,8 +35,9 @@ version before it is combined, compared or printed (values made after sqrt(6) an
 sqrt(10), or sqrt(p^3) before sqrt(p), compare equal to the same numbers made later). A
 rewrite maps each term to one term of the same value, so the multiset of squared terms
 {(sign c_S, c_S^2 b_S)} does not depend on the version: the hash is computed from it and stays
-valid. A pickled Radical is sent as (radicand, numerator, denominator) integers and rebuilt in
-the receiving process through sqrt, i.e. in that process's own base.
+valid. The base is module state, one per process (the pipeline parallelises by processes, and
+it is not guarded for threads); a pickled Radical is sent as (radicand, numerator, denominator)
+integers and rebuilt in the receiving process through sqrt, i.e. in that process's own base.
 
 Order and division:
 
@@ -55,7 +56,6 @@ from __future__ import annotations
 
 import math
 import re
-import threading
 from fractions import Fraction
 from numbers import Rational
 
@@ -171,7 +171,6 @@ _BIG_PRIMES = flint.fmpz(1)
 _LOG: list[dict[int, tuple[tuple[int, int], ...]]] = []
 #: The version of the base (== len(_LOG)); a Radical written in an older version is rewritten.
 _VERSION = 0
-_LOCK = threading.RLock()
 # sqrt of integers: n -> (version, a, key) with sqrt(n) = a*sqrt(key) in that version
 _ROOTS: dict[int, tuple[int, int, int]] = {}
 _ROOTS_MAX = 1 << 16
@@ -263,30 +262,29 @@ def _refine(nums: list[int]) -> list[tuple[tuple[int, int], ...]]:
     factorisation in the new elements, and the version goes up.
     """
     global _BIG_PRIMES, _VERSION
-    with _LOCK:
-        if all(x in _BIG for x in nums):  # e.g. word-size primes seen before
-            return [((x, 1),) for x in nums]
-        gs = [int(_BIG_PRIMES.gcd(x)) for x in nums]
-        if all(g == 1 for g in gs):
-            out = []
-            for x in nums:
-                r, j = _perfect_root(x)
-                _BIG.add(r)
-                out.append(((r, j),))
-            _BIG_PRIMES *= math.prod(nums)
-            return out
-        shared = math.prod(g for g in gs if g > 1)
-        touched = [b for b in _BIG if math.gcd(b, shared) > 1]
-        pieces = _coprime_base(touched + list(nums))
-        new = set(pieces)
-        split = {b: _exponents(b, pieces) for b in touched if b not in new}
-        _BIG.difference_update(touched)
-        _BIG.update(pieces)
-        _BIG_PRIMES *= math.prod(x // g for x, g in zip(nums, gs))
-        if split:
-            _LOG.append(split)
-            _VERSION = len(_LOG)
-        return [_exponents(x, pieces) for x in nums]
+    if all(x in _BIG for x in nums):  # e.g. word-size primes seen before
+        return [((x, 1),) for x in nums]
+    gs = [int(_BIG_PRIMES.gcd(x)) for x in nums]
+    if all(g == 1 for g in gs):
+        out = []
+        for x in nums:
+            r, j = _perfect_root(x)
+            _BIG.add(r)
+            out.append(((r, j),))
+        _BIG_PRIMES *= math.prod(nums)
+        return out
+    shared = math.prod(g for g in gs if g > 1)
+    touched = [b for b in _BIG if math.gcd(b, shared) > 1]
+    pieces = _coprime_base(touched + list(nums))
+    new = set(pieces)
+    split = {b: _exponents(b, pieces) for b in touched if b not in new}
+    _BIG.difference_update(touched)
+    _BIG.update(pieces)
+    _BIG_PRIMES *= math.prod(x // g for x, g in zip(nums, gs))
+    if split:
+        _LOG.append(split)
+        _VERSION = len(_LOG)
+    return [_exponents(x, pieces) for x in nums]
 
 
 def _rewrite_key(m: int, v: int) -> tuple[int, int]:

@@ -305,18 +305,18 @@ def test_inputs_as_people_write_them_are_analysed_exactly(stem):
                 exact = sympy.N(sympy.sympify(r["exact"]), 30, maxn=5000)
                 assert math.isclose(float(exact), r["float"], rel_tol=1e-12)
     print(f"{stem}: {time.perf_counter() - t:.1f} s")
-
-
-def test_float_dump_is_the_paper_object_to_1e_14():
-    # the best radius of the float dump is within rounding of the paper's 5*sqrt(2)/4 ... of the
-    # exact paper object: its geometry moved by about 1e-15
-    exact = json.loads(run_cli("analyze", "examples/paper.json", "--format", "json").stdout)
-    dump = json.loads(run_cli("analyze", "examples/paper-float-dump.json",
-                              "--format", "json").stdout)
-    assert dump["best"]["edges"] == exact["best"]["edges"]
-    assert math.isclose(dump["best"]["radius"]["float"], exact["best"]["radius"]["float"],
-                        rel_tol=1e-12)
-    assert dump["best"]["radius"]["exact"] != exact["best"]["radius"]["exact"]
+    if stem == "paper-float-dump":
+        # the paper's object moved by about 1e-15: the best radius moves by about as much, but
+        # it is a different exact number (the paper's ties and parallel hyperplanes are broken)
+        paper = json.loads((ROOT / "tests" / "golden" / "paper-3f.json").read_text())
+        assert doc["best"]["edges"] == paper["best"]["edges"] == [2, 3, 4]
+        assert math.isclose(doc["best"]["radius"]["float"], paper["best"]["radius"]["float"],
+                            rel_tol=1e-12)
+        assert doc["best"]["radius"]["exact"] != paper["best"]["radius"]["exact"]
+    if stem == "mu-1e-150":
+        # the radius shrinks with mu: about 8*sqrt(2)*mu
+        assert math.isclose(doc["best"]["radius"]["float"], 8 * math.sqrt(2) * 1e-150,
+                            rel_tol=1e-6)
 
 
 def test_triangle_of_height_1e_150(tmp_path):
