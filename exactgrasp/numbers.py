@@ -73,7 +73,7 @@ MAX_EXPONENT = 200
 #: sqrt(n) divides out the primes below this bound (trial division, by gcds with their product),
 #: so their squares are pulled out of every radicand and the output reads as the square-free form.
 #: Larger prime factors never need to be found: the coprime base keeps the representation unique.
-TRIAL_BOUND = 1 << 12
+TRIAL_BOUND = 1 << 16
 
 # re.ASCII: only the digits 0-9 (Python's \d would also take e.g. Arabic-Indic or full-width ones)
 _DECIMAL = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$", re.ASCII)
@@ -155,7 +155,7 @@ def _primes_below(n: int) -> tuple[int, ...]:
 
 
 _SMALL_PRIMES = _primes_below(TRIAL_BOUND)
-_PRIMORIAL = flint.fmpz(math.prod(_SMALL_PRIMES))
+_PRIMORIAL = flint.fmpz.primorial_ui(TRIAL_BOUND - 1)   # the product of _SMALL_PRIMES
 # a cofactor below 2^64 (no prime factor below TRIAL_BOUND) is split completely by FLINT's
 # word-size factoring, which takes microseconds; only larger ones go to the coprime base unsplit
 _WORD = 1 << 64

@@ -40,7 +40,7 @@ PROPS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthC
 # primes far beyond trial division and word size; the code never learns them except by gcds
 P30 = [int(sympy.nextprime(10**29 * k + 7**k)) for k in range(1, 7)]
 P40 = [int(sympy.nextprime(3 * 10**39 + 11**k)) for k in range(1, 4)]
-POOL = P30 + P40 + [2, 3, 5, 4099]     # with small and medium primes mixed in
+POOL = P30 + P40 + [2, 3, 5, 4099, 1000003]     # with small and medium primes mixed in
 
 
 # ------------------------------------------------------------------------------ the oracle
