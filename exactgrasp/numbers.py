@@ -533,8 +533,9 @@ class Radical:
     def terms(self) -> tuple[tuple[int, Fraction], ...]:
         """The (radicand, coefficient) pairs, radicands increasing (1 = rational part).
 
-        A radicand is a product of distinct base elements; it is square-free whenever its
-        square factors are primes below TRIAL_BOUND or were exposed by the base.
+        A radicand is a product of distinct base elements, so it is square-free unless a
+        large prime enters it squared and the base has not (yet) met that prime on its own;
+        radicands below 2^64 and square factors of primes below TRIAL_BOUND always reduce.
         """
         if self._v != _VERSION:
             self._rewrite()

@@ -173,6 +173,28 @@ def fresh_primes(k: int, digits: int = 35) -> list[int]:
     return [int(sympy.nextprime(10**(digits - 1) + seed * 1000 + 10**6 * i)) for i in range(k)]
 
 
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10**15),
+       st.lists(st.lists(st.integers(0, 4), min_size=4, max_size=4), min_size=1, max_size=5))
+def test_prop_values_made_before_refinements_equal_those_made_after(seed, recipes):
+    # composite radicands first (the base keeps them whole or splits them by gcds), then the
+    # primes themselves (the base ends as these primes): every early value must equal, hash and
+    # print like the one made afterwards from sqrt(p_i)
+    ps = [int(sympy.nextprime(10**34 + seed * 10**5 + 10**3 * i)) for i in range(4)]
+    early = [sqrt(math.prod(p**e for p, e in zip(ps, es))) for es in recipes]
+    hashes = [hash(x) for x in early]
+    index = {x: i for i, x in enumerate(early)}
+    roots = [sqrt(p) for p in ps]
+    for i, es in enumerate(recipes):
+        k = math.prod(p ** (e // 2) for p, e in zip(ps, es))
+        m = math.prod(p for p, e in zip(ps, es) if e % 2)
+        late = k * math.prod((r for r, e in zip(roots, es) if e % 2), start=Radical(1))
+        assert early[i] == late and hash(late) == hashes[i] == hash(early[i])
+        assert early[index[late]] == late
+        assert str(early[i]) == str(late) == (str(k) if m == 1 else
+                                               f"sqrt({m})" if k == 1 else f"{k}*sqrt({m})")
+
+
 def test_values_made_before_a_refinement_stay_canonical():
     p, q, r = fresh_primes(3)
     v0 = numbers._VERSION
