@@ -13,15 +13,16 @@ Why the representation is unique. (i) No b_S with S nonempty is a square: a prim
 some b in S divides no other element of B, so v_p(b_S) = v_p(b); were b_S a square, every b in S
 would be one. (ii) So the classes of b_1, ..., b_k in Q*/Q*^2 are independent over F_2, and by
 Kummer theory [Q(sqrt b_1, ..., sqrt b_k) : Q] = 2^k; the 2^k products sqrt(b_S) span that field,
-so they are a basis over Q. Hence the coefficients c_S are unique: equality and hashing compare
-the terms, x == 0 exactly when it has no term, and no factorisation is ever needed. Products stay
+so they are a basis over Q. Hence the coefficients c_S are unique: equality compares the terms,
+x == 0 exactly when it has no term, and no factorisation is ever needed. Products stay
 in the form: for keys m1 = b_S, m2 = b_T, gcd(m1, m2) = b_{S & T} (the elements are coprime), so
 sqrt(m1)*sqrt(m2) = g * sqrt((m1/g)*(m2/g)) with g = gcd(m1, m2), exactly as for square-free
 integers.
 
-The base grows (see :func:`_refine`). sqrt(n) pulls out the primes below :data:`TRIAL_BOUND` by
-trial division (so ordinary radicands print square-free, e.g. ``5*sqrt(2)/4``) and splits a
-word-size cofactor completely; a larger cofactor c is merged into B by gcds: every element b
+The base grows (see :func:`_refine`). sqrt(n/d) = sqrt(n)*sqrt(d)/d, and sqrt of an integer
+pulls out the primes below :data:`TRIAL_BOUND` by trial division (so ordinary radicands print
+square-free, e.g. ``5*sqrt(2)/4``) and splits a cofactor below 2^64 completely (FLINT, in
+microseconds); a larger cofactor c is merged into B by gcds: every element b
 sharing a factor with c, and c, are replaced by a coprime base of them (a gcd-free basis, found by
 splitting two numbers by their gcd until all are pairwise coprime), elements that are perfect
 powers replaced by their roots. An element b that was split, b = prod c_j^e_j in the new
@@ -31,8 +32,10 @@ elements, is rewritten in every key containing it as
 
 (some e_j is odd, as b is no square). Values made before a refinement are rewritten lazily: each
 carries the version of B it is written in, and the log of splits takes it to the current
-version before it is combined, compared or printed (values made after sqrt(6) and before
-sqrt(10), or sqrt(p^3) before sqrt(p), compare equal to the same numbers made later). A
+version before it is combined, compared or printed. For large primes p, q, r: sqrt(p^3 q),
+made while p^3 q is one element, becomes p*sqrt(p q) once sqrt(p r) has split that element, and
+compares equal to p*sqrt(p)*sqrt(q) made later (sqrt(p q) and sqrt(p r) are the analogue of
+sqrt(6) and sqrt(10), whose small primes are elements from the start). A
 rewrite maps each term to one term of the same value, so the multiset of squared terms
 {(sign c_S, c_S^2 b_S)} does not depend on the version: the hash is computed from it and stays
 valid. The base is module state, one per process (the pipeline parallelises by processes, and
