@@ -57,6 +57,7 @@ Order and division:
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from fractions import Fraction
@@ -420,12 +421,19 @@ def _add_terms(a: dict[int, Fraction], b: dict[int, Fraction], sign: int = 1) ->
 
 def _arb_value(terms: dict[int, Fraction]):
     s = flint.arb(0)
+    prec = flint.ctx.prec
     for m, c in terms.items():
         t = flint.arb(c)
         if m != 1:
-            t *= flint.arb(m).sqrt()
+            t *= _arb_sqrt(m, prec)
         s += t
     return s
+
+
+@functools.lru_cache(maxsize=1 << 14)
+def _arb_sqrt(m: int, prec: int):
+    # the caller's working precision is flint.ctx.prec == prec
+    return flint.arb(m).sqrt()
 
 
 def _square_key(m: int, c) -> tuple[int, int]:
@@ -543,6 +551,11 @@ class Radical:
         if self._v != _VERSION:
             self._rewrite()
         return tuple(sorted((m, _fraction(c)) for m, c in self._t.items()))
+
+    def enclosure(self) -> "flint.arb":
+        """A certified ball (python-flint ``arb``) that contains the value, at the working
+        precision of ``flint.ctx``: for filters that decide a sign when the ball excludes 0."""
+        return _arb_value(self._t)
 
     def is_rational(self) -> bool:
         # a key never becomes 1 by a rewrite (a split element keeps an odd exponent)
@@ -805,7 +818,18 @@ def _inverse(terms: dict[int, Fraction]) -> dict[int, Fraction]:
 
 
 def sqrt(value: object) -> Radical:
-    """The exact square root of a nonnegative rational, as a :class:`Radical`."""
+    """The exact square root of a nonnegative rational, as a :class:`Radical`.
+
+    Square roots of ints and Fractions are cached: the same L_i^2 and |normal|^2 recur in every
+    piece of a candidate (Radicals are immutable, so sharing them is safe).
+    """
+    if type(value) is Fraction or type(value) is int:
+        return _sqrt_cached(value)
+    return Radical.sqrt(value)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _sqrt_cached(value) -> Radical:
     return Radical.sqrt(value)
 
 
