@@ -314,19 +314,24 @@ def test_inputs_as_people_write_them_are_analysed_exactly(stem):
     # regression (issue 10): these were refused ("needs its factorisation, which is beyond the
     # limit of 200 bits") or ran for minutes
     t = time.perf_counter()
-    out = run_cli("analyze", f"examples/{stem}.json", "--fingers", "3", "--format", "json")
+    out = run_cli("analyze", f"examples/{stem}.json", "--fingers", "3", "--format", "json",
+                  "--jobs", "1")
     assert out.returncode == 0 and out.stderr == "", out.stderr
+    print(f"{stem}: {time.perf_counter() - t:.1f} s")
+    # worker processes build their own bases and send Radicals back pickled: same bytes
+    par = run_cli("analyze", f"examples/{stem}.json", "--fingers", "3", "--format", "json",
+                  "--jobs", "2")
+    assert par.returncode == 0 and par.stdout == out.stdout
     doc = json.loads(out.stdout)
     VALIDATOR.validate(doc)
     assert doc["input"]["fingers"] == 3 and doc["best"] is not None
     for cand in doc["candidates"]:
-        for piece in cand.get("pieces", []):
-            if "inscribed_ball" in piece:
-                r = piece["inscribed_ball"]["radius"]
-                # sympy's evalf raises its precision under cancellation (float() does not)
-                exact = sympy.N(sympy.sympify(r["exact"]), 30, maxn=5000)
-                assert math.isclose(float(exact), r["float"], rel_tol=1e-12)
-    print(f"{stem}: {time.perf_counter() - t:.1f} s")
+        if cand.get("stable"):
+            # the exact text is the float's value (sympy's evalf raises its precision under
+            # cancellation, as float() of a sympy expression does not)
+            r = cand["stable"]["radius"]
+            exact = sympy.N(sympy.sympify(r["exact"]), 30, maxn=5000)
+            assert math.isclose(float(exact), r["float"], rel_tol=1e-12)
     if stem == "paper-float-dump":
         # the paper's object moved by about 1e-15: the best radius moves by about as much, but
         # it is a different exact number (the paper's ties and parallel hyperplanes are broken)
