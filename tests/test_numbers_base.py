@@ -217,12 +217,17 @@ def test_values_made_before_a_refinement_stay_canonical():
 def test_a_hash_taken_before_the_refinement_stays_valid():
     p, q = fresh_primes(2)
     x = sqrt(p**2 * q) + 3             # p^2 q is one element for now
+    assert str(x) == f"3 + sqrt({p**2 * q})"
     h = hash(x)
     s = {x}
+    blob = pickle.dumps(x)             # pickled before the refinement, loaded after it
     sqrt(q)                            # the base splits p^2 q = q * p^2: the key of x changes
     y = p * sqrt(q) + 3
     assert hash(x) == h == hash(y) and y in s and x == y
     assert str(x) == f"3 + {p}*sqrt({q})"
+    assert str(sqrt(p**2 * q)) == f"{p}*sqrt({q})"      # the cached root is rewritten too
+    z = pickle.loads(blob)
+    assert z == y and hash(z) == h and str(z) == str(y)
 
 
 def test_sqrt6_then_sqrt10_and_large_analogue():
