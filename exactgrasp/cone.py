@@ -18,8 +18,11 @@ lexicographically. For the paper's candidate 1-2-4 this is the paper's own order
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import math
+import os
+import sys
 from fractions import Fraction
 from typing import Sequence
 
@@ -132,6 +135,28 @@ def cdd_lp_feasible(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] =
 __all__.append("canonical_hrep")
 
 
+_DEVNULL: list[int] = []
+
+
+@contextlib.contextmanager
+def _quiet_stderr():
+    """File descriptor 2 to /dev/null for the duration (C libraries write there directly)."""
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError):  # no stderr to protect
+        yield
+        return
+    if not _DEVNULL:
+        _DEVNULL.append(os.open(os.devnull, os.O_WRONLY))
+    try:
+        os.dup2(_DEVNULL[0], 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
 def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
     """A *guess* of an optimal basis of max c.x s.t. b + A x >= 0, from cddlib's float LP.
 
@@ -143,7 +168,8 @@ def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
     rows = [[float(x) for x in r] for r in ineq] + [[0.0] + [float(x) for x in objective]]
     lp = cdd.linprog_from_array(rows, cdd.LPObjType.MAX)
     try:
-        cdd.linprog_solve(lp)
+        with _quiet_stderr():  # cddlib's C code may print pivoting notes on stderr
+            cdd.linprog_solve(lp)
     except RuntimeError:  # "Possibly an LP cycling occurs" (float pivoting): no guess, callers
         return None       # fall back to the exact enumeration (criss-cross only prints noise)
     if lp.status != cdd.LPStatusType.OPTIMAL:
