@@ -13,15 +13,16 @@ Why the representation is unique. (i) No b_S with S nonempty is a square: a prim
 some b in S divides no other element of B, so v_p(b_S) = v_p(b); were b_S a square, every b in S
 would be one. (ii) So the classes of b_1, ..., b_k in Q*/Q*^2 are independent over F_2, and by
 Kummer theory [Q(sqrt b_1, ..., sqrt b_k) : Q] = 2^k; the 2^k products sqrt(b_S) span that field,
-so they are a basis over Q. Hence the coefficients c_S are unique: equality and hashing compare
-the terms, x == 0 exactly when it has no term, and no factorisation is ever needed. Products stay
+so they are a basis over Q. Hence the coefficients c_S are unique: equality compares the terms,
+x == 0 exactly when it has no term, and no factorisation is ever needed. Products stay
 in the form: for keys m1 = b_S, m2 = b_T, gcd(m1, m2) = b_{S & T} (the elements are coprime), so
 sqrt(m1)*sqrt(m2) = g * sqrt((m1/g)*(m2/g)) with g = gcd(m1, m2), exactly as for square-free
 integers.
 
-The base grows (see :func:`_refine`). sqrt(n) pulls out the primes below :data:`TRIAL_BOUND` by
-trial division (so ordinary radicands print square-free, e.g. ``5*sqrt(2)/4``) and splits a
-word-size cofactor completely; a larger cofactor c is merged into B by gcds: every element b
+The base grows (see :func:`_refine`). sqrt(n/d) = sqrt(n)*sqrt(d)/d, and sqrt of an integer
+pulls out the primes below :data:`TRIAL_BOUND` by trial division (so ordinary radicands print
+square-free, e.g. ``5*sqrt(2)/4``) and splits a cofactor below 2^64 completely (FLINT, in
+microseconds); a larger cofactor c is merged into B by gcds: every element b
 sharing a factor with c, and c, are replaced by a coprime base of them (a gcd-free basis, found by
 splitting two numbers by their gcd until all are pairwise coprime), elements that are perfect
 powers replaced by their roots. An element b that was split, b = prod c_j^e_j in the new
@@ -31,12 +32,15 @@ elements, is rewritten in every key containing it as
 
 (some e_j is odd, as b is no square). Values made before a refinement are rewritten lazily: each
 carries the version of B it is written in, and the log of splits takes it to the current
-version before it is combined, compared or printed (values made after sqrt(6) and before
-sqrt(10), or sqrt(p^3) before sqrt(p), compare equal to the same numbers made later). A
+version before it is combined, compared or printed. For large primes p, q, r: sqrt(p^3 q),
+made while p^3 q is one element, becomes p*sqrt(p q) once sqrt(p r) has split that element, and
+compares equal to p*sqrt(p)*sqrt(q) made later (sqrt(p q) and sqrt(p r) are the analogue of
+sqrt(6) and sqrt(10), whose small primes are elements from the start). A
 rewrite maps each term to one term of the same value, so the multiset of squared terms
 {(sign c_S, c_S^2 b_S)} does not depend on the version: the hash is computed from it and stays
-valid. A pickled Radical is sent as (radicand, numerator, denominator) integers and rebuilt in
-the receiving process through sqrt, i.e. in that process's own base.
+valid. The base is module state, one per process (the pipeline parallelises by processes, and
+it is not guarded for threads); a pickled Radical is sent as (radicand, numerator, denominator)
+integers and rebuilt in the receiving process through sqrt, i.e. in that process's own base.
 
 Order and division:
 
@@ -48,7 +52,11 @@ Order and division:
   1/(a + b*sqrt(r)) = (a - b*sqrt(r)) / (a^2 - r*b^2), where a, b and a^2 - r*b^2 no longer
   contain the elements of r.
 
-``str(x)`` is a sympy-parsable expression such as ``5*sqrt(2)/4`` or ``1/2 - sqrt(3)/2``.
+``str(x)`` is a sympy-parsable expression such as ``5*sqrt(2)/4`` or ``1/2 - sqrt(3)/2``. It is
+canonical for the base it is printed in; it can depend on what the process has met only when a
+radicand holds the square of a prime above TRIAL_BOUND inside a cofactor above 2^64
+(sqrt(p^2 q) prints as such until p or q has come up on its own, then as p*sqrt(q)). Equality,
+hashing and signs never depend on it.
 """
 
 from __future__ import annotations
@@ -56,7 +64,6 @@ from __future__ import annotations
 import functools
 import math
 import re
-import threading
 from fractions import Fraction
 from numbers import Rational
 
@@ -74,7 +81,7 @@ MAX_EXPONENT = 200
 #: sqrt(n) divides out the primes below this bound (trial division, by gcds with their product),
 #: so their squares are pulled out of every radicand and the output reads as the square-free form.
 #: Larger prime factors never need to be found: the coprime base keeps the representation unique.
-TRIAL_BOUND = 1 << 12
+TRIAL_BOUND = 1 << 16
 
 # re.ASCII: only the digits 0-9 (Python's \d would also take e.g. Arabic-Indic or full-width ones)
 _DECIMAL = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$", re.ASCII)
@@ -156,7 +163,7 @@ def _primes_below(n: int) -> tuple[int, ...]:
 
 
 _SMALL_PRIMES = _primes_below(TRIAL_BOUND)
-_PRIMORIAL = flint.fmpz(math.prod(_SMALL_PRIMES))
+_PRIMORIAL = flint.fmpz.primorial_ui(TRIAL_BOUND - 1)   # the product of _SMALL_PRIMES
 # a cofactor below 2^64 (no prime factor below TRIAL_BOUND) is split completely by FLINT's
 # word-size factoring, which takes microseconds; only larger ones go to the coprime base unsplit
 _WORD = 1 << 64
@@ -172,7 +179,6 @@ _BIG_PRIMES = flint.fmpz(1)
 _LOG: list[dict[int, tuple[tuple[int, int], ...]]] = []
 #: The version of the base (== len(_LOG)); a Radical written in an older version is rewritten.
 _VERSION = 0
-_LOCK = threading.RLock()
 # sqrt of integers: n -> (version, a, key) with sqrt(n) = a*sqrt(key) in that version
 _ROOTS: dict[int, tuple[int, int, int]] = {}
 _ROOTS_MAX = 1 << 16
@@ -264,30 +270,29 @@ def _refine(nums: list[int]) -> list[tuple[tuple[int, int], ...]]:
     factorisation in the new elements, and the version goes up.
     """
     global _BIG_PRIMES, _VERSION
-    with _LOCK:
-        if all(x in _BIG for x in nums):  # e.g. word-size primes seen before
-            return [((x, 1),) for x in nums]
-        gs = [int(_BIG_PRIMES.gcd(x)) for x in nums]
-        if all(g == 1 for g in gs):
-            out = []
-            for x in nums:
-                r, j = _perfect_root(x)
-                _BIG.add(r)
-                out.append(((r, j),))
-            _BIG_PRIMES *= math.prod(nums)
-            return out
-        shared = math.prod(g for g in gs if g > 1)
-        touched = [b for b in _BIG if math.gcd(b, shared) > 1]
-        pieces = _coprime_base(touched + list(nums))
-        new = set(pieces)
-        split = {b: _exponents(b, pieces) for b in touched if b not in new}
-        _BIG.difference_update(touched)
-        _BIG.update(pieces)
-        _BIG_PRIMES *= math.prod(x // g for x, g in zip(nums, gs))
-        if split:
-            _LOG.append(split)
-            _VERSION = len(_LOG)
-        return [_exponents(x, pieces) for x in nums]
+    if all(x in _BIG for x in nums):  # e.g. word-size primes seen before
+        return [((x, 1),) for x in nums]
+    gs = [int(_BIG_PRIMES.gcd(x)) for x in nums]
+    if all(g == 1 for g in gs):
+        out = []
+        for x in nums:
+            r, j = _perfect_root(x)
+            _BIG.add(r)
+            out.append(((r, j),))
+        _BIG_PRIMES *= math.prod(nums)
+        return out
+    shared = math.prod(g for g in gs if g > 1)
+    touched = [b for b in _BIG if math.gcd(b, shared) > 1]
+    pieces = _coprime_base(touched + list(nums))
+    new = set(pieces)
+    split = {b: _exponents(b, pieces) for b in touched if b not in new}
+    _BIG.difference_update(touched)
+    _BIG.update(pieces)
+    _BIG_PRIMES *= math.prod(x // g for x, g in zip(nums, gs))
+    if split:
+        _LOG.append(split)
+        _VERSION = len(_LOG)
+    return [_exponents(x, pieces) for x in nums]
 
 
 def _rewrite_key(m: int, v: int) -> tuple[int, int]:
@@ -361,6 +366,16 @@ _Q = flint.fmpq
 
 
 def _coerce_terms(x: object) -> dict[int, "flint.fmpq"] | None:
+    # the hot path: exact type tests first (a bool is not an int here, as type(True) is bool)
+    tp = type(x)
+    if tp is Radical:
+        if x._v != _VERSION:
+            x._rewrite()
+        return x._t
+    if tp is Fraction:
+        return {1: _Q(x.numerator, x.denominator)} if x else {}
+    if tp is int:
+        return {1: _Q(x)} if x else {}
     if isinstance(x, Radical):
         if x._v != _VERSION:
             x._rewrite()
@@ -533,8 +548,9 @@ class Radical:
     def terms(self) -> tuple[tuple[int, Fraction], ...]:
         """The (radicand, coefficient) pairs, radicands increasing (1 = rational part).
 
-        A radicand is a product of distinct base elements; it is square-free whenever its
-        square factors are primes below TRIAL_BOUND or were exposed by the base.
+        A radicand is a product of distinct base elements, so it is square-free unless a
+        large prime enters it squared and the base has not (yet) met that prime on its own;
+        radicands below 2^64 and square factors of primes below TRIAL_BOUND always reduce.
         """
         if self._v != _VERSION:
             self._rewrite()
