@@ -68,8 +68,11 @@ def _child(name: str, mode: str) -> dict:
         jobs = 2 if mode == "exact2" else 1
         res = analysis.analyze(prob.polygon, prob.mus, fingers, max_fingers=6,
                                max_combinations=10**6, jobs=jobs)
+        out["analysis_cpu"] = time.process_time() - c0
         # the JSON as analyze writes it (in chunks), its size counted, not kept
         size = sum(len(t) for t in report.analysis_json_chunks(res))
+        out["wall"] = time.perf_counter() - w0
+        out["cpu"] = time.process_time() - c0
         if mode == "exact":
             out["bytes"] = {"full": size}
             for d in ("pieces", "summary"):
@@ -81,8 +84,9 @@ def _child(name: str, mode: str) -> dict:
             out["stages"] = sum(b.stages for b in balls)
             out["fallbacks"] = sum(b.method == "lp-fallback" for b in balls)
             out["candidates"] = len(res.candidates)
-    out["wall"] = time.perf_counter() - w0
-    out["cpu"] = time.process_time() - c0
+    if mode == "float":
+        out["wall"] = time.perf_counter() - w0
+        out["cpu"] = time.process_time() - c0
     ch = resource.getrusage(resource.RUSAGE_CHILDREN)
     out["cpu_children"] = ch.ru_utime + ch.ru_stime
     out["peak_mb"] = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss,
@@ -115,7 +119,8 @@ def main() -> int:
         names.remove("12-gon/4")
     print(f"exact at scale on {platform.node()} ({platform.machine()}, "
           f"{len(__import__('os').sched_getaffinity(0))} cores), Python {platform.python_version()}")
-    head = ["workload", "cand", "pieces", "full", "exact cpu", "wall", "jobs2 wall", "jobs2 cpu",
+    head = ["workload", "cand", "pieces", "full", "exact cpu", "(analysis)", "wall", "jobs2 wall",
+            "jobs2 cpu",
             "float cpu", "ratio", "target", "peak MB", "solves/piece", "stages/piece",
             "fallbacks", "JSON full/pieces/summary"]
     rows = []
@@ -127,7 +132,7 @@ def main() -> int:
         full = max(ex["full"], 1)
         sizes = "/".join(f"{ex['bytes'][d] / 1e6:.2f}" for d in ("full", "pieces", "summary"))
         rows.append([name, ex["candidates"], ex["pieces"], ex["full"], f"{ex['cpu']:.2f}",
-                     f"{ex['wall']:.2f}",
+                     f"{ex['analysis_cpu']:.2f}", f"{ex['wall']:.2f}",
                      "-" if j2 is None else f"{j2['wall']:.2f}",
                      "-" if j2 is None else f"{j2['cpu'] + j2['cpu_children']:.2f}",
                      f"{fl['cpu']:.2f}", f"{ex['cpu'] / max(fl['cpu'], 1e-9):.2f}",
@@ -140,7 +145,8 @@ def main() -> int:
     print()
     for row in [head, *rows]:
         print("  ".join(str(x).ljust(w) for x, w in zip(row, widths)).rstrip())
-    print("\nCPU seconds: process time of the one process (jobs2: of all its processes). ratio: "
+    print("\nexact cpu: the analysis and its full JSON (as `analyze --format json`), process "
+          "time of the one process; (analysis): without the JSON; jobs2: of all its processes. ratio: "
           "exact cpu / float cpu on the same work (target <= 1). solves/piece: exact basic "
           "solves per full-dimensional piece (LP stages + any fallback enumeration).")
     return 0
