@@ -20,9 +20,11 @@ Stages, each timed separately (wall-clock and process CPU seconds):
   end-to-end   analysis.analyze (lp / paper method) + the JSON report
 
 On the 12-gons the piece stages run on a deterministic sample of the graspable combinations
-(evenly spaced in lexicographic order; ``--sample3``/``--sample4``), because the full pipeline at
-4 fingers takes hours; the table says how many combinations each figure covers and gives the
-linear extrapolation to all graspable combinations ("est. all"). ``--quick`` shrinks samples.
+(evenly spaced in lexicographic order; ``--sample3``/``--sample4``), so that the stages (and
+above all the paper's enumeration, ``balls-paper``) stay quick; the table says how many
+combinations each figure covers and gives the linear extrapolation to all graspable
+combinations ("est. all"). ``--quick`` shrinks samples. Whole workloads at 3 to 6 fingers, with
+the float facade beside them, are bench/scale.py's.
 """
 
 from __future__ import annotations

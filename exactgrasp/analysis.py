@@ -42,8 +42,8 @@ MAX_ESTIMATED_SECONDS = 1800
 
 #: Measured by ``make bench`` on a 2-core machine (December 2026): typical pieces per graspable
 #: candidate and CPU seconds per piece at n fingers. Used only to estimate refused jobs.
-PIECES_PER_CANDIDATE = {2: 6, 3: 25, 4: 160, 5: 700, 6: 2500}
-SECONDS_PER_PIECE = {2: 0.0002, 3: 0.0012, 4: 0.0025, 5: 0.006, 6: 0.015}
+PIECES_PER_CANDIDATE = {2: 6, 3: 25, 4: 180, 5: 750, 6: 2100}
+SECONDS_PER_PIECE = {2: 0.0003, 3: 0.0009, 4: 0.0016, 5: 0.004, 6: 0.015}
 
 
 def estimated_seconds(fingers: int, combinations: int) -> float:

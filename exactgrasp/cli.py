@@ -444,6 +444,14 @@ def _paper(args) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
+    for stream in (sys.stdout, sys.stderr):
+        # a terminal or pipe that cannot show a character (the tables' "…", "≈" under
+        # PYTHONIOENCODING=ascii) gets an escape, not a UnicodeEncodeError traceback
+        if hasattr(stream, "reconfigure"):
+            try:
+                stream.reconfigure(errors="backslashreplace")
+            except (ValueError, OSError):
+                pass
     try:
         args = _parser().parse_args(_join_negative_values(argv))
         with _interruptible(), _limits(args):

@@ -273,7 +273,7 @@ def _show(v) -> str:
 
 
 def comparison_table(c: Comparison, source: str = "") -> str:
-    from exactgrasp.report import format_table
+    from exactgrasp.report import format_table, shorten
 
     fl = c.float
     head = "exactgrasp compare" + (f": {source}" if source else "")
@@ -294,13 +294,18 @@ def comparison_table(c: Comparison, source: str = "") -> str:
         out.append(format_table(
             ["candidate", "what", "piece", "exact", "float"],
             [[_show(d["candidate"]) if d["candidate"] else "-", d["what"], d.get("piece", ""),
-              _show(d["exact"]), _show(d["float"])] for d in c.disagreements]))
+              shorten(_show(d["exact"]), 50), shorten(_show(d["float"]), 50)]
+             for d in c.disagreements]))
     eb, fb = c.exact.best, None if fl is None else fl.best
     out.append("")
     out.append("Best: exact " + ("none" if eb is None else
                                  f"{_show(list(eb.labels))} {eb.stable.piece.name} radius "
-                                 f"{eb.stable.radius} ~ {float(eb.stable.radius)!r}"))
+                                 f"{shorten(str(eb.stable.radius), 60)} ~ "
+                                 f"{float(eb.stable.radius)!r}"))
     out.append("      float " + ("failed" if fl is None else "none" if fb is None else
                                  f"{_show(list(fb.labels))} {fb.stable.name} radius "
                                  f"{fb.stable.radius!r}"))
-    return "\n".join(out) + "\n"
+    text = "\n".join(out) + "\n"
+    if "…" in text:
+        text += "(… : shortened here; --format json has every value whole)\n"
+    return text

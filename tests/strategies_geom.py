@@ -363,6 +363,22 @@ def lrs_v_volume(verts) -> Fraction:
     return Fraction(vol[-1].split("=", 1)[1].strip())  # the last run's (see _last_block)
 
 
+def lrs_misprint(lrs_value: Fraction, exact: Fraction) -> bool:
+    """True when lrs's printed value is ``exact`` with zeros dropped from its digits. lrslib 7.1
+    (Debian's 0.71b) prints a number of its 128-bit mode as 10^18-digit chunks without their
+    leading zeros: 16077716049085255800 came out as 1677716049085255800."""
+    def dropped(a: int, b: int) -> bool:
+        sa, sb = str(a), str(b)
+        if len(sa) >= len(sb) or sb.replace("0", "") != sa.replace("0", ""):
+            return False
+        it = iter(sb)
+        return all(ch in it for ch in sa)  # sa is a subsequence of sb
+    n_ok = lrs_value.numerator == exact.numerator or dropped(lrs_value.numerator, exact.numerator)
+    d_ok = lrs_value.denominator == exact.denominator or dropped(lrs_value.denominator,
+                                                                exact.denominator)
+    return lrs_value != exact and n_ok and d_ok
+
+
 def lrs_volume(rows) -> Fraction:
     """Exact volume of the H-polytope {c . s + c0 >= 0}: lrs H -> V, then lrs's volume."""
     return lrs_v_volume(lrs_vertices(rows))

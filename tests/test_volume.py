@@ -61,7 +61,9 @@ def _check_piece(piece, hq, hr, use_lrs=True):
     assert all(simplex_volume([piece.vertices_s[i] for i in S]) > 0 for S in simplices)
     assert {i for S in simplices for i in S} <= set(range(len(piece.vertices_s)))
     if use_lrs and sg.lrs_available():
-        assert sg.lrs_volume(sg.halfspaces_s(hq, hr, piece.side)) == vs
+        lv = sg.lrs_volume(sg.halfspaces_s(hq, hr, piece.side))
+        # else a known misprint of lrs (see lrs_misprint); the float hull below decides
+        assert lv == vs or sg.lrs_misprint(lv, vs), (lv, vs)
     assert math.isclose(_hull_volume_l(piece), float(vl), rel_tol=1e-9)
 
 
@@ -199,3 +201,30 @@ def test_gfpr_volume_with_two_fingers_is_the_sum_of_the_two_pieces():
                 continue
             total = sum((p.volume for p in cand.pieces), Radical(0))
             assert gfpr_volume(cand.hyperplanes) == total, cand.labels
+
+
+def test_lrs_misprint_is_recognised_and_ours_is_right():
+    """A piece where Debian's lrs 7.1 prints 24213870441373327/1677716049085255800 (a zero of
+    the denominator dropped): our volume equals sympy's determinant of the same tetrahedron."""
+    import sympy
+    from exactgrasp.friction import friction_coefficients
+    from exactgrasp.polygon import make_polygon
+    from exactgrasp import analysis
+    from exactgrasp.regions import make_piece
+
+    V = [(F(2), F(11, 2)), (F(0), F(5)), (F(-12), F(4, 3)), (F(-11, 2), F(-12)), (F(2), F(-4)),
+         (F(3), F(2))]
+    cand = analysis.analyze_candidate(make_polygon(V), friction_coefficients(F(3, 4), 6),
+                                      (3, 5, 6), pieces=False)
+    piece = make_piece(cand.hyperplanes[3], cand.hyperplanes[4], 1)
+    want = F(24213870441373327, 16077716049085255800)
+    assert volume_s(piece) == want and len(piece.vertices_s) == 4
+    M = sympy.Matrix([[1] * 4] + [[sympy.Rational(v[i].numerator, v[i].denominator)
+                                   for v in piece.vertices_s] for i in range(3)])
+    assert abs(M.det()) / 6 == sympy.Rational(want.numerator, want.denominator)
+    assert sg.lrs_misprint(F(24213870441373327, 1677716049085255800), want)
+    assert not sg.lrs_misprint(F(24213870441373327, 1677716049085255801), want)
+    assert not sg.lrs_misprint(want, want)
+    if sg.lrs_available():
+        lv = sg.lrs_volume(sg.halfspaces_s(cand.hyperplanes[3], cand.hyperplanes[4], 1))
+        assert lv == want or sg.lrs_misprint(lv, want)
