@@ -152,12 +152,15 @@ def _piece_result(piece: Piece, method: str) -> PieceResult:
 def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, pieces: bool = True, method: str = "lp",
             max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
-            jobs: int = 1, progress=None) -> Analysis:
+            jobs: int = 1, progress=None, render=None, sink=None) -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
     ``jobs`` > 1 analyses the candidates in that many worker processes; the result (and so
     every output) is the same for every ``jobs``: candidates are independent and are collected
     in their order. ``progress``, if given, is called with each finished Candidate.
+    ``render`` (a picklable function of a Candidate, e.g. its JSON text) runs beside the
+    analysis, in the worker that made the candidate, and ``sink(index, result)`` receives its
+    results in candidate order: so an output is made in parallel too.
     """
     N = len(polygon.edges)
     if isinstance(fingers, bool) or not isinstance(fingers, int):
@@ -189,8 +192,17 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
                              f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
                              f"with --max-combinations, or choose --edges)")
         combos = list(itertools.combinations(range(1, N + 1), fingers))
-    work = [(polygon, tuple(mus), c, pieces, method) for c in combos]
+    work = [(polygon, tuple(mus), c, pieces, method, render) for c in combos]
     cands: list[Candidate] = []
+
+    def take(i, done):
+        cand, out = done
+        cands.append(cand)
+        if sink is not None and render is not None:
+            sink(i, out)
+        if progress is not None:
+            progress(cand)
+
     if jobs > 1 and len(combos) > 1:
         import concurrent.futures
         import multiprocessing
@@ -198,18 +210,15 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
         # fork: the workers inherit the loaded modules (and the limits set for this command)
         ctx = multiprocessing.get_context("fork")
         with concurrent.futures.ProcessPoolExecutor(min(jobs, len(combos)), mp_context=ctx) as ex:
-            for cand in ex.map(_candidate_job, work, chunksize=1):
-                cands.append(cand)
-                if progress is not None:
-                    progress(cand)
+            for i, done in enumerate(ex.map(_candidate_job, work, chunksize=1)):
+                take(i, done)
     else:
-        for job in work:
-            cands.append(_candidate_job(job))
-            if progress is not None:
-                progress(cands[-1])
+        for i, job in enumerate(work):
+            take(i, _candidate_job(job))
     return Analysis(polygon, tuple(mus), fingers, cands)
 
 
-def _candidate_job(job) -> Candidate:
-    polygon, mus, labels, pieces, method = job
-    return analyze_candidate(polygon, mus, labels, pieces=pieces, method=method)
+def _candidate_job(job) -> tuple[Candidate, object]:
+    polygon, mus, labels, pieces, method, render = job
+    cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method)
+    return cand, (None if render is None else render(cand))

@@ -309,11 +309,26 @@ def _analyze(args) -> str:
     from exactgrasp import report
 
     req = _problem(args)
+    jobs = _jobs(args)
+    # with worker processes, each candidate's JSON is made in its worker too and collected in
+    # order (in a temporary file beyond 64 MB); not with --true-ball, which adds to candidates
+    pre = args.format == "json" and jobs > 1 and not args.true_ball
+    texts = _new_spool() if pre else None
+    kw = {}
+    if pre:
+        import functools
+
+        kw = dict(render=functools.partial(report.candidate_json, detail=args.detail),
+                  sink=lambda i, text: texts.write(("  " if i == 0 else ",\n  ") + text))
     with _progress() as progress:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
-        res = _run(req, method=args.method, jobs=_jobs(args), progress=progress,
-                   **_work_limits(args))
+        res = _run(req, method=args.method, jobs=jobs, progress=progress,
+                   **_work_limits(args), **kw)
+    if pre:
+        texts.seek(0)
+        return report.analysis_json_chunks(res, detail=args.detail,
+                                           candidates_text=iter(lambda: texts.read(1 << 20), ""))
     if args.true_ball:
         from exactgrasp import trueball
 
@@ -551,14 +566,18 @@ def _drop_stdout() -> None:
     os.close(devnull)
 
 
+def _new_spool():
+    import tempfile
+
+    return tempfile.SpooledTemporaryFile(max_size=64 << 20, mode="w+", encoding="utf-8",
+                                         newline="")
+
+
 def _spool(chunks):
     """Collect a large output (JSON chunks, one candidate each) in a temporary file that stays
     in memory up to 64 MB: the whole text is made before anything is written, so an error
     leaves no partial output, and memory stays bounded."""
-    import tempfile
-
-    buf = tempfile.SpooledTemporaryFile(max_size=64 << 20, mode="w+", encoding="utf-8",
-                                        newline="")
+    buf = _new_spool()
     for chunk in chunks:
         buf.write(chunk)
     buf.seek(0)

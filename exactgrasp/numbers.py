@@ -1,6 +1,6 @@
 """Exact numbers: parsing exact inputs, and the square-root extension type :class:`Radical`.
 
-Number model (DESIGN.md). Combinatorics is rational (:class:`fractions.Fraction`). Metric
+Number model (docs/design.md). Combinatorics is rational (:class:`fractions.Fraction`). Metric
 quantities (edge lengths L_i, unit normals, inscribed radii, volumes) need square roots; they are
 :class:`Radical` values, finite sums
 

@@ -1,4 +1,4 @@
-"""Output: the JSON document ``exactgrasp.analysis/1`` (DESIGN.md) and the human tables.
+"""Output: the JSON document ``exactgrasp.analysis/1`` (docs/design.md) and the human tables.
 
 Every number in JSON is ``{"exact": "<sympy-parsable>", "float": <number>}``. Lists are in a
 fixed order: edges by label; candidates in lexicographic order of their edge labels; span
@@ -21,7 +21,8 @@ from exactgrasp.numbers import sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
-__all__ = ["num", "dumps", "analysis_json", "analysis_json_chunks", "analysis_dict", "analysis_table", "dec", "dec_directed",
+__all__ = ["num", "dumps", "analysis_json", "analysis_json_chunks", "candidate_json",
+           "analysis_dict", "analysis_table", "dec", "dec_directed",
            "format_table", "shorten", "SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
 
 SCHEMA = "exactgrasp.analysis/1"
@@ -202,9 +203,18 @@ def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full") -> 
     return "".join(analysis_json_chunks(a, pieces=pieces, detail=detail))
 
 
-def analysis_json_chunks(a: Analysis, *, pieces: bool = True, detail: str = "full"):
+def candidate_json(c: Candidate, detail: str = "full") -> str:
+    """One candidate's JSON text as it stands in the document (analyze --jobs renders it in the
+    worker that made the candidate)."""
+    return dumps(candidate_dict(c, detail), 2)
+
+
+def analysis_json_chunks(a: Analysis, *, pieces: bool = True, detail: str = "full",
+                         candidates_text=None):
     """The text of :func:`analysis_json` in pieces, one candidate at a time, so that a large
-    analysis is written without holding its whole JSON tree (or text) in memory."""
+    analysis is written without holding its whole JSON tree (or text) in memory.
+    ``candidates_text``: the candidates' part already rendered (texts of candidate_json joined
+    by ",\n  ", in pieces), as analyze --jobs makes it."""
     top = analysis_dict(a, pieces=pieces, detail=detail, _candidates=False)
     yield "{\n"
     for k, (key, v) in enumerate(top.items()):
@@ -214,8 +224,11 @@ def analysis_json_chunks(a: Analysis, *, pieces: bool = True, detail: str = "ful
             yield f" {json.dumps(key)}: {dumps(v, 1)}"
             continue
         yield ' "candidates": [\n'
-        for i, c in enumerate(a.candidates):
-            yield ("  " if i == 0 else ",\n  ") + dumps(candidate_dict(c, detail), 2)
+        if candidates_text is not None:
+            yield from candidates_text
+        else:
+            for i, c in enumerate(a.candidates):
+                yield ("  " if i == 0 else ",\n  ") + candidate_json(c, detail)
         yield "\n ]"
     yield "\n}\n"
 

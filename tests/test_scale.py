@@ -169,12 +169,15 @@ def _paper():
 # -- worker processes, detail, progress, limits ---------------------------------------------------
 
 def test_jobs_give_byte_identical_output(capsys):
-    outs = []
-    for jobs in ("1", "2"):
-        assert main(["analyze", str(ROOT / "examples" / "hexagon.json"), "--fingers", "3",
-                     "--format", "json", "--jobs", jobs]) == 0
-        outs.append(capsys.readouterr().out)
-    assert outs[0] == outs[1] and len(outs[0]) > 100_000
+    """--jobs 2 makes each candidate's JSON in its worker (every detail level): same bytes."""
+    for detail in ("summary", "pieces", "full"):
+        outs = []
+        for jobs in ("1", "2"):
+            assert main(["analyze", str(ROOT / "examples" / "hexagon.json"), "--fingers", "3",
+                         "--format", "json", "--jobs", jobs, "--detail", detail]) == 0
+            outs.append(capsys.readouterr().out)
+        assert outs[0] == outs[1] and len(outs[0]) > 10_000
+    assert len(outs[0]) > 100_000
     prob = parse_problem((ROOT / "examples" / "hexagon.json").read_text())
     a1 = analysis.analyze(prob.polygon, prob.mus, 3, jobs=1)
     a2 = analysis.analyze(prob.polygon, prob.mus, 3, jobs=2)
