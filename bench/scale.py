@@ -66,11 +66,22 @@ def _child(name: str, mode: str) -> dict:
         out["pieces"] = sum(len(c.pieces) for c in fa.candidates)
     else:
         jobs = 2 if mode == "exact2" else 1
+        kw: dict = {}
+        sizes = [0]
+        if jobs > 1:  # as analyze --jobs: each candidate's JSON made in its worker
+            import functools
+
+            kw = dict(render=functools.partial(report.candidate_json),
+                      sink=lambda i, text: sizes.__setitem__(0, sizes[0] + len(text) + 4 * (i > 0)))
         res = analysis.analyze(prob.polygon, prob.mus, fingers, max_fingers=6,
-                               max_combinations=10**6, jobs=jobs)
+                               max_combinations=10**6, jobs=jobs, **kw)
         out["analysis_cpu"] = time.process_time() - c0
         # the JSON as analyze writes it (in chunks), its size counted, not kept
-        size = sum(len(t) for t in report.analysis_json_chunks(res))
+        if jobs > 1:
+            size = sum(len(t) for t in report.analysis_json_chunks(res, candidates_text=[]))
+            size += sizes[0] + 2
+        else:
+            size = sum(len(t) for t in report.analysis_json_chunks(res))
         out["wall"] = time.perf_counter() - w0
         out["cpu"] = time.process_time() - c0
         if mode == "exact":
