@@ -72,7 +72,8 @@ def _child(name: str, mode: str) -> dict:
             import functools
 
             kw = dict(render=functools.partial(report.candidate_json),
-                      sink=lambda i, text: sizes.__setitem__(0, sizes[0] + len(text) + 4 * (i > 0)))
+                      sink=lambda i, text: sizes.__setitem__(0, sizes[0] + len(text or '') + 4 * (i > 0)),
+                      keep_pieces=False)
         res = analysis.analyze(prob.polygon, prob.mus, fingers, max_fingers=6,
                                max_combinations=10**6, jobs=jobs, **kw)
         out["analysis_cpu"] = time.process_time() - c0

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
 
+from exactgrasp import numbers
 from exactgrasp.balls import inscribed_ball, paper_ball
 from exactgrasp.cone import extreme_rays_cdd
 from exactgrasp.errors import InputError, LimitError
@@ -80,6 +81,8 @@ class Candidate:
     hyperplanes: list[Hyperplane] = field(default_factory=list)
     pieces: list[PieceResult] = field(default_factory=list)
     stable: PieceResult | None = None
+    #: how many pieces there were when ``pieces`` was not kept (analyze(keep_pieces=False))
+    piece_count: int | None = None
 
     @property
     def labels(self) -> tuple[int, ...]:
@@ -152,7 +155,8 @@ def _piece_result(piece: Piece, method: str) -> PieceResult:
 def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, pieces: bool = True, method: str = "lp",
             max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
-            jobs: int = 1, progress=None, render=None, sink=None) -> Analysis:
+            jobs: int = 1, progress=None, render=None, sink=None,
+            keep_pieces: bool = True) -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
     ``jobs`` > 1 analyses the candidates in that many worker processes; the result (and so
@@ -160,7 +164,11 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     in their order. ``progress``, if given, is called with each finished Candidate.
     ``render`` (a picklable function of a Candidate, e.g. its JSON text) runs beside the
     analysis, in the worker that made the candidate, and ``sink(index, result)`` receives its
-    results in candidate order: so an output is made in parallel too.
+    results in candidate order: so an output is made in parallel too; a result is None when
+    the worker's text could depend on its history (numbers.printing_is_canonical), and the
+    caller renders that candidate itself (its pieces are kept). With ``keep_pieces``
+    false the returned candidates keep their stable piece but not the list of pieces (what a
+    rendered output needs no more; it saves sending them back from the workers).
     """
     N = len(polygon.edges)
     if isinstance(fingers, bool) or not isinstance(fingers, int):
@@ -192,7 +200,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
                              f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
                              f"with --max-combinations, or choose --edges)")
         combos = list(itertools.combinations(range(1, N + 1), fingers))
-    work = [(polygon, tuple(mus), c, pieces, method, render) for c in combos]
+    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces) for c in combos]
     cands: list[Candidate] = []
 
     def take(i, done):
@@ -219,6 +227,12 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
 
 
 def _candidate_job(job) -> tuple[Candidate, object]:
-    polygon, mus, labels, pieces, method, render = job
+    polygon, mus, labels, pieces, method, render, keep_pieces = job
     cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method)
-    return cand, (None if render is None else render(cand))
+    out = None if render is None else render(cand)
+    if out is not None and not numbers.printing_is_canonical():
+        out = None  # its text could depend on this worker's history: the caller renders it
+    if out is not None and not keep_pieces:
+        cand.piece_count = len(cand.pieces)
+        cand.pieces = []
+    return cand, out

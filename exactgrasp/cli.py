@@ -318,14 +318,26 @@ def _analyze(args) -> str:
     if pre:
         import functools
 
+        pending: list = []  # from the first text a worker could not make: (index, text)
+
+        def sink(i, text):
+            if text is None or pending:
+                pending.append((i, text))
+            else:
+                texts.write(("  " if i == 0 else ",\n  ") + text)
+
         kw = dict(render=functools.partial(report.candidate_json, detail=args.detail),
-                  sink=lambda i, text: texts.write(("  " if i == 0 else ",\n  ") + text))
+                  sink=sink, keep_pieces=False)
     with _progress() as progress:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
                    **_work_limits(args), **kw)
     if pre:
+        for i, text in pending:  # made here, after every candidate, as without workers
+            if text is None:
+                text = report.candidate_json(res.candidates[i], detail=args.detail)
+            texts.write(("  " if i == 0 else ",\n  ") + text)
         texts.seek(0)
         return report.analysis_json_chunks(res, detail=args.detail,
                                            candidates_text=iter(lambda: texts.read(1 << 20), ""))
@@ -393,7 +405,7 @@ def _progress():
     def tick(cand):
         if bar.total is None and tick.total:
             bar.total = tick.total
-        pieces[0] += len(cand.pieces)
+        pieces[0] += len(cand.pieces) if cand.piece_count is None else cand.piece_count
         bar.update(1)
         bar.set_postfix(pieces=pieces[0], refresh=False)
 

@@ -71,7 +71,7 @@ import flint
 
 from exactgrasp.errors import InputError
 
-__all__ = ["exact", "Radical", "sqrt", "to_exact", "is_exact", "MAX_DIGITS", "MAX_EXPONENT",
+__all__ = ["printing_is_canonical", "exact", "Radical", "sqrt", "to_exact", "is_exact", "MAX_DIGITS", "MAX_EXPONENT",
            "TRIAL_BOUND"]
 
 #: Largest number of digits accepted in one input number (numerator or denominator).
@@ -332,7 +332,22 @@ def _split(n: int) -> tuple[int, int, list[tuple[int, int]]]:
         return a, k, []
     if c < _WORD:
         return a, k, [(int(p), int(e)) for p, e in flint.fmpz(c).factor()]
+    global _UNSPLIT
+    _UNSPLIT = True
     return a, k, [(c, 1)]
+
+
+#: Set once an integer >= 2^64 without small prime factors entered the base unsplit.
+_UNSPLIT = False
+
+
+def printing_is_canonical() -> bool:
+    """True while every radicand this process has met was split into primes (trial division,
+    word-size factoring): then each value prints the same whatever else the process computed.
+    After an unsplit integer of 2^64 or more, a radicand may keep a square factor p^2 hidden
+    until p turns up elsewhere, so a printed form can depend on what the process met before
+    (equality, hashing and signs never do)."""
+    return not _UNSPLIT
 
 
 def _root_int(n: int) -> tuple[int, int]:
