@@ -92,7 +92,7 @@ def _redundant(piece, data) -> Constraint:
     worst = min(sum((ci * vi for ci, vi in zip(c, v)), Fraction(0)) for v in piece.vertices_s)
     c0 = -worst + data.draw(st.sampled_from([Fraction(0), Fraction(1, 7), Fraction(2)]))
     return Constraint("P9+", c, c0, sum((ci * ci / L for ci, L in zip(c, piece.lengths2)),
-                                         Fraction(1, 10**6) if not any(c) else Fraction(0)))
+                                         Fraction(0)))
 
 
 #: pieces checked by the property tests below, by kind (at least 300 in all, 2 to 5 fingers)
@@ -186,14 +186,19 @@ def test_jobs_give_byte_identical_output(capsys):
 
 def test_golden_and_compare_take_jobs(tmp_path, capsys):
     src = str(ROOT / "examples" / "square.json")
+    compared = []
     for jobs in ("1", "2"):
         assert main(["golden", src, "--out", str(tmp_path / jobs), "--fingers", "2",
                      "--jobs", jobs]) == 0
+        capsys.readouterr()
         assert main(["compare", src, "--fingers", "2", "--format", "json", "--jobs", jobs]) == 0
-    out = capsys.readouterr().out
+        compared.append(json.loads(capsys.readouterr().out))
     assert (tmp_path / "1" / "square-2f.json").read_bytes() == \
-        (tmp_path / "2" / "square-2f.json").read_bytes()
-    assert out.count('"disagreements"') == 2 or out.count("disagree") >= 0  # both ran
+        (tmp_path / "2" / "square-2f.json").read_bytes() == \
+        (ROOT / "tests" / "golden" / "square-2f.json").read_bytes()
+    # the same exact analysis either way: the same errors (to the bit) and no disagreement
+    assert compared[0] == compared[1]
+    assert compared[0]["disagreements"] == [] and compared[0]["errors"]["radii"]["max_rel"] < 1e-12
     assert main(["analyze", src, "--fingers", "2", "--jobs", "0"]) == 2
     assert "--jobs: 0" in capsys.readouterr().err
 
