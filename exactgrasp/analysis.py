@@ -212,18 +212,32 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             progress(cand)
 
     if jobs > 1 and len(combos) > 1:
-        import concurrent.futures
         import multiprocessing
 
         # fork: the workers inherit the loaded modules (and the limits set for this command)
-        ctx = multiprocessing.get_context("fork")
-        with concurrent.futures.ProcessPoolExecutor(min(jobs, len(combos)), mp_context=ctx) as ex:
-            for i, done in enumerate(ex.map(_candidate_job, work, chunksize=1)):
+        pool = multiprocessing.get_context("fork").Pool(min(jobs, len(combos)),
+                                                        initializer=_worker_ignores_sigint)
+        try:
+            for i, done in enumerate(pool.imap(_candidate_job, work, chunksize=1)):
                 take(i, done)
+        except BaseException:
+            # an error or Ctrl-C: stop the workers now, not after the queued candidates
+            pool.terminate()
+            raise
+        finally:
+            pool.close()
+            pool.join()
     else:
         for i, job in enumerate(work):
             take(i, _candidate_job(job))
     return Analysis(polygon, tuple(mus), fingers, cands)
+
+
+def _worker_ignores_sigint() -> None:
+    # Ctrl-C reaches the whole process group: the parent stops the pool, the workers stay quiet
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _candidate_job(job) -> tuple[Candidate, object]:

@@ -42,13 +42,12 @@ import itertools
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
-from functools import lru_cache
 from typing import Sequence
 
 import flint
 
 from exactgrasp.cone import implicit_equalities, lp_basis_float
-from exactgrasp.linalg import nullspace, q_inverse, q_left_null_vector, rank
+from exactgrasp.linalg import nullspace, q_inverse, q_left_null_vector, q_matmul, rank
 from exactgrasp.numbers import Radical, sqrt
 from exactgrasp.regions import Piece
 
@@ -82,14 +81,9 @@ class EnumerationCounts:
     inscribed: int = 0
 
 
-@lru_cache(maxsize=1 << 14)
-def _sqrt(q: Fraction) -> Radical:
-    # the same nu2 recurs in every piece of a candidate (one per hyperplane and box face)
-    return sqrt(q)
-
-
 def _nus(piece: Piece) -> list[Radical]:
-    return [_sqrt(c.nu2) for c in piece.constraints]
+    # numbers.sqrt caches: the same nu2 recurs in every piece of a candidate
+    return [sqrt(c.nu2) for c in piece.constraints]
 
 
 # -- one basic solution -----------------------------------------------------------------------
@@ -174,11 +168,6 @@ def _float(x) -> float:
         return math.inf
 
 
-def _qmat(rows) -> "flint.fmpq_mat":
-    return flint.fmpq_mat(len(rows), len(rows[0]),
-                          [flint.fmpq(x.numerator, x.denominator) for r in rows for x in r])
-
-
 def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
     """Lexicographic max-min centre by certified LP stages (module doc): (s, r_1)."""
     cons = piece.constraints
@@ -201,9 +190,7 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
             Ba = None
         else:
             d = len(M[0])
-            prod = _qmat([cons[j].c for j in free]) * _qmat(M)
-            A = [tuple(Fraction(int(prod[i, k].p), int(prod[i, k].q)) for k in range(d))
-                 for i in range(len(free))]
+            A = q_matmul([cons[j].c for j in free], M)
             pf = [_float(x) for x in p]
             Bf = [_float(cons[j].c0) + sum(float(ci) * x for ci, x in zip(cons[j].c, pf) if ci)
                   for j in free]
@@ -259,9 +246,7 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
         if M is None:
             M = [[v[i] for v in N] for i in range(n)]
         else:
-            prod = _qmat(M) * _qmat([list(col) for col in zip(*N)])
-            M = [[Fraction(int(prod[i, k].p), int(prod[i, k].q)) for k in range(len(N))]
-                 for i in range(n)]
+            M = q_matmul(M, list(zip(*N)))
         free = [j for i, j in enumerate(free) if i not in tight]
         if not free:  # cannot happen for a bounded piece (the optimal set would be unbounded)
             raise _NoCertificate
@@ -385,7 +370,7 @@ def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
 
 
 def _ball(piece: Piece, s, rho, method, work: _Work | None = None) -> Ball:
-    Ls = [_sqrt(L2) for L2 in piece.lengths2]
+    Ls = [sqrt(L2) for L2 in piece.lengths2]
     w = work or _Work()
     return Ball(rho, tuple(s), tuple(L * x for L, x in zip(Ls, s)), method, w.solves, w.stages)
 

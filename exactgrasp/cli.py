@@ -481,7 +481,7 @@ def main(argv: list[str] | None = None) -> int:
                 pass
     try:
         args = _parser().parse_args(_join_negative_values(argv))
-        with _interruptible(), _limits(args):
+        with _limits(args):
             if args.command == "golden":
                 text = _golden(args)
             elif args.command == "analyze":
@@ -507,43 +507,6 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("exactgrasp: interrupted", file=sys.stderr)
         return 130
-
-
-@contextlib.contextmanager
-def _interruptible():
-    """Ctrl-C ends the command at once: the worker processes of --jobs are stopped first (a
-    process pool would otherwise run its queued candidates to the end before the
-    KeyboardInterrupt reaches main), then KeyboardInterrupt is raised as usual."""
-    import signal
-    import threading
-
-    if threading.current_thread() is not threading.main_thread():
-        yield  # signal handlers can only be set in the main thread
-        return
-    parent, interrupted = os.getpid(), []
-
-    def on_sigint(signum, frame):
-        if os.getpid() == parent:  # forked workers inherit the handler: they only raise
-            import multiprocessing
-
-            interrupted.append(True)
-            for child in multiprocessing.active_children():
-                child.terminate()
-        raise KeyboardInterrupt
-
-    def thread_hook(hook_args):
-        # the pool's manager thread may fail on the futures cancelled under it (CPython's
-        # InvalidStateError race); after Ctrl-C that is noise, not news
-        if not interrupted:
-            old_hook(hook_args)
-
-    old, old_hook = signal.signal(signal.SIGINT, on_sigint), threading.excepthook
-    threading.excepthook = thread_hook
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, old)
-        threading.excepthook = old_hook
 
 
 def _emit(text) -> int:

@@ -18,7 +18,7 @@ from typing import Sequence
 import flint
 
 __all__ = ["det", "solve", "rank", "nullspace", "rref", "dot", "cross", "is_rational_matrix",
-           "q_inverse", "q_left_null_vector"]
+           "q_inverse", "q_left_null_vector", "q_matmul"]
 
 _QTYPES = (int, Fraction)
 
@@ -73,6 +73,12 @@ def _q_nullspace(M: Sequence[Sequence]) -> list[list[Fraction]]:
     return basis
 
 
+def q_matmul(A: Sequence[Sequence], B: Sequence[Sequence]) -> list[tuple[Fraction, ...]]:
+    """The product A B of rational matrices (rows of Fractions), in C."""
+    P = _qmat(A) * _qmat(B)
+    return [tuple(_frac(P[i, k]) for k in range(P.ncols())) for i in range(P.nrows())]
+
+
 def q_inverse(M: Sequence[Sequence]) -> list[list[Fraction]] | None:
     """The inverse of a square rational matrix (Fractions), or None when it is singular."""
     try:
@@ -85,7 +91,8 @@ def q_inverse(M: Sequence[Sequence]) -> list[list[Fraction]] | None:
 
 def q_left_null_vector(M: Sequence[Sequence]) -> list[Fraction] | None:
     """For a rational (k+1) x k matrix M of rank k: the y != 0 with y^T M = 0 (unique up to
-    scale; scaled so that its last nonzero entry is 1). None when rank M < k."""
+    scale; the null-space basis vector of nullspace(M^T), its free entry 1). None when
+    rank M < k."""
     ns = nullspace([list(col) for col in zip(*M)]) if M and M[0] else None
     if ns is None or len(ns) != 1:
         return None

@@ -17,7 +17,7 @@ from typing import Iterable, Sequence
 from exactgrasp.analysis import Analysis, Candidate
 from exactgrasp.errors import LimitError
 from exactgrasp.hyperplanes import paper_k
-from exactgrasp.numbers import sqrt
+from exactgrasp.numbers import printing_is_canonical, sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
@@ -32,10 +32,14 @@ def num(v) -> dict:
     """The JSON number object {"exact": ..., "float": ...} of an exact value.
 
     Cached by value (vertices, normals and radii recur across the pieces of a candidate); the
-    returned dict is shared, so callers must not change it.
+    returned dict is shared, so callers must not change it. Not cached once a printed form may
+    depend on what the process met before (numbers.printing_is_canonical): a cached text would
+    keep an older form.
     """
     if isinstance(v, float):
         raise TypeError("a float reached the exact report")
+    if not printing_is_canonical():
+        return _Num(exact=str(v), float=_float(v))
     try:
         return _num_cached(v)
     except TypeError:  # unhashable
