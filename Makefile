@@ -1,9 +1,10 @@
 # exactgrasp build / set-up.  GNU make.
 #
-#   make deps     system libraries (libcdd-dev, libgmp-dev, lrslib); apt-get only when missing
+#   make deps     system packages (libcdd-dev, libgmp-dev, lrslib, chromium); apt-get only when missing
 #   make .venv    virtualenv with `pip install -e '.[test]'` (redone only when pyproject.toml changes)
 #   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options)
-#   make demo     the paper's example through the CLI; its Figs. 7-10 into out/
+#   make demo     the paper's example through the CLI; its Figs. 7-10 and its html page into out/
+#   make screenshot  the browser test retakes docs/img/html_paper_1-2-4.png (look at it, commit)
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
 #   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers)
 #   make clean    remove .venv and stamp files
@@ -20,33 +21,39 @@ PYTEST_ARGS ?=
 CDD_H       ?= /usr/include/cddlib/cdd.h
 GMP_H       ?= $(firstword $(wildcard /usr/include/gmp.h /usr/include/*/gmp.h))
 LRS         ?= lrs
-APT_PKGS    := libcdd-dev libgmp-dev lrslib
+CHROMIUM    ?= /usr/bin/chromium
 
 SHELL := /bin/bash
 
-.PHONY: all deps venv .venv setup demo test proofs bench clean
+.PHONY: all deps venv .venv setup demo test screenshot proofs bench clean
 
 all: setup
 
 # ---------------------------------------------------------------- system packages
-# Idempotent: checks the headers, the libraries and `lrs`; runs apt only when something is missing.
+# Idempotent: checks the headers, the libraries, `lrs` and chromium; runs apt only when something
+# is missing, and installs only what is. libcdd-dev and libgmp-dev are needed to build pycddlib;
+# lrslib (lrs cross-checks volumes) and chromium (the html page's tests drive Debian's browser
+# with Playwright; Playwright's own browser download is never used) only by tests that skip
+# without them, so a non-root user missing only those gets a warning and the command.
 deps:
-	@missing=""; \
+	@missing=""; optional=""; \
 	[ -f "$(CDD_H)" ] || missing="$$missing libcdd-dev"; \
 	[ -n "$(GMP_H)" ] && [ -f "$(GMP_H)" ] || missing="$$missing libgmp-dev"; \
-	command -v $(LRS) >/dev/null 2>&1 || missing="$$missing lrslib"; \
-	if [ -z "$$missing" ]; then exit 0; fi; \
-	echo "deps: missing:$$missing"; \
+	command -v $(LRS) >/dev/null 2>&1 || optional="$$optional lrslib"; \
+	[ -x "$(CHROMIUM)" ] || optional="$$optional chromium"; \
+	if [ -z "$$missing$$optional" ]; then exit 0; fi; \
+	echo "deps: missing:$$missing$$optional"; \
 	if [ "$$(id -u)" = "0" ]; then \
 	    set -e; \
 	    apt-get update; \
-	    DEBIAN_FRONTEND=noninteractive apt-get install -y $(APT_PKGS); \
-	elif [ "$$missing" = " lrslib" ]; then \
-	    echo "deps: warning: 'lrs' not on PATH; tests that cross-check volumes with lrs will be skipped."; \
-	    echo "      to install it: sudo apt-get install -y $(APT_PKGS)"; \
+	    DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing $$optional; \
+	elif [ -z "$$missing" ]; then \
+	    echo "deps: warning: the tests that need$$optional will be skipped."; \
+	    echo "      to install:"; \
+	    echo "    sudo apt-get install -y$$optional"; \
 	else \
 	    echo "deps: not root; run this once, then re-run make:"; \
-	    echo "    sudo apt-get install -y $(APT_PKGS)"; \
+	    echo "    sudo apt-get install -y$$missing$$optional"; \
 	    exit 1; \
 	fi
 
@@ -67,9 +74,14 @@ demo: setup
 	$(VENV)/bin/exactgrasp analyze examples/paper.json
 	@echo "demo: the paper's Figs. 7-10, recomputed (edges 1-2-4):"
 	$(VENV)/bin/exactgrasp plot examples/paper.json --edges 1,2,4 --out out
+	@echo "demo: the interactive page of candidate 1-2-4 (open it in a browser):"
+	$(VENV)/bin/exactgrasp html examples/paper.json --edges 1,2,4 --out out
 
 test: setup
 	$(VPY) -m pytest -q $(PYTEST_ARGS)
+
+screenshot: setup
+	EXACTGRASP_UPDATE_SCREENSHOT=1 $(VPY) -m pytest -q tests/test_html_browser.py -k screenshot
 
 proofs: setup
 	@if [ -f proofs/__main__.py ]; then \

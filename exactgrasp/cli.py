@@ -7,6 +7,7 @@
                             [limit options]
     exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
                          [limit options]
+    exactgrasp html FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [limit options]
     exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [limit options]
     exactgrasp --version
 
@@ -158,6 +159,19 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("--out", required=True, help="directory for the figures (created if needed)")
     pl.add_argument("--format", choices=["png", "svg"], default="png", help="(default: png)")
     _limit_options(pl)
+    hp = command("html", "an interactive teaching page of one candidate (self-contained HTML)",
+                 "Write one self-contained HTML page (plotly inlined: it opens with no network) "
+                 "for one candidate (the chosen edges, or the best candidate), made from the "
+                 "exact results: the object with its friction cones and recommended contacts, "
+                 "a slider per finger with a verdict (held or not, and in which piece), the "
+                 "region of finger positions (3-D for 3 fingers, the rectangle for 2, sections "
+                 "for more) and the exact tables. Needs plotly (pip install "
+                 "'exactgrasp[html]'). A candidate that is not graspable is an error.",
+                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
+    _input_options(hp, edges_help="the combination to show, e.g. 1,2,4 (default: the best "
+                                  "candidate)")
+    hp.add_argument("--out", required=True, help="directory for the page (created if needed)")
+    _limit_options(hp)
     g = command("golden", "write golden analysis files: one per input and finger count, "
                           "OUT/<input stem>-<n>f.json",
                 "Write one analysis file (exactgrasp.analysis/1, every combination of n edges) "
@@ -442,6 +456,18 @@ def _plot(args) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _html(args) -> str:
+    from exactgrasp import html, inputs, plot
+
+    req = _problem(args)
+    cand, why = _plot_candidate(req, _run(req, **_work_limits(args)))
+    source = "stdin" if args.file == inputs.STDIN else args.file
+    path = html.write_page(req.problem.polygon, cand, args.out, plot.file_stem(source, cand),
+                           name=req.problem.name)
+    return (f"candidate {'-'.join(str(x) for x in cand.labels)} ({why})\n"
+            f"wrote {path}: the interactive page (open it in a browser; it needs no network)\n")
+
+
 def _compare(args) -> str:
     from exactgrasp import compare
 
@@ -492,6 +518,8 @@ def main(argv: list[str] | None = None) -> int:
                 text = _compare(args)
             elif args.command == "plot":
                 text = _plot(args)
+            elif args.command == "html":
+                text = _html(args)
             else:
                 _parser().print_help()
                 return 2

@@ -23,7 +23,8 @@ from exactgrasp.volume import gfpr_volume
 
 __all__ = ["num", "dumps", "analysis_json", "analysis_json_chunks", "candidate_json",
            "analysis_dict", "analysis_table", "dec", "dec_directed",
-           "format_table", "shorten", "SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
+           "format_table", "shorten", "hyperplane_rows", "piece_rows", "stable_rows", "SCHEMA",
+           "WIDTH", "CUT", "CUT_NOTE"]
 
 SCHEMA = "exactgrasp.analysis/1"
 
@@ -439,6 +440,34 @@ def _mu_text(mus: Sequence) -> str:
     return "mu = " + shorten(_elist(mus), 100)
 
 
+def hyperplane_rows(c: Candidate) -> list[list[str]]:
+    """Per boundary hyperplane P_j in unit normal form (eqs. 58-61): [P, normal ~, offset ~,
+    normal, offset], decimals first (the text table and the html page share these cells)."""
+    rows = []
+    for h in c.hyperplanes:
+        normal, offset = h.unit_form()
+        rows.append([f"P{h.label}", _dlist(normal), dec(offset), _elist(normal), str(offset)])
+    return rows
+
+
+def piece_rows(ranked: Sequence[PieceResult]) -> list[list[str]]:
+    """Per full-dimensional piece (in the order given, e.g. tie_ranked): [piece, vertices,
+    radius ~, volume ~, centre l ~, radius, volume]."""
+    return [[p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius), dec(p.volume),
+             _dtuple(p.ball.center_l), str(p.radius), str(p.volume)] for p in ranked]
+
+
+def stable_rows(c: Candidate) -> list[list[str]]:
+    """The Stable GFPR of a candidate that has one: [quantity, ~, exact] for its radius, volume,
+    finger positions (the ball's centre) and contact points (eq. 9)."""
+    s = c.stable
+    rows = [["radius", dec(s.radius), str(s.radius)], ["volume", dec(s.volume), str(s.volume)],
+            ["finger positions l", _dtuple(s.ball.center_l), _tuple(s.ball.center_l)]]
+    rows += [[f"contact on edge {e.label}", _dtuple(pt), _tuple(pt)]
+             for e, pt in zip(c.edges, c.contact_points())]
+    return rows
+
+
 def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
     out = []
     if not c.graspable:
@@ -453,12 +482,8 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
          for j, r in enumerate(c.rays, 1)], indent="    ", exact=1))
     out.append("  boundary hyperplanes P_j = {l : normal . l + offset = 0}, unit normal; "
                "P_j^+ is >= 0")
-    rows = []
-    for h in c.hyperplanes:
-        normal, offset = h.unit_form()
-        rows.append([f"P{h.label}", _dlist(normal), dec(offset), _elist(normal), str(offset)])
-    out.append(format_table(["P", "normal ~", "offset ~", "normal", "offset"], rows,
-                            indent="    ", exact=2))
+    out.append(format_table(["P", "normal ~", "offset ~", "normal", "offset"],
+                            hyperplane_rows(c), indent="    ", exact=2))
     if not pieces:
         return out
     if not c.pieces:
@@ -482,13 +507,12 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
     if counted:
         head += ["tried", "solvable", "inscribed"]
     body = []
-    for p in ranked:
-        row = [p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius), dec(p.volume),
-               _dtuple(p.ball.center_l)]
+    for p, row in zip(ranked, piece_rows(ranked)):
         if counted:
             k = p.counts
-            row += ["", "", ""] if k is None else [str(k.tried), str(k.solvable), str(k.inscribed)]
-        body.append(row + [str(p.radius), str(p.volume)])
+            row[5:5] = ["", "", ""] if k is None else [str(k.tried), str(k.solvable),
+                                                       str(k.inscribed)]
+        body.append(row)
     out.append(format_table(head + ["radius", "volume"], body, indent="    ", exact=2))
     if flat:
         out += _wrap("    lower-dimensional (radius 0):", flat, "      ")
@@ -501,11 +525,7 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
         out.append("  Stable GFPR: none (no full-dimensional piece)")
     else:
         out.append(f"  Stable GFPR: {s.piece.name}")
-        rows = [["radius", dec(s.radius), str(s.radius)], ["volume", dec(s.volume), str(s.volume)],
-                ["finger positions l", _dtuple(s.ball.center_l), _tuple(s.ball.center_l)]]
-        rows += [[f"contact on edge {e.label}", _dtuple(pt), _tuple(pt)]
-                 for e, pt in zip(c.edges, c.contact_points())]
-        out.append(format_table(["", "~", "exact"], rows, indent="    ", exact=1))
+        out.append(format_table(["", "~", "exact"], stable_rows(c), indent="    ", exact=1))
     tb = getattr(c, "gfpr_ball", None)  # set by `analyze --true-ball` (trueball.py)
     if tb is not None:
         where = "in one piece" if tb.in_single_piece else "in no single piece"
