@@ -157,8 +157,8 @@ def _object_figure(go, polygon: Polygon, c: Candidate, data: dict):
         (sx, sy), (ex, ey) = [float(x) for x in e.start], [float(x) for x in e.end]
         L = math.hypot(ex - sx, ey - sy)
         nx, ny = float(e.inward[0]) / L, float(e.inward[1]) / L
-        lx.append((sx + ex) / 2 - 0.06 * size * nx)
-        ly.append((sy + ey) / 2 - 0.06 * size * ny)
+        lx.append((sx + ex) / 2 - 0.1 * size * nx)
+        ly.append((sy + ey) / 2 - 0.1 * size * ny)
         lt.append(f"edge {e.label}")
     fig.add_scatter(x=lx, y=ly, text=lt, mode="text", showlegend=False, hoverinfo="skip",
                     textfont=dict(size=13))

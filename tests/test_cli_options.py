@@ -174,7 +174,8 @@ def test_compare_float_failure_is_a_disagreement(capsys):
 
 # ------------------------------------------------------------------ limit options everywhere
 
-@pytest.mark.parametrize("command", [["analyze"], ["compare"], ["plot", "--out", "OUT"]])
+@pytest.mark.parametrize("command", [["analyze"], ["compare"], ["plot", "--out", "OUT"],
+                                     ["html", "--out", "OUT"]])
 def test_limit_options_on_every_reading_command(capsys, tmp_path, command):
     argv = [a if a != "OUT" else tmp_path for a in command]
     line = refused(capsys, argv[0], PAPER, *argv[1:], "--max-vertices", "3")
@@ -283,7 +284,7 @@ def test_help_describes_the_input_and_the_defaults(capsys):
 
 
 def test_every_command_has_a_description(capsys):
-    for command in ("analyze", "paper", "compare", "plot", "golden"):
+    for command in ("analyze", "paper", "compare", "plot", "html", "golden"):
         text = _help(capsys, command)
         usage_end = text.index("options:")
         assert len(text[:usage_end].split("]")[-1].strip()) > 20, command

@@ -32,6 +32,9 @@ DOC = ROOT / "docs" / "tutorial.md"
 IMG = ROOT / "docs" / "img"
 FENCE = re.compile(r"^```([\w-]*)[ \t]*\n(.*?)^```[ \t]*$", re.M | re.S)
 IMAGE = re.compile(r"!\[[^\]]*\]\(img/([^)\s]+)\)")
+#: images the tutorial shows that its code does not write: screenshots taken by a browser test
+#: (tests/test_html_browser.py checks and retakes them)
+BROWSER_SHOTS = {"html_paper_1-2-4.png"}
 
 
 @dataclass
@@ -163,6 +166,8 @@ def test_images_are_what_the_tutorial_writes(text, ran):
     assert len(refs) >= 6 and len(set(refs)) == len(refs)
     assert sorted(p.name for p in IMG.iterdir()) == sorted(refs), "unreferenced or missing images"
     for name in refs:
+        if name in BROWSER_SHOTS:
+            continue
         fresh = work / "out" / name
         assert fresh.exists(), f"the tutorial's code does not write out/{name}"
         a, b = mpimg.imread(IMG / name), mpimg.imread(fresh)
@@ -180,6 +185,8 @@ def _update_images() -> int:
             print(o.detail, file=sys.stderr)
         IMG.mkdir(parents=True, exist_ok=True)
         for name in IMAGE.findall(text):
+            if name in BROWSER_SHOTS:
+                continue
             shutil.copyfile(Path(d) / "out" / name, IMG / name)
             print(f"wrote {IMG / name}")
     return 1 if bad else 0

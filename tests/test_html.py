@@ -1,0 +1,213 @@
+"""The interactive page (exactgrasp/html.py, `exactgrasp html`), the Python side: the page's
+embedded data and tables against the exact results (and against the analysis JSON, a second
+route to the same numbers), the independent intervals checked exactly, escaping of hostile
+input, deterministic bytes, and the command's errors. The page in a real browser is
+tests/test_html_browser.py."""
+
+from __future__ import annotations
+
+import html as _html
+import itertools
+import json
+
+import pytest
+
+pytest.importorskip("plotly")
+
+from exactgrasp import html, report  # noqa: E402
+from exactgrasp.cli import main  # noqa: E402
+from exactgrasp.errors import GraspError, InputError  # noqa: E402
+from exactgrasp.numbers import Radical, sqrt  # noqa: E402
+
+from html_pages import (HOSTILE, PAPER, SQUARE, candidate, embedded,  # noqa: E402
+                        exact_cells, margin_point)
+
+
+@pytest.fixture(scope="module")
+def paper():
+    poly, c = candidate(PAPER, "1/2", (1, 2, 4))
+    return poly, c, html.page(poly, c, "the paper's trapezoid")
+
+
+def _floats(xs):
+    return [x["float"] for x in xs]
+
+
+def test_data_is_the_analysis_json(paper):
+    """Every number the script uses is the float the analysis JSON writes for the same exact
+    value (report.candidate_dict: `analyze --format json`)."""
+    poly, c, text = paper
+    d, cd = embedded(text), report.candidate_dict(c)
+    assert d["edges"] == cd["edges"] == [1, 2, 4]
+    assert [h["label"] for h in d["hyperplanes"]] == [h["label"] for h in cd["hyperplanes"]]
+    for mine, theirs in zip(d["hyperplanes"], cd["hyperplanes"]):
+        assert mine["normal"] == _floats(theirs["normal"])
+        assert mine["offset"] == theirs["offset"]["float"]
+    st = cd["stable"]
+    assert d["stable"] == {"name": "V^2_12", "radius": st["radius"]["float"],
+                           "centre": _floats(st["center"])}
+    assert d["stable"]["centre"] == [2.5, 3.0, 3.0]
+    full = [f"V^{p['side']}_{p['q']}{p['r']}" for p in cd["pieces"]
+            if not p["empty"] and p["dimension"] == 3]
+    assert [p["name"] for p in d["pieces"]] == full and len(full) == 9
+    for p in d["pieces"]:  # V^1_qr: P_q^+ and P_r^-; V^2_qr: P_q^- and P_r^+ (eqs. 25-26)
+        side, q, r = int(p["name"][2]), int(p["name"][4]), int(p["name"][5])
+        assert (p["plus"], p["minus"]) == ((q, r) if side == 1 else (r, q))
+    assert [f["length"] for f in d["fingers"]] == [5.0, 11.0, 6.0]
+    assert [f["start"] for f in d["fingers"]] == [[2.0, 7.0], [2.0, 2.0], [8.0, 7.0]]
+    contacts = [[f["start"][0] + f["centre"] * f["t"][0], f["start"][1] + f["centre"] * f["t"][1]]
+                for f in d["fingers"]]
+    assert contacts == [_floats(p) for p in st["contact_points"]]
+    assert d["polygon"] == [[float(x), float(y)] for x, y in PAPER]
+    assert d["start"] == d["stable"]["centre"]
+
+
+def test_independent_intervals_are_a_cube_in_the_stable_piece(paper):
+    """The intervals c_i -+ r/sqrt(n): a cube whose every corner lies in the stable piece (exact:
+    every constraint of its H-representation), and which the stable ball contains exactly."""
+    poly, c, text = paper
+    (ivs, meaning), st = html.independent_intervals(c), c.stable
+    n = len(c.edges)
+    w = ivs[0][1] - st.ball.center_l[0]
+    assert w * sqrt(n) == st.radius and w == Radical.sqrt(6) * 5 / 12
+    for (lo, hi), ci in zip(ivs, st.ball.center_l):
+        assert hi - ci == w and ci - lo == w
+    Ls = [e.length for e in c.edges]
+    for corner in itertools.product(*ivs):
+        s = [x / L for x, L in zip(corner, Ls)]
+        assert all(con.slack(s) >= 0 for con in st.piece.constraints)
+    d = embedded(text)
+    assert [f["interval"] for f in d["fingers"]] == [[float(a), float(b)] for a, b in ivs]
+    assert "cube inscribed in the stable ball" in meaning
+
+
+def test_tables_show_every_exact_value(paper):
+    """The tables' exact cells are the analysis JSON's exact texts (report's formatting)."""
+    poly, c, text = paper
+    cells, cd = exact_cells(text), report.candidate_dict(c)
+    for h in cd["hyperplanes"]:
+        assert "[" + ", ".join(x["exact"] for x in h["normal"]) + "]" in cells
+        assert h["offset"]["exact"] in cells
+    for p in cd["pieces"]:
+        if not p["empty"] and p["dimension"] == 3:
+            assert p["inscribed_ball"]["radius"]["exact"] in cells
+            assert p["volume"]["exact"] in cells
+    assert "5*sqrt(2)/4" in cells and "1075/8" in cells and "(5/2, 3, 3)" in cells
+    assert "(2, 9/2)" in cells and "(5, 2)" in cells and "(5, 7)" in cells
+    assert "5/2 - 5*sqrt(6)/12" in cells  # the cube: c_1 - r/sqrt(3)
+    plain = _html.unescape(text)
+    assert "GFPR (the union of the pieces, eq. 31): volume ~ 147.551 = 141649/960" in plain
+    assert "empty: V^1_12" in plain and "V^1_14 (dim 0), V^2_23 (dim 0)" in plain
+
+
+def test_page_is_self_contained_and_deterministic(paper):
+    poly, c, text = paper
+    from plotly.offline import get_plotlyjs
+
+    assert get_plotlyjs() in text  # inlined, no <script src=...>
+    rest = text.replace(get_plotlyjs(), "")
+    assert "src=" not in rest and "http://" not in rest and "https://" not in rest
+    assert html.page(poly, c, "the paper's trapezoid") == text
+    figs = embedded(text, "figures")
+    assert figs["region"] is not None and figs["sections"] == []
+    kinds = [t["type"] for t in figs["region"]["data"]]
+    assert kinds.count("mesh3d") >= 9 + 1 + 1 + 1  # pieces, GFPR, ball, cube (+ planes)
+
+
+def test_hostile_name_is_escaped():
+    poly, c = candidate(PAPER, "1/2", (1, 2, 4))
+    text = html.page(poly, c, HOSTILE)
+    from plotly.offline import get_plotlyjs
+
+    rest = text.replace(get_plotlyjs(), "")
+    for raw in ("<script>alert", "<img", "onerror=\"", "<b>bold", "<!--"):
+        assert raw not in rest, raw
+    data = rest[rest.index('id="exactgrasp-data">'):]
+    assert "\u2028" not in data  # a line separator ends a JavaScript string in old engines
+    assert rest.count("<script") == 4  # plotly, the data, the figures, the page's script
+    assert rest.count("</script>") == 4
+    assert _html.escape(HOSTILE) in rest
+    assert embedded(text)["name"] == HOSTILE
+
+
+def test_two_and_four_fingers():
+    poly, c = candidate(SQUARE, "1/3", (1, 3))
+    text = html.page(poly, c)
+    d, figs = embedded(text), embedded(text, "figures")
+    assert figs["region"]["layout"]["xaxis"]["title"]["text"] == "l1 (edge 1)"
+    assert d["traces"]["region"]["point"] == len(figs["region"]["data"]) - 1
+    assert [f["length"] for f in d["fingers"]] == [1.0, 1.0]
+    r = c.stable.radius  # the square's region is |x1 - x2| <= mu: r = min(mu/sqrt(2), 1/2)
+    assert r == Radical.sqrt(2) / 6 and d["stable"]["radius"] == float(r)
+    poly, c = candidate(PAPER, "1/2", (1, 2, 3, 4))
+    text = html.page(poly, c)
+    d, figs = embedded(text), embedded(text, "figures")
+    assert figs["region"] is None and len(figs["sections"]) == 6
+    assert [tuple(s["pair"]) for s in d["traces"]["sections"]] == list(itertools.combinations(
+        range(4), 2))
+    assert html.GRID == len(figs["sections"][0]["data"][0]["x"])
+
+
+def test_margin_points_are_decided_exactly():
+    """The points the browser test moves the sliders to: the exact pipeline's answers."""
+    from exactgrasp.regions import in_gfpr
+
+    poly, c = candidate(PAPER, "1/2", (1, 2, 4))
+    out, inside = margin_point(c, held=False), margin_point(c, held=True)
+    assert not in_gfpr(c.hyperplanes, out) and in_gfpr(c.hyperplanes, inside)
+    assert in_gfpr(c.hyperplanes, c.stable.ball.center_l)
+
+
+def test_not_graspable_is_an_error():
+    poly, c = candidate(SQUARE, 0, (1, 2))
+    assert not c.graspable
+    with pytest.raises(InputError, match="not graspable"):
+        html.page(poly, c)
+
+
+def test_without_plotly_one_clear_error(monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "plotly", None)
+    monkeypatch.setitem(sys.modules, "plotly.graph_objects", None)
+    poly, c = candidate(PAPER, "1/2", (1, 2, 4))
+    with pytest.raises(GraspError, match=r"pip install 'exactgrasp\[html\]'"):
+        html.page(poly, c)
+
+
+def test_cli_writes_one_page(tmp_path, capsys):
+    src = tmp_path / "in.json"
+    src.write_text(json.dumps({"vertices": PAPER, "mu": "1/2", "name": HOSTILE}))
+    assert main(["html", str(src), "--edges", "1,2,4", "--out", str(tmp_path / "o")]) == 0
+    out = capsys.readouterr().out.splitlines()
+    page = tmp_path / "o" / "in_1-2-4.html"
+    assert out == ["candidate 1-2-4 (the chosen edges)",
+                   f"wrote {page}: the interactive page (open it in a browser; it needs no "
+                   f"network)"]
+    first = page.read_bytes()
+    assert main(["html", str(src), "--edges", "1,2,4", "--out", str(tmp_path / "o")]) == 0
+    assert page.read_bytes() == first
+    assert embedded(first.decode())["name"] == HOSTILE
+    assert main(["html", str(src), "--fingers", "3", "--out", str(tmp_path / "b")]) == 0
+    assert "candidate 2-3-4 (the best candidate)" in capsys.readouterr().out
+    assert (tmp_path / "b" / "in_2-3-4.html").exists()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--edges", "1,2"], "not graspable"),
+    (["--edges", "1,9"], "edges: 9 is not an edge label"),
+])
+def test_cli_bad_input(tmp_path, capsys, args, message):
+    src = tmp_path / "sq.json"
+    src.write_text(json.dumps({"vertices": SQUARE, "mu": 0}))
+    assert main(["html", str(src), *args, "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1 and str(src) in err
+
+
+def test_cli_out_is_a_file(tmp_path, capsys):
+    src = tmp_path / "p.json"
+    src.write_text(json.dumps({"vertices": PAPER, "mu": "1/2"}))
+    (tmp_path / "f").write_text("")
+    assert main(["html", str(src), "--edges", "1,2,4", "--out", str(tmp_path / "f")]) == 2
+    assert "exists and is not a directory" in capsys.readouterr().err
