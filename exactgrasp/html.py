@@ -413,10 +413,12 @@ def _tables(c: Candidate) -> str:
                     "P_j^+ is >= 0 (eqs. 19-21)")]
     ranked = tie_ranked(c.pieces)
     if ranked:
-        parts.append(_table(["piece", "vertices", "radius ~", "volume ~", "centre l ~",
-                             "radius", "volume"], piece_rows(ranked), 5,
-                            "full-dimensional pieces, most stable first (radius, then volume; "
-                            "eqs. 25-26, 39-55)"))
+        table = _table(["piece", "vertices", "radius ~", "volume ~", "centre l ~", "radius",
+                        "volume"], piece_rows(ranked), 5,
+                       "full-dimensional pieces, most stable first (radius, then volume; "
+                       "eqs. 25-26, 39-55)")
+        # a long list scrolls in its own box, so that the tables after it stay in sight
+        parts.append(table if len(ranked) <= 25 else f'<div class="scroll">{table}</div>')
     flat = [f"{pr.piece.name} (dim {pr.piece.dimension})" for pr in c.pieces
             if not pr.piece.empty and pr.ball is None]
     empty = [pr.piece.name for pr in c.pieces if pr.piece.empty]
@@ -464,6 +466,7 @@ _SCRIPT = r"""
 const D = JSON.parse(document.getElementById("exactgrasp-data").textContent);
 const n = D.fingers.length;
 const CONFIG = {displaylogo: false, responsive: true};
+const SHOWN = 12;  // pieces named under the verdict (the Stable GFPR first)
 
 // g_j(l) = normal_j . l + offset_j: P_j^+ is g_j >= 0 (unit normal form, floats of exact values)
 function g(h, l) {
@@ -485,8 +488,10 @@ function verdict(l) {
 
 function contact(f, x) { return [f.start[0] + x * f.t[0], f.start[1] + x * f.t[1]]; }
 
+// The current contacts r_0i + l_i t_i (eq. 9) and their friction cones, drawn to scale
 function objectTraces(l) {
-  const size = Math.max(...D.polygon.map(v => v[0])) - Math.min(...D.polygon.map(v => v[0]));
+  const extent = k => Math.max(...D.polygon.map(v => v[k])) - Math.min(...D.polygon.map(v => v[k]));
+  const size = Math.max(extent(0), extent(1));
   const cx = [], cy = [], px = [], py = [];
   D.fingers.forEach((f, i) => {
     const p = contact(f, l[i]);
@@ -511,9 +516,11 @@ function update() {
   document.getElementById("why").textContent = !v.inBox ? "l is outside the box 0 <= l <= L" :
     "min_j g_j(l) = " + fmt(gmin) + ", max_j g_j(l) = " + fmt(gmax) +
     (v.held ? ": min <= 0 <= max" : ": 0 is not between them");
-  const st = D.stable;
-  document.getElementById("pieces").textContent = v.pieces.length === 0 ? "in no piece" :
-    "in " + v.pieces.map(p => st && p === st.name ? p + " (the Stable GFPR)" : p).join(", ");
+  const st = D.stable, isStable = p => st !== null && p === st.name;
+  const named = v.pieces.filter(isStable).concat(v.pieces.filter(p => !isStable(p)));
+  document.getElementById("pieces").textContent = named.length === 0 ? "in no piece" :
+    "in " + named.slice(0, SHOWN).map(p => isStable(p) ? p + " (the Stable GFPR)" : p)
+      .join(", ") + (named.length > SHOWN ? " and " + (named.length - SHOWN) + " more" : "");
   if (st) {
     const d = Math.hypot(...l.map((x, i) => x - st.centre[i]));
     const inCube = D.fingers.every((f, i) => l[i] >= f.interval[0] && l[i] <= f.interval[1]);
@@ -586,6 +593,7 @@ caption { text-align: left; font-weight: bold; padding-bottom: 0.3em; }
 td, th { border: 1px solid #ccc; padding: 0.15em 0.4em; vertical-align: top; }
 td.exact, p.exact { font-family: monospace; word-break: break-all; }
 .sections { display: flex; flex-wrap: wrap; }
+.scroll { max-height: 36em; overflow: auto; border: 1px solid #ddd; }
 """
 
 

@@ -146,6 +146,9 @@ def test_two_and_four_fingers():
     assert [tuple(s["pair"]) for s in d["traces"]["sections"]] == list(itertools.combinations(
         range(4), 2))
     assert html.GRID == len(figs["sections"][0]["data"][0]["x"])
+    assert '<div class="scroll"><table>' in text  # its 56 pieces scroll in their own box
+    # five or more fingers: the consecutive pairs only
+    assert html._section_pairs(5) == [(0, 1), (1, 2), (2, 3), (3, 4)]
 
 
 def test_margin_points_are_decided_exactly():

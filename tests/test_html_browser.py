@@ -152,13 +152,17 @@ def test_sliders_outside_then_stable_centre(paper):
     assert "inside the stable ball" in opened.text("#ball")
     assert [opened.page.input_value(f"#l{i}-num") for i in range(3)] == ["2.500", "3.000",
                                                                          "3.000"]
-    # typed into a finger's box: l1 = 0 with the others at the centre is on P_3 ... still held?
-    # the exact pipeline decides what to expect
-    opened.page.fill("#l1-num", "0")
-    opened.page.press("#l1-num", "Tab")
-    l = [Fraction(5, 2), Fraction(0), Fraction(3)]
-    expect = "held" if in_gfpr(c.hyperplanes, l) else "not held"
-    assert opened.text("#verdict") == expect
+    # as a user does it: the l2 slider to its left end with the keyboard, l4 typed into its box
+    opened.page.focus("#l1")
+    opened.page.keyboard.press("Home")
+    opened.page.fill("#l2-num", "0.5")
+    opened.page.press("#l2-num", "Tab")
+    assert [opened.page.input_value(f"#l{i}-num") for i in range(3)] == ["2.500", "0.000",
+                                                                         "0.500"]
+    l = [Fraction(5, 2), Fraction(0), Fraction(1, 2)]
+    gs = [h.g_l(l) for h in c.hyperplanes]
+    assert not in_gfpr(c.hyperplanes, l) and max(gs) < -Fraction(1, 10)  # all g_j < 0
+    assert opened.text("#verdict") == "not held"
     assert opened.errors == []
 
 
@@ -215,6 +219,9 @@ def test_four_fingers_sections(context, pages):
     path, c = pages["four"]
     opened = Opened(context, path)
     assert opened.errors == [] and opened.requests == [opened.url]
+    pieces = opened.text("#pieces")  # at the stable centre, in many pieces: 12 named
+    assert pieces.startswith(f"in {c.stable.piece.name} (the Stable GFPR), ")
+    assert pieces.endswith(" more") and pieces.count(",") == 11
     held = opened.page.evaluate("""() => {
         const z = document.getElementById("section-0").data[0].z;
         return [z.length, z[0].length, z.flat().reduce((a, b) => a + b, 0)];
