@@ -11,6 +11,10 @@ import itertools
 import json
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import strategies_geom as sg
 
 pytest.importorskip("plotly")
 
@@ -214,3 +218,29 @@ def test_cli_out_is_a_file(tmp_path, capsys):
     (tmp_path / "f").write_text("")
     assert main(["html", str(src), "--edges", "1,2,4", "--out", str(tmp_path / "f")]) == 2
     assert "exists and is not a directory" in capsys.readouterr().err
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(data=st.data())
+def test_random_candidates_data_and_cube(data):
+    """On random exact instances (2 and 3 fingers): the page's numbers are the analysis JSON's,
+    every corner of the independent cube lies in the stable piece (exact), and the tables hold
+    every piece's exact radius."""
+    fingers = data.draw(st.sampled_from([2, 3]))
+    poly, ms, c = data.draw(sg.candidates(fingers, pieces=True, max_vertices=5))
+    d, cd = html.page_data(poly, c), report.candidate_dict(c)
+    for mine, theirs in zip(d["hyperplanes"], cd["hyperplanes"], strict=True):
+        assert mine["normal"] == _floats(theirs["normal"])
+    cells = exact_cells(html._tables(c))
+    for pr in c.pieces:
+        if pr.ball is not None:
+            assert str(pr.radius) in cells
+    if c.stable is None:
+        assert d["stable"] is None and html.independent_intervals(c) is None
+        return
+    assert d["stable"]["radius"] == cd["stable"]["radius"]["float"]
+    ivs, _ = html.independent_intervals(c)
+    Ls = [e.length for e in c.edges]
+    for corner in itertools.product(*ivs):
+        s = [x / L for x, L in zip(corner, Ls)]
+        assert all(con.slack(s) >= 0 for con in c.stable.piece.constraints)
