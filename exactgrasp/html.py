@@ -316,7 +316,7 @@ def _region3_figure(go, c: Candidate, data: dict):
         scene=dict(xaxis_title=f"l{la[0]} (edge {la[0]})", yaxis_title=f"l{la[1]} (edge {la[1]})",
                    zaxis_title=f"l{la[2]} (edge {la[2]})", aspectmode="data",
                    camera=dict(eye=dict(x=1.9, y=-1.9, z=1.2))),
-        legend=dict(y=0.5), margin=dict(l=0, r=0, t=50, b=0), height=620)
+        legend=dict(orientation="h", y=0), margin=dict(l=0, r=0, t=50, b=0), height=760)
     return fig, traces
 
 
