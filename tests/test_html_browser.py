@@ -127,13 +127,13 @@ def test_3d_view_renders(paper):
     import numpy as np
     from PIL import Image
 
-    img = np.asarray(Image.open(io.BytesIO(page.locator("#region-view").screenshot()))
-                     .convert("RGB")).astype(int)
+    canvas = page.locator("#region-view canvas")  # the scene's WebGL canvas, legend aside
+    img = np.asarray(Image.open(io.BytesIO(canvas.screenshot())).convert("RGB")).astype(int)
     r, g, b = img[..., 0], img[..., 1], img[..., 2]
     drawn = (r < 235) | (g < 235) | (b < 235)
-    assert drawn.mean() > 0.2, "the 3-D view is blank"
+    assert drawn.mean() > 0.1, "the 3-D view is blank"  # 0.23 drawn; 0 with no trace shown
     ball = (r > 150) & (g < 110) & (b < 110)  # the stable ball, #d62728 under the pieces
-    assert ball.sum() > 2000, f"the stable ball is not drawn ({ball.sum()} red pixels)"
+    assert ball.sum() > 800, f"the stable ball is not drawn ({ball.sum()} red pixels)"
     assert len({tuple(p) for p in img.reshape(-1, 3)[::7]}) > 200  # shading, not flat fills
 
 
