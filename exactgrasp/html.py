@@ -170,6 +170,12 @@ def _object_figure(go, polygon: Polygon, c: Candidate, data: dict):
                             mode="lines", line=dict(color=colour, width=9), opacity=0.7,
                             name=f"finger on edge {f['label']}: independent interval",
                             hoverinfo="name")
+    # where each finger's arc length starts: l_i = 0 at r_0i, growing along t_i
+    fig.add_scatter(x=[f["start"][0] for f in data["fingers"]],
+                    y=[f["start"][1] for f in data["fingers"]],
+                    text=[f"l{f['label']} = 0" for f in data["fingers"]], mode="markers+text",
+                    textposition="top right", marker=dict(size=6, color="#555555"),
+                    name="l_i = 0 (the edge's first vertex r_0i)", hoverinfo="skip")
     if c.stable is not None:
         pts = c.contact_points()
         fig.add_scatter(x=[float(p[0]) for p in pts], y=[float(p[1]) for p in pts],
