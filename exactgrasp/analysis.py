@@ -23,6 +23,7 @@ from exactgrasp.cone import extreme_rays_cdd
 from exactgrasp.errors import InputError, LimitError
 from exactgrasp.friction import ConeEdge, cone_columns
 from exactgrasp.hyperplanes import Hyperplane, boundary_hyperplane
+from exactgrasp.icr import ball_cube, best_piece, gfpr_cube, piece_cube
 from exactgrasp.numbers import Radical
 from exactgrasp.polygon import Edge, Polygon
 from exactgrasp.regions import Piece, make_pieces
@@ -30,7 +31,7 @@ from exactgrasp.stable import PieceResult, choose_stable, contact_points, rank_k
 from exactgrasp.volume import volume_l
 
 __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "MAX_COMBINATIONS",
-           "MAX_FINGERS"]
+           "MAX_FINGERS", "RANK_BY"]
 
 #: Default largest number of edge combinations analysed (raise with ``max_combinations``).
 MAX_COMBINATIONS = 500
@@ -83,6 +84,10 @@ class Candidate:
     stable: PieceResult | None = None
     #: how many pieces there were when ``pieces`` was not kept (analyze(keep_pieces=False))
     piece_count: int | None = None
+    #: the piece with the largest cube (independent contact regions, icr.best_piece)
+    icr: PieceResult | None = None
+    #: the largest cube of the whole GFPR (icr.gfpr_cube), with analyze(true_icr=True)
+    gfpr_icr: object = None
 
     @property
     def labels(self) -> tuple[int, ...]:
@@ -102,6 +107,19 @@ class Candidate:
             return None
         return contact_points(self.edges, self.stable.ball.center_s)
 
+    @property
+    def ball_cube(self):
+        """The largest cube inside the stable ball (w = r / sqrt(n)), or None."""
+        if self.stable is None:
+            return None
+        return ball_cube(self.stable.ball.center_s, self.stable.radius,
+                         self.stable.piece.lengths2)
+
+
+#: What candidates can be ranked by (``analyze(rank_by=...)``): the stable ball's radius (the
+#: paper's rule, section 4.3) or the largest piece cube (the independent contact regions).
+RANK_BY = ("ball", "icr")
+
 
 @dataclass
 class Analysis:
@@ -109,11 +127,17 @@ class Analysis:
     mus: tuple[Fraction, ...]
     fingers: int
     candidates: list[Candidate]
+    rank_by: str = "ball"
 
     @property
     def ranking(self) -> list[Candidate]:
-        """Graspable candidates with a Stable GFPR, most stable first (stable.py)."""
+        """Graspable candidates with a Stable GFPR, most stable first (stable.py); with
+        rank_by "icr", by the best piece's cube half-width (then its volume, then labels)."""
         have = [c for c in self.candidates if c.stable is not None]
+        if self.rank_by == "icr":
+            return sorted(have, key=functools.cmp_to_key(
+                lambda a, b: rank_key_compare((a.icr, a.labels), (b.icr, b.labels),
+                                              metric=lambda p: p.cube.half_width)))
         return sorted(have, key=functools.cmp_to_key(
             lambda a, b: rank_key_compare((a.stable, a.labels), (b.stable, b.labels))))
 
@@ -124,7 +148,8 @@ class Analysis:
 
 
 def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int], *,
-                      pieces: bool = True, method: str = "lp") -> Candidate:
+                      pieces: bool = True, method: str = "lp",
+                      true_icr: bool = False) -> Candidate:
     """Everything for one combination of edge labels (1-based)."""
     edges = tuple(polygon.edge(i) for i in labels)
     cols = cone_columns(edges, mus)
@@ -136,6 +161,9 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
     if pieces:
         cand.pieces = [_piece_result(p, method) for p in make_pieces(cand.hyperplanes)]
         cand.stable = choose_stable(cand.pieces)
+        cand.icr = best_piece(cand.pieces)
+        if true_icr and cand.pieces:
+            cand.gfpr_icr = gfpr_cube(cand.hyperplanes, cand.pieces)
     return cand
 
 
@@ -146,17 +174,19 @@ def _piece_result(piece: Piece, method: str) -> PieceResult:
     # the face masks and integer vertex rows served the volume; the result keeps the piece
     # itself (its value is unchanged: they take no part in ==), at a third of the memory
     lean = dataclasses.replace(piece, tight_masks=(), vertices_h=())
+    cube = piece_cube(piece)
     if method == "paper":
         ball, counts = paper_ball(piece)
-        return PieceResult(lean, volume, ball, counts)
-    return PieceResult(lean, volume, inscribed_ball(piece, "lp"))
+        return PieceResult(lean, volume, ball, counts, cube)
+    return PieceResult(lean, volume, inscribed_ball(piece, "lp"), None, cube)
 
 
 def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, pieces: bool = True, method: str = "lp",
             max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
             jobs: int = 1, progress=None, render=None, sink=None,
-            keep_pieces: bool = True) -> Analysis:
+            keep_pieces: bool = True, true_icr: bool = False,
+            rank_by: str = "ball") -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
     ``jobs`` > 1 analyses the candidates in that many worker processes; the result (and so
@@ -169,8 +199,12 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     caller renders that candidate itself (its pieces are kept). With ``keep_pieces``
     false the returned candidates keep their stable piece but not the list of pieces (what a
     rendered output needs no more; it saves sending them back from the workers).
+    ``true_icr`` adds the largest cube of each candidate's whole GFPR (icr.gfpr_cube);
+    ``rank_by`` is one of RANK_BY.
     """
     N = len(polygon.edges)
+    if rank_by not in RANK_BY:
+        raise InputError(f"rank-by: {rank_by!r} is not one of {', '.join(RANK_BY)}")
     if isinstance(fingers, bool) or not isinstance(fingers, int):
         raise InputError(f"fingers: {fingers!r} is not a whole number")
     if fingers < 2:
@@ -200,7 +234,8 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
                              f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
                              f"with --max-combinations, or choose --edges)")
         combos = list(itertools.combinations(range(1, N + 1), fingers))
-    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces) for c in combos]
+    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces, true_icr)
+            for c in combos]
     cands: list[Candidate] = []
 
     def take(i, done):
@@ -230,7 +265,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     else:
         for i, job in enumerate(work):
             take(i, _candidate_job(job))
-    return Analysis(polygon, tuple(mus), fingers, cands)
+    return Analysis(polygon, tuple(mus), fingers, cands, rank_by)
 
 
 def _worker_ignores_sigint() -> None:
@@ -241,8 +276,9 @@ def _worker_ignores_sigint() -> None:
 
 
 def _candidate_job(job) -> tuple[Candidate, object]:
-    polygon, mus, labels, pieces, method, render, keep_pieces = job
-    cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method)
+    polygon, mus, labels, pieces, method, render, keep_pieces, true_icr = job
+    cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method,
+                             true_icr=true_icr)
     out = None if render is None else render(cand)
     if out is not None and not numbers.printing_is_canonical():
         out = None  # its text could depend on this worker's history: the caller renders it

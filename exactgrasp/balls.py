@@ -168,8 +168,12 @@ def _float(x) -> float:
         return math.inf
 
 
-def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
-    """Lexicographic max-min centre by certified LP stages (module doc): (s, r_1)."""
+def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work, first_only: bool = False):
+    """Lexicographic max-min centre by certified LP stages (module doc): (s, r_1).
+
+    ``piece`` needs only ``constraints``, ``facets`` and ``lengths2``, and ``nus`` may be any
+    positive column (icr.py solves the largest cube with the l1 norms). ``first_only`` stops
+    after the first stage: (an optimal vertex, the certified optimum r_1)."""
     cons = piece.constraints
     n = len(piece.lengths2)
     free = list(piece.facets)
@@ -230,6 +234,8 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work):
                 active.append(i)
         if r1 is None:
             r1 = x.rho
+            if first_only:
+                return tuple(x.u), r1
         surely = {basis[k] for k, wi in enumerate(x.w) if wi}   # y_j > 0: tight at every optimum
         tight = set(surely)
         if len(surely) < len(active) and rank([A[i] for i in sorted(surely)]) < d:

@@ -1,7 +1,8 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
-                            [--method lp|paper] [--true-ball] [limit options]
+                            [--method lp|paper] [--true-ball] [--true-icr]
+                            [--rank-by ball|icr] [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
                             [limit options]
@@ -127,6 +128,13 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
+    a.add_argument("--true-icr", action="store_true",
+                   help="also the largest cube of finger positions (independent contact "
+                        "regions) of the whole GFPR of each candidate, exact (it may lie in no "
+                        "single piece)")
+    a.add_argument("--rank-by", choices=["ball", "icr"], default="ball",
+                   help="rank candidates by the stable ball's radius (the paper's rule) or by "
+                        "the largest piece cube, the per-finger freedom (default: ball)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
@@ -332,7 +340,7 @@ def _analyze(args) -> str:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
-                   **_work_limits(args), **kw)
+                   true_icr=args.true_icr, rank_by=args.rank_by, **_work_limits(args), **kw)
     if pre:
         for i, text in pending:  # made here, after every candidate, as without workers
             if text is None:

@@ -9,14 +9,17 @@ angle for drawing.
 Figures of one candidate (edges i_1, ..., i_n; coordinates l = (l_i1, ..., l_in), arc length):
 
 - ``object``: the polygon with its edge labels and directions t_i (l_i = 0 at r_0i), the friction
-  cones at the recommended contact points and, on each finger's edge, the segment within which
-  that finger may move alone: the stable ball's extent along l_i, [l_i - r, l_i + r] clipped to
-  [0, L_i] (the paper's Fig. 7);
+  cones at the recommended contact points and, on each finger's edge, the independent contact
+  region: the interval [c_i - w, c_i + w] of the largest piece cube (icr.py), within which that
+  finger may land whatever the others do, and inside it the smaller interval that the stable ball
+  alone guarantees, [l_i - r/sqrt(n), l_i + r/sqrt(n)] (the ball allows joint moves |Δl| <= r,
+  not ±r per finger) (the paper's Fig. 7);
 - 2 fingers, ``region``: the rectangle [0, L_1] x [0, L_2] with the boundary lines P_j, the pieces,
-  the GFPR (their union, one flat colour) and the largest inscribed disc;
+  the GFPR (their union, one flat colour), the largest inscribed disc and the largest square;
 - 3 fingers, ``hyperplanes``: the box and the planes P_j clipped to it (Fig. 8); ``pieces``: every
   full-dimensional piece and their union (Fig. 9); ``balls``: the inscribed balls of the three
-  pieces with the largest radii inside their pieces (Fig. 10).
+  pieces with the largest radii inside their pieces (Fig. 10); ``cube``: the largest cube of
+  finger positions inside its piece, beside the stable ball with the cube it contains.
 
 matplotlib is imported only inside the functions, and only its object-oriented API with the Agg
 canvas is used (no pyplot, no global backend switch). Output is deterministic: fixed size and
@@ -42,8 +45,8 @@ from exactgrasp.report import dec
 from exactgrasp.stable import PieceResult, tie_ranked
 
 __all__ = ["figures", "write_figures", "object_figure", "region_figure", "hyperplanes_figure",
-           "pieces_figure", "balls_figure", "file_stem", "figure_size", "GFPR_COLOUR",
-           "BALL_COLOUR", "DPI",
+           "pieces_figure", "balls_figure", "cube_figure", "file_stem", "figure_size",
+           "GFPR_COLOUR", "BALL_COLOUR", "CUBE_COLOUR", "DPI",
            "FORMATS", "FIGURE_SIZES"]
 
 #: Flat fill of the GFPR in the 2-finger figure (drawn without antialiasing: tests count it).
@@ -58,14 +61,16 @@ FORMATS = ("png", "svg")
 #: Figure sizes in inches, by figure name (pixels = inches * DPI).
 FIGURE_SIZES = {"object": (10.0, 5.6), "region": (10.5, 6.0), "hyperplanes": (10.0, 7.0),
                 "pieces": (17.0, 7.5),
-                "balls": (16.0, 5.4)}
+                "balls": (16.0, 5.4), "cube": (12.0, 5.6)}
 #: What each figure shows (the CLI prints it beside the file name).
 DESCRIPTIONS = {
-    "object": "the object, friction cones at the recommended contacts, finger ranges (Fig. 7)",
-    "region": "the (l_1, l_2) rectangle: boundary lines, pieces, GFPR, largest inscribed disc",
+    "object": "the object, friction cones at the recommended contacts, independent finger "
+              "intervals (Fig. 7)",
+    "region": "the (l_1, l_2) rectangle: boundary lines, pieces, GFPR, largest disc and square",
     "hyperplanes": "the boundary hyperplanes clipped to the box of finger positions (Fig. 8)",
     "pieces": "the full-dimensional pieces and their union, the GFPR (Fig. 9)",
     "balls": "the inscribed balls of the pieces with the three largest radii (Fig. 10)",
+    "cube": "the largest cube of finger positions in its piece, beside the stable ball's cube",
 }
 
 _RC = {"svg.hashsalt": "exactgrasp", "font.size": 10, "axes.titlesize": 10,
@@ -75,6 +80,8 @@ _PLANE_COLOURS = ("#e41a1c", "#377eb8", "#984ea3", "#ff7f00", "#a65628", "#f781b
 _DISC = "#c51b7d"
 #: Colour of the inscribed balls in the 3-finger figure (no piece has it).
 BALL_COLOUR = "#d62728"
+#: Colour of the independent-contact-region cubes and squares (no piece has it).
+CUBE_COLOUR = "#2166ac"
 _FINGER_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e")
 
 
@@ -332,10 +339,11 @@ def object_figure(polygon: Polygon, candidate: Candidate | None = None, name: st
     """The polygon, edge labels and directions, and the candidate's fingers (Fig. 7).
 
     For each finger of the candidate's Stable GFPR: the contact point r_0i + l_i t_i (eq. 9) with
-    the friction cone spanned by the unit cone edges e_i1, e_i2 (eq. 1), and the segment
-    [l_i - r, l_i + r] ∩ [0, L_i] of the edge, r the stable radius: moving one finger within it
-    (the others at the centre) keeps the fingers inside the stable ball. ``name`` (the input's
-    name field) heads the title.
+    the friction cone spanned by the unit cone edges e_i1, e_i2 (eq. 1); on its edge, as a thick
+    bar, the interval [c_i - w, c_i + w] of the largest piece cube (icr.best_piece: every finger
+    anywhere in its bar, independently, and the object is held), and as a thin line inside the
+    stable ball's cube [l_i - r/sqrt(n), l_i + r/sqrt(n)] (all the ball guarantees each finger
+    on its own). ``name`` (the input's name field) heads the title.
     """
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
@@ -387,24 +395,31 @@ def object_figure(polygon: Polygon, candidate: Candidate | None = None, name: st
         elif st is None:
             title += ": no full-dimensional piece, no recommended contacts"
         else:
+            cube = candidate.icr.cube
             title += (f"\nStable GFPR {_piece_tex(st.piece)}, "
                       f"{_equals('radius r', st.radius, 60, '')}\n"
-                      "recommended contacts and finger ranges")
-            r = float(st.radius)
+                      f"recommended contacts; independent finger intervals "
+                      f"(largest cube, in {_piece_tex(candidate.icr.piece)})")
+            wb = float(candidate.ball_cube.half_width)
+            w = float(cube.half_width)
             pts = candidate.contact_points()
             cone_len = 0.16 * size
             cols = {}
             for col in candidate.columns:
                 cols.setdefault(col.edge, []).append(col)
-            for k, (e, lc, pt) in enumerate(zip(candidate.edges, st.ball.center_l, pts)):
+            for k, (e, lc, cc, pt) in enumerate(zip(candidate.edges, st.ball.center_l,
+                                                    cube.center_l, pts)):
                 colour = _FINGER_COLOURS[k % len(_FINGER_COLOURS)]
                 L = float(e.length)
                 l = float(lc)
-                a, b = max(0.0, l - r), min(L, l + r)
+                a, b = float(cc) - w, float(cc) + w     # inside [0, L]: the cube is in the box
                 sx, sy = float(e.start[0]), float(e.start[1])
                 tx, ty = float(e.d[0]) / L, float(e.d[1]) / L
                 ax.plot([sx + a * tx, sx + b * tx], [sy + a * ty, sy + b * ty], color=colour,
                         lw=7, alpha=0.75, solid_capstyle="butt", zorder=2)
+                ax.plot([sx + (l - wb) * tx, sx + (l + wb) * tx],
+                        [sy + (l - wb) * ty, sy + (l + wb) * ty], color="black", lw=1.6,
+                        solid_capstyle="butt", zorder=2.5)
                 px, py = float(pt[0]), float(pt[1])
                 wedge = [(px, py)] + [(px + cone_len * float(u[0]), py + cone_len * float(u[1]))
                                       for u in (ce.unit for ce in cols[e.label])]
@@ -418,12 +433,18 @@ def object_figure(polygon: Polygon, candidate: Candidate | None = None, name: st
                 handles.append(Line2D([], [], color=colour, lw=7, alpha=0.75, label=(
                     f"finger on edge {e.label}: {_equals(_lname(e.label), lc, 34)}\n"
                     f"  contact ({_short(pt[0])}, {_short(pt[1])})\n"
-                    f"  may move in [{a:.3f}, {b:.3f}]  ($l_{{{e.label}}}$ ± r)")))
+                    f"  lands anywhere in [{a:.3f}, {b:.3f}]")))
             mus = sorted({str(col.mu) for col in candidate.columns})
             handles.append(Patch(facecolor="#fdb462", alpha=0.6, edgecolor="#b35806",
                                  label=f"friction cone (mu = {', '.join(mus)})"))
             handles.append(Line2D([], [], color="black", marker="o", mec="white", ms=7, lw=0,
                                   label="recommended contact point"))
+            handles.append(Line2D([], [], color="0.5", lw=7, alpha=0.75, label=(
+                f"thick bar: each finger anywhere in its bar,\n  whatever the others do "
+                f"(cube {_equals('w', cube.half_width, 24, '')})")))
+            handles.append(Line2D([], [], color="black", lw=1.6, label=(
+                f"thin line: what the stable ball alone\n  guarantees each finger "
+                f"(w = r/√{len(candidate.edges)} ≈ {wb:.3f})")))
     ax.set_title(title)
     ax.set_xlim(min(xs) - 0.25 * size, max(xs) + 0.25 * size)
     ax.set_ylim(min(ys) - 0.16 * size, max(ys) + 0.16 * size)
@@ -443,10 +464,11 @@ def region_figure(candidate: Candidate):
     colour GFPR_COLOUR without antialiasing; with two fingers there are at most two span vectors
     (E1 is 2 x 4 of rank 2), so the pieces are V^1_12 and V^2_12, which meet only on
     P_1 ∩ P_2: their outlines are the outline of the GFPR. Each boundary line P_j carries an arrow
-    into P_j^+; the circle is the largest inscribed disc of the Stable GFPR.
+    into P_j^+; the circle is the largest inscribed disc of the Stable GFPR, the square the
+    largest square of a piece (icr.best_piece: both fingers anywhere within ± w, independently).
     """
     from matplotlib.lines import Line2D
-    from matplotlib.patches import Circle, Patch
+    from matplotlib.patches import Circle, Patch, Rectangle
     from matplotlib.patches import Polygon as MplPolygon
 
     _require(candidate, 2, "region")
@@ -529,6 +551,16 @@ def region_figure(candidate: Candidate):
         handles.append(Line2D([], [], color=_DISC, lw=2.0, label=(
             f"largest inscribed disc, in {_piece_tex(st.piece)}:\n  {_equals('r', st.radius, 36)}\n"
             f"  centre ({centre})")))
+        b = candidate.icr
+        w = float(b.cube.half_width)
+        qx, qy = (float(x) for x in b.cube.center_l)
+        ax.add_patch(Rectangle((qx - w, qy - w), 2 * w, 2 * w, fill=False, edgecolor=CUBE_COLOUR,
+                               lw=2.0, zorder=7))
+        ax.plot([qx], [qy], "+", color=CUBE_COLOUR, ms=9, mew=2, zorder=7)
+        centre = ", ".join(_short(x) for x in b.cube.center_l)
+        handles.append(Line2D([], [], color=CUBE_COLOUR, lw=2.0, label=(
+            f"largest square, in {_piece_tex(b.piece)}: each finger\n  anywhere within ± w "
+            f"of ({centre}),\n  independently: {_equals('w', b.cube.half_width, 30, '')}")))
     ax.set_xlim(0, L[0])
     ax.set_ylim(0, L[1])
     ax.set_aspect("equal")
@@ -706,14 +738,71 @@ def balls_figure(candidate: Candidate, count: int = 3):
     return fig
 
 
+def _draw_cube3d(ax, centre: Sequence[float], w: float, colour, alpha: float = 0.8) -> None:
+    """The solid cube |l_i - c_i| <= w: its 6 faces."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    faces = []
+    for axis in range(3):
+        for sg in (-1, 1):
+            quad = []
+            for a, b in ((-1, -1), (-1, 1), (1, 1), (1, -1)):
+                p = [0.0, 0.0, 0.0]
+                p[axis] = centre[axis] + sg * w
+                o1, o2 = [i for i in range(3) if i != axis]
+                p[o1], p[o2] = centre[o1] + a * w, centre[o2] + b * w
+                quad.append(tuple(p))
+            faces.append(quad)
+    ax.add_collection3d(Poly3DCollection(faces, facecolor=colour, edgecolor="black", lw=0.6,
+                                         alpha=alpha))
+
+
+def cube_figure(candidate: Candidate):
+    """The largest cube of finger positions (icr.best_piece) inside its piece, and beside it the
+    stable ball with the cube it contains (w = r / sqrt(3)), in the same box and view.
+
+    The cube is the independent contact regions: each finger anywhere in [c_i - w, c_i + w] of
+    its edge, whatever the others do. Orthographic views of the same box: drawn sizes compare.
+    """
+    _require(candidate, 3, "cube")
+    b, st = candidate.icr, candidate.stable
+    if b is None:
+        raise InputError(f"candidate {_labels(candidate)} has no full-dimensional piece: "
+                         f"no cube to draw")
+    fig = _new_figure("cube")
+    colours = _piece_colours(candidate)
+    bc = candidate.ball_cube
+    panels = [(b, b.cube, None, f"largest cube, in {_piece_tex(b.piece)}"),
+              (st, bc, st, f"the stable ball's cube, in {_piece_tex(st.piece)}")]
+    for i, (pr, cube, ball, what) in enumerate(panels):
+        ax = fig.add_subplot(1, 2, i + 1, projection="3d", proj_type="ortho",
+                             computed_zorder=False)
+        _box3d(ax, candidate)
+        _draw_piece3d(ax, pr, colours[pr.piece.key], alpha=0.14, edge="0.25", lw=0.8)
+        centre = [float(x) for x in cube.center_l]
+        if ball is not None:
+            _sphere(ax, centre, float(ball.radius), BALL_COLOUR)
+            ax.collections[-1].set_alpha(0.25)
+        _draw_cube3d(ax, centre, float(cube.half_width), CUBE_COLOUR)
+        cs = ", ".join(f"{x:.3f}" for x in centre)
+        extra = (f"\n(w = r/√3, {_equals('r', ball.radius, 30, '')})" if ball is not None else "")
+        ax.set_title(f"{what}\n{_equals('w', cube.half_width, 46, '')}{extra}\n"
+                     f"centre ≈ ({cs})", fontsize=9.5)
+    fig.suptitle(f"Independent contact regions of candidate {_labels(candidate)}:\nevery "
+                 f"finger anywhere in [c_i - w, c_i + w], whatever the others do\n(blue: the "
+                 f"cube; red: the stable ball; translucent: the piece)", fontsize=10.5)
+    return fig
+
+
 # ---------------------------------------------------------------------------- all of them
 
 def figures(polygon: Polygon, candidate: Candidate,
             name: str | None = None) -> list[tuple[str, object]]:
     """(name, Figure) for every figure that can be drawn for the candidate.
 
-    The object always; with 2 fingers the region; with 3 fingers hyperplanes, pieces and balls
-    (balls only when some piece is full-dimensional). More fingers: the object only.
+    The object always; with 2 fingers the region; with 3 fingers hyperplanes, pieces, balls and
+    cube (balls and cube only when some piece is full-dimensional). More fingers: the object
+    only.
     """
     out = [("object", object_figure(polygon, candidate, name))]
     if not candidate.graspable:
@@ -726,6 +815,7 @@ def figures(polygon: Polygon, candidate: Candidate,
         out.append(("pieces", pieces_figure(candidate)))
         if candidate.stable is not None:
             out.append(("balls", balls_figure(candidate)))
+            out.append(("cube", cube_figure(candidate)))
     return out
 
 

@@ -17,6 +17,7 @@ from typing import Iterable, Sequence
 from exactgrasp.analysis import Analysis, Candidate
 from exactgrasp.errors import LimitError
 from exactgrasp.hyperplanes import paper_k
+from exactgrasp.icr import finger_intervals
 from exactgrasp.numbers import printing_is_canonical, sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
@@ -107,6 +108,8 @@ def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> 
         d["equalities"] = [half(i) for i in p.equalities]
     if pr.ball is not None:
         d["inscribed_ball"] = {"radius": num(pr.ball.radius), "center": _vec(pr.ball.center_l)}
+    if pr.cube is not None:
+        d["icr"] = {"half_width": num(pr.cube.half_width), "center": _vec(pr.cube.center_l)}
     if pr.counts is not None:
         d["enumeration"] = {"tried": pr.counts.tried, "solvable": pr.counts.solvable,
                             "inscribed": pr.counts.inscribed}
@@ -137,8 +140,38 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
                            "contact_points": [_vec(pt) for pt in c.contact_points()]}
         else:
             d["stable"] = None
+        d["icr"] = _icr_dict(c)
     if hasattr(c, "gfpr_ball"):  # set by `analyze --true-ball` (trueball.py)
         d["gfpr_ball"] = _gfpr_ball_dict(c.gfpr_ball)
+    return d
+
+
+def _cube_dict(edges, cube) -> dict:
+    """A cube Q(c, w) (icr.Cube) with each finger's interval [c_i - w, c_i + w] on its edge."""
+    return {"half_width": num(cube.half_width), "center": _vec(cube.center_l),
+            "intervals": [{"label": r["label"], "from": num(r["from"]), "to": num(r["to"]),
+                           "from_point": _vec(r["from_point"]), "to_point": _vec(r["to_point"])}
+                          for r in finger_intervals(edges, cube)]}
+
+
+def _icr_dict(c: Candidate) -> dict | None:
+    """The independent contact regions of a candidate (icr.py): the best piece's cube, the cube
+    inside the stable ball, and (analyze --true-icr) the cube of the whole GFPR."""
+    if c.icr is None:
+        return None
+    b = c.icr
+    d = {"best_piece": {"q": b.piece.q, "r": b.piece.r, "side": b.piece.side,
+                        "volume": num(b.volume), **_cube_dict(c.edges, b.cube)},
+         "stable_ball": _cube_dict(c.edges, c.ball_cube)}
+    g = c.gfpr_icr
+    if g is not None:
+        d["gfpr"] = {**_cube_dict(c.edges, g.cube),
+                     "in_single_piece": g.in_single_piece,
+                     "piece": None if g.piece is None else dict(zip(("q", "r", "side"), g.piece)),
+                     "exceeds_pieces": g.exceeds_pieces,
+                     "separating": [None if k is None else [int(x) for x in ds[k].rho]
+                                    for k, ds in ((g.plus, g.directions_plus),
+                                                  (g.minus, g.directions_minus))]}
     return d
 
 
@@ -170,7 +203,8 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
         b = a.best
         out["best"] = None if b is None else {
             "edges": list(b.labels), "q": b.stable.piece.q, "r": b.stable.piece.r,
-            "side": b.stable.piece.side, "radius": num(b.stable.radius)}
+            "side": b.stable.piece.side, "radius": num(b.stable.radius),
+            "icr_half_width": num(b.icr.cube.half_width), "rank_by": a.rank_by}
     return out
 
 
@@ -478,13 +512,13 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
     if counted:
         out.append("    the paper's enumeration (eqs. 39-52): tried = sets of n+1 constraints "
                    "tried, solvable = with a unique solution, inscribed = giving a ball in the piece")
-    head = ["piece", "vertices", "radius ~", "volume ~", "centre l ~"]
+    head = ["piece", "vertices", "radius ~", "cube w ~", "volume ~", "centre l ~"]
     if counted:
         head += ["tried", "solvable", "inscribed"]
     body = []
     for p in ranked:
-        row = [p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius), dec(p.volume),
-               _dtuple(p.ball.center_l)]
+        row = [p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius),
+               dec(p.cube.half_width), dec(p.volume), _dtuple(p.ball.center_l)]
         if counted:
             k = p.counts
             row += ["", "", ""] if k is None else [str(k.tried), str(k.solvable), str(k.inscribed)]
@@ -506,6 +540,7 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
         rows += [[f"contact on edge {e.label}", _dtuple(pt), _tuple(pt)]
                  for e, pt in zip(c.edges, c.contact_points())]
         out.append(format_table(["", "~", "exact"], rows, indent="    ", exact=1))
+    out += _icr_table(c)
     tb = getattr(c, "gfpr_ball", None)  # set by `analyze --true-ball` (trueball.py)
     if tb is not None:
         where = "in one piece" if tb.in_single_piece else "in no single piece"
@@ -514,6 +549,39 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
         out.append(_line("    exact bounds: ", f"[{tb.radius_lower}, {tb.radius_upper}]"))
         out.append(f"    centre l ~ {_dtuple(tb.center_l)}")
     return out
+
+
+def _icr_table(c: Candidate) -> list[str]:
+    """The independent contact regions (icr.py) of a candidate, for people."""
+    if c.icr is None:
+        return []
+    n = len(c.edges)
+    out = ["  Independent contact regions: each finger anywhere in its interval, whatever the "
+           "others do (cube |l_i - c_i| <= w)"]
+    b = c.icr
+    rows = [[f"best piece {b.piece.name}", dec(b.cube.half_width), _dtuple(b.cube.center_l),
+             str(b.cube.half_width)],
+            [f"in the stable ball (r/sqrt({n}))", dec(c.ball_cube.half_width),
+             _dtuple(c.ball_cube.center_l), str(c.ball_cube.half_width)]]
+    g = c.gfpr_icr
+    if g is not None:
+        where = f"in {_piece_name(g.piece)}" if g.piece is not None else "across pieces"
+        rows.append([f"whole GFPR ({where})", dec(g.cube.half_width), _dtuple(g.cube.center_l),
+                     str(g.cube.half_width)])
+    out.append(format_table(["cube", "w ~", "centre l ~", "w"], rows, indent="    ", exact=1))
+    out.append(f"    finger intervals of {'the whole GFPR' if g is not None else b.piece.name}"
+               f"'s cube (arc length l_i on edge i, and its end points):")
+    cube = g.cube if g is not None else b.cube
+    body = [[f"edge {r['label']}", f"[{dec(r['from'])}, {dec(r['to'])}]",
+             _dtuple(r["from_point"]), _dtuple(r["to_point"]), f"[{r['from']}, {r['to']}]"]
+            for r in finger_intervals(c.edges, cube)]
+    out.append(format_table(["", "l ~", "from ~", "to ~", "l"], body, indent="      ", exact=1))
+    return out
+
+
+def _piece_name(key) -> str:
+    q, r, side = key
+    return f"V^{side}_{q}{r}"
 
 
 def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None) -> str:
@@ -540,10 +608,17 @@ def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None)
         if b is None:
             out.append("Best: no candidate has a full-dimensional GFPR piece")
         else:
-            out.append(_line(f"Best: edges {_labels(b)}, {b.stable.piece.name}, radius ~ "
-                             f"{dec(b.stable.radius)} = ", str(b.stable.radius)))
-            out += _wrap("Ranking:", [f"{_labels(c)} ({dec(c.stable.radius)})"
-                                      for c in a.ranking], "  ")
+            if a.rank_by == "icr":
+                out.append(_line(f"Best (by the largest cube): edges {_labels(b)}, "
+                                 f"{b.icr.piece.name}, w ~ {dec(b.icr.cube.half_width)} = ",
+                                 str(b.icr.cube.half_width)))
+                out += _wrap("Ranking:", [f"{_labels(c)} ({dec(c.icr.cube.half_width)})"
+                                          for c in a.ranking], "  ")
+            else:
+                out.append(_line(f"Best: edges {_labels(b)}, {b.stable.piece.name}, radius ~ "
+                                 f"{dec(b.stable.radius)} = ", str(b.stable.radius)))
+                out += _wrap("Ranking:", [f"{_labels(c)} ({dec(c.stable.radius)})"
+                                          for c in a.ranking], "  ")
     text = "\n".join(out) + "\n"
     if CUT in text:
         text += "\n" + CUT_NOTE + "\n"

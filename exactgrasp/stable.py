@@ -26,12 +26,14 @@ __all__ = ["PieceResult", "choose_stable", "contact_points", "rank_key_compare"]
 
 @dataclass(frozen=True)
 class PieceResult:
-    """A piece with its exact volume (arc length) and largest inscribed ball (None if flat)."""
+    """A piece with its exact volume (arc length), largest inscribed ball and largest cube
+    (icr.Cube: the independent contact regions), both None if the piece is flat."""
 
     piece: Piece
     volume: Radical
     ball: Ball | None
     counts: EnumerationCounts | None = None
+    cube: object = None
 
     @property
     def radius(self) -> Radical:
@@ -72,14 +74,16 @@ def contact_points(edges: Sequence[Edge], center_s: Sequence[Radical]) -> list[t
             for e, s in zip(edges, center_s)]
 
 
-def rank_key_compare(a: tuple, b: tuple) -> int:
-    """Compare (stable PieceResult or None, edges) pairs for the ranking of candidates."""
+def rank_key_compare(a: tuple, b: tuple, metric=lambda p: p.radius) -> int:
+    """Compare (stable PieceResult or None, edges) pairs for the ranking of candidates: the
+    larger ``metric`` (the radius; icr ranks by the cube's half-width), then the larger volume,
+    then the smaller edge labels."""
     (pa, ea), (pb, eb) = a, b
     if pa is None or pb is None:
         if pa is None and pb is None:
             return _cmp(ea, eb)
         return 1 if pa is None else -1
-    c = _cmp(pb.radius, pa.radius) or _cmp(pb.volume, pa.volume)
+    c = _cmp(metric(pb), metric(pa)) or _cmp(pb.volume, pa.volume)
     return c or _cmp(ea, eb)
 
 

@@ -61,6 +61,20 @@ def _to_pixel(ax, img, x, y):
     return img.shape[0] - 1 - int(round(Y - 0.5)), int(round(X - 0.5))
 
 
+def _hue_counts(fig, select) -> list[int]:
+    """Per axes of the rendered figure, the number of pixels whose (hue, saturation, value)
+    ``select`` accepts."""
+    img = _render(fig)
+    hsv = rgb_to_hsv(img)
+    H = img.shape[0]
+    counts = []
+    for ax in fig.axes:
+        bb = ax.get_window_extent()
+        crop = hsv[H - int(bb.y1):H - int(bb.y0), int(bb.x0):int(bb.x1)]
+        counts.append(int(select(crop[..., 0], crop[..., 1], crop[..., 2]).sum()))
+    return counts
+
+
 def _is_colour(pixels, colour):
     target = np.array([round(255 * c) for c in to_rgb(colour)])
     return (np.abs(np.rint(pixels * 255).astype(int) - target).sum(axis=-1) == 0)
@@ -79,9 +93,9 @@ def test_paper_figures_written_with_expected_names_and_sizes(paper_files):
     out, written = paper_files
     names = [p.name for p, _ in written]
     assert names == ["paper_1-2-4_object.png", "paper_1-2-4_hyperplanes.png",
-                     "paper_1-2-4_pieces.png", "paper_1-2-4_balls.png"]
+                     "paper_1-2-4_pieces.png", "paper_1-2-4_balls.png", "paper_1-2-4_cube.png"]
     expected = {"object": (1000, 560), "hyperplanes": (1000, 700), "pieces": (1700, 750),
-                "balls": (1600, 540)}
+                "balls": (1600, 540), "cube": (1200, 560)}
     for path, what in written:
         assert what
         img = mpimg.imread(path)
@@ -187,17 +201,8 @@ def test_balls_figure_draws_the_three_largest_balls_at_their_exact_sizes():
     poly, cand = _candidate(PAPER, "1/2", (1, 2, 4))
     ranked = tie_ranked(cand.pieces)[:3]
     assert [pr.piece.name for pr in ranked] == ["V^2_12", "V^2_14", "V^1_23"]
-    fig = plot.balls_figure(cand)
-    img = _render(fig)
-    hsv = rgb_to_hsv(img)
-    H = img.shape[0]
-    counts = []
-    for ax in fig.axes:
-        bb = ax.get_window_extent()
-        crop = hsv[H - int(bb.y1):H - int(bb.y0), int(bb.x0):int(bb.x1)]
-        red = (((crop[..., 0] < 0.03) | (crop[..., 0] > 0.97)) & (crop[..., 1] > 0.5)
-               & (crop[..., 2] > 0.1))
-        counts.append(int(red.sum()))
+    counts = _hue_counts(plot.balls_figure(cand), lambda h, s, v: ((h < 0.03) | (h > 0.97))
+                         & (s > 0.5) & (v > 0.1))
     assert min(counts) > 3000
     # orthographic views of the same box: drawn areas are in the ratio of the squared radii
     for c, pr in zip(counts[1:], ranked[1:]):
@@ -377,3 +382,70 @@ def test_show_gives_decimals_for_long_values():
     long = sqrt(10 ** 22 + 1) / 10 ** 11
     assert plot._show(long, 24) == "≈ 1.000" and plot._equals("r", long, 24) == "r ≈ 1.000"
     assert plot._equals("r", sqrt(2), 24) == "r = sqrt(2) ≈ 1.414"
+
+
+# ------------------------------------------------------------------ independent contact regions
+
+def test_region_figure_square_lies_in_the_gfpr_at_its_exact_size():
+    poly, cand = _candidate(SQUARE, "1/3", (1, 3))
+    cube = cand.icr.cube
+    assert cube.half_width == Fraction(1, 6)          # min(mu/2, 1/2), mu = 1/3
+    fig = plot.region_figure(cand)
+    img = _render(fig)
+    ax = fig.axes[0]
+    cx, cy = (float(x) for x in cube.center_l)
+    w = float(cube.half_width)
+    # the drawn outline is where the exact square is: its pixels' extent is the square's
+    blue = _is_colour(img, plot.CUBE_COLOUR)
+    bb = ax.get_window_extent()
+    blue[:, math.ceil(bb.x1) + 2:] = False            # not the legend's sample line
+    rows, cols = np.nonzero(blue)
+    r0, c0 = _to_pixel(ax, img, cx - w, cy + w)       # top left
+    r1, c1 = _to_pixel(ax, img, cx + w, cy - w)       # bottom right
+    assert abs(rows.min() - r0) <= 2 and abs(rows.max() - r1) <= 2
+    assert abs(cols.min() - c0) <= 2 and abs(cols.max() - c1) <= 2
+    # inside the GFPR: just inside the square's outline every sampled pixel is GFPR-coloured
+    # (or the disc's / the square's own lines), never the white outside of the GFPR
+    for k in range(40):
+        t = k / 39
+        for x, y in ((cx - 0.97 * w + 1.94 * w * t, cy - 0.97 * w),
+                     (cx - 0.97 * w + 1.94 * w * t, cy + 0.97 * w),
+                     (cx - 0.97 * w, cy - 0.97 * w + 1.94 * w * t),
+                     (cx + 0.97 * w, cy - 0.97 * w + 1.94 * w * t)):
+            row, col = _to_pixel(ax, img, x, y)
+            assert not _is_colour(img[row, col], "white")
+
+
+def test_cube_figure_draws_the_two_cubes_at_their_exact_sizes():
+    poly, cand = _candidate(PAPER, "1/2", (1, 2, 4))
+    counts = _hue_counts(plot.cube_figure(cand), lambda h, s, v: (h > 0.55) & (h < 0.65)
+                         & (s > 0.6))
+    assert min(counts) > 2000
+    # orthographic views of the same box: drawn areas are in the ratio of the squared widths
+    w_piece, w_ball = cand.icr.cube.half_width, cand.ball_cube.half_width
+    assert w_piece / w_ball == sqrt(3) / sqrt(2) * Fraction(1)   # 5/4 over 5*sqrt(6)/12
+    assert counts[0] / counts[1] == pytest.approx(float(w_piece / w_ball) ** 2, rel=0.04)
+
+
+def test_object_figure_draws_the_independent_intervals_not_plus_minus_r():
+    poly, cand = _candidate(PAPER, "1/2", (1, 2, 4))
+    fig = plot.object_figure(poly, cand)
+    texts = [t.get_text() for t in fig.legends[0].get_texts()]
+    joined = "\n".join(texts)
+    assert "± r" not in joined and "may move" not in joined
+    assert "lands anywhere in [1.250, 3.750]" in joined      # finger on edge 1: 5/2 ± 5/4
+    assert "lands anywhere in [1.750, 4.250]" in joined      # edges 2 and 4: 3 ± 5/4
+    assert "r/√3 ≈ 1.021" in joined
+    img = _render(fig)
+    ax = fig.axes[0]
+    colour = plot._FINGER_COLOURS[0]
+    # edge 1 runs from (2, 7) down to (2, 2): l_1 = 7 - y; the bar covers l_1 in [5/4, 15/4]
+    target = np.array(to_rgb(colour))
+    def bar_at(y):
+        row, col = _to_pixel(ax, img, 2.0, y)
+        px = img[row, col - 4:col + 5]
+        # the bar is drawn with alpha 0.75 over the white background: a tint of the colour
+        tint = 0.75 * target + 0.25
+        return bool((np.abs(px - tint).sum(axis=-1) < 0.08).any())
+    assert bar_at(7 - 1.35) and bar_at(7 - 3.65)
+    assert not bar_at(7 - 1.12) and not bar_at(7 - 3.9)
