@@ -1,13 +1,15 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
-                            [--method lp|paper] [--true-ball] [limit options]
+                            [--method lp|paper] [--true-ball] [--true-icr]
+                            [--rank-by ball|icr] [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
                             [limit options]
     exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
                          [limit options]
-    exactgrasp html FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [limit options]
+    exactgrasp html FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--true-icr]
+                         [limit options]
     exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [limit options]
     exactgrasp --version
 
@@ -128,6 +130,13 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
+    a.add_argument("--true-icr", action="store_true",
+                   help="also the largest cube of finger positions (independent contact "
+                        "regions) of the whole GFPR of each candidate, exact (it may lie in no "
+                        "single piece)")
+    a.add_argument("--rank-by", choices=["ball", "icr"], default="ball",
+                   help="rank candidates by the stable ball's radius (the paper's rule) or by "
+                        "the largest piece cube, the per-finger freedom (default: ball)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
@@ -171,6 +180,9 @@ def _parser() -> argparse.ArgumentParser:
     _input_options(hp, edges_help="the combination to show, e.g. 1,2,4 (default: the best "
                                   "candidate)")
     hp.add_argument("--out", required=True, help="directory for the page (created if needed)")
+    hp.add_argument("--true-icr", action="store_true",
+                    help="the independent contact regions drawn are the largest cube of the "
+                         "whole GFPR, exact (default: the largest cube of a piece)")
     _limit_options(hp)
     g = command("golden", "write golden analysis files: one per input and finger count, "
                           "OUT/<input stem>-<n>f.json",
@@ -346,7 +358,7 @@ def _analyze(args) -> str:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
-                   **_work_limits(args), **kw)
+                   true_icr=args.true_icr, rank_by=args.rank_by, **_work_limits(args), **kw)
     if pre:
         for i, text in pending:  # made here, after every candidate, as without workers
             if text is None:
@@ -460,7 +472,7 @@ def _html(args) -> str:
     from exactgrasp import html, inputs, plot
 
     req = _problem(args)
-    cand, why = _plot_candidate(req, _run(req, **_work_limits(args)))
+    cand, why = _plot_candidate(req, _run(req, true_icr=args.true_icr, **_work_limits(args)))
     source = "stdin" if args.file == inputs.STDIN else args.file
     path = html.write_page(req.problem.polygon, cand, args.out, plot.file_stem(source, cand),
                            name=req.problem.name)

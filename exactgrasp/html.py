@@ -9,17 +9,20 @@ exact vertices, facets, hyperplane sections, balls and contact points converted 
 to be drawn (as in plot.py).
 
 - the object: its edges, the friction cone at each finger's current contact, the recommended
-  contacts (the centre c of the stable ball, eq. 9) and on each finger's edge the interval
-  within which all fingers may move *independently*: [c_i - r/sqrt(n), c_i + r/sqrt(n)], the
-  cube inscribed in the stable ball. The ball itself allows *joint* moves, |l - c| <= r (the
-  Euclidean norm of the vector of all the fingers' moves), not r per finger at once.
+  contacts (the centre c of the stable ball, eq. 9) and on each finger's edge its independent
+  contact region (ICR, icr.py): the interval [c_i - w, c_i + w] of the largest cube of finger
+  positions (the best piece's, or the whole GFPR's with analyze's --true-icr), within which
+  every finger may move at once and on its own. The stable ball allows *joint* moves,
+  |l - c| <= r (the Euclidean norm of the vector of all the fingers' moves), not r per finger
+  at once: the largest cube inside it has w = r/sqrt(n) (icr.ball_cube), drawn beside the ICR.
 - one slider per finger (arc length l_i on its edge, 0 <= l_i <= L_i): the contacts move and a
   verdict says whether l is in the GFPR, by the test of regions.in_gfpr, min_j g_j(l) <= 0 <=
   max_j g_j(l) with g_j(l) = normal_j . l + offset_j (the hyperplanes' unit form), evaluated in
   the browser in floating point (labelled so on the page: near a boundary a float may err; the
   exact tables decide), and which full-dimensional pieces V^s_qr contain it (g_q >= 0 >= g_r for
   V^1_qr, eq. 25; g_q <= 0 <= g_r for V^2_qr, eq. 26);
-- 3 fingers: the box with the pieces, the hyperplanes, the stable ball and its cube, rotatable,
+- 3 fingers: the box with the pieces, the hyperplanes, the stable ball, the ICR cube and the
+  ball's cube, rotatable,
   with the current point; 2 fingers: the (l_1, l_2) rectangle; more: 2-D sections of the GFPR
   through the current point (the same float test on a grid, in the browser).
 
@@ -41,11 +44,12 @@ from typing import Sequence
 from exactgrasp import __version__
 from exactgrasp.analysis import Candidate
 from exactgrasp.errors import GraspError, InputError
+from exactgrasp.icr import finger_intervals
 from exactgrasp.inputs import output_dir
-from exactgrasp.numbers import sqrt
 from exactgrasp.plot import _faces, _piece_colours, _section, _sort_planar, _vertices_l
 from exactgrasp.polygon import Polygon
-from exactgrasp.report import dec, hyperplane_rows, num, piece_rows, stable_rows
+from exactgrasp.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
+                               piece_rows, stable_rows)
 from exactgrasp.stable import tie_ranked
 from exactgrasp.volume import gfpr_volume
 
@@ -88,20 +92,16 @@ def _hex(colour) -> str:
 
 # ---------------------------------------------------------------------------- the data
 
-def independent_intervals(c: Candidate):
-    """Per finger, the exact interval (lo, hi) of l_i within which every finger may move at once
-    and independently with the grasp kept, and what it is; None without a Stable GFPR.
+def icr_name(c: Candidate) -> str:
+    """What the ICR intervals drawn on the page are: the cube of report.icr_cube."""
+    if c.gfpr_icr is not None:
+        return "the largest cube of the whole GFPR"
+    return f"the largest cube of a piece ({c.icr.piece.name})"
 
-    Here: the cube inscribed in the stable ball, c_i -+ r / sqrt(n) (a cube of half-width w lies
-    in the ball of radius r iff w sqrt(n) <= r). The hook for the independent contact regions
-    (ICR): when a candidate carries them, they replace this cube.
-    """
-    s = c.stable
-    if s is None:
-        return None
-    w = s.radius / sqrt(len(c.edges))
-    return ([(x - w, x + w) for x in s.ball.center_l],
-            "the cube inscribed in the stable ball: c_i - r/sqrt(n) <= l_i <= c_i + r/sqrt(n)")
+
+def _cube_data(c: Candidate, cube) -> dict:
+    return {"half_width": _f(cube.half_width), "centre": _fs(cube.center_l),
+            "intervals": [[_f(r["from"]), _f(r["to"])] for r in finger_intervals(c.edges, cube)]}
 
 
 def page_data(polygon: Polygon, c: Candidate, name: str | None = None) -> dict:
@@ -110,14 +110,12 @@ def page_data(polygon: Polygon, c: Candidate, name: str | None = None) -> dict:
     for col in c.columns:
         cols.setdefault(col.edge, []).append(col)
     st = c.stable
-    iv = independent_intervals(c)
     fingers = []
     for k, e in enumerate(c.edges):
         fingers.append({
             "label": e.label, "start": _fs(e.start), "t": _fs(e.t), "length": _f(e.length),
             "cone": [_fs(col.unit) for col in cols.get(e.label, [])],
             "centre": None if st is None else _f(st.ball.center_l[k]),
-            "interval": None if iv is None else _fs(iv[0][k]),
         })
     hyps = []
     for h in c.hyperplanes:
@@ -136,7 +134,9 @@ def page_data(polygon: Polygon, c: Candidate, name: str | None = None) -> dict:
         "fingers": fingers, "hyperplanes": hyps, "pieces": pieces,
         "stable": None if st is None else {"name": st.piece.name, "radius": _f(st.radius),
                                            "centre": _fs(st.ball.center_l)},
-        "intervals_meaning": None if iv is None else iv[1],
+        # the independent contact regions and the cube inside the stable ball (icr.py)
+        "icr": None if c.icr is None else {"name": icr_name(c), **_cube_data(c, icr_cube(c))},
+        "ball_cube": None if c.icr is None else _cube_data(c, c.ball_cube),
     }
 
 
@@ -164,11 +164,11 @@ def _object_figure(go, polygon: Polygon, c: Candidate, data: dict):
                     textfont=dict(size=13))
     for k, f in enumerate(data["fingers"]):
         colour = _FINGER_COLOURS[k % len(_FINGER_COLOURS)]
-        if f["interval"] is not None:
-            (a, b), (sx, sy), (tx, ty) = f["interval"], f["start"], f["t"]
+        if data["icr"] is not None:
+            (a, b), (sx, sy), (tx, ty) = data["icr"]["intervals"][k], f["start"], f["t"]
             fig.add_scatter(x=[sx + a * tx, sx + b * tx], y=[sy + a * ty, sy + b * ty],
                             mode="lines", line=dict(color=colour, width=9), opacity=0.7,
-                            name=f"finger on edge {f['label']}: independent interval",
+                            name=f"ICR on edge {f['label']} (independent contact region)",
                             hoverinfo="name")
     # where each finger's arc length starts: l_i = 0 at r_0i, growing along t_i
     fig.add_scatter(x=[f["start"][0] for f in data["fingers"]],
@@ -306,10 +306,13 @@ def _region3_figure(go, c: Candidate, data: dict):
         ctr, r = data["stable"]["centre"], data["stable"]["radius"]
         fig.add_trace(_sphere(go, ctr, r, name=f"stable ball (r ~ {dec(st.radius)})",
                               color=_BALL, opacity=0.55, showlegend=True, hoverinfo="name"))
-        lo = [f["interval"][0] for f in data["fingers"]]
-        hi = [f["interval"][1] for f in data["fingers"]]
-        fig.add_trace(_mesh(go, _box_faces(lo, hi), name="independent cube", color="#ffd92f",
-                            opacity=0.5, showlegend=True, hoverinfo="name"))
+        for cube, label, colour, shown in ((data["icr"], "ICR cube", "#ffd92f", True),
+                                           (data["ball_cube"], "cube in the stable ball",
+                                            "#ff7f00", "legendonly")):
+            lo, hi = zip(*cube["intervals"])
+            fig.add_trace(_mesh(go, _box_faces(lo, hi),
+                                name=f"{label} (w ~ {cube['half_width']:.3f})", color=colour,
+                                opacity=0.3, showlegend=True, hoverinfo="name", visible=shown))
         fig.add_scatter3d(x=[ctr[0]], y=[ctr[1]], z=[ctr[2]], mode="markers",
                           marker=dict(size=4, color="white", line=dict(color="black", width=1)),
                           name="stable centre")
@@ -355,9 +358,12 @@ def _region2_figure(go, c: Candidate, data: dict):
         fig.add_scatter(x=[cx + r * math.cos(a) for a in t], y=[cy + r * math.sin(a) for a in t],
                         mode="lines", line=dict(color=_BALL, width=2),
                         name=f"stable disc (r ~ {dec(st.radius)})")
-        (a0, b0), (a1, b1) = (f["interval"] for f in data["fingers"])
-        fig.add_scatter(x=[a0, b0, b0, a0, a0], y=[a1, a1, b1, b1, a1], mode="lines",
-                        line=dict(color="#e6ab02", width=2), name="independent square")
+        for cube, label, colour in ((data["icr"], "ICR square", "#e6ab02"),
+                                    (data["ball_cube"], "square in the stable disc", "#ff7f00")):
+            (a0, b0), (a1, b1) = cube["intervals"]
+            fig.add_scatter(x=[a0, b0, b0, a0, a0], y=[a1, a1, b1, b1, a1], mode="lines",
+                            line=dict(color=colour, width=2),
+                            name=f"{label} (w ~ {cube['half_width']:.3f})")
     traces = {"point": len(fig.data)}
     fig.add_scatter(x=[], y=[], mode="markers", marker=dict(size=11, color=_POINT),
                     name="current finger positions l")
@@ -419,8 +425,8 @@ def _tables(c: Candidate) -> str:
                     "P_j^+ is >= 0 (eqs. 19-21)")]
     ranked = tie_ranked(c.pieces)
     if ranked:
-        table = _table(["piece", "vertices", "radius ~", "volume ~", "centre l ~", "radius",
-                        "volume"], piece_rows(ranked), 5,
+        table = _table(["piece", "vertices", "radius ~", "cube w ~", "volume ~", "centre l ~",
+                        "radius", "volume"], piece_rows(ranked), 6,
                        "full-dimensional pieces, most stable first (radius, then volume; "
                        "eqs. 25-26, 39-55)")
         # a long list scrolls in its own box, so that the tables after it stay in sight
@@ -440,14 +446,15 @@ def _tables(c: Candidate) -> str:
     if c.stable is not None:
         parts.append(_table(["", "~", "exact"], stable_rows(c), 2,
                             f"Stable GFPR: {c.stable.piece.name} (eq. 53, volume tie-break)"))
-        lo_hi, meaning = independent_intervals(c)
-        parts.append(_table(
-            ["finger", "from ~", "to ~", "from", "to"],
-            [[f"l{e.label}", dec(a), dec(b), str(a), str(b)]
-             for e, (a, b) in zip(c.edges, lo_hi)], 3,
-            f"independent intervals: {meaning}"))
     else:
         parts.append("<p>Stable GFPR: none (no full-dimensional piece)</p>")
+    if c.icr is not None:
+        parts.append(_table(["cube", "w ~", "centre l ~", "w"], icr_rows(c), 3,
+                            "independent contact regions: cubes |l_i - c_i| <= w of finger "
+                            "positions (icr.py)"))
+        parts.append(_table(["", "l ~", "from ~", "to ~", "l"], icr_interval_rows(c), 4,
+                            f"ICR intervals of {icr_name(c)}: each finger anywhere in its "
+                            f"interval, whatever the others do"))
     return "\n".join(parts)
 
 
@@ -529,11 +536,12 @@ function update() {
       .join(", ") + (named.length > SHOWN ? " and " + (named.length - SHOWN) + " more" : "");
   if (st) {
     const d = Math.hypot(...l.map((x, i) => x - st.centre[i]));
-    const inCube = D.fingers.every((f, i) => l[i] >= f.interval[0] && l[i] <= f.interval[1]);
+    const iv = D.icr.intervals;
+    const inCube = l.every((x, i) => x >= iv[i][0] && x <= iv[i][1]);
     document.getElementById("ball").textContent =
       "distance from the stable centre |l - c| = " + fmt(d) + (d <= st.radius ? " <= " : " > ") +
       "r = " + fmt(st.radius) + (d <= st.radius ? ": inside the stable ball" : ": outside it") +
-      "; every finger in its independent interval: " + (inCube ? "yes" : "no");
+      "; every finger in its ICR interval: " + (inCube ? "yes" : "no");
   }
   const o = objectTraces(l);
   Plotly.restyle("object-view", {x: [o.cones[0], o.contacts[0]], y: [o.cones[1], o.contacts[1]]},
@@ -649,8 +657,8 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
              f"friction cones balances the object (closed cones: its boundary counts). "
              f"The stable ball (radius r, centre c) allows any joint move of the fingers with "
              f"|l - c| <= r (the length of the vector of all the moves), not r for every finger "
-             f"at once; within the independent intervals every finger may move at once and on "
-             f"its own.")
+             f"at once; within the independent contact regions (ICR: an interval on each "
+             f"finger's edge) every finger may move at once and on its own.")
     stable_line = ("" if st is None else
                    f'<p id="ball"></p>')
     return f"""<!DOCTYPE html>

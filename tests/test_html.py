@@ -1,6 +1,6 @@
 """The interactive page (exactgrasp/html.py, `exactgrasp html`), the Python side: the page's
 embedded data and tables against the exact results (and against the analysis JSON, a second
-route to the same numbers), the independent intervals checked exactly, escaping of hostile
+route to the same numbers), the ICR cubes checked exactly in their pieces, escaping of hostile
 input, deterministic bytes, and the command's errors. The page in a real browser is
 tests/test_html_browser.py."""
 
@@ -66,23 +66,27 @@ def test_data_is_the_analysis_json(paper):
     assert d["start"] == d["stable"]["centre"]
 
 
-def test_independent_intervals_are_a_cube_in_the_stable_piece(paper):
-    """The intervals c_i -+ r/sqrt(n): a cube whose every corner lies in the stable piece (exact:
-    every constraint of its H-representation), and which the stable ball contains exactly."""
+def test_icr_intervals_are_the_analysis_json(paper):
+    """The ICR drawn on the edges and in the 3-D view are the analysis JSON's cubes (icr.py): the
+    best piece's (no --true-icr here) and the one inside the stable ball, w = r/sqrt(n); every
+    corner of each lies in its piece, checked here exactly on the H-representation."""
     poly, c, text = paper
-    (ivs, meaning), st = html.independent_intervals(c), c.stable
-    n = len(c.edges)
-    w = ivs[0][1] - st.ball.center_l[0]
-    assert w * sqrt(n) == st.radius and w == Radical.sqrt(6) * 5 / 12
-    for (lo, hi), ci in zip(ivs, st.ball.center_l):
-        assert hi - ci == w and ci - lo == w
+    d, cd = embedded(text), report.candidate_dict(c)
+    best, ball = cd["icr"]["best_piece"], cd["icr"]["stable_ball"]
+    for mine, theirs in ((d["icr"], best), (d["ball_cube"], ball)):
+        assert mine["half_width"] == theirs["half_width"]["float"]
+        assert mine["centre"] == _floats(theirs["center"])
+        assert mine["intervals"] == [[r["from"]["float"], r["to"]["float"]]
+                                     for r in theirs["intervals"]]
+    assert d["icr"]["name"] == "the largest cube of a piece (V^2_12)"
+    assert d["icr"]["intervals"] == [[1.25, 3.75], [1.75, 4.25], [1.75, 4.25]]  # w = 5/4
+    assert c.ball_cube.half_width * sqrt(3) == c.stable.radius
     Ls = [e.length for e in c.edges]
-    for corner in itertools.product(*ivs):
-        s = [x / L for x, L in zip(corner, Ls)]
-        assert all(con.slack(s) >= 0 for con in st.piece.constraints)
-    d = embedded(text)
-    assert [f["interval"] for f in d["fingers"]] == [[float(a), float(b)] for a, b in ivs]
-    assert "cube inscribed in the stable ball" in meaning
+    for cube, piece in ((c.icr.cube, c.icr.piece), (c.ball_cube, c.stable.piece)):
+        ivs = [(x - cube.half_width, x + cube.half_width) for x in cube.center_l]
+        for corner in itertools.product(*ivs):
+            s = [x / L for x, L in zip(corner, Ls)]
+            assert all(con.slack(s) >= 0 for con in piece.constraints)
 
 
 def test_tables_show_every_exact_value(paper):
@@ -98,7 +102,8 @@ def test_tables_show_every_exact_value(paper):
             assert p["volume"]["exact"] in cells
     assert "5*sqrt(2)/4" in cells and "1075/8" in cells and "(5/2, 3, 3)" in cells
     assert "(2, 9/2)" in cells and "(5, 2)" in cells and "(5, 7)" in cells
-    assert "5/2 - 5*sqrt(6)/12" in cells  # the cube: c_1 - r/sqrt(3)
+    assert "5*sqrt(6)/12" in cells and "5/4" in cells  # w of the ball's cube, of the ICR
+    assert "[5/4, 15/4]" in cells and cells.count("[7/4, 17/4]") == 2  # the ICR intervals
     plain = _html.unescape(text)
     assert "GFPR (the union of the pieces, eq. 31): volume ~ 147.551 = 141649/960" in plain
     assert "empty: V^1_12" in plain and "V^1_14 (dim 0), V^2_23 (dim 0)" in plain
@@ -195,6 +200,12 @@ def test_cli_writes_one_page(tmp_path, capsys):
     assert main(["html", str(src), "--edges", "1,2,4", "--out", str(tmp_path / "o")]) == 0
     assert page.read_bytes() == first
     assert embedded(first.decode())["name"] == HOSTILE
+    assert main(["html", str(src), "--edges", "1,2,4", "--true-icr", "--out",
+                 str(tmp_path / "t")]) == 0
+    d = embedded((tmp_path / "t" / "in_1-2-4.html").read_text(encoding="utf-8"))
+    assert d["icr"]["name"] == "the largest cube of the whole GFPR"
+    assert d["icr"]["half_width"] == 1.25  # 5/4, in V^2_12 (README: the same as the piece's)
+    assert "whole GFPR (in V^2_12)" in (tmp_path / "t" / "in_1-2-4.html").read_text()
     assert main(["html", str(src), "--fingers", "3", "--out", str(tmp_path / "b")]) == 0
     assert "candidate 2-3-4 (the best candidate)" in capsys.readouterr().out
     assert (tmp_path / "b" / "in_2-3-4.html").exists()
@@ -224,8 +235,8 @@ def test_cli_out_is_a_file(tmp_path, capsys):
 @given(data=st.data())
 def test_random_candidates_data_and_cube(data):
     """On random exact instances (2 and 3 fingers): the page's numbers are the analysis JSON's,
-    every corner of the independent cube lies in the stable piece (exact), and the tables hold
-    every piece's exact radius."""
+    every corner of the ICR cube lies in its piece (exact), and the tables hold every piece's
+    exact radius."""
     fingers = data.draw(st.sampled_from([2, 3]))
     poly, ms, c = data.draw(sg.candidates(fingers, pieces=True, max_vertices=5))
     d, cd = html.page_data(poly, c), report.candidate_dict(c)
@@ -236,11 +247,12 @@ def test_random_candidates_data_and_cube(data):
         if pr.ball is not None:
             assert str(pr.radius) in cells
     if c.stable is None:
-        assert d["stable"] is None and html.independent_intervals(c) is None
+        assert d["stable"] is None and d["icr"] is None and d["ball_cube"] is None
         return
     assert d["stable"]["radius"] == cd["stable"]["radius"]["float"]
-    ivs, _ = html.independent_intervals(c)
+    w, centre = c.icr.cube.half_width, c.icr.cube.center_l
+    assert d["icr"]["half_width"] == float(w) and d["icr"]["centre"] == [float(x) for x in centre]
     Ls = [e.length for e in c.edges]
-    for corner in itertools.product(*ivs):
+    for corner in itertools.product(*[(x - w, x + w) for x in centre]):
         s = [x / L for x, L in zip(corner, Ls)]
-        assert all(con.slack(s) >= 0 for con in c.stable.piece.constraints)
+        assert all(con.slack(s) >= 0 for con in c.icr.piece.constraints)

@@ -128,13 +128,30 @@ def test_3d_view_renders(paper):
     from PIL import Image
 
     canvas = page.locator("#region-view canvas")  # the scene's WebGL canvas, legend aside
-    img = np.asarray(Image.open(io.BytesIO(canvas.screenshot())).convert("RGB")).astype(int)
+
+    def pixels():
+        img = np.asarray(Image.open(io.BytesIO(canvas.screenshot())).convert("RGB"))
+        return img.astype(int)
+
+    img = pixels()
     r, g, b = img[..., 0], img[..., 1], img[..., 2]
     drawn = (r < 235) | (g < 235) | (b < 235)
     assert drawn.mean() > 0.1, "the 3-D view is blank"  # 0.23 drawn; 0 with no trace shown
-    ball = (r > 150) & (g < 110) & (b < 110)  # the stable ball, #d62728 under the pieces
-    assert ball.sum() > 800, f"the stable ball is not drawn ({ball.sum()} red pixels)"
     assert len({tuple(p) for p in img.reshape(-1, 3)[::7]}) > 200  # shading, not flat fills
+    # the stable ball alone (as the legend's clicks would leave it): red, #d62728, shaded
+    shown = page.evaluate("""() => {
+        const gd = document.getElementById("region-view");
+        window.before = gd.data.map(t => t.visible === undefined ? true : t.visible);
+        const only = gd.data.map(t => t.name.startsWith("stable ball"));
+        return Plotly.restyle(gd, {visible: only}).then(() => only.filter(x => x).length);
+    }""")
+    assert shown == 1
+    page.wait_for_timeout(200)
+    img = pixels()
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    ball = (r > 150) & (g < 110) & (b < 110)
+    assert ball.sum() > 3000, f"the stable ball is not drawn ({ball.sum()} red pixels)"
+    page.evaluate("Plotly.restyle('region-view', {visible: window.before})")
 
 
 def test_sliders_outside_then_stable_centre(paper):
