@@ -9,14 +9,21 @@ corner, and a float LP on each cube (max over the cube of min_j g_j <= 0 means i
 from __future__ import annotations
 
 import itertools
+import json
 import math
 import random
+import subprocess
+import sys
 from fractions import Fraction
+from pathlib import Path
+
+import jsonschema
 
 import numpy as np
 import pytest
 from scipy.optimize import linprog
 
+from exactgrasp import load_analysis
 from exactgrasp.analysis import analyze_candidate
 from exactgrasp.friction import friction_coefficients
 from exactgrasp.icr import (ball_cube, cube_corners_l, cube_in_piece, finger_intervals,
@@ -29,6 +36,7 @@ from exactgrasp.trueball import obstacles
 
 from strategies_geom import convex_hull
 
+ROOT = Path(__file__).resolve().parent.parent
 PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
 
 
@@ -231,6 +239,10 @@ def test_ball_cube_lies_in_the_ball_and_never_beats_the_best_piece(random_candid
     for c, _ in random_candidates:
         if c.stable is None:
             continue
+        # every corner of the reported cubes is in the GFPR (exact membership)
+        for cube in (c.icr.cube, c.ball_cube):
+            for corner in cube_corners_l(cube):
+                assert in_gfpr(c.hyperplanes, corner)
         bc = c.ball_cube
         n = len(c.edges)
         assert bc.half_width * bc.half_width * n == c.stable.radius * c.stable.radius
@@ -312,3 +324,75 @@ def test_linf_distance_matches_a_float_lp():
                           bounds=[(None, None)] * (n + 1), method="highs")
             assert res.status == 0
             assert abs(float(linf_distance(dirs, s)) - res.fun) < 1e-9
+
+
+# ------------------------------------------------------------------ output
+
+def _cli(*args, stdin=None):
+    return subprocess.run([sys.executable, "-m", "exactgrasp", *args], capture_output=True,
+                          text=True, cwd=ROOT, input=stdin)
+
+
+def test_cli_json_icr_fields_validate_and_load_exactly(tmp_path):
+    r = _cli("analyze", "examples/paper.json", "--true-icr", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    jsonschema.validate(doc, json.loads((ROOT / "schemas" / "analysis-1.json").read_text()))
+    path = tmp_path / "paper.json"
+    path.write_text(r.stdout)
+    loaded = load_analysis(path)
+    c = next(c for c in loaded["candidates"] if c["edges"] == [1, 2, 4])
+    icr = c["icr"]
+    assert (icr["best_piece"]["q"], icr["best_piece"]["r"], icr["best_piece"]["side"]) == (1, 2, 2)
+    assert icr["best_piece"]["half_width"] == Fraction(5, 4)
+    assert icr["stable_ball"]["half_width"] == 5 * sqrt(6) / 12
+    assert icr["gfpr"]["half_width"] == Fraction(5, 4)
+    assert icr["gfpr"]["piece"] == {"q": 1, "r": 2, "side": 2}
+    assert icr["gfpr"]["exceeds_pieces"] is False and icr["gfpr"]["in_single_piece"] is True
+    assert [iv["label"] for iv in icr["best_piece"]["intervals"]] == [1, 2, 4]
+    assert icr["best_piece"]["intervals"][0]["from"] == Fraction(5, 4)
+    assert icr["best_piece"]["intervals"][0]["to_point"] == [2, Fraction(13, 4)]
+    v212 = next(p for p in c["pieces"] if (p["q"], p["r"], p["side"]) == (1, 2, 2))
+    assert v212["icr"]["half_width"] == Fraction(5, 4)
+    assert all("icr" not in p for p in c["pieces"] if p["empty"] or p["dimension"] < 3)
+    assert loaded["best"]["rank_by"] == "ball" and loaded["best"]["edges"] == [2, 3, 4]
+    # the certificate: the separating direction for C+ keeps the cube's centre off it
+    sep = icr["gfpr"]["separating"]
+    assert len(sep) == 2 and all(x is None or min(x) >= 0 for x in sep)
+    # without --true-icr there is no gfpr entry, everything else is the same
+    plain = json.loads(_cli("analyze", "examples/paper.json", "--format", "json").stdout)
+    for a, b in zip(plain["candidates"], doc["candidates"]):
+        if "icr" in b and b["icr"] is not None:
+            b["icr"].pop("gfpr")
+        assert a == b
+
+
+def test_cli_jobs_2_gives_the_same_icr_bytes():
+    one = _cli("analyze", "examples/paper.json", "--true-icr", "--format", "json", "--jobs", "1")
+    two = _cli("analyze", "examples/paper.json", "--true-icr", "--format", "json", "--jobs", "2")
+    assert one.returncode == two.returncode == 0
+    assert one.stdout == two.stdout and '"gfpr"' in one.stdout
+
+
+def test_cli_rank_by_icr_and_the_table_lines():
+    r = _cli("analyze", "examples/paper.json", "--rank-by", "icr")
+    assert r.returncode == 0, r.stderr
+    assert "Best (by the largest cube): edges 2-3-4, V^1_23, w ~ 2.294 = 243/56 - 81*sqrt(2)/56" \
+        in r.stdout
+    assert "Ranking: 2-3-4 (2.294), 1-2-3 (1.935), 1-2-4 (1.250), 1-3-4 (0.391)" in r.stdout
+    doc = json.loads(_cli("analyze", "examples/paper.json", "--rank-by", "icr", "--format",
+                          "json").stdout)
+    assert doc["best"]["rank_by"] == "icr" and doc["best"]["icr_half_width"]["exact"] == \
+        "243/56 - 81*sqrt(2)/56"
+    r = _cli("analyze", "examples/paper.json", "--edges", "1,2,4", "--true-icr")
+    assert "    best piece V^2_12               1.250  (2.500, 3.000, 3.000)  5/4" in r.stdout
+    assert "    in the stable ball (r/sqrt(3))  1.021  (2.500, 3.000, 3.000)  5*sqrt(6)/12" \
+        in r.stdout
+    assert "    whole GFPR (in V^2_12)          1.250  (2.500, 3.000, 3.000)  5/4" in r.stdout
+    assert "      edge 1  [1.250, 3.750]  (2.000, 5.750)  (2.000, 3.250)  [5/4, 15/4]" in r.stdout
+
+
+def test_cli_rank_by_bad_value_is_a_usage_error():
+    r = _cli("analyze", "examples/paper.json", "--rank-by", "volume")
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "--rank-by" in r.stderr and "volume" in r.stderr

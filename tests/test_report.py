@@ -100,8 +100,8 @@ def test_decimal_columns_first_and_aligned():
     lines = text.splitlines()
     head = next(i for i, line in enumerate(lines) if line.lstrip().startswith("piece "))
     header = lines[head]
-    assert header.split() == ["piece", "vertices", "radius", "~", "volume", "~", "centre", "l",
-                              "~", "radius", "volume"]
+    assert header.split() == ["piece", "vertices", "radius", "~", "cube", "w", "~", "volume", "~",
+                              "centre", "l", "~", "radius", "volume"]
     rows = lines[head + 1:head + 10]
     col = header.index("radius ~")
     for row in rows:
