@@ -183,6 +183,33 @@ def test_sliders_outside_then_stable_centre(paper):
     assert opened.errors == []
 
 
+def test_icr_corners_held_but_not_the_old_plus_minus_r_box(paper):
+    """Every finger at once near its ICR interval's end (all 8 ways): held, and the page says
+    every finger is in its interval; the box c_i +- r that the old figure legend promised has
+    corners the exact pipeline puts outside the GFPR, and the page says "not held" there."""
+    import itertools
+
+    opened, c = paper
+    cube, r = c.icr.cube, c.stable.radius
+    w = cube.half_width - Fraction(1, 100)  # just inside: a float need not decide a boundary
+    for signs in itertools.product((-1, 1), repeat=3):
+        l = [x + sg * w for x, sg in zip(cube.center_l, signs)]
+        assert in_gfpr(c.hyperplanes, l)
+        assert opened.move(l) == "held"
+        assert opened.text("#ball").endswith("every finger in its ICR interval: yes")
+    outside = 0
+    for signs in itertools.product((-1, 1), repeat=3):
+        l = [x + sg * r for x, sg in zip(c.stable.ball.center_l, signs)]
+        gs = [h.g_l(l) for h in c.hyperplanes]
+        if not in_gfpr(c.hyperplanes, l):
+            assert min(gs) > Fraction(1, 10) or max(gs) < -Fraction(1, 10)
+            assert opened.move(l) == "not held"
+            assert "outside it" in opened.text("#ball")
+            outside += 1
+    assert outside == 4  # 4 of the 8 corners of c +- r (README, tutorial step 6)
+    opened.page.click("#to-centre")
+
+
 def test_float_verdict_agrees_with_exact(paper):
     """The page's float test against regions.in_gfpr on random grid points at least 1e-6 from
     every boundary that decides (there a float cannot err), and its pieces against the exact
