@@ -53,7 +53,7 @@ from exactgrasp.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows
 from exactgrasp.stable import tie_ranked
 from exactgrasp.volume import gfpr_volume
 
-__all__ = ["page_data", "page", "write_page", "GRID", "SECTION_PAIRS"]
+__all__ = ["page_data", "page", "write_page", "icr_name", "GRID", "SECTION_PAIRS"]
 
 #: Cells per side of the grid on which a 2-D section (more than 3 fingers) is tested.
 GRID = 61
@@ -143,7 +143,7 @@ def page_data(polygon: Polygon, c: Candidate, name: str | None = None) -> dict:
 # ---------------------------------------------------------------------------- the figures
 
 def _object_figure(go, polygon: Polygon, c: Candidate, data: dict):
-    """The object, its edge labels, the independent intervals, the recommended contacts, and two
+    """The object, its edge labels, the ICR intervals, the recommended contacts, and two
     traces the script moves: the current contacts and their friction cones."""
     fig = go.Figure()
     xs = [float(v[0]) for v in polygon.vertices]
