@@ -5,6 +5,7 @@
 #   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options)
 #   make demo     the paper's example through the CLI; its Figs. 7-10 into out/
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
+#   make corpus   regenerate the shipped corpus tests/corpus (inputs, golden files, manifest)
 #   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers)
 #   make clean    remove .venv and stamp files
 
@@ -24,7 +25,7 @@ APT_PKGS    := libcdd-dev libgmp-dev lrslib
 
 SHELL := /bin/bash
 
-.PHONY: all deps venv .venv setup demo test proofs bench clean
+.PHONY: all deps venv .venv setup demo test proofs bench corpus clean
 
 all: setup
 
@@ -77,6 +78,12 @@ proofs: setup
 	else \
 	    echo "proofs: proofs/__main__.py does not exist yet; nothing to run"; \
 	fi
+
+# The shipped corpus (tests/corpus/README.md says why these sizes): 200 inputs of every kind,
+# 2 to 5 fingers; a local Dask cluster of one worker per core. Files already right are kept.
+CORPUS_ARGS ?= --count 200 --seed 12 --fingers 2,3,4,5 --max-pieces 60
+corpus: setup
+	$(VENV)/bin/exactgrasp corpus $(CORPUS_ARGS) --out tests/corpus
 
 bench: setup
 	$(VPY) bench/run.py

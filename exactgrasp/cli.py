@@ -7,7 +7,11 @@
                             [limit options]
     exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
                          [limit options]
-    exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [limit options]
+    exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [--jobs N]
+                              [--scheduler ADDRESS] [--task-timeout S] [limit options]
+    exactgrasp corpus --count N --seed S --out DIR [--fingers 2,3,4] [--kinds K,...]
+                      [--max-pieces P] [--jobs N | --scheduler ADDRESS] [--task-timeout S]
+                      [limit options]
     exactgrasp --version
 
 FILE ``-`` is standard input. The command line overrides the file (inputs.resolve: --edges sets
@@ -19,7 +23,8 @@ Limits (each can be raised by its option): --max-vertices (64), --max-fingers (4
 as in 1e-200), --max-file-bytes (1000000; at most that many bytes plus one are read from any
 source).
 
-Only this module prints or exits. Exit status: 0 done; 2 bad input, bad usage or output that
+Only this module prints or exits. Exit status: 0 done; 1 (corpus, golden --scheduler) some
+task failed or timed out (recorded in the manifest); 2 bad input, bad usage or output that
 cannot be written (one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
 the output went away (a closed pipe; no message, as for a tool stopped by SIGPIPE).
 """
@@ -175,8 +180,68 @@ def _parser() -> argparse.ArgumentParser:
                    help="inscribed balls by the certified LP or the paper's enumeration "
                         "(default: lp)")
     _jobs_option(g)
+    _cluster_options(g, "with it, one Dask task per file, OUT/manifest.json and resumable "
+                        "(see 'exactgrasp corpus --help'); without it, the files are computed "
+                        "here, all before the first is written")
     _limit_options(g)
+    c = command("corpus", "generate inputs and their golden files, on a Dask cluster",
+                "Generate COUNT exact input polygons from SEED (the same seed gives the same "
+                "bytes), OUT/inputs/<stem>.json, and compute the golden file of each, "
+                "OUT/<stem>-<n>f.json, as one task per file on a dask.distributed cluster: "
+                "the one at --scheduler, else a local one of --jobs worker processes (--jobs "
+                "1: one after another, no cluster). Every file is written atomically; "
+                "OUT/manifest.json records each input and output with its sha256, the "
+                "versions and each task's status. A task that fails or passes --task-timeout "
+                "is recorded and the run goes on; the same command again computes only what "
+                "is missing.", _CORPUS_HELP + "\n" + _CORPUS_EXIT_HELP)
+    c.add_argument("--count", type=int, required=True, metavar="N",
+                   help="number of inputs (one golden file each)")
+    c.add_argument("--seed", type=int, required=True, metavar="S", help="the seed (>= 0)")
+    c.add_argument("--fingers", type=str, default=None,
+                   help="finger counts drawn from, comma-separated (default 2,3,4); "
+                        "many-fingers takes those of 4 to 6, the other kinds those of 2 and 3")
+    c.add_argument("--kinds", type=str, default=None,
+                   help="kinds of input, comma-separated, taking turns (default: all)")
+    c.add_argument("--max-pieces", type=int, default=None, metavar="P",
+                   help="draw again a polygon with a candidate of more than P pieces (keeps "
+                        "the files small; default: no limit)")
+    c.add_argument("--out", required=True, help="directory for the files (created if needed)")
+    c.add_argument("--method", choices=["lp", "paper"], default="lp",
+                   help="inscribed balls by the certified LP or the paper's enumeration "
+                        "(default: lp)")
+    c.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="worker processes of the local cluster (default: the number of "
+                        "cores); the files are the same for every N")
+    _cluster_options(c, "the files are the same as with a local cluster")
+    _limit_options(c)
     return p
+
+
+_CORPUS_HELP = """\
+kinds: convex, star (star-shaped non-convex), near-tie (a symmetric polygon
+  with one vertex moved by 10^-k), parallel (opposite edges parallel),
+  frictionless (mu = 0 on some edges), coords-1e9, coords-1e-9 (exact decimal
+  and fraction strings), nearly-parallel (edges parallel up to 10^-k),
+  many-fingers (4 to 6 fingers on small polygons).
+on a cluster: start 'dask scheduler' on one machine and 'dask worker
+  tcp://HOST:8786' (in an environment with exactgrasp installed) on others, then
+  exactgrasp corpus --count 1000 --seed 1 --out corpus --scheduler tcp://HOST:8786
+"""
+
+_CORPUS_EXIT_HELP = """\
+exit status: 0 every file done; 1 some tasks failed or timed out (see
+OUT/manifest.json; run the same command again to complete them); 2 bad input,
+bad usage or output that cannot be written (one line on stderr); 130
+interrupted.
+"""
+
+
+def _cluster_options(a, scheduler_help: str) -> None:
+    a.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help=f"a running dask scheduler, e.g. tcp://127.0.0.1:8786; {scheduler_help}")
+    a.add_argument("--task-timeout", type=float, default=None, metavar="SECONDS",
+                   help="stop a task after this many seconds and record it as timed out "
+                        "(default: no limit)")
 
 
 def _wrap(text: str) -> str:
@@ -263,18 +328,91 @@ def _work_limits(args) -> dict:
             "max_fingers": args.max_fingers or analysis.MAX_FINGERS}
 
 
+def _finger_list(args) -> list[int] | None:
+    """--fingers 2,3,4 as a list (None when not given)."""
+    if args.fingers is None:
+        return None
+    try:
+        fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
+    except ValueError:
+        raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
+                         f"finger counts") from None
+    if not fingers:
+        raise InputError("--fingers: no finger count given")
+    return fingers
+
+
+def _task_options(args) -> list[str]:
+    """The options of each task's ``exactgrasp golden``: method and the limits given."""
+    opts = ["--method", args.method]
+    for name in ("max_vertices", "max_fingers", "max_combinations", "max_digits",
+                 "max_exponent", "max_file_bytes"):
+        v = getattr(args, name, None)
+        if v is not None:
+            opts += [f"--{name.replace('_', '-')}", str(v)]
+    return opts
+
+
+def _run_cluster(args, tasks, header) -> tuple[str, int]:
+    """Run the tasks (cluster.run_tasks) with a progress bar on a terminal; the summary text
+    and the exit status (1 when a task did not finish)."""
+    from exactgrasp import cluster
+
+    jobs = _jobs(args)
+    with _progress("files", "file") as tick:
+        if tick is not None:
+            tick.total = len(tasks)
+        res = cluster.run_tasks(tasks, args.out, scheduler=args.scheduler, jobs=jobs,
+                                timeout=args.task_timeout, header=header, progress=tick)
+    lines = [f"{e['status']} {e['output']}: {e['error']}" for e in res.entries
+             if e["status"] != "done"]
+    c = res.counts
+    lines.append(f"{len(tasks)} files: {c['done']} done ({res.skipped} by an earlier run), "
+                 f"{c['failed']} failed, {c['timeout']} timed out, {c['pending']} pending; "
+                 f"manifest {res.manifest}")
+    return "\n".join(lines) + "\n", 0 if res.ok else 1
+
+
+def _corpus(args) -> tuple[str, int]:
+    from exactgrasp import corpus
+
+    kinds = None
+    if args.kinds is not None:
+        kinds = [k.strip() for k in args.kinds.split(",") if k.strip()]
+    if args.max_pieces is not None and args.max_pieces < 1:
+        raise InputError(f"--max-pieces: {args.max_pieces} is not a positive limit")
+    fingers = _finger_list(args)
+    inputs = corpus.generate(args.count, args.seed, fingers, kinds, max_pieces=args.max_pieces,
+                             **_work_limits(args))
+    tasks = corpus.write_inputs(inputs, args.out, _task_options(args))
+    header = {"command": "corpus",
+              "parameters": {"count": args.count, "seed": args.seed,
+                             "fingers": fingers or list(corpus.DEFAULT_FINGERS),
+                             "kinds": kinds or list(corpus.KINDS),
+                             "max_pieces": args.max_pieces, "options": _task_options(args)}}
+    return _run_cluster(args, tasks, header)
+
+
+def _golden_cluster(args) -> tuple[str, int]:
+    from exactgrasp import cluster
+
+    tasks, skipped = cluster.golden_tasks(args.inputs, _finger_list(args),
+                                          options=_task_options(args),
+                                          max_vertices=args.max_vertices, **_work_limits(args))
+    header = {"command": "golden",
+              "parameters": {"inputs": [str(p) for p in args.inputs],
+                             "fingers": _finger_list(args), "options": _task_options(args)}}
+    text, rc = _run_cluster(args, tasks, header)
+    lines = [f"skipped {p} at {n} fingers: {why}" for p, n, why in skipped]
+    return "".join(f"{x}\n" for x in lines) + text, rc
+
+
 def _golden(args) -> str:
     from exactgrasp import golden
 
-    fingers = None  # golden.DEFAULT_FINGERS, skipped where an input has fewer edges
-    if args.fingers is not None:
-        try:
-            fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
-        except ValueError:
-            raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
-                             f"finger counts") from None
-        if not fingers:
-            raise InputError("--fingers: no finger count given")
+    fingers = _finger_list(args)  # None: golden.DEFAULT_FINGERS, skipped where fewer edges
+    if args.task_timeout is not None:
+        raise InputError("--task-timeout: only with --scheduler (tasks on a Dask cluster)")
     done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
                                jobs=_jobs(args), max_vertices=args.max_vertices,
                                **_work_limits(args))
@@ -383,9 +521,10 @@ def _jobs(args) -> int:
 
 
 @contextlib.contextmanager
-def _progress():
+def _progress(desc: str = "candidates", unit: str = "cand"):
     """A progress bar on stderr (tqdm) when stderr is a terminal; nothing otherwise, so that
-    scripts, pipes and golden files see no difference. Yields the per-candidate callback."""
+    scripts, pipes and golden files see no difference. Yields the callback of each finished
+    candidate (analyze) or task entry (corpus, golden --scheduler)."""
     if not sys.stderr.isatty():
         yield None
         return
@@ -398,14 +537,19 @@ def _progress():
     except OSError:
         width = height = 0
     # a terminal of unknown size reports 0 x 0, and tqdm hides bars below the last row
-    bar = tqdm(desc="candidates", unit="cand", file=sys.stderr, leave=False,
+    bar = tqdm(desc=desc, unit=unit, file=sys.stderr, leave=False,
                ncols=width or 80, nrows=height or 24)
-    pieces = [0]
+    pieces, counts = [0], {}
 
-    def tick(cand):
+    def tick(done):
         if bar.total is None and tick.total:
             bar.total = tick.total
-        pieces[0] += len(cand.pieces) if cand.piece_count is None else cand.piece_count
+        if isinstance(done, dict):  # a task's manifest entry
+            counts[done["status"]] = counts.get(done["status"], 0) + 1
+            bar.update(1)
+            bar.set_postfix(counts, refresh=False)
+            return
+        pieces[0] += len(done.pieces) if done.piece_count is None else done.piece_count
         bar.update(1)
         bar.set_postfix(pieces=pieces[0], refresh=False)
 
@@ -481,8 +625,13 @@ def main(argv: list[str] | None = None) -> int:
                 pass
     try:
         args = _parser().parse_args(_join_negative_values(argv))
+        rc = 0
         with _limits(args):
-            if args.command == "golden":
+            if args.command == "corpus":
+                text, rc = _corpus(args)
+            elif args.command == "golden" and args.scheduler is not None:
+                text, rc = _golden_cluster(args)
+            elif args.command == "golden":
                 text = _golden(args)
             elif args.command == "analyze":
                 text = _analyze(args)
@@ -497,7 +646,7 @@ def main(argv: list[str] | None = None) -> int:
                 return 2
             if not isinstance(text, str):
                 text = _spool(text)
-        return _emit(text)
+        return _emit(text) or rc
     except GraspError as e:
         print(f"exactgrasp: {_one_line(str(e))}", file=sys.stderr)
         return 2

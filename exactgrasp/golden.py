@@ -28,7 +28,7 @@ from typing import Iterable, Sequence
 from exactgrasp.errors import InputError
 from exactgrasp.numbers import Radical, exact, sqrt
 
-__all__ = ["golden_name", "golden_text", "write_golden", "GoldenResult", "load_analysis",
+__all__ = ["golden_name", "golden_text", "write_golden", "plan_golden", "write_atomic", "GoldenResult", "load_analysis",
            "parse_analysis", "parse_exact", "DEFAULT_FINGERS", "CORPUS"]
 
 #: Finger counts written when none are given.
@@ -90,20 +90,17 @@ class GoldenResult:
     skipped: str | None = None
 
 
-def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
-                 fingers: Sequence[int] | None = None, *, method: str = "lp",
-                 max_vertices: int | None = None, max_combinations: int | None = None,
-                 max_fingers: int | None = None, jobs: int = 1) -> list[GoldenResult]:
-    """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count (default
-    DEFAULT_FINGERS).
+def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = None, *,
+                max_vertices: int | None = None, max_combinations: int | None = None,
+                max_fingers: int | None = None):
+    """Read and check every input, and list the (input, problem, finger count) to compute.
 
-    A finger count above the number of edges of an input is skipped for that input (reported in
-    the result, no file); a count given in ``fingers`` that is above the number of edges of
-    every input is an InputError (the default 2, 3, 4 is only skipped on triangles). Any
-    other problem (bad input, a work limit exceeded) raises, naming the input. Every input is
-    read and checked before anything is computed, and every file is computed (under a
-    temporary name in ``out_dir``) before the first one takes its name: an error or an
-    interruption leaves no partial output.
+    Returns ``(problems, plan, limits)``: ``problems`` the ``(input, Problem)`` pairs in order,
+    ``plan`` the ``(input, Problem, n)`` triples with ``n`` at most the input's number of
+    edges, and ``limits`` the keyword arguments of the work limits for
+    :func:`exactgrasp.analysis.analyze`. Raises InputError (naming the input) for a bad input,
+    two inputs with the same stem, a finger count above every input's edges, or a work limit
+    exceeded: all before anything is computed.
     """
     from exactgrasp import analysis
     from exactgrasp import inputs as _inputs
@@ -133,6 +130,30 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     for p, prob, n in plan:  # fail fast: finger counts and work limits, before any analysis
         with _inputs.naming(_inputs.source_name(p)):
             analysis.analyze(prob.polygon, prob.mus, n, None, pieces=False, **limits)
+    return problems, plan, limits
+
+
+def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
+                 fingers: Sequence[int] | None = None, *, method: str = "lp",
+                 max_vertices: int | None = None, max_combinations: int | None = None,
+                 max_fingers: int | None = None, jobs: int = 1) -> list[GoldenResult]:
+    """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count (default
+    DEFAULT_FINGERS).
+
+    A finger count above the number of edges of an input is skipped for that input (reported in
+    the result, no file); a count given in ``fingers`` that is above the number of edges of
+    every input is an InputError (the default 2, 3, 4 is only skipped on triangles). Any
+    other problem (bad input, a work limit exceeded) raises, naming the input. Every input is
+    read and checked before anything is computed, and every file is computed (under a
+    temporary name in ``out_dir``) before the first one takes its name: an error or an
+    interruption leaves no partial output.
+    """
+    from exactgrasp import inputs as _inputs
+
+    problems, plan, limits = plan_golden(inputs, fingers, max_vertices=max_vertices,
+                                         max_combinations=max_combinations,
+                                         max_fingers=max_fingers)
+    fingers = DEFAULT_FINGERS if fingers is None else fingers
     out = _inputs.output_dir(out_dir)  # before the long part: a bad --out fails at once
     staged: dict[tuple[str, int], tuple[Path, float]] = {}
     try:
@@ -164,11 +185,30 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     return results
 
 
-def _write(path: Path, text: str, target: Path) -> None:
+def _write(path: Path, text: str | bytes, target: Path) -> None:
     try:
-        path.write_text(text, encoding="utf-8", newline="\n")
+        if isinstance(text, bytes):
+            path.write_bytes(text)
+        else:
+            path.write_text(text, encoding="utf-8", newline="\n")
     except OSError as e:
+        path.unlink(missing_ok=True)
         raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
+
+
+def write_atomic(target: str | Path, data: str | bytes) -> Path:
+    """Write ``data`` to ``target`` under a temporary name in the same directory, then rename
+    it: a reader (or a run interrupted at any point) sees the old file or the whole new one,
+    never a part. Text is written as UTF-8 with ``\\n`` line ends."""
+    target = Path(target)
+    part = target.with_name(f".{target.name}.partial")
+    _write(part, data, target)
+    try:
+        part.replace(target)
+    except OSError as e:
+        part.unlink(missing_ok=True)
+        raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
+    return target
 
 
 # ------------------------------------------------------------------------------ exact parsing

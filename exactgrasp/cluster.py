@@ -1,0 +1,334 @@
+"""Golden files as tasks on dask.distributed: resumable, loss-free runs with a manifest.
+
+A task is one golden file (one input at one finger count). It runs on a Dask worker as a child
+process, ``python -m exactgrasp golden - --fingers n --jobs 1``, which writes the file with
+:func:`exactgrasp.golden.write_golden`; the worker sends the file's bytes back and this process
+writes them under ``out`` with :func:`exactgrasp.golden.write_atomic` (a temporary name, then a
+rename). A child process per task, because
+
+* its printed numbers cannot depend on what the worker computed before (a Radical's text can,
+  in rare cases: :func:`exactgrasp.numbers.printing_is_canonical`), so every scheduler, worker
+  count and order gives the same bytes;
+* ``--task-timeout`` can stop it (it is killed), and a crash in it fails one task, not the
+  worker;
+* it dies with the worker (``PR_SET_PDEATHSIG`` on Linux): a killed worker leaves no orphan.
+
+``manifest.json`` in ``out`` records every task: its input and the input's sha256, the output
+and its sha256, the status (``pending``, ``done``, ``failed``, ``timeout``), the error, the
+seconds and the worker, with the versions of this process's packages. It is rewritten
+atomically as tasks finish. Running the same command again skips every task whose manifest
+entry is ``done`` with the same input sha256 and whose file is there with the recorded sha256,
+and runs the others: a run stopped at any point (Ctrl-C, a killed client, failed workers)
+loses at most the tasks that were running.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Sequence
+
+from exactgrasp.errors import InputError
+
+__all__ = ["Task", "RunSummary", "run_tasks", "golden_task", "golden_tasks", "versions", "MANIFEST",
+           "MANIFEST_SCHEMA", "STATUSES"]
+
+MANIFEST = "manifest.json"
+MANIFEST_SCHEMA = "exactgrasp.manifest/1"
+STATUSES = ("pending", "done", "failed", "timeout")
+#: Seconds to wait for a scheduler given with --scheduler.
+CONNECT_TIMEOUT = 30
+#: Seconds between two writes of the manifest while tasks finish (and at the end).
+MANIFEST_EVERY = 2.0
+
+
+@dataclass(frozen=True)
+class Task:
+    """One golden file: ``output`` (a file name in the output directory) of the input
+    ``text`` (named ``input`` in the manifest) at ``fingers`` fingers; ``options`` are
+    extra options of ``exactgrasp golden`` (method, limits)."""
+
+    output: str
+    input: str
+    text: str
+    fingers: int
+    options: tuple[str, ...] = ()
+
+    @property
+    def input_sha256(self) -> str:
+        return _sha256(self.text.encode("utf-8"))
+
+
+@dataclass
+class RunSummary:
+    """What a run did: the manifest's entries in task order, and how many tasks it skipped
+    because an earlier run had done them."""
+
+    entries: list[dict]
+    skipped: int
+    manifest: Path
+    counts: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return all(e["status"] == "done" for e in self.entries)
+
+
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def versions() -> dict[str, str]:
+    """Versions of Python and of the packages that decide a golden file's bytes."""
+    import platform
+    from importlib import metadata
+
+    from exactgrasp import __version__
+
+    out = {"exactgrasp": __version__, "python": platform.python_version()}
+    for dist in ("python-flint", "pycddlib", "sympy", "dask", "distributed"):
+        try:
+            out[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            out[dist] = None
+    return out
+
+
+# ------------------------------------------------------------------------------ one task
+
+def _die_with_parent() -> None:  # pragma: no cover - runs in the child between fork and exec
+    try:
+        import ctypes
+
+        ctypes.CDLL(None).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass  # not Linux: the child may outlive a killed worker
+
+
+def golden_task(task: Task, timeout: float | None = None) -> dict:
+    """Compute one golden file in a child process (on a Dask worker, or here).
+
+    Returns ``{"status": "done", "data": bytes, ...}`` or ``{"status": "failed" | "timeout",
+    "error": one line, ...}``, with ``seconds``, ``worker`` (host and process id) and the
+    worker's exactgrasp ``version``.
+    """
+    import socket
+
+    from exactgrasp import __version__
+
+    result = {"worker": f"{socket.gethostname()}:{os.getpid()}", "version": __version__}
+    argv = [sys.executable, "-m", "exactgrasp", "golden", "-", "--fingers", str(task.fingers),
+            "--jobs", "1", *task.options]
+    t0 = time.monotonic()
+    with tempfile.TemporaryDirectory(prefix="exactgrasp-task-") as tmp:
+        try:
+            proc = subprocess.run(argv + ["--out", tmp], input=task.text.encode("utf-8"),
+                                  capture_output=True, timeout=timeout,
+                                  preexec_fn=_die_with_parent if os.name == "posix" else None)
+        except subprocess.TimeoutExpired:
+            return {**result, "status": "timeout", "seconds": round(time.monotonic() - t0, 2),
+                    "error": f"stopped after {timeout:g} s (--task-timeout)"}
+        result["seconds"] = round(time.monotonic() - t0, 2)
+        if proc.returncode != 0:
+            lines = proc.stderr.decode("utf-8", "replace").strip().splitlines()
+            why = (lines[-1] if lines else "no message").removeprefix("exactgrasp: ")
+            how = (f"killed by signal {-proc.returncode}" if proc.returncode < 0
+                   else f"exit status {proc.returncode}")
+            return {**result, "status": "failed", "error": f"{how}: {why}"}
+        data = (Path(tmp) / f"stdin-{task.fingers}f.json").read_bytes()
+    return {**result, "status": "done", "data": data}
+
+
+# ------------------------------------------------------------------------------ the manifest
+
+def _load_manifest(path: Path) -> dict[str, dict]:
+    """The entries of an earlier run by output name; {} when there is none or it is not one."""
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    if not isinstance(doc, dict) or doc.get("schema") != MANIFEST_SCHEMA:
+        return {}
+    return {e["output"]: e for e in doc.get("tasks", [])
+            if isinstance(e, dict) and isinstance(e.get("output"), str)}
+
+
+def _still_done(entry: dict | None, task: Task, out: Path) -> bool:
+    if entry is None or entry.get("status") != "done":
+        return False
+    if entry.get("input_sha256") != task.input_sha256 or entry.get("fingers") != task.fingers:
+        return False
+    try:
+        return _sha256((out / task.output).read_bytes()) == entry.get("output_sha256")
+    except OSError:
+        return False
+
+
+def _entry(task: Task) -> dict:
+    return {"output": task.output, "input": task.input, "fingers": task.fingers,
+            "input_sha256": task.input_sha256, "status": "pending", "output_sha256": None,
+            "error": None, "seconds": None, "worker": None}
+
+
+class _Manifest:
+    def __init__(self, path: Path, header: dict, entries: list[dict]):
+        self.path, self.header, self.entries = path, header, entries
+        self.last = 0.0
+
+    def counts(self) -> dict[str, int]:
+        return {s: sum(e["status"] == s for e in self.entries) for s in STATUSES}
+
+    def write(self, force: bool = False) -> None:
+        now = time.monotonic()
+        if not force and now - self.last < MANIFEST_EVERY:
+            return
+        from exactgrasp.golden import write_atomic
+
+        doc = {"schema": MANIFEST_SCHEMA, **self.header, "versions": versions(),
+               "counts": self.counts(), "tasks": self.entries}
+        write_atomic(self.path, json.dumps(doc, indent=1) + "\n")
+        self.last = now
+
+
+# ------------------------------------------------------------------------------ the run
+
+def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | None = None,
+              jobs: int = 1, timeout: float | None = None, header: dict | None = None,
+              progress: Callable[[dict], None] | None = None,
+              compute: Callable = golden_task) -> RunSummary:
+    """Run the tasks not already done in ``out_dir`` (see the module docstring).
+
+    ``scheduler``: the address of a running ``dask scheduler`` (``tcp://host:8786``); without
+    it, a local cluster of ``jobs`` worker processes (``jobs`` 1: one after another in this
+    process, no cluster). A task that fails, passes ``timeout`` seconds or whose worker dies is
+    recorded and the run goes on. ``progress`` is called with each finished entry.
+    ``compute(task, timeout)`` computes one task (default :func:`golden_task`).
+    """
+    from exactgrasp.golden import write_atomic
+    from exactgrasp.inputs import output_dir
+
+    if timeout is not None and not timeout > 0:
+        raise InputError(f"--task-timeout: {timeout} is not a positive number of seconds")
+    names = [t.output for t in tasks]
+    if len(set(names)) != len(names):
+        raise InputError("two tasks would write the same file")
+    out = output_dir(out_dir)
+    old = _load_manifest(out / MANIFEST)
+    entries, todo, skipped = [], [], 0
+    for t in tasks:
+        if _still_done(old.get(t.output), t, out):
+            entries.append(old[t.output])
+            skipped += 1
+        else:
+            entries.append(_entry(t))
+            todo.append(t)
+    by_name = {e["output"]: e for e in entries}
+    manifest = _Manifest(out / MANIFEST, header or {}, entries)
+    manifest.write(force=True)  # the plan first: a run stopped now says what is pending
+
+    def record(task: Task, result: dict) -> None:
+        e = by_name[task.output]
+        e.update(status=result["status"], error=result.get("error"),
+                 seconds=result.get("seconds"), worker=result.get("worker"))
+        mine = versions()["exactgrasp"]
+        if result["status"] == "done" and result.get("version") != mine:
+            e.update(status="failed", error=f"the worker runs exactgrasp "
+                                            f"{result.get('version')}, this command {mine}")
+        if e["status"] == "done":
+            write_atomic(out / task.output, result["data"])
+            e["output_sha256"] = _sha256(result["data"])
+        else:
+            e["output_sha256"] = None
+        manifest.write()
+        if progress is not None:
+            progress(e)
+
+    try:
+        if not todo:
+            pass
+        elif scheduler is None and jobs <= 1:
+            for t in todo:
+                record(t, compute(t, timeout))
+        else:
+            _run_dask(todo, scheduler, jobs, timeout, compute, record)
+    finally:
+        manifest.write(force=True)
+    return RunSummary(entries, skipped, manifest.path, manifest.counts())
+
+
+def _run_dask(todo, scheduler, jobs, timeout, compute, record) -> None:
+    import logging
+    import uuid
+
+    from distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    try:
+        if scheduler is None:
+            cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
+                                   host="127.0.0.1", dashboard_address=None,
+                                   silence_logs=logging.ERROR)
+            client = Client(cluster)
+        else:
+            try:
+                client = Client(scheduler, timeout=CONNECT_TIMEOUT)
+            except (OSError, TimeoutError, ValueError) as e:
+                raise InputError(f"--scheduler: cannot connect to {scheduler} ({e})") from None
+    except BaseException:
+        if cluster is not None:
+            cluster.close()
+        raise
+    try:
+        run = uuid.uuid4().hex[:8]  # keys unique to this run: a shared scheduler keeps others
+        futures = {client.submit(compute, t, timeout, key=f"exactgrasp-{run}-{t.output}",
+                                 pure=False): t for t in todo}
+        for fut in as_completed(futures):
+            task = futures.pop(fut)
+            try:
+                result = fut.result()
+            except Exception as exc:  # the task raised, its worker died, or it was cancelled
+                result = {"status": "failed", "error": _one_line(f"{type(exc).__name__}: {exc}")}
+            fut.release()
+            record(task, result)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
+                 options: Sequence[str] = (), max_vertices: int | None = None,
+                 max_combinations: int | None = None, max_fingers: int | None = None
+                 ) -> tuple[list[Task], list[tuple[str, int, str]]]:
+    """The tasks of ``exactgrasp golden INPUT... --scheduler``: every input read and checked
+    first (:func:`exactgrasp.golden.plan_golden`), one task per input and finger count, and the
+    (input, n, why) of the finger counts skipped because the input has fewer edges."""
+    from exactgrasp import golden
+    from exactgrasp.inputs import STDIN, read_source
+
+    if STDIN in [str(p) for p in inputs]:
+        raise InputError("--scheduler: standard input ('-') cannot be sent to the workers; "
+                         "give a file")
+    problems, plan, _ = golden.plan_golden(inputs, fingers, max_vertices=max_vertices,
+                                           max_combinations=max_combinations,
+                                           max_fingers=max_fingers)
+    texts = {p: read_source(p).decode("utf-8-sig") for p, _ in problems}
+    tasks = [Task(golden.golden_name(p, n), str(p), texts[p], n, tuple(options))
+             for p, _, n in plan]
+    planned = {(p, n) for p, _, n in plan}
+    counts = golden.DEFAULT_FINGERS if fingers is None else fingers
+    skipped = [(str(p), n, f"{n} fingers > {len(prob.polygon.edges)} edges")
+               for p, prob in problems for n in counts if (p, n) not in planned]
+    return tasks, skipped
+
+
+def _one_line(text: str) -> str:
+    return " ".join(text.split())[:500]

@@ -1,0 +1,368 @@
+"""A deterministic generator of exact input polygons for golden corpora (``exactgrasp corpus``).
+
+Input ``i`` of a corpus with seed ``S`` is drawn from its own random stream,
+``random.Random("exactgrasp-corpus/S/i")`` (seeded through SHA-512 of that text, the same on
+every platform and Python version), and only integer draws are made from it (``randrange``,
+``choice``): no float is ever computed, so the same seed gives the same bytes everywhere. Its
+kind is ``kinds[i % len(kinds)]``; its finger count is drawn from ``fingers`` (2 and 3 fingers
+for every kind but many-fingers, 4 to 6 for many-fingers, see :func:`_fingers`) with weights
+falling by 4 per finger (cost and file size grow about tenfold per finger: section "Scale" of
+the README). Every coordinate and friction coefficient is exact: a JSON integer or a string
+("2000000007/2", "3e-9", "1/10000000000"), read exactly by :mod:`exactgrasp.inputs`.
+
+Each drawn input is checked as a user's file would be (:func:`exactgrasp.inputs.parse_problem`:
+simple polygon, nonzero area, valid mu) and against the work limits of the analysis
+(:func:`exactgrasp.analysis.analyze` without pieces refuses what ``estimated_seconds`` puts
+beyond its limits); with ``max_pieces``, an input with a candidate of more pieces than that
+(2·C(m, 2) pieces V^1_qr, V^2_qr for m span vectors, eqs. 25-26) is refused too: the size of a
+golden file grows with its pieces (about 16 kB a piece at 4 fingers). A refused polygon is
+followed by the next draw from the same stream (the finger count has a stream of its own and
+stays), so the result stays deterministic.
+
+Kinds (:data:`KINDS`): random convex polygons, star-shaped non-convex ones, near-ties (a
+mirror-symmetric polygon, whose mirror pieces tie exactly, with one vertex moved by 10^-k),
+parallel boundary edges (zonogons: opposite edges parallel, so the paper's parallel
+hyperplanes P_q ∥ P_r appear), frictionless edges (mu = 0 on some edges), coordinates near 10^9
+and near 10^-9 (as exact decimal and fraction strings), nearly parallel edges (a zonogon with
+one vertex moved by 10^-k) and 4 to 6 fingers on small polygons.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+from dataclasses import dataclass
+from fractions import Fraction
+from pathlib import Path
+from typing import Sequence
+
+from exactgrasp.errors import GraspError, InputError
+
+__all__ = ["KINDS", "CorpusInput", "generate", "write_inputs", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
+
+#: The kinds of input, in the order they take turns.
+KINDS = ("convex", "star", "near-tie", "parallel", "frictionless", "coords-1e9",
+         "coords-1e-9", "nearly-parallel", "many-fingers")
+
+#: Finger counts drawn from when none are given.
+DEFAULT_FINGERS = (2, 3, 4)
+
+#: The folder of the output directory that holds the generated inputs.
+INPUTS = "inputs"
+
+#: Draws per input before the generator gives up (none of the kinds comes close: a draw is
+#: refused only for a rare degenerate polygon or for ``max_pieces``).
+MAX_ATTEMPTS = 2000
+
+_DESCRIPTION = {
+    "convex": "random convex polygon",
+    "star": "star-shaped non-convex polygon",
+    "near-tie": "mirror-symmetric polygon with one vertex moved by 10^-{k}: near-ties",
+    "parallel": "zonogon: opposite edges parallel",
+    "frictionless": "convex polygon with frictionless edges (mu = 0)",
+    "coords-1e9": "convex polygon with coordinates near 10^9",
+    "coords-1e-9": "convex polygon with coordinates near 10^-9",
+    "nearly-parallel": "zonogon with one vertex moved by 10^-{k}: nearly parallel edges",
+    "many-fingers": "small convex polygon, one finger per edge",
+}
+
+# Primitive integer directions sorted by angle from 0 to 2 pi (star-shaped polygons).
+_DIRECTIONS = ((1, 0), (3, 1), (2, 1), (1, 1), (1, 2), (1, 3), (0, 1), (-1, 3), (-1, 2),
+               (-1, 1), (-2, 1), (-3, 1), (-1, 0), (-3, -1), (-2, -1), (-1, -1), (-1, -2),
+               (-1, -3), (0, -1), (1, -3), (1, -2), (1, -1), (2, -1), (3, -1))
+_MUS = ("1/4", "1/3", "1/2", "2/3", "1", "3/10")
+
+
+@dataclass(frozen=True)
+class CorpusInput:
+    """One generated input: its file stem, kind, finger count and the exact JSON text."""
+
+    stem: str
+    kind: str
+    fingers: int
+    text: str
+
+    @property
+    def golden_name(self) -> str:
+        return f"{self.stem}-{self.fingers}f.json"
+
+
+def generate(count: int, seed: int, fingers: Sequence[int] | None = None,
+             kinds: Sequence[str] | None = None, *, max_pieces: int | None = None,
+             max_combinations: int | None = None, max_fingers: int | None = None
+             ) -> list[CorpusInput]:
+    """The first ``count`` inputs of the corpus with ``seed`` (see the module docstring).
+
+    Input ``i`` depends only on ``seed``, ``i``, its kind and ``fingers``: a corpus of 200 starts
+    with the corpus of 100 when both have the same kinds and finger counts.
+    """
+    from exactgrasp import analysis
+
+    fingers = tuple(DEFAULT_FINGERS if fingers is None else fingers)
+    kinds = tuple(KINDS if kinds is None else kinds)
+    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+        raise InputError(f"--count: {count!r} is not a positive number of inputs")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise InputError(f"--seed: {seed!r} is not a whole number >= 0")
+    if not kinds:
+        raise InputError("--kinds: no kind given")
+    for k in kinds:
+        if k not in KINDS:
+            raise InputError(f"--kinds: unknown kind {k!r} (known: {', '.join(KINDS)})")
+    if not fingers:
+        raise InputError("--fingers: no finger count given")
+    top = max_fingers or analysis.MAX_FINGERS
+    for n in fingers:
+        if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= top:
+            raise InputError(f"--fingers: {n!r} is not a finger count from 2 to {top} "
+                             f"(raise the limit with --max-fingers)")
+    width = max(4, len(str(count - 1)))
+    return [_input(seed, i, kinds[i % len(kinds)], fingers, width, max_pieces=max_pieces,
+                   max_combinations=max_combinations, max_fingers=top)
+            for i in range(count)]
+
+
+def _input(seed: int, i: int, kind: str, fingers: tuple[int, ...], width: int, *,
+           max_pieces, max_combinations, max_fingers) -> CorpusInput:
+    from exactgrasp import analysis
+    from exactgrasp.inputs import parse_problem
+
+    # the finger count from a stream of its own: a refused polygon does not change it
+    n = _fingers(random.Random(f"exactgrasp-corpus/{seed}/{i}/fingers"), kind, fingers)
+    rng = random.Random(f"exactgrasp-corpus/{seed}/{i}")
+    stem = f"s{seed}-{i:0{width}d}-{kind}"
+    for _ in range(MAX_ATTEMPTS):
+        vertices, mu, desc = _draw(rng, kind, n)
+        doc = {"name": f"{desc} ({kind}, seed {seed}, input {i})", "vertices": vertices,
+               "mu": mu, "fingers": n}
+        text = json.dumps(doc) + "\n"
+        try:
+            prob = parse_problem(text, stem)
+            cands = analysis.analyze(prob.polygon, prob.mus, n, pieces=False,
+                                     max_combinations=max_combinations,
+                                     max_fingers=max_fingers).candidates
+        except GraspError:
+            continue  # a degenerate draw or one beyond the limits: draw again
+        if max_pieces is not None and any(len(c.rays) * (len(c.rays) - 1) > max_pieces
+                                          for c in cands):
+            continue
+        return CorpusInput(stem, kind, n, text)
+    raise InputError(f"corpus: input {i} ({kind}): no valid input in {MAX_ATTEMPTS} draws "
+                     f"(is --max-pieces too small?)")
+
+
+def _fingers(rng: random.Random, kind: str, fingers: tuple[int, ...]) -> int:
+    """many-fingers takes the counts of 4 to 6 (4 when there is none); every other kind the
+    counts of 2 and 3 (all of them when there is none): with friction on every edge a candidate
+    has 130 to 400 pieces at 4 fingers and 550 to 1600 at 5 (12 to 20 and 24 to 40 span
+    vectors), megabytes each, while many-fingers' frictionless edges keep them few."""
+    if kind == "many-fingers":
+        return _weighted(rng, tuple(n for n in fingers if n >= 4) or (4,))
+    return _weighted(rng, tuple(n for n in fingers if n <= 3) or fingers)
+
+
+def _weighted(rng: random.Random, choices: tuple[int, ...]) -> int:
+    weights = [4 ** (max(choices) - n) for n in choices]  # 4 times rarer per finger
+    k = rng.randrange(sum(weights))
+    for n, w in zip(choices, weights):
+        if k < w:
+            return n
+        k -= w
+    raise AssertionError("unreachable: k < sum(weights)")
+
+
+# ------------------------------------------------------------------------------ the kinds
+
+def _draw(rng: random.Random, kind: str, n: int):
+    """(vertices, mu, description) of one draw of ``kind`` for ``n`` fingers."""
+    v = _vertex_count(rng, kind, n)
+    mu = rng.choice(_MUS)
+    desc = _DESCRIPTION[kind]
+    if kind == "convex":
+        return _convex(rng, v), mu, desc
+    if kind == "star":
+        return _star(rng, v), mu, desc
+    if kind == "near-tie":
+        k = rng.randrange(6, 13)
+        pts = _symmetric(rng, v)
+        j = rng.randrange(len(pts))
+        pts[j] = (pts[j][0] - Fraction(1, 10 ** k), pts[j][1])
+        return [[_text(x), _text(y)] for x, y in pts], mu, desc.format(k=k)
+    if kind == "parallel":
+        return [[_text(x), _text(y)] for x, y in _zonogon(rng, v)], mu, desc
+    if kind == "frictionless":
+        mus = [rng.choice(("0", "0") + _MUS) for _ in range(v)]
+        mus[rng.randrange(v)] = "0"
+        return _convex(rng, v), mus, desc
+    if kind == "coords-1e9":
+        den = rng.choice((1, 2, 4, 5))
+        pts = [(10 ** 9 + Fraction(x, den), 10 ** 9 + Fraction(y, den))
+               for x, y in _convex_points(rng, v)]
+        return [[_big(rng, c) for c in p] for p in pts], mu, desc
+    if kind == "coords-1e-9":
+        return [[_tiny(rng, c) for c in p] for p in _convex_points(rng, v)], mu, desc
+    if kind == "nearly-parallel":
+        k = rng.randrange(8, 13)
+        pts = _zonogon(rng, v)
+        j = rng.randrange(len(pts))
+        pts[j] = (pts[j][0], pts[j][1] + Fraction(1, 10 ** k))
+        return [[_text(x), _text(y)] for x, y in pts], mu, desc.format(k=k)
+    if kind == "many-fingers":
+        mus = [rng.choice(("0", "0", "1/4", "1/2")) for _ in range(v)]
+        return _convex(rng, v), mus, desc
+    raise InputError(f"--kinds: unknown kind {kind!r}")
+
+
+def _vertex_count(rng: random.Random, kind: str, n: int) -> int:
+    """Small polygons: the fewest vertices the kind allows (3, or 4 for star, parallel and
+    nearly-parallel), at least n; one more half of the time at 2 fingers. A golden file has
+    every combination of n edges, and at 3 fingers each one has about 25 pieces (some
+    100 kB of JSON), at 4 fingers 100 to 400."""
+    low = max(n, 4 if kind in ("star", "parallel", "nearly-parallel") else 3)
+    if n == 2 and kind != "many-fingers":
+        return rng.choice((low, low + 1))
+    return low
+
+
+def _text(q: Fraction):
+    """An exact JSON value: an integer, else the fraction's string."""
+    return int(q) if q.denominator == 1 else str(q)
+
+
+def _big(rng: random.Random, q: Fraction) -> str:
+    # near 10^9: a plain decimal ("1000000001.25") or a fraction ("4000000005/4")
+    if rng.randrange(2) and 10 ** 4 % q.denominator == 0:
+        whole, frac = divmod(q, 1)
+        if frac == 0:
+            return str(whole)
+        digits = str(int(frac * 10 ** 4)).rjust(4, "0").rstrip("0")
+        return f"{whole}.{digits}"
+    return str(q)
+
+
+def _tiny(rng: random.Random, c: int) -> str:
+    # c * 10^-9 as "3e-9", "3/1000000000" or "0.000000003"
+    style = rng.randrange(3)
+    if c == 0:
+        return "0"
+    if style == 0:
+        return f"{c}e-9"
+    if style == 1:
+        return f"{c}/1000000000"
+    return "0." + str(c).rjust(9, "0")
+
+
+def _convex(rng: random.Random, v: int):
+    return [list(p) for p in _convex_points(rng, v)]
+
+
+def _convex_points(rng: random.Random, v: int) -> list[tuple[int, int]]:
+    """A strictly convex polygon with ``v`` integer vertices in [0, 12]^2, counter-clockwise
+    from a random start (the hull of ``v`` random points, drawn until it has ``v`` vertices)."""
+    size = 12
+    while True:
+        pts = {(rng.randrange(size + 1), rng.randrange(size + 1)) for _ in range(v)}
+        hull = _hull(sorted(pts))
+        if len(hull) == v:
+            k = rng.randrange(v)
+            out = hull[k:] + hull[:k]
+            return out[::-1] if rng.randrange(2) else out  # either orientation
+
+
+def _hull(pts: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """Andrew's monotone chain, strict: collinear points are dropped (exact integers)."""
+    if len(pts) < 3:
+        return list(pts)
+
+    def half(seq):
+        out: list[tuple[int, int]] = []
+        for p in seq:
+            while len(out) >= 2 and _turn(out[-2], out[-1], p) <= 0:
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = half(pts), half(pts[::-1])
+    return lower[:-1] + upper[:-1]
+
+
+def _turn(o, a, b) -> int:
+    v = (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    return (v > 0) - (v < 0)
+
+
+def _star(rng: random.Random, v: int):
+    """Star-shaped around the origin and not convex: ``v`` directions in increasing angle, no
+    gap of half a turn or more (so the origin is inside), each scaled by 1 to 5."""
+    while True:
+        idx = sorted(rng.sample(range(len(_DIRECTIONS)), v))
+        dirs = [_DIRECTIONS[j] for j in idx]
+        if any(_cross(dirs[j], dirs[(j + 1) % v]) <= 0 for j in range(v)):
+            continue  # a gap of half a turn or more
+        pts = [(d[0] * s, d[1] * s) for d, s in zip(dirs, (rng.randrange(1, 6) for _ in dirs))]
+        turns = {_turn(pts[j - 1], pts[j], pts[(j + 1) % v]) for j in range(v)}
+        if 1 in turns and -1 in turns:
+            return [list(p) for p in pts]
+
+
+def _cross(a, b) -> int:
+    return a[0] * b[1] - a[1] * b[0]
+
+
+def _symmetric(rng: random.Random, v: int) -> list[tuple[Fraction, Fraction]]:
+    """A polygon symmetric about the line x = w: its mirror pieces tie exactly."""
+    w, h = rng.randrange(1, 7), rng.randrange(2, 9)
+    a, t = rng.randrange(1, w + 1), rng.randrange(1, 5)
+    shapes = {
+        3: [(0, 0), (2 * w, 0), (w, h)],
+        4: [(0, 0), (2 * w, 0), (2 * w - a, h), (a, h)] if rng.randrange(2)
+        else [(0, 0), (2 * w, 0), (2 * w, h), (0, h)],
+        5: [(0, 0), (2 * w, 0), (2 * w, h), (w, h + t), (0, h)],
+        6: [(0, 0), (2 * w, 0), (2 * w + t, h), (2 * w, 2 * h), (0, 2 * h), (-t, h)],
+    }
+    return [(Fraction(x), Fraction(y)) for x, y in shapes[min(v, 6)]]
+
+
+def _zonogon(rng: random.Random, v: int) -> list[tuple[Fraction, Fraction]]:
+    """A centrally symmetric convex polygon: edge vectors e_1..e_k, -e_1..-e_k in increasing
+    angle (k = v // 2), so edge j and edge j + k are parallel; for odd ``v`` one edge is split
+    at a rational point (two collinear edges)."""
+    k = max(2, v // 2)
+    upper = [d for d in _DIRECTIONS if d[1] > 0 or (d[1] == 0 and d[0] > 0)]
+    idx = sorted(rng.sample(range(len(upper)), k))
+    vecs = [(upper[j][0] * s, upper[j][1] * s)
+            for j, s in zip(idx, (rng.randrange(1, 5) for _ in idx))]
+    vecs += [(-x, -y) for x, y in vecs]
+    pts, p = [], (Fraction(0), Fraction(0))
+    for x, y in vecs:
+        pts.append(p)
+        p = (p[0] + x, p[1] + y)
+    if v % 2:
+        j = rng.randrange(len(pts))
+        a, b = pts[j], pts[(j + 1) % len(pts)]
+        s = Fraction(rng.randrange(1, 4), 4)
+        pts.insert(j + 1, (a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])))
+    return pts
+
+
+
+def write_inputs(inputs: Sequence[CorpusInput], out_dir, options: Sequence[str] = ()):
+    """Write each input to ``out_dir/inputs/<stem>.json`` (atomically) and return the tasks
+    (:class:`exactgrasp.cluster.Task`) of their golden files ``out_dir/<stem>-<n>f.json``."""
+    from exactgrasp.cluster import Task
+    from exactgrasp.golden import write_atomic
+    from exactgrasp.inputs import output_dir
+
+    folder = output_dir(Path(out_dir) / INPUTS)
+    tasks = []
+    for c in inputs:
+        path = folder / f"{c.stem}.json"
+        try:
+            same = path.read_text(encoding="utf-8") == c.text
+        except (OSError, UnicodeDecodeError):
+            same = False
+        if not same:  # an unchanged input keeps its file (and its time stamp)
+            write_atomic(path, c.text)
+        tasks.append(Task(c.golden_name, f"{INPUTS}/{c.stem}.json", c.text, c.fingers,
+                          tuple(options)))
+    return tasks
