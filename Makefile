@@ -80,9 +80,12 @@ proofs: setup
 	fi
 
 # The shipped corpus (tests/corpus/README.md says why these sizes): 200 inputs of every kind,
-# 2 to 5 fingers; a local Dask cluster of one worker per core. Files already right are kept.
-CORPUS_ARGS ?= --count 200 --seed 12 --fingers 2,3,4,5 --max-pieces 60
+# 2 to 5 fingers; a local Dask cluster of one worker per core.
+CORPUS_ARGS ?= --count 200 --seed 12 --fingers 2:8,3:1,4:4,5:1 --max-pieces 42
+# Everything is computed again (a changed program may write other bytes under the same version);
+# an interrupted `exactgrasp corpus` command, run again as it was, completes only what is missing.
 corpus: setup
+	rm -rf tests/corpus/inputs tests/corpus/*.json
 	$(VENV)/bin/exactgrasp corpus $(CORPUS_ARGS) --out tests/corpus
 
 bench: setup

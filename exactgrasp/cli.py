@@ -198,8 +198,10 @@ def _parser() -> argparse.ArgumentParser:
                    help="number of inputs (one golden file each)")
     c.add_argument("--seed", type=int, required=True, metavar="S", help="the seed (>= 0)")
     c.add_argument("--fingers", type=str, default=None,
-                   help="finger counts drawn from, comma-separated (default 2,3,4); "
-                        "many-fingers takes those of 4 to 6, the other kinds those of 2 and 3")
+                   help="finger counts drawn from, comma-separated, each with an optional "
+                        "weight N:W (default 2,3,4, i.e. 2:16,3:4,4:1: 4 times rarer per "
+                        "finger); many-fingers takes those of 4 to 6, the other kinds those "
+                        "of 2 and 3")
     c.add_argument("--kinds", type=str, default=None,
                    help="kinds of input, comma-separated, taking turns (default: all)")
     c.add_argument("--max-pieces", type=int, default=None, metavar="P",
@@ -374,20 +376,31 @@ def _run_cluster(args, tasks, header) -> tuple[str, int]:
 
 
 def _corpus(args) -> tuple[str, int]:
-    from exactgrasp import corpus
+    from exactgrasp import analysis, corpus
 
     kinds = None
     if args.kinds is not None:
         kinds = [k.strip() for k in args.kinds.split(",") if k.strip()]
     if args.max_pieces is not None and args.max_pieces < 1:
         raise InputError(f"--max-pieces: {args.max_pieces} is not a positive limit")
-    fingers = _finger_list(args)
+    fingers = None
+    if args.fingers is not None:  # "2,3,4" or with weights "2:8,3:1"
+        try:
+            fingers = [tuple(int(y) for y in x.split(":")) if ":" in x else int(x)
+                       for x in args.fingers.split(",") if x.strip()]
+        except ValueError:
+            raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
+                             f"finger counts, each with an optional :weight") from None
+        if any(isinstance(x, tuple) and len(x) != 2 for x in fingers):
+            raise InputError(f"--fingers: {args.fingers!r}: write a weight as N:W, e.g. 2:8")
     inputs = corpus.generate(args.count, args.seed, fingers, kinds, max_pieces=args.max_pieces,
                              **_work_limits(args))
+    weights = corpus.finger_weights(fingers or corpus.DEFAULT_FINGERS,
+                                    args.max_fingers or analysis.MAX_FINGERS)
     tasks = corpus.write_inputs(inputs, args.out, _task_options(args))
     header = {"command": "corpus",
               "parameters": {"count": args.count, "seed": args.seed,
-                             "fingers": fingers or list(corpus.DEFAULT_FINGERS),
+                             "fingers": [list(p) for p in weights],
                              "kinds": kinds or list(corpus.KINDS),
                              "max_pieces": args.max_pieces, "options": _task_options(args)}}
     return _run_cluster(args, tasks, header)

@@ -13,13 +13,15 @@ rename). A child process per task, because
   worker;
 * it dies with the worker (``PR_SET_PDEATHSIG`` on Linux): a killed worker leaves no orphan.
 
-``manifest.json`` in ``out`` records every task: its input and the input's sha256, the output
-and its sha256, the status (``pending``, ``done``, ``failed``, ``timeout``), the error, the
-seconds and the worker, with the versions of this process's packages. It is rewritten
+``manifest.json`` in ``out`` records every task: its input and the input's sha256, the finger
+count and the options of ``exactgrasp golden``, the output and its sha256, the status
+(``pending``, ``done``, ``failed``, ``timeout``), the error, the seconds and the worker, with
+the versions of this process's packages (schema ``schemas/manifest-1.json``). It is rewritten
 atomically as tasks finish. Running the same command again skips every task whose manifest
-entry is ``done`` with the same input sha256 and whose file is there with the recorded sha256,
-and runs the others: a run stopped at any point (Ctrl-C, a killed client, failed workers)
-loses at most the tasks that were running.
+entry is ``done`` with the same input sha256, finger count and options, whose file is there
+with the recorded sha256, and whose manifest has the same versions; it runs the others. So a
+run stopped at any point (Ctrl-C, a killed client, failed workers) loses at most the tasks that
+were running.
 """
 
 from __future__ import annotations
@@ -157,6 +159,8 @@ def _load_manifest(path: Path) -> dict[str, dict]:
         return {}
     if not isinstance(doc, dict) or doc.get("schema") != MANIFEST_SCHEMA:
         return {}
+    if doc.get("versions") != versions():
+        return {}  # other versions may write other bytes: nothing of that run is kept
     return {e["output"]: e for e in doc.get("tasks", [])
             if isinstance(e, dict) and isinstance(e.get("output"), str)}
 
@@ -164,7 +168,8 @@ def _load_manifest(path: Path) -> dict[str, dict]:
 def _still_done(entry: dict | None, task: Task, out: Path) -> bool:
     if entry is None or entry.get("status") != "done":
         return False
-    if entry.get("input_sha256") != task.input_sha256 or entry.get("fingers") != task.fingers:
+    if (entry.get("input_sha256"), entry.get("fingers"), entry.get("options")) != (
+            task.input_sha256, task.fingers, list(task.options)):
         return False
     try:
         return _sha256((out / task.output).read_bytes()) == entry.get("output_sha256")
@@ -174,7 +179,7 @@ def _still_done(entry: dict | None, task: Task, out: Path) -> bool:
 
 def _entry(task: Task) -> dict:
     return {"output": task.output, "input": task.input, "fingers": task.fingers,
-            "input_sha256": task.input_sha256, "status": "pending", "output_sha256": None,
+            "options": list(task.options), "input_sha256": task.input_sha256, "status": "pending", "output_sha256": None,
             "error": None, "seconds": None, "worker": None}
 
 
@@ -193,8 +198,12 @@ class _Manifest:
         from exactgrasp.golden import write_atomic
 
         doc = {"schema": MANIFEST_SCHEMA, **self.header, "versions": versions(),
-               "counts": self.counts(), "tasks": self.entries}
-        write_atomic(self.path, json.dumps(doc, indent=1) + "\n")
+               "counts": self.counts()}
+        # one line per task: a manifest of thousands of tasks stays readable and diffable
+        head = json.dumps(doc, indent=1)[:-2]
+        tasks = ",\n  ".join(json.dumps(e) for e in self.entries)
+        write_atomic(self.path, f'{head},\n "tasks": [\n  {tasks}\n ]\n}}\n' if tasks
+                     else f'{head},\n "tasks": []\n}}\n')
         self.last = now
 
 
@@ -273,8 +282,10 @@ def _run_dask(todo, scheduler, jobs, timeout, compute, record) -> None:
     cluster = None
     try:
         if scheduler is None:
+            # every server on 127.0.0.1 only; the scheduler's HTTP server (which it starts even
+            # without a dashboard) on a free port, not 8787, which another run may hold
             cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
-                                   host="127.0.0.1", dashboard_address=None,
+                                   host="127.0.0.1", dashboard_address="127.0.0.1:0",
                                    silence_logs=logging.ERROR)
             client = Client(cluster)
         else:

@@ -5,9 +5,9 @@ Input ``i`` of a corpus with seed ``S`` is drawn from its own random stream,
 every platform and Python version), and only integer draws are made from it (``randrange``,
 ``choice``): no float is ever computed, so the same seed gives the same bytes everywhere. Its
 kind is ``kinds[i % len(kinds)]``; its finger count is drawn from ``fingers`` (2 and 3 fingers
-for every kind but many-fingers, 4 to 6 for many-fingers, see :func:`_fingers`) with weights
-falling by 4 per finger (cost and file size grow about tenfold per finger: section "Scale" of
-the README). Every coordinate and friction coefficient is exact: a JSON integer or a string
+for every kind but many-fingers, 4 to 6 for many-fingers, see :func:`_fingers`) with the
+weights given, by default falling by 4 per finger (cost and file size grow about tenfold per
+finger: section "Scale" of the README). Every coordinate and friction coefficient is exact: a JSON integer or a string
 ("2000000007/2", "3e-9", "1/10000000000"), read exactly by :mod:`exactgrasp.inputs`.
 
 Each drawn input is checked as a user's file would be (:func:`exactgrasp.inputs.parse_problem`:
@@ -38,7 +38,7 @@ from typing import Sequence
 
 from exactgrasp.errors import GraspError, InputError
 
-__all__ = ["KINDS", "CorpusInput", "generate", "write_inputs", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
+__all__ = ["KINDS", "CorpusInput", "generate", "finger_weights", "write_inputs", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
 
 #: The kinds of input, in the order they take turns.
 KINDS = ("convex", "star", "near-tie", "parallel", "frictionless", "coords-1e9",
@@ -87,18 +87,20 @@ class CorpusInput:
         return f"{self.stem}-{self.fingers}f.json"
 
 
-def generate(count: int, seed: int, fingers: Sequence[int] | None = None,
-             kinds: Sequence[str] | None = None, *, max_pieces: int | None = None,
-             max_combinations: int | None = None, max_fingers: int | None = None
-             ) -> list[CorpusInput]:
+def generate(count: int, seed: int, fingers=None, kinds: Sequence[str] | None = None, *,
+             max_pieces: int | None = None, max_combinations: int | None = None,
+             max_fingers: int | None = None) -> list[CorpusInput]:
     """The first ``count`` inputs of the corpus with ``seed`` (see the module docstring).
 
-    Input ``i`` depends only on ``seed``, ``i``, its kind and ``fingers``: a corpus of 200 starts
-    with the corpus of 100 when both have the same kinds and finger counts.
+    ``fingers``: finger counts (``[2, 3, 4]``, weights 4 times smaller per finger) or
+    ``(count, weight)`` pairs (``[(2, 8), (3, 1)]``: 2 fingers 8 times as often as 3).
+    Input ``i`` depends only on ``seed``, ``i``, its kind and ``fingers``: a corpus of 200
+    starts with the corpus of 100 when both have the same kinds and finger counts.
     """
     from exactgrasp import analysis
 
-    fingers = tuple(DEFAULT_FINGERS if fingers is None else fingers)
+    weights = finger_weights(DEFAULT_FINGERS if fingers is None else fingers,
+                             max_fingers or analysis.MAX_FINGERS)
     kinds = tuple(KINDS if kinds is None else kinds)
     if isinstance(count, bool) or not isinstance(count, int) or count < 1:
         raise InputError(f"--count: {count!r} is not a positive number of inputs")
@@ -109,20 +111,39 @@ def generate(count: int, seed: int, fingers: Sequence[int] | None = None,
     for k in kinds:
         if k not in KINDS:
             raise InputError(f"--kinds: unknown kind {k!r} (known: {', '.join(KINDS)})")
-    if not fingers:
-        raise InputError("--fingers: no finger count given")
-    top = max_fingers or analysis.MAX_FINGERS
-    for n in fingers:
-        if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= top:
-            raise InputError(f"--fingers: {n!r} is not a finger count from 2 to {top} "
-                             f"(raise the limit with --max-fingers)")
     width = max(4, len(str(count - 1)))
-    return [_input(seed, i, kinds[i % len(kinds)], fingers, width, max_pieces=max_pieces,
-                   max_combinations=max_combinations, max_fingers=top)
+    return [_input(seed, i, kinds[i % len(kinds)], weights, width, max_pieces=max_pieces,
+                   max_combinations=max_combinations,
+                   max_fingers=max_fingers or analysis.MAX_FINGERS)
             for i in range(count)]
 
 
-def _input(seed: int, i: int, kind: str, fingers: tuple[int, ...], width: int, *,
+def finger_weights(fingers, top: int) -> tuple[tuple[int, int], ...]:
+    """``(count, weight)`` pairs of finger counts given as counts or as pairs (see
+    :func:`generate`); weights of plain counts fall by 4 per finger (4^(largest - n))."""
+    items = list(fingers)
+    if not items:
+        raise InputError("--fingers: no finger count given")
+    pairs = [tuple(x) if isinstance(x, (tuple, list)) else (x, None) for x in items]
+    plain = [n for n, w in pairs if w is None]
+    high = max((n for n in plain if isinstance(n, int)), default=0)
+    out = []
+    for n, w in pairs:
+        if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= top:
+            raise InputError(f"--fingers: {n!r} is not a finger count from 2 to {top} "
+                             f"(raise the limit with --max-fingers)")
+        if w is None:
+            w = 4 ** (high - n)
+        if isinstance(w, bool) or not isinstance(w, int) or w < 1:
+            raise InputError(f"--fingers: weight {w!r} of {n} fingers is not a positive "
+                             f"whole number")
+        if n in dict(out):
+            raise InputError(f"--fingers: {n} is given twice")
+        out.append((n, w))
+    return tuple(out)
+
+
+def _input(seed: int, i: int, kind: str, fingers: tuple[tuple[int, int], ...], width: int, *,
            max_pieces, max_combinations, max_fingers) -> CorpusInput:
     from exactgrasp import analysis
     from exactgrasp.inputs import parse_problem
@@ -151,24 +172,23 @@ def _input(seed: int, i: int, kind: str, fingers: tuple[int, ...], width: int, *
                      f"(is --max-pieces too small?)")
 
 
-def _fingers(rng: random.Random, kind: str, fingers: tuple[int, ...]) -> int:
+def _fingers(rng: random.Random, kind: str, fingers: tuple[tuple[int, int], ...]) -> int:
     """many-fingers takes the counts of 4 to 6 (4 when there is none); every other kind the
     counts of 2 and 3 (all of them when there is none): with friction on every edge a candidate
     has 130 to 400 pieces at 4 fingers and 550 to 1600 at 5 (12 to 20 and 24 to 40 span
     vectors), megabytes each, while many-fingers' frictionless edges keep them few."""
     if kind == "many-fingers":
-        return _weighted(rng, tuple(n for n in fingers if n >= 4) or (4,))
-    return _weighted(rng, tuple(n for n in fingers if n <= 3) or fingers)
+        return _weighted(rng, tuple((n, w) for n, w in fingers if n >= 4) or ((4, 1),))
+    return _weighted(rng, tuple((n, w) for n, w in fingers if n <= 3) or fingers)
 
 
-def _weighted(rng: random.Random, choices: tuple[int, ...]) -> int:
-    weights = [4 ** (max(choices) - n) for n in choices]  # 4 times rarer per finger
-    k = rng.randrange(sum(weights))
-    for n, w in zip(choices, weights):
+def _weighted(rng: random.Random, choices: tuple[tuple[int, int], ...]) -> int:
+    k = rng.randrange(sum(w for _, w in choices))  # an integer draw: no float anywhere
+    for n, w in choices:
         if k < w:
             return n
         k -= w
-    raise AssertionError("unreachable: k < sum(weights)")
+    raise AssertionError("unreachable: k < the sum of the weights")
 
 
 # ------------------------------------------------------------------------------ the kinds
@@ -353,7 +373,7 @@ def write_inputs(inputs: Sequence[CorpusInput], out_dir, options: Sequence[str] 
     from exactgrasp.golden import write_atomic
     from exactgrasp.inputs import output_dir
 
-    folder = output_dir(Path(out_dir) / INPUTS)
+    folder = output_dir(output_dir(out_dir) / INPUTS)  # --out itself named in its error
     tasks = []
     for c in inputs:
         path = folder / f"{c.stem}.json"
