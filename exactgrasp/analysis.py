@@ -29,7 +29,8 @@ from exactgrasp.regions import Piece, make_pieces
 from exactgrasp.stable import PieceResult, choose_stable, contact_points, rank_key_compare
 from exactgrasp.volume import volume_l
 
-__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "MAX_COMBINATIONS",
+__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
+           "MAX_COMBINATIONS",
            "MAX_FINGERS"]
 
 #: Default largest number of edge combinations analysed (raise with ``max_combinations``).
@@ -53,6 +54,21 @@ def estimated_seconds(fingers: int, combinations: int) -> float:
     k = min(max(fingers, 2), 6)
     return combinations * PIECES_PER_CANDIDATE[k] * SECONDS_PER_PIECE[k] * (
         4 ** max(0, fingers - 6))
+
+
+def check_work(edges: int, fingers: int, max_combinations: int | None = None, *,
+               pieces: bool = True) -> None:
+    """Raise LimitError when every combination of ``fingers`` of ``edges`` edges is more than
+    ``max_combinations`` (default MAX_COMBINATIONS) or, at the default limit and with
+    ``pieces``, estimated (:func:`estimated_seconds`) beyond MAX_ESTIMATED_SECONDS of CPU."""
+    count = math.comb(edges, fingers)
+    limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
+    est = estimated_seconds(fingers, count) if pieces else 0.0
+    if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
+        raise LimitError(f"fingers: {count} combinations of {fingers} of {edges} edges would "
+                         f"take about {_duration(est)} of CPU (the limit is {limit} "
+                         f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
+                         f"with --max-combinations, or choose --edges)")
 
 
 def _duration(seconds: float) -> str:
@@ -191,14 +207,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             raise InputError(f"edges: {labels} names an edge twice (one finger per edge)")
         combos = [tuple(labels)]
     else:
-        count = math.comb(N, fingers)
-        limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
-        est = estimated_seconds(fingers, count) if pieces else 0.0
-        if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
-            raise LimitError(f"fingers: {count} combinations of {fingers} of {N} edges would "
-                             f"take about {_duration(est)} of CPU (the limit is {limit} "
-                             f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
-                             f"with --max-combinations, or choose --edges)")
+        check_work(N, fingers, max_combinations, pieces=pieces)
         combos = list(itertools.combinations(range(1, N + 1), fingers))
     work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces) for c in combos]
     cands: list[Candidate] = []

@@ -360,6 +360,8 @@ def _run_cluster(args, tasks, header) -> tuple[str, int]:
     and the exit status (1 when a task did not finish)."""
     from exactgrasp import cluster
 
+    if args.scheduler is not None and args.jobs is not None:
+        raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
     jobs = _jobs(args)
     with _progress("files", "file") as tick:
         if tick is not None:

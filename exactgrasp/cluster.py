@@ -26,6 +26,7 @@ were running.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -88,20 +89,25 @@ def _sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-def versions() -> dict[str, str]:
-    """Versions of Python and of the packages that decide a golden file's bytes."""
+@functools.lru_cache(maxsize=1)
+def _versions() -> tuple[tuple[str, str | None], ...]:
     import platform
     from importlib import metadata
 
     from exactgrasp import __version__
 
-    out = {"exactgrasp": __version__, "python": platform.python_version()}
+    out = [("exactgrasp", __version__), ("python", platform.python_version())]
     for dist in ("python-flint", "pycddlib", "sympy", "dask", "distributed"):
         try:
-            out[dist] = metadata.version(dist)
+            out.append((dist, metadata.version(dist)))
         except metadata.PackageNotFoundError:
-            out[dist] = None
-    return out
+            out.append((dist, None))
+    return tuple(out)
+
+
+def versions() -> dict[str, str | None]:
+    """Versions of Python and of the packages that decide a golden file's bytes (read once)."""
+    return dict(_versions())
 
 
 # ------------------------------------------------------------------------------ one task

@@ -159,6 +159,9 @@ def _input(seed: int, i: int, kind: str, fingers: tuple[tuple[int, int], ...], w
         text = json.dumps(doc) + "\n"
         try:
             prob = parse_problem(text, stem)
+            # the limits a user's `analyze` meets, with the CPU-time estimate (which analyze
+            # without pieces does not apply)
+            analysis.check_work(len(prob.polygon.edges), n, max_combinations)
             cands = analysis.analyze(prob.polygon, prob.mus, n, pieces=False,
                                      max_combinations=max_combinations,
                                      max_fingers=max_fingers).candidates

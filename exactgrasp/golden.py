@@ -130,6 +130,8 @@ def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = No
     for p, prob, n in plan:  # fail fast: finger counts and work limits, before any analysis
         with _inputs.naming(_inputs.source_name(p)):
             analysis.analyze(prob.polygon, prob.mus, n, None, pieces=False, **limits)
+            # the CPU-time estimate too, which analyze without pieces does not apply
+            analysis.check_work(len(prob.polygon.edges), n, max_combinations)
     return problems, plan, limits
 
 

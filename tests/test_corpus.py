@@ -172,6 +172,17 @@ def test_generated_inputs_are_valid_and_within_the_limits(seed, kind, fingers):
         assert c.fingers in fingers or (kind == "many-fingers" and c.fingers == 4)
 
 
+def test_generator_respects_the_work_limits(monkeypatch):
+    # 2 fingers on 3 or 4 edges: 3 or 6 combinations, more than a limit of 2
+    with pytest.raises(InputError, match="no valid input in"):
+        corpus.generate(1, 0, [2], ["convex"], max_combinations=2)
+    # the CPU-time estimate (analysis.estimated_seconds) refuses too, at the default limit
+    monkeypatch.setattr(analysis, "MAX_ESTIMATED_SECONDS", 0.01)
+    with pytest.raises(InputError, match="no valid input in"):
+        corpus.generate(1, 0, [3], ["convex"])
+    assert corpus.generate(1, 0, [3], ["convex"], max_combinations=10)  # lifted, as in analyze
+
+
 def test_corpus_command_errors(tmp_path):
     base = ["corpus", "--count", "2", "--seed", "1", "--out", tmp_path / "c"]
     (tmp_path / "file").write_text("x")
@@ -185,6 +196,7 @@ def test_corpus_command_errors(tmp_path):
         (base + ["--fingers", "7"], "--max-fingers"),
         (base + ["--max-pieces", "0"], "--max-pieces"),
         (base + ["--task-timeout", "0"], "--task-timeout"),
+        (base + ["--jobs", "2", "--scheduler", "tcp://127.0.0.1:1"], "not with --scheduler"),
         (["corpus", "--count", "2", "--seed", "1", "--out", tmp_path / "file"], "not a directory"),
         (base + ["--scheduler", "tcp://127.0.0.1:1", "--kinds", "convex", "--fingers", "2"],
          "cannot connect"),
@@ -293,6 +305,35 @@ def test_task_timeout_is_recorded_and_the_rerun_completes(reference, tmp_path):
     assert not list(tmp_path.glob("*f.json"))
     rc, out, err = run_cli("corpus", *SMALL, "--jobs", "1", "--out", tmp_path)
     assert rc == 0 and files(tmp_path) == files(reference)
+
+
+def test_progress_on_a_terminal_only(tmp_path):
+    """Under a pseudo-terminal stderr shows a files counter (tqdm); in a pipe nothing."""
+    import pty
+
+    argv = [sys.executable, "-m", "exactgrasp", "corpus", "--count", "3", "--seed", "2",
+            "--fingers", "2", "--kinds", "convex", "--jobs", "1"]
+    master, slave = pty.openpty()
+    p = subprocess.Popen(argv + ["--out", str(tmp_path / "a")], stdout=subprocess.DEVNULL,
+                         stderr=slave, cwd=ROOT)
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            b = os.read(master, 4096)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not b:
+            break
+        chunks.append(b)
+    os.close(master)
+    assert p.wait(timeout=60) == 0
+    text = b"".join(chunks).decode(errors="replace")
+    assert "files" in text and "/3" in text and "done=" in text
+    r = subprocess.run(argv + ["--out", str(tmp_path / "b")], capture_output=True, text=True,
+                       cwd=ROOT, timeout=60)
+    assert r.returncode == 0 and r.stderr == ""
+    assert files(tmp_path / "a") == files(tmp_path / "b")
 
 
 # ------------------------------------------------------------------------------ real processes
