@@ -29,6 +29,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import json
+import math
 import os
 import signal
 import subprocess
@@ -185,8 +186,9 @@ def _still_done(entry: dict | None, task: Task, out: Path) -> bool:
 
 def _entry(task: Task) -> dict:
     return {"output": task.output, "input": task.input, "fingers": task.fingers,
-            "options": list(task.options), "input_sha256": task.input_sha256, "status": "pending", "output_sha256": None,
-            "error": None, "seconds": None, "worker": None}
+            "options": list(task.options), "input_sha256": task.input_sha256,
+            "status": "pending", "output_sha256": None, "error": None, "seconds": None,
+            "worker": None}
 
 
 class _Manifest:
@@ -230,7 +232,7 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
     from exactgrasp.golden import write_atomic
     from exactgrasp.inputs import output_dir
 
-    if timeout is not None and not timeout > 0:
+    if timeout is not None and not 0 < timeout < math.inf:
         raise InputError(f"--task-timeout: {timeout} is not a positive number of seconds")
     names = [t.output for t in tasks]
     if len(set(names)) != len(names):

@@ -196,6 +196,7 @@ def test_corpus_command_errors(tmp_path):
         (base + ["--fingers", "7"], "--max-fingers"),
         (base + ["--max-pieces", "0"], "--max-pieces"),
         (base + ["--task-timeout", "0"], "--task-timeout"),
+        (base + ["--task-timeout", "inf"], "--task-timeout"),
         (base + ["--jobs", "2", "--scheduler", "tcp://127.0.0.1:1"], "not with --scheduler"),
         (["corpus", "--count", "2", "--seed", "1", "--out", tmp_path / "file"], "not a directory"),
         (base + ["--scheduler", "tcp://127.0.0.1:1", "--kinds", "convex", "--fingers", "2"],
