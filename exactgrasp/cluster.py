@@ -252,18 +252,17 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
     manifest.write(force=True)  # the plan first: a run stopped now says what is pending
 
     def record(task: Task, result: dict) -> None:
-        e = by_name[task.output]
-        e.update(status=result["status"], error=result.get("error"),
-                 seconds=result.get("seconds"), worker=result.get("worker"))
+        status, error, sha = result["status"], result.get("error"), None
         mine = versions()["exactgrasp"]
-        if result["status"] == "done" and result.get("version") != mine:
-            e.update(status="failed", error=f"the worker runs exactgrasp "
-                                            f"{result.get('version')}, this command {mine}")
-        if e["status"] == "done":
+        if status == "done" and result.get("version") != mine:
+            status, error = "failed", (f"the worker runs exactgrasp {result.get('version')}, "
+                                       f"this command {mine}")
+        if status == "done":  # the file first: an entry says done only of a written file
             write_atomic(out / task.output, result["data"])
-            e["output_sha256"] = _sha256(result["data"])
-        else:
-            e["output_sha256"] = None
+            sha = _sha256(result["data"])
+        e = by_name[task.output]
+        e.update(status=status, error=error, output_sha256=sha,
+                 seconds=result.get("seconds"), worker=result.get("worker"))
         manifest.write()
         if progress is not None:
             progress(e)

@@ -295,6 +295,20 @@ def test_a_task_that_raises_is_recorded_and_the_rerun_completes(reference, tmp_p
     assert files(tmp_path) == files(reference)
 
 
+def test_a_worker_of_another_version_fails_its_tasks(tmp_path):
+    inputs = corpus.generate(2, 4, (2,), ["convex"])
+    tasks = corpus.write_inputs(inputs, tmp_path)
+
+    def old_worker(task, timeout):
+        return {**cluster.golden_task(task, timeout), "version": "0.0.1"}
+
+    res = cluster.run_tasks(tasks, tmp_path, compute=old_worker,
+                            header={"command": "corpus", "parameters": {}})
+    assert res.counts["failed"] == 2 and not list(tmp_path.glob("*f.json"))
+    assert {e["error"] for e in manifest(tmp_path)["tasks"]} == {
+        f"the worker runs exactgrasp 0.0.1, this command {cluster.versions()['exactgrasp']}"}
+
+
 def test_task_timeout_is_recorded_and_the_rerun_completes(reference, tmp_path):
     rc, out, err = run_cli("corpus", *SMALL, "--jobs", "1", "--task-timeout", "0.01",
                            "--out", tmp_path)
@@ -306,6 +320,26 @@ def test_task_timeout_is_recorded_and_the_rerun_completes(reference, tmp_path):
     assert not list(tmp_path.glob("*f.json"))
     rc, out, err = run_cli("corpus", *SMALL, "--jobs", "1", "--out", tmp_path)
     assert rc == 0 and files(tmp_path) == files(reference)
+
+
+def test_ctrl_c_leaves_a_manifest_of_what_is_pending_and_the_rerun_completes(reference,
+                                                                             tmp_path):
+    p = subprocess.Popen(_corpus_argv("--jobs", "1", "--out", str(tmp_path)), cwd=ROOT,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not list(tmp_path.glob("*f.json")) and time.monotonic() < deadline:
+        time.sleep(0.02)
+    p.send_signal(signal.SIGINT)  # after the first file, before the last
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 130 and err == "exactgrasp: interrupted\n" and out == ""
+    m = manifest(tmp_path)
+    assert m["counts"]["done"] >= 1 and m["counts"]["pending"] >= 1, m["counts"]
+    assert not list(tmp_path.glob(".*.partial"))
+    for e in m["tasks"]:
+        assert (tmp_path / e["output"]).exists() == (e["status"] == "done")
+    rc, out, _ = run_cli("corpus", *SMALL, "--jobs", "1", "--out", tmp_path)
+    assert rc == 0 and f"5 done ({m['counts']['done']} by an earlier run)" in out
+    assert files(tmp_path) == files(reference)
 
 
 def test_progress_on_a_terminal_only(tmp_path):
