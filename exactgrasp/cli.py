@@ -221,7 +221,8 @@ def _parser() -> argparse.ArgumentParser:
 
 _CORPUS_HELP = """\
 kinds: convex, star (star-shaped non-convex), near-tie (a symmetric polygon
-  with one vertex moved by 10^-k), parallel (opposite edges parallel),
+  with one vertex moved by 10^-k; two radii differ by less than 10^-6),
+  parallel (opposite edges parallel),
   frictionless (mu = 0 on some edges), coords-1e9, coords-1e-9 (exact decimal
   and fraction strings), nearly-parallel (edges parallel up to 10^-k),
   many-fingers (4 to 6 fingers on small polygons).

@@ -20,7 +20,9 @@ followed by the next draw from the same stream (the finger count has a stream of
 stays), so the result stays deterministic.
 
 Kinds (:data:`KINDS`): random convex polygons, star-shaped non-convex ones, near-ties (a
-mirror-symmetric polygon, whose mirror pieces tie exactly, with one vertex moved by 10^-k),
+mirror-symmetric polygon, whose mirror pieces tie exactly, with one vertex moved by 10^-k,
+drawn again until two inscribed radii differ by less than 10^-6 and are not equal, decided
+exactly),
 parallel boundary edges (zonogons: opposite edges parallel, so the paper's parallel
 hyperplanes P_q ∥ P_r appear), frictionless edges (mu = 0 on some edges), coordinates near 10^9
 and near 10^-9 (as exact decimal and fraction strings), nearly parallel edges (a zonogon with
@@ -57,7 +59,8 @@ MAX_ATTEMPTS = 2000
 _DESCRIPTION = {
     "convex": "random convex polygon",
     "star": "star-shaped non-convex polygon",
-    "near-tie": "mirror-symmetric polygon with one vertex moved by 10^-{k}: near-ties",
+    "near-tie": "mirror-symmetric polygon with one vertex moved by 10^-{k}: two radii "
+                "closer than 10^-6",
     "parallel": "zonogon: opposite edges parallel",
     "frictionless": "convex polygon with frictionless edges (mu = 0)",
     "coords-1e9": "convex polygon with coordinates near 10^9",
@@ -170,9 +173,28 @@ def _input(seed: int, i: int, kind: str, fingers: tuple[tuple[int, int], ...], w
         if max_pieces is not None and any(len(c.rays) * (len(c.rays) - 1) > max_pieces
                                           for c in cands):
             continue
+        if kind == "near-tie" and not _has_near_tie(prob, n, max_combinations, max_fingers):
+            continue
         return CorpusInput(stem, kind, n, text)
     raise InputError(f"corpus: input {i} ({kind}): no valid input in {MAX_ATTEMPTS} draws "
                      f"(is --max-pieces too small?)")
+
+
+#: A near-tie: two inscribed radii of one golden file that differ, by less than this.
+NEAR_TIE = Fraction(1, 10 ** 6)
+
+
+def _has_near_tie(prob, n: int, max_combinations, max_fingers) -> bool:
+    """Whether two full-dimensional pieces of the analysis have radii r != r' with
+    |r - r'| < NEAR_TIE. Floats only propose the pairs (neighbours in float order); the
+    comparison that decides is exact."""
+    from exactgrasp import analysis
+
+    res = analysis.analyze(prob.polygon, prob.mus, n, max_combinations=max_combinations,
+                           max_fingers=max_fingers)
+    radii = sorted({p.radius for c in res.candidates for p in c.pieces if p.ball is not None},
+                   key=float)
+    return any(a != b and abs(b - a) < NEAR_TIE for a, b in zip(radii, radii[1:]))
 
 
 def _fingers(rng: random.Random, kind: str, fingers: tuple[tuple[int, int], ...]) -> int:

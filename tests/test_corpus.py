@@ -155,6 +155,12 @@ def test_every_kind_has_its_property():
     assert {c.kind for c in inputs} == set(corpus.KINDS)
     for c in inputs:
         _check_kind(c)
+    for c in inputs:
+        if c.kind == "near-tie":  # every pair of radii, exactly: two differ by under 1e-6
+            prob = parse_problem(c.text, c.stem)
+            res = analysis.analyze(prob.polygon, prob.mus, c.fingers)
+            radii = [p.radius for k in res.candidates for p in k.pieces if p.ball is not None]
+            assert any(0 < abs(a - b) < F(1, 10 ** 6) for a in radii for b in radii), c
 
 
 @settings(max_examples=15, deadline=None)
