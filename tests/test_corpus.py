@@ -17,6 +17,7 @@ The tests read the corpus through its manifest, so they pass again after ``make 
 from __future__ import annotations
 
 import contextlib
+import functools
 import io
 import json
 import os
@@ -39,8 +40,15 @@ from exactgrasp.inputs import parse_problem
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests" / "corpus"
-SCHEMA = json.loads((ROOT / "schemas" / "analysis-1.json").read_text())
-VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
+
+@functools.cache
+def analysis_validator(schema: str):
+    """The validator of "exactgrasp.analysis/N": schemas/analysis-N.json (so the tests follow
+    the corpus to a new schema version after `make corpus`)."""
+    version = schema.removeprefix("exactgrasp.analysis/")
+    return jsonschema.Draft202012Validator(
+        json.loads((ROOT / "schemas" / f"analysis-{version}.json").read_text()))
+
 MANIFEST_VALIDATOR = jsonschema.Draft202012Validator(
     json.loads((ROOT / "schemas" / "manifest-1.json").read_text()))
 F = Fraction
@@ -238,6 +246,15 @@ def reference(tmp_path_factory):
     m = manifest(d)
     assert m["counts"] == {"pending": 0, "done": 5, "failed": 0, "timeout": 0}
     return d
+
+
+def test_manifest_schema_is_valid_and_refuses_a_done_task_without_its_sha256(reference):
+    jsonschema.Draft202012Validator.check_schema(MANIFEST_VALIDATOR.schema)
+    doc = manifest(reference)
+    doc["tasks"][0]["output_sha256"] = None
+    assert list(MANIFEST_VALIDATOR.iter_errors(doc))
+    doc["tasks"][0].update(status="failed", error="x")
+    assert not list(MANIFEST_VALIDATOR.iter_errors(doc))
 
 
 def test_reference_run_and_its_manifest(reference):
@@ -514,7 +531,7 @@ def test_every_shipped_golden_file_validates(shipped):
     for e in shipped["tasks"]:
         doc = json.loads((CORPUS / e["output"]).read_text())
         errs = [f"{'/'.join(map(str, x.absolute_path))}: {x.message[:200]}"
-                for x in VALIDATOR.iter_errors(doc)]
+                for x in analysis_validator(doc["schema"]).iter_errors(doc)]
         assert errs == [], (e["output"], errs[:3])
         assert doc["input"]["fingers"] == e["fingers"]
 
