@@ -4,7 +4,8 @@ Run ``python -m proofs`` from the repository root (``make proofs``) for the stat
 ``python -m proofs KEY ...`` runs only some claims, ``--quick`` uses smaller bounds.
 Modules: :mod:`proofs.prop12` (Props. 1-2, eq. 31), :mod:`proofs.prop3` (Prop. 3 and the
 non-parallel assumption), :mod:`proofs.balls_claim` (the biggest-ball claim and section 4.3),
-:mod:`proofs.force_closure` (force closure versus the GFPR). See proofs/README.md.
+:mod:`proofs.force_closure` (force closure versus the GFPR), :mod:`proofs.icr_claim` (the
+largest cube of finger positions lies in one piece). See proofs/README.md.
 """
 
 MODULES = {
@@ -12,6 +13,7 @@ MODULES = {
     "prop3": "prop3", "parallel": "prop3",
     "ball": "balls_claim", "n+1": "balls_claim",
     "fc": "force_closure",
+    "cube": "icr_claim",
 }
 
 #: Extended checks, run only when named: ``python -m proofs triangles`` (about 2 minutes).

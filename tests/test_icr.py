@@ -279,7 +279,9 @@ def test_gfpr_cube_certified_and_maximal_on_random_instances(random_candidates):
         if g is None:
             continue
         assert g.certify(c.hyperplanes)
-        assert g.cube.half_width >= g.best_piece_half_width
+        # proofs/icr_claim.py: for a grasp the largest GFPR cube is the best piece's cube
+        assert g.cube.half_width == g.best_piece_half_width == c.icr.cube.half_width
+        assert not g.exceeds_pieces and g.in_single_piece
         assert _float_misses(c, g.cube)
         for corner in cube_corners_l(g.cube):
             assert in_gfpr(c.hyperplanes, corner)
@@ -396,3 +398,41 @@ def test_cli_rank_by_bad_value_is_a_usage_error():
     r = _cli("analyze", "examples/paper.json", "--rank-by", "volume")
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert "--rank-by" in r.stderr and "volume" in r.stderr
+
+
+# ------------------------------------------------------------------ the claim (proofs/icr_claim)
+
+def test_grasp_moments_are_monotone_in_every_finger_position(random_candidates):
+    """The lemma of proofs/icr_claim.py, on 200 random candidates, clockwise ones included."""
+    from proofs.icr_claim import monotone
+
+    assert all(monotone(c) for c, _ in random_candidates)
+    cw = cand(list(reversed(PAPER)), "1/2", (1, 2, 3))
+    assert monotone(cw) and all(ci <= 0 for h in cw.hyperplanes for ci in h.c)
+    assert all(ci >= 0 for h in cand(PAPER, "1/2", (1, 2, 4)).hyperplanes for ci in h.c)
+
+
+def test_without_monotone_moments_the_gfpr_cube_beats_every_piece():
+    """A hyperplane arrangement no grasp gives (normals in different orthants): the exact
+    GFPR cube is larger than every piece's and lies in none; checked independently."""
+    from proofs.icr_claim import nongrasp
+
+    hs, prs, g = nongrasp()
+    assert g.cube.half_width == 1 and g.best_piece_half_width == Fraction(205, 222)
+    assert g.exceeds_pieces and not g.in_single_piece and g.piece is None
+    assert g.certify(hs)
+    assert not any(cube_in_piece(p.piece, g.cube.center_s, g.cube.half_width)
+                   for p in prs if p.cube is not None)
+    for corner in cube_corners_l(g.cube):
+        assert in_gfpr(hs, corner)
+
+    class _C:
+        hyperplanes = hs
+    assert _float_misses(_C, g.cube)
+    # a little larger and it no longer fits: the exact l_inf distances say so at its centre
+    L2 = hs[0].lengths2
+    dists = [linf_distance(separating_directions(K, L2), g.cube.center_s)
+             for K in obstacles(hs) if K.nonempty]
+    Ls = [sqrt(x) for x in L2]
+    box = min(min(L * x, L * (1 - x)) for L, x in zip(Ls, g.cube.center_s))
+    assert min(dists + [box]) == 1
