@@ -224,7 +224,7 @@ def test_method_paper_shows_the_enumeration_counts():
     doc = json.loads(run(*argv, "--format", "json"))
     lines = text.splitlines()
     header = next(line for line in lines if line.lstrip().startswith("piece "))
-    assert ["tried", "solvable", "inscribed"] == header.split()[9:12]
+    assert ["tried", "solvable", "inscribed"] == header.split()[12:15]
     assert "the paper's enumeration (eqs. 39-52)" in text
     for p in doc["candidates"][0]["pieces"]:
         if "inscribed_ball" not in p:
@@ -232,7 +232,7 @@ def test_method_paper_shows_the_enumeration_counts():
         name = f"V^{p['side']}_{p['q']}{p['r']}"
         row = next(line for line in lines if line.split()[:1] == [name])
         e = p["enumeration"]
-        assert row.split()[7:10] == [str(e["tried"]), str(e["solvable"]), str(e["inscribed"])]
+        assert row.split()[8:11] == [str(e["tried"]), str(e["solvable"]), str(e["inscribed"])]
     assert "tried" not in run("analyze", "examples/paper.json", "--edges", "1,2,4")
 
 
