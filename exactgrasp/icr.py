@@ -29,7 +29,11 @@ independent check.
 
 Cube of the whole GFPR (non-convex: box minus the open convex sets C+ and C-, trueball.py):
 see :func:`gfpr_cube`. It is exact, not bounded: the largest cube is the best of finitely many
-LPs of the same kind.
+LPs of the same kind, computed without the pieces. For every grasp it equals the best piece's
+cube (proved in proofs/icr_claim.py: the moments g_j are monotone in every l_i, all in one
+direction, so a cube in the GFPR lies in one piece; unlike the largest ball), so for a grasp it
+is an independent check of the piece cubes; for hyperplane arrangements that no grasp gives it
+can be larger (proofs/icr_claim.NONGRASP).
 
 Best piece. Per candidate, the piece whose cube is largest (exact comparison), ties broken by
 the larger volume, then the smaller (q, r, side): the rule of the Stable GFPR (stable.py) with
