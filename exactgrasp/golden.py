@@ -1,7 +1,7 @@
 """Golden-value corpus: analysis files for testing other implementations, and their exact loader.
 
 A golden file is exactly the output of ``exactgrasp analyze FILE --fingers n --format json``
-(schema ``exactgrasp.analysis/1``, JSON Schema ``schemas/analysis-1.json``) for every
+(schema ``exactgrasp.analysis/2``, JSON Schema ``schemas/analysis-2.json``) for every
 combination of ``n`` edges of the input; it is named ``<input stem>-<n>f.json``. Writing is
 deterministic, so regenerating a corpus gives byte-identical files.
 
@@ -9,7 +9,8 @@ deterministic, so regenerating a corpus gives byte-identical files.
 replaced by its exact value: a :class:`fractions.Fraction` when it is rational, a
 :class:`~exactgrasp.numbers.Radical` otherwise (the two compare exactly with each other). The
 "exact" strings are the ones :class:`Radical` prints (``"-3*sqrt(2)/4 + 1/2"``, ``"5/8"``); a
-small parser reads them without sympy. Other arithmetic spellings of such numbers
+small parser reads them without sympy. Files of schema version 1 are read too (and
+:func:`upgrade` gives them the fields of version 2). Other arithmetic spellings of such numbers
 (``"sqrt(1/2)"``, ``"(1 + sqrt(2))/3"``, ``"2**(1/2)"``) go through a small expression parser,
 still without sympy and without eval.
 """
@@ -29,7 +30,7 @@ from exactgrasp.errors import InputError
 from exactgrasp.numbers import Radical, exact, sqrt
 
 __all__ = ["golden_name", "golden_text", "write_golden", "GoldenResult", "load_analysis",
-           "parse_analysis", "parse_exact", "DEFAULT_FINGERS", "CORPUS"]
+           "parse_analysis", "parse_exact", "upgrade", "DEFAULT_FINGERS", "CORPUS"]
 
 #: Finger counts written when none are given.
 DEFAULT_FINGERS = (2, 3, 4)
@@ -355,7 +356,7 @@ def _close(x, f: float) -> bool:
 
 
 def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False):
-    """An ``exactgrasp.analysis/1`` document (dict or JSON text) with exact numbers.
+    """An ``exactgrasp.analysis/1`` or ``/2`` document (dict or JSON text) with exact numbers.
 
     Every ``{"exact": s, "float": f}`` becomes the exact value of ``s``; everything else is kept
     as it is. With ``check_floats``, each ``f`` must agree with the exact value to 1e-12
@@ -366,8 +367,10 @@ def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False)
             doc = json.loads(doc)
         except (ValueError, RecursionError) as e:
             raise InputError(f"{source}: invalid JSON ({e})") from None
-    if not isinstance(doc, dict) or doc.get("schema") != "exactgrasp.analysis/1":
-        raise InputError(f"{source}: not an exactgrasp.analysis/1 document (no matching "
+    from exactgrasp.report import SCHEMAS
+
+    if not isinstance(doc, dict) or doc.get("schema") not in SCHEMAS:
+        raise InputError(f"{source}: not an exactgrasp.analysis/1 or /2 document (no matching "
                          f"'schema' field)")
     cache: dict[str, object] = {}
 
@@ -393,6 +396,43 @@ def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False)
         return o
 
     return conv(doc, "")
+
+
+def upgrade(doc: dict) -> dict:
+    """A version-1 document (as :func:`parse_analysis` returns it) with the fields version 2
+    adds, in place; a version-2 document unchanged. Version 1 left out ``pieces`` and ``stable``
+    of a graspable candidate with one span vector, said nothing of ``full_dimensional``, of the
+    candidate's ``lengths`` or of the ``coordinate`` a box side bounds, and recorded no ties
+    (``ties`` stays absent: version 1 does not know them)."""
+    from exactgrasp.report import SCHEMA
+
+    if doc.get("schema") == SCHEMA:
+        return doc
+    lengths = {e["label"]: e["length"] for e in doc.get("edges") or []}
+    summary = doc.get("detail") == "summary"
+    for c in doc.get("candidates") or []:
+        if not c.get("graspable"):
+            continue
+        c.setdefault("lengths", [lengths.get(i) for i in c["edges"]])
+        if not summary:
+            c.setdefault("pieces", [])
+        c.setdefault("stable", None)
+        n = len(c["edges"])
+        for p in c.get("pieces", []):
+            p.setdefault("full_dimensional", not p["empty"] and p.get("dimension") == n)
+            for key in ("inequalities", "equalities"):
+                for h in p.get(key, []):
+                    h.setdefault("coordinate", _box_coordinate(h.get("name", ""), c["edges"]))
+    doc["schema"] = SCHEMA
+    return doc
+
+
+def _box_coordinate(name: str, edges) -> int | None:
+    """The coordinate a box side "l4>=0" / "l4<=L4" bounds (1-based in ``edges``), else None."""
+    m = re.fullmatch(r"l([0-9]+)(?:>=0|<=L\1)", name)
+    if m is None or int(m.group(1)) not in edges:
+        return None
+    return list(edges).index(int(m.group(1))) + 1
 
 
 def load_analysis(path: str | Path, *, check_floats: bool = False) -> dict:

@@ -1,4 +1,4 @@
-"""Output: the JSON document ``exactgrasp.analysis/1`` (docs/design.md) and the human tables.
+"""Output: the JSON document ``exactgrasp.analysis/2`` (docs/design.md) and the human tables.
 
 Every number in JSON is ``{"exact": "<sympy-parsable>", "float": <number>}``. Lists are in a
 fixed order: edges by label; candidates in lexicographic order of their edge labels; span
@@ -21,11 +21,19 @@ from exactgrasp.numbers import printing_is_canonical, sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
-__all__ = ["num", "dumps", "analysis_json", "analysis_json_chunks", "candidate_json",
+__all__ = ["num", "dumps", "analysis_json", "SCHEMAS", "NEAR_TIE", "analysis_json_chunks", "candidate_json",
            "analysis_dict", "analysis_table", "dec", "dec_directed",
            "format_table", "shorten", "SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
 
-SCHEMA = "exactgrasp.analysis/1"
+SCHEMA = "exactgrasp.analysis/2"
+#: Every schema version :func:`exactgrasp.load_analysis` reads (version 2: a graspable candidate
+#: always has ``pieces`` and ``stable``, pieces say ``full_dimensional``, candidates repeat their
+#: box ``lengths``, piece half-spaces name the ``coordinate`` they bound, ties are recorded).
+SCHEMAS = ("exactgrasp.analysis/1", SCHEMA)
+#: A piece (a candidate) is recorded in ``stable.ties`` (``best.ties``) when its radius is below
+#: the chosen one by at most this fraction of the chosen radius (decided exactly); a gap of 0 is
+#: an exact tie, decided by volume and then by the (q, r, side) or edge order.
+NEAR_TIE = Fraction(1, 10 ** 6)
 
 
 def num(v) -> dict:
@@ -87,7 +95,8 @@ DETAILS = ("full", "pieces", "summary")
 
 def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> dict:
     p = pr.piece
-    d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty}
+    d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty,
+               "full_dimensional": p.full_dimensional}
     if p.empty:
         return d
     d["dimension"] = p.dimension
@@ -97,9 +106,11 @@ def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> 
     Ls = [sqrt(L2) for L2 in p.lengths2]
 
     def half(i):
+        # constraints: P_q, P_r, then l_1 >= 0, l_1 <= L_1, l_2 >= 0, ... (regions.Piece); a
+        # box side's name carries the edge label, "coordinate" its place in the candidate
         con = p.constraints[i]
-        return {"name": con.name, "normal": _vec(ci / L for ci, L in zip(con.c, Ls)),
-                "offset": num(con.c0)}
+        return {"name": con.name, "coordinate": None if i < 2 else (i - 2) // 2 + 1,
+                "normal": _vec(ci / L for ci, L in zip(con.c, Ls)), "offset": num(con.c0)}
 
     # exact irredundant H-representation in l: normal . l + offset >= 0 (or = 0)
     if detail == "full":
@@ -117,6 +128,7 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
     d: dict = {"edges": list(c.labels), "graspable": c.graspable}
     if not c.graspable:
         return d
+    d["lengths"] = [num(e.length) for e in c.edges]
     d["cone_edges"] = [{"name": col.name, "e": _vec(col.unit)} for col in c.columns]
     d["span_vectors"] = [{"label": j, "support": [c.columns[i].name for i, x in enumerate(r) if x],
                           "k": _vec(paper_k(r, c.columns))}
@@ -126,20 +138,57 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
         normal, offset = h.unit_form()
         hyps.append({"label": h.label, "normal": _vec(normal), "offset": num(offset)})
     d["hyperplanes"] = hyps
-    if c.pieces:
-        if detail != "summary":
-            d["pieces"] = [_piece_dict(p, c, detail) for p in c.pieces]
-        s = c.stable
-        if s is not None:
-            d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
-                           "radius": num(s.radius), "volume": num(s.volume),
-                           "center": _vec(s.ball.center_l),
-                           "contact_points": [_vec(pt) for pt in c.contact_points()]}
-        else:
-            d["stable"] = None
+    # schema 2: always both, also for a single span vector (no pair q < r, so no piece): a
+    # missing key would read as "not computed"
+    if detail != "summary":
+        d["pieces"] = [_piece_dict(p, c, detail) for p in c.pieces]
+    s = c.stable
+    if s is not None:
+        d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
+                       "radius": num(s.radius), "volume": num(s.volume),
+                       "center": _vec(s.ball.center_l),
+                       "contact_points": [_vec(pt) for pt in c.contact_points()],
+                       "ties": _piece_ties(c)}
+    else:
+        d["stable"] = None
     if hasattr(c, "gfpr_ball"):  # set by `analyze --true-ball` (trueball.py)
         d["gfpr_ball"] = _gfpr_ball_dict(c.gfpr_ball)
     return d
+
+
+def _near(gap, radius) -> bool:
+    """gap <= NEAR_TIE * radius, exactly."""
+    return gap <= NEAR_TIE * radius
+
+
+def _piece_ties(c: Candidate) -> list[dict]:
+    """The other full-dimensional pieces whose radius is within NEAR_TIE of the stable one, most
+    stable first, each with its exact radius gap (0: an exact tie, decided by volume)."""
+    s = c.stable
+    out = []
+    for p in tie_ranked(c.pieces):
+        if p is s:
+            continue
+        gap = s.radius - p.radius
+        if not _near(gap, s.radius):
+            break  # tie_ranked is by radius first: the rest are further away
+        out.append({"q": p.piece.q, "r": p.piece.r, "side": p.piece.side,
+                    "radius_gap": num(gap)})
+    return out
+
+
+def _best_ties(a: Analysis) -> list[dict]:
+    """The other ranked candidates whose stable radius is within NEAR_TIE of the best one's."""
+    ranking = a.ranking
+    b = ranking[0].stable
+    out = []
+    for c in ranking[1:]:
+        gap = b.radius - c.stable.radius
+        if not _near(gap, b.radius):
+            break
+        out.append({"edges": list(c.labels), "q": c.stable.piece.q, "r": c.stable.piece.r,
+                    "side": c.stable.piece.side, "radius_gap": num(gap)})
+    return out
 
 
 def _gfpr_ball_dict(tb) -> dict | None:
@@ -170,7 +219,7 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
         b = a.best
         out["best"] = None if b is None else {
             "edges": list(b.labels), "q": b.stable.piece.q, "r": b.stable.piece.r,
-            "side": b.stable.piece.side, "radius": num(b.stable.radius)}
+            "side": b.stable.piece.side, "radius": num(b.stable.radius), "ties": _best_ties(a)}
     return out
 
 

@@ -79,7 +79,7 @@ def test_json_byte_identical(paper_run):
 
 def test_json_schema_and_values(paper_run):
     doc = json.loads(paper_run)
-    assert doc["schema"] == "exactgrasp.analysis/1"
+    assert doc["schema"] == "exactgrasp.analysis/2"
     assert doc["input"]["fingers"] == 3
     assert [[v["exact"] for v in p] for p in doc["input"]["vertices"]] == [
         ["2", "7"], ["2", "2"], ["13", "2"], ["8", "7"]]

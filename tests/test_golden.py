@@ -35,7 +35,7 @@ F = Fraction
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 GOLDEN = ROOT / "tests" / "golden"
-SCHEMA = json.loads((ROOT / "schemas" / "analysis-1.json").read_text())
+SCHEMA = json.loads((ROOT / "schemas" / "analysis-2.json").read_text())
 VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
 
 FILES = [(stem, n) for stem, fs in golden.CORPUS for n in fs]
@@ -213,7 +213,7 @@ BREAKAGES = {
     "exact float text": _set(["edges", 0, "length", "exact"], "1e-9"),
     "number as bare float": _set(["edges", 0, "length"], 5.0),
     "extra top-level field": _set(["extra"], 1),
-    "wrong schema name": _set(["schema"], "exactgrasp.analysis/2"),
+    "wrong schema name": _set(["schema"], "exactgrasp.analysis/1"),
     "fingers 1": _set(["input", "fingers"], 1),
     "side 3": lambda d: _set(["side"], 3)(_nonempty_piece(d)),
     "empty piece with vertices": lambda d: next(
@@ -225,6 +225,18 @@ BREAKAGES = {
     "best without radius": lambda d: d["best"].pop("radius"),
     "cone edge name": lambda d: _set(["name"], "e11")(_graspable(d)["cone_edges"][0]),
     "point with 3 coordinates": lambda d: d["edges"][0]["start"].append(d["edges"][0]["start"][0]),
+    # schema 2 (issue 12): explicit fields a third-party reader asked for
+    "graspable without stable": lambda d: _graspable(d).pop("stable"),
+    "graspable without lengths": lambda d: _graspable(d).pop("lengths"),
+    "piece without full_dimensional": lambda d: _nonempty_piece(d).pop("full_dimensional"),
+    "empty piece full-dimensional": lambda d: next(
+        p for c in d["candidates"] if c["graspable"] for p in c["pieces"] if p["empty"]
+    ).update(full_dimensional=True),
+    "half-space without coordinate": lambda d: _nonempty_piece(d)["inequalities"][0].pop(
+        "coordinate"),
+    "stable without ties": lambda d: next(
+        c for c in d["candidates"] if c.get("stable"))["stable"].pop("ties"),
+    "best without ties": lambda d: d["best"].pop("ties"),
 }
 
 
@@ -251,7 +263,7 @@ def test_schema_allows_null_stable_and_best():
 
 def test_load_paper_exact_values():
     doc = load_analysis(GOLDEN / "paper-3f.json")
-    assert doc["schema"] == "exactgrasp.analysis/1" and doc["input"]["fingers"] == 3
+    assert doc["schema"] == "exactgrasp.analysis/2" and doc["input"]["fingers"] == 3
     assert doc["input"]["mu"] == [F(1, 2)] * 4 and type(doc["input"]["mu"][0]) is Fraction
     assert doc["input"]["vertices"] == [[2, 7], [2, 2], [13, 2], [8, 7]]
     assert [e["length"] for e in doc["edges"]] == [5, 11, 5 * sqrt(2), 6]

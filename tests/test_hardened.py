@@ -37,7 +37,7 @@ ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent / "exactgrasp"
 CMD = [str(BIN)] if BIN.exists() else [sys.executable, "-m", "exactgrasp"]
 VALIDATOR = jsonschema.Draft202012Validator(
-    json.loads((ROOT / "schemas" / "analysis-1.json").read_text()))
+    json.loads((ROOT / "schemas" / "analysis-2.json").read_text()))
 
 BASE = {"vertices": [[0, 0], [4, 0], [0, 3]], "mu": "1/2", "fingers": 2}
 INT_STR_LIMIT = sys.get_int_max_str_digits()

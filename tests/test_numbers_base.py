@@ -306,7 +306,7 @@ def test_no_radicand_limit_is_left():
 # ------------------------------------------------------------------------------ end to end
 
 VALIDATOR = jsonschema.Draft202012Validator(
-    json.loads((ROOT / "schemas" / "analysis-1.json").read_text()))
+    json.loads((ROOT / "schemas" / "analysis-2.json").read_text()))
 
 
 def run_cli(*args, timeout=600):

@@ -25,7 +25,7 @@ from exactgrasp.regions import (Constraint, box_constraints, make_piece, make_pi
 
 ROOT = Path(__file__).resolve().parent.parent
 EXE = [sys.executable, "-m", "exactgrasp"]
-SCHEMA = json.loads((ROOT / "schemas" / "analysis-1.json").read_text())
+SCHEMA = json.loads((ROOT / "schemas" / "analysis-2.json").read_text())
 
 #: the issue's example: candidate 3-5-6's stable piece V^1_23 is the whole box
 SIX = {"vertices": [[3, 9], [-10, 2], [0, -7], [6, -10], [7, -8], [8, 9]], "mu": "3/4"}

@@ -208,7 +208,7 @@ def test_cli_true_ball_json_field(tmp_path):
     gb = doc["candidates"][0]["gfpr_ball"]
     assert gb["in_single_piece"] is False
     assert gb["radius_lower"]["float"] > doc["candidates"][0]["stable"]["radius"]["float"]
-    jsonschema.validate(doc, json.loads((ROOT / "schemas" / "analysis-1.json").read_text()))
+    jsonschema.validate(doc, json.loads((ROOT / "schemas" / "analysis-2.json").read_text()))
     # without the option the field is absent
     doc = json.loads(_cli("analyze", str(f), "--format", "json").stdout)
     assert "gfpr_ball" not in doc["candidates"][0]
