@@ -73,7 +73,7 @@ exit status: 0 done; 2 bad input, bad usage or output that cannot be written
 """
 
 #: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
-_VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol")
+_VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol", "--rtol", "--atol")
 
 
 def _join_negative_values(argv: list[str]) -> list[str]:
@@ -124,6 +124,12 @@ def _parser() -> argparse.ArgumentParser:
                         "H-representation; 'pieces' each piece's radius, centre and volume; "
                         "'summary' candidates, stable pieces, balls and the ranking only")
     _jobs_option(a)
+    a.add_argument("--engine", choices=["exact", "float"], default="exact",
+                   help="'exact' (default), or 'float': the float facade (numpy/scipy, one "
+                        "tolerance --tol) written in the same schema with {\"float\": x} "
+                        "numbers, JSON only: an example input for 'exactgrasp verify'")
+    a.add_argument("--tol", type=str, default=None,
+                   help="with --engine float: the facade's tolerance (default: 1e-9)")
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
@@ -176,6 +182,27 @@ def _parser() -> argparse.ArgumentParser:
                         "(default: lp)")
     _jobs_option(g)
     _limit_options(g)
+    v = command("verify", "check another implementation's results against golden files",
+                "Check THEIRS, another implementation's results in the analysis schema (plain "
+                "JSON numbers, {\"float\": x} or {\"exact\": ..., \"float\": ...} objects), "
+                "against GOLDEN, exactgrasp analysis files; files, or directories matched by "
+                "file name. Combinatorial answers must match exactly; metric values within "
+                "|theirs - golden| <= atol + rtol * |golden|; a centre passes when it is an "
+                "optimal centre of the golden piece; a recorded tie within the tolerance passes "
+                "either way. Exit 0 when everything passes, 1 when something fails.",
+                "exit status: 0 everything passed; 1 something failed; 2 bad input or usage\n"
+                "(one line on stderr); 130 interrupted; 141 the reader of the output went away.\n")
+    v.add_argument("golden", metavar="GOLDEN", help="a golden file or a directory of them")
+    v.add_argument("theirs", metavar="THEIRS", help="their file, or a directory with a file of "
+                                                    "the same name per golden file")
+    v.add_argument("--rtol", type=str, default=None,
+                   help="relative tolerance (default 1e-9), exact from its decimal text")
+    v.add_argument("--atol", type=str, default=None,
+                   help="absolute tolerance (default 1e-12), exact from its decimal text")
+    v.add_argument("--format", choices=["table", "json", "junit"], default="table",
+                   help="a table, JSON (exactgrasp.verify/1) or JUnit XML (default: table)")
+    v.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
+                   help="largest file read, in bytes (default 64000000)")
     return p
 
 
@@ -305,10 +332,47 @@ def _run(req, **kw):
         return analysis.analyze(req.problem.polygon, req.mus, req.fingers, req.edges, **kw)
 
 
+def _float_engine(args, req) -> str:
+    """analyze --engine float: the facade's results in the analysis schema (facade_json)."""
+    from exactgrasp import facade_json
+
+    if args.format != "json":
+        raise InputError("--engine float writes JSON only (add --format json; 'exactgrasp "
+                         "compare' puts the float results beside the exact ones in a table)")
+    for bad, given in (("--true-ball", args.true_ball), ("--method paper", args.method != "lp")):
+        if given:
+            raise InputError(f"--engine float: {bad} is for the exact engine only")
+    from exactgrasp import inputs
+
+    with inputs.naming(req.source):
+        res = facade_json.float_analyze_request(req.problem.polygon.vertices, req.mus,
+                                                req.fingers, req.edges, _tol(args))
+    return facade_json.float_analysis_json(res, args.detail)
+
+
+def _tol(args) -> float:
+    """--tol as a finite float >= 0 (the float facade's tolerance; default 1e-9)."""
+    from exactgrasp import compare
+
+    if args.tol is None:
+        return compare.DEFAULT_TOL
+    try:
+        tol = float(args.tol)
+    except ValueError:
+        raise InputError(f"--tol: {args.tol!r} is not a number") from None
+    if not tol >= 0 or tol == float("inf"):
+        raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
+    return tol
+
+
 def _analyze(args) -> str:
     from exactgrasp import report
 
     req = _problem(args)
+    if args.engine == "float":
+        return _float_engine(args, req)
+    if args.tol is not None:
+        raise InputError("--tol: only with --engine float (the exact engine has no tolerance)")
     jobs = _jobs(args)
     # with worker processes, each candidate's JSON is made in its worker too and collected in
     # order (in a temporary file beyond 64 MB); not with --true-ball, which adds to candidates
@@ -445,22 +509,25 @@ def _plot(args) -> str:
 def _compare(args) -> str:
     from exactgrasp import compare
 
-    tol = compare.DEFAULT_TOL
-    if args.tol is not None:
-        try:
-            tol = float(args.tol)
-        except ValueError:
-            raise InputError(f"--tol: {args.tol!r} is not a number") from None
-        if not tol >= 0 or tol == float("inf"):
-            raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
-                             tol=tol, max_vertices=args.max_vertices, jobs=_jobs(args),
+                             tol=_tol(args), max_vertices=args.max_vertices, jobs=_jobs(args),
                              **_work_limits(args))
     if args.format == "json":
         return compare.comparison_json(c)
     from exactgrasp import inputs
 
     return compare.comparison_table(c, inputs.source_name(args.file))
+
+
+def _verify(args) -> tuple[str, int]:
+    """exactgrasp verify: the report, and 0 when everything passed, else 1."""
+    from exactgrasp import verify, verify_report
+
+    tol = verify.parse_tolerance(args.rtol, args.atol)
+    v = verify.verify_paths(args.golden, args.theirs, tol, limit=args.max_file_bytes)
+    fmt = {"table": verify_report.verification_table, "json": verify_report.verification_json,
+           "junit": verify_report.verification_junit}[args.format]
+    return fmt(v), 0 if v.passed else 1
 
 
 def _paper(args) -> str:
@@ -492,6 +559,9 @@ def main(argv: list[str] | None = None) -> int:
                 text = _compare(args)
             elif args.command == "plot":
                 text = _plot(args)
+            elif args.command == "verify":
+                text, status = _verify(args)
+                return _emit(text) or status
             else:
                 _parser().print_help()
                 return 2

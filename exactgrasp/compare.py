@@ -42,11 +42,11 @@ from scipy.optimize import linear_sum_assignment
 from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_FINGERS
 from exactgrasp.cone import support
 from exactgrasp.errors import GraspError
-from exactgrasp.facade import FloatAnalysis, FloatCandidate, float_analyze
+from exactgrasp.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, float_analyze
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.polygon import Polygon
 
-__all__ = ["KINDS", "Comparison", "compare", "compare_file", "comparison_dict",
+__all__ = ["KINDS", "ErrorStat", "Comparison", "compare", "compare_file", "comparison_dict",
            "comparison_json", "comparison_table", "DEFAULT_TOL"]
 
 #: Kinds of quantity, in report order.
@@ -64,8 +64,10 @@ class _Err:
 
     def add(self, exact: Sequence[float], flt: Sequence[float], where: str) -> None:
         e, f = np.asarray(exact, dtype=float), np.asarray(flt, dtype=float)
-        ab = float(np.max(np.abs(f - e)))
-        scale = float(np.max(np.abs(e)))
+        self.record(float(np.max(np.abs(f - e))), float(np.max(np.abs(e))), where)
+
+    def record(self, ab: float, scale: float, where: str) -> None:
+        """One more error: ``ab`` absolute, ``ab / scale`` relative (none when scale is 0)."""
         self.count += 1
         if self.max_abs is None or ab > self.max_abs:
             self.max_abs, self.worst = ab, where
@@ -73,6 +75,10 @@ class _Err:
             rel = ab / scale
             if self.max_rel is None or rel > self.max_rel:
                 self.max_rel = rel
+
+
+#: The largest error of one kind (also exactgrasp verify's).
+ErrorStat = _Err
 
 
 @dataclass
@@ -180,10 +186,9 @@ def _compare_candidate(cmp: Comparison, ec: Candidate, fc: FloatCandidate) -> No
         cmp._dis(lab, "stable piece", esn, fsn)
 
 
-#: What the float pipeline may raise on a valid input: its own input checks (a polygon that
-#: rounding made degenerate), overflow in float(), numpy's LinAlgError (a ValueError) and
-#: scipy's QhullError (a RuntimeError).
-_FLOAT_FAILURES = (GraspError, ArithmeticError, ValueError, RuntimeError)
+#: What the float pipeline may raise on a valid input (facade.FLOAT_FAILURES), and any other
+#: GraspError of its own.
+_FLOAT_FAILURES = (GraspError,) + FLOAT_FAILURES
 
 
 def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,

@@ -48,7 +48,12 @@ from exactgrasp.errors import InputError
 
 __all__ = ["FloatEdge", "FloatPolygon", "FloatColumn", "FloatHyperplane", "FloatPiece",
            "FloatCandidate", "FloatAnalysis", "float_polygon", "float_columns",
-           "float_span_vectors", "float_analyze", "float_analyze_candidate"]
+           "float_span_vectors", "float_analyze", "float_analyze_candidate", "FLOAT_FAILURES"]
+
+#: What the float pipeline may raise on a valid input: its own input checks (a polygon that
+#: rounding made degenerate), overflow in float(), numpy's LinAlgError (a ValueError) and
+#: scipy's QhullError (a RuntimeError).
+FLOAT_FAILURES = (InputError, ArithmeticError, ValueError, RuntimeError)
 
 
 def _to_float(x: object, what: str) -> float:

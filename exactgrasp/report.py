@@ -21,7 +21,7 @@ from exactgrasp.numbers import printing_is_canonical, sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
-__all__ = ["num", "dumps", "analysis_json", "SCHEMAS", "NEAR_TIE", "analysis_json_chunks", "candidate_json",
+__all__ = ["num", "dumps", "analysis_json", "SCHEMAS", "NEAR_TIE", "piece_fields", "analysis_json_chunks", "candidate_json",
            "analysis_dict", "analysis_table", "dec", "dec_directed",
            "format_table", "shorten", "SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
 
@@ -93,16 +93,26 @@ def _vec(vs: Iterable) -> list[dict]:
 DETAILS = ("full", "pieces", "summary")
 
 
-def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> dict:
-    p = pr.piece
+def piece_fields(p, volume, detail: str, number) -> dict:
+    """The fields every piece writer shares: q, r, side, empty, full_dimensional and, when not
+    empty, dimension, vertices (at detail full) and volume. ``p`` is an exact regions.Piece or
+    a facade.FloatPiece; ``number`` makes a JSON number of one value (the only converter)."""
     d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty,
                "full_dimensional": p.full_dimensional}
     if p.empty:
         return d
     d["dimension"] = p.dimension
     if detail == "full":
-        d["vertices"] = [_vec(v) for v in p.vertices_l]
-    d["volume"] = num(pr.volume)
+        d["vertices"] = [[number(x) for x in v] for v in p.vertices_l]
+    d["volume"] = number(volume)
+    return d
+
+
+def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> dict:
+    p = pr.piece
+    d = piece_fields(p, pr.volume, detail, num)
+    if p.empty:
+        return d
     Ls = [sqrt(L2) for L2 in p.lengths2]
 
     def half(i):
@@ -224,8 +234,8 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
 
 
 def _is_leaf(v) -> bool:
-    if isinstance(v, dict):
-        return set(v) == {"exact", "float"}
+    if isinstance(v, dict):  # a number object; {"float": x} alone in the float engine's files
+        return set(v) == {"exact", "float"} or set(v) == {"float"}
     if isinstance(v, list):
         return all(_is_leaf(x) or not isinstance(x, (dict, list)) for x in v)
     return True

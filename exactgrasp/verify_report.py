@@ -1,0 +1,155 @@
+"""Output of ``exactgrasp verify``: a table for people, JSON (``exactgrasp.verify/1``) and JUnit
+XML for CI systems. Deterministic: no times, no absolute paths beyond those given, files in
+the order verified, so two runs give the same bytes.
+"""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+
+from exactgrasp.report import format_table, shorten
+from exactgrasp.verify import KINDS, REFERENCE, FileResult, Verification
+
+__all__ = ["verification_dict", "verification_json", "verification_table",
+           "verification_junit", "VERIFY_SCHEMA"]
+
+VERIFY_SCHEMA = "exactgrasp.verify/1"
+
+
+def _g(x: float | None) -> str:
+    return "-" if x is None else f"{x:.3g}"
+
+
+def _errors(errors) -> dict:
+    return {k: {"compared": e.count, "max_abs": e.max_abs, "max_rel": e.max_rel,
+                "at": e.worst or None} for k, e in errors.items()}
+
+
+def _total(v: Verification) -> dict:
+    """The largest error per kind over all files."""
+    out = {}
+    for k in KINDS:
+        es = [f.errors[k] for f in v.files]
+        have = [e for e in es if e.max_abs is not None]
+        worst = max(have, key=lambda e: e.max_abs, default=None)
+        rels = [e.max_rel for e in es if e.max_rel is not None]
+        out[k] = {"compared": sum(e.count for e in es),
+                  "max_abs": None if worst is None else worst.max_abs,
+                  "max_rel": max(rels) if rels else None,
+                  "at": None if worst is None else _where(v, worst)}
+    return out
+
+
+def _where(v: Verification, e) -> str:
+    f = next(f for f in v.files if any(x is e for x in f.errors.values()))
+    return f"{_short(f.golden)}: {e.worst}"
+
+
+def _short(path: str) -> str:
+    return path.replace("\\", "/").rsplit("/", 1)[-1]
+
+
+def _file_dict(f: FileResult) -> dict:
+    return {"golden": f.golden, "theirs": f.theirs, "passed": f.passed,
+            "candidates": f.candidates, "checks": f.checks,
+            "failures": f.failures, "ties": f.ties, "notes": f.notes,
+            "errors": _errors(f.errors)}
+
+
+def verification_dict(v: Verification) -> dict:
+    return {"schema": VERIFY_SCHEMA, "rtol": str(v.tolerance.rtol), "atol": str(v.tolerance.atol),
+            "passed": v.passed, "files": [_file_dict(f) for f in v.files],
+            "errors": _total(v)}
+
+
+def verification_json(v: Verification) -> str:
+    return json.dumps(verification_dict(v), indent=1, ensure_ascii=True, allow_nan=False) + "\n"
+
+
+def _cand(c) -> str:
+    return "-" if c is None else "-".join(str(x) for x in c)
+
+
+def verification_table(v: Verification) -> str:
+    tol = v.tolerance
+    nf = sum(1 for f in v.files if not f.passed)
+    out = [f"exactgrasp verify: {len(v.files)} file{'s' if len(v.files) != 1 else ''}, "
+           f"|theirs - golden| <= atol + rtol * |golden| with rtol = {float(tol.rtol):g}, "
+           f"atol = {float(tol.atol):g}: "
+           + ("all passed" if not nf else f"{len(v.files) - nf} passed, {nf} failed"), ""]
+    out.append(format_table(
+        ["file", "candidates", "checks", "failures", "ties", "result"],
+        [[_short(f.golden), str(f.candidates), str(f.checks), str(len(f.failures)),
+          str(len(f.ties)), "pass" if f.passed else "FAIL"] for f in v.files]))
+    out += ["", "Largest error per kind (theirs minus golden; relative to |golden|)"]
+    tot = _total(v)
+    out.append(format_table(
+        ["kind", "compared", "max abs", "max rel", "largest abs at"],
+        [[k + (" (reference)" if k in REFERENCE else ""), str(tot[k]["compared"]),
+          _g(tot[k]["max_abs"]), _g(tot[k]["max_rel"]), shorten(tot[k]["at"] or "-", 60)]
+         for k in KINDS]))
+    out.append("  centres: the largest shortfall below the golden radius of a centre's distance to "
+               "a facet; canonical centres: distance to the canonical centre (not required)")
+    fails = [(f, d) for f in v.files for d in f.failures]
+    if fails:
+        out += ["", f"Failures: {len(fails)}"]
+        out.append(format_table(
+            ["file", "candidate", "piece", "what", "expected", "got"],
+            [[_short(f.golden), _cand(d["candidate"]), d.get("piece", ""), d["what"],
+              shorten(d["expected"], 60), shorten(d["got"], 60)] for f, d in fails]))
+    ties = [(f, t) for f in v.files for t in f.ties]
+    if ties:
+        out += ["", f"Ties (within the tolerance either choice passes): {len(ties)}"]
+        out.append(format_table(
+            ["file", "candidate", "what", "golden", "tied with", "largest gap", "theirs"],
+            [[_short(f.golden), _cand(t["candidate"]), t["what"], t["golden"],
+              shorten(", ".join(t["tied"]), 40), _g(t["gap"]), t["theirs"]] for f, t in ties]))
+    notes = [(f, n) for f in v.files for n in f.notes]
+    if notes:
+        out += ["", "Notes"]
+        out += [f"  {_short(f.golden)}: {n}" for f, n in notes]
+    return "\n".join(out) + "\n"
+
+
+def verification_junit(v: Verification) -> str:
+    """JUnit XML: one test suite per golden file, one test case per candidate and one for the
+    file as a whole (input, candidate set, best candidate); a failure per failed check."""
+    root = ET.Element("testsuites", name="exactgrasp verify")
+    total = failed = 0
+    for f in v.files:
+        by: dict[str, list[dict]] = {}
+        order = []
+        for d in f.failures:
+            key = "whole file" if d["candidate"] is None else "candidate " + _cand(d["candidate"])
+            if key not in by:
+                by[key] = []
+                order.append(key)
+            by[key].append(d)
+        suite = ET.SubElement(root, "testsuite", name=_short(f.golden))
+        cases = ["whole file"] + [f"candidate {_cand(c)}" for c in f.labels]
+        cases += [k for k in order if k not in cases]
+        nfail = 0
+        for name in cases:
+            case = ET.SubElement(suite, "testcase", classname=_short(f.golden), name=name)
+            ds = by.get(name, [])
+            if ds:
+                nfail += 1
+                msg = "; ".join(_line(d) for d in ds)
+                ET.SubElement(case, "failure", message=shorten(msg, 500),
+                              type="verify").text = "\n".join(_line(d) for d in ds)
+        suite.set("tests", str(len(cases)))
+        suite.set("failures", str(nfail))
+        suite.set("errors", "0")
+        total += len(cases)
+        failed += nfail
+    root.set("tests", str(total))
+    root.set("failures", str(failed))
+    root.set("errors", "0")
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="utf-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _line(d: dict) -> str:
+    where = "" if d.get("piece") is None else f" {d['piece']}"
+    return f"{d['what']}{where}: expected {d['expected']}, got {d['got']}"
