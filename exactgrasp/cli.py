@@ -1,13 +1,15 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
-                            [--method lp|paper] [--true-ball] [limit options]
+                            [--method lp|paper] [--true-ball] [--engine exact|float [--tol T]]
+                            [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
                             [limit options]
     exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
                          [limit options]
     exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [limit options]
+    exactgrasp verify GOLDEN THEIRS [--rtol R] [--atol A] [--format table|json|junit]
     exactgrasp --version
 
 FILE ``-`` is standard input. The command line overrides the file (inputs.resolve: --edges sets
@@ -114,7 +116,7 @@ def _parser() -> argparse.ArgumentParser:
                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
     _input_options(a)
     a.add_argument("--format", choices=["table", "json"], default="table",
-                   help="a human table or the JSON schema exactgrasp.analysis/1 "
+                   help="a human table or the JSON schema exactgrasp.analysis/2 "
                         "(default: table)")
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP or the paper's enumeration "
@@ -166,7 +168,7 @@ def _parser() -> argparse.ArgumentParser:
     _limit_options(pl)
     g = command("golden", "write golden analysis files: one per input and finger count, "
                           "OUT/<input stem>-<n>f.json",
-                "Write one analysis file (exactgrasp.analysis/1, every combination of n edges) "
+                "Write one analysis file (exactgrasp.analysis/2, every combination of n edges) "
                 "per input and finger count n, OUT/<input stem>-<n>f.json; the input's own "
                 "'fingers' and 'edges' are ignored. Every input is read and checked before "
                 "anything is written.", _FILE_HELP + "\n" + _EXIT_HELP)

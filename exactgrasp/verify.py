@@ -46,7 +46,7 @@ from exactgrasp.errors import InputError
 from exactgrasp.golden import parse_analysis, parse_exact, upgrade
 from exactgrasp.inputs import read_source, source_name
 from exactgrasp.numbers import MAX_DIGITS, Radical, exact, sqrt
-from exactgrasp.report import SCHEMAS
+from exactgrasp.report import NEAR_TIE, SCHEMAS
 
 __all__ = ["Tolerance", "KindError", "FileResult", "Verification", "verify_paths",
            "verify_documents", "read_theirs", "read_golden", "KINDS", "DEFAULT_RTOL",
@@ -453,8 +453,12 @@ def _piece(res, tol, lab, gp, tp, n, theirs_doc, where) -> None:
             res.fail(lab, what, g, "none given", piece=name)
         elif not _scalar_close(res, tol, kind, t, g, where):
             res.fail(lab, what, g, t, piece=name)
-    if "inscribed_ball" in gp and _get(tp, ("inscribed_ball", "center")) is not None:
-        _centre(res, tol, lab, gp, tp["inscribed_ball"]["center"], where, name)
+    if "inscribed_ball" in gp:
+        x = _get(tp, ("inscribed_ball", "center"))
+        if x is None:
+            res.fail(lab, "centre", "an optimal centre", "none given", piece=name)
+        else:
+            _centre(res, tol, lab, gp, x, where, name)
 
 
 def _centre(res, tol, lab, gp, x, where, name) -> None:
@@ -501,6 +505,10 @@ def _choice(res, tol, lab, what, mine, gold, ties, radius, name_of):
     """THEIR choice (stable piece or best candidate) against the golden one and its recorded
     ties: True when it passes; a tie within the tolerance passes and is reported."""
     close = [t for t in ties if t["radius_gap"] <= tol.bound(radius)]
+    if tol.bound(radius) > NEAR_TIE * radius and not _wide_noted(res):
+        res.notes.append(f"the tolerance is wider than the ties golden files record (a radius "
+                         f"gap up to {float(NEAR_TIE):g} of the radius): a wider near-tie "
+                         f"counts as a failure")
     if close:
         res.ties.append({"candidate": None if lab is None else list(lab), "what": what,
                          "golden": name_of(gold),
@@ -514,6 +522,10 @@ def _choice(res, tol, lab, what, mine, gold, ties, radius, name_of):
             return t
     res.fail(lab, what, name_of(gold), name_of(mine))
     return False
+
+
+def _wide_noted(res) -> bool:
+    return any(n.startswith("the tolerance is wider") for n in res.notes)
 
 
 def _stable(res, tol, lab, gc, tc, m, gps, edges, where) -> None:

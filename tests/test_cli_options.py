@@ -283,7 +283,7 @@ def test_help_describes_the_input_and_the_defaults(capsys):
 
 
 def test_every_command_has_a_description(capsys):
-    for command in ("analyze", "paper", "compare", "plot", "golden"):
+    for command in ("analyze", "paper", "compare", "plot", "golden", "verify"):
         text = _help(capsys, command)
         usage_end = text.index("options:")
         assert len(text[:usage_end].split("]")[-1].strip()) > 20, command

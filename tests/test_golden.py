@@ -352,29 +352,22 @@ def test_parse_exact_reads_what_radical_prints(terms):
         assert sympy.simplify(sympy.sympify(str(x)) - x.to_sympy()) == 0
 
 
-def test_readme_example_checks_a_float_implementation():
-    """The README's example, with the float facade standing in for the user's own code."""
-    from exactgrasp.facade import float_analyze
+def test_readme_load_analysis_example():
+    """The README's load_analysis block, run as written (from the README text itself)."""
+    import os
 
-    def my_planner(vertices, mu, edges):
-        res = float_analyze(vertices, mu, len(edges), edges)
-        return res.candidates[0].stable  # .radius, .center_l
-
-    # --- README example (keep in step with the report's README text) ---
-    gold = load_analysis(GOLDEN / "paper-3f.json")
-    vertices = [[float(x), float(y)] for x, y in gold["input"]["vertices"]]
-    mu = [float(m) for m in gold["input"]["mu"]]
-
-    def check(mine, exact, rel=1e-9, abs_=1e-12):
-        assert math.isclose(mine, float(exact), rel_tol=rel, abs_tol=abs_), (mine, exact)
-
-    for e in gold["edges"]:
-        (x0, y0), (x1, y1) = e["start"], e["end"]
-        check(math.hypot(float(x1 - x0), float(y1 - y0)), e["length"])
-    for cand in gold["candidates"]:
-        if not cand["graspable"] or cand.get("stable") is None:
-            continue
-        mine = my_planner(vertices, mu, cand["edges"])
-        check(mine.radius, cand["stable"]["radius"])
-        for a, b in zip(mine.center_l, cand["stable"]["center"]):
-            check(a, b)
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    at = readme.index("`exactgrasp.load_analysis` reads a golden file with every number exact")
+    block = readme[readme.index("```python\n", at) + 10:]
+    block = block[:block.index("```")]
+    ns: dict = {}
+    cwd = Path.cwd()
+    try:
+        os.chdir(ROOT)
+        exec(compile(block, "README.md", "exec"), ns)
+    finally:
+        os.chdir(cwd)
+    c = ns["c"]
+    assert c["stable"]["radius"] == 5 * sqrt(2) / 4
+    assert c["lengths"] == [5, 11, 6]
+    assert "# [5, 11, 6]" in block and "5*sqrt(2)/4" in block

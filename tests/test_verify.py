@@ -421,3 +421,14 @@ def test_a_missing_file_of_theirs_fails_that_file(planted, tmp_path):
     assert v.files[0].failures[0]["what"] == "missing file"
     text = verify_report.verification_table(v)
     assert "missing file" in text
+
+
+def test_a_missing_centre_fails_and_a_wide_tolerance_is_noted():
+    doc = floats_only(raw("paper-3f.json"))
+    del piece(cand(doc, (1, 2, 4)), 1, 4, 2)["inscribed_ball"]["center"]
+    res = check(doc)
+    assert whats(res) == {((1, 2, 4), "V^2_14", "centre")}
+    assert res.failures[0]["got"] == "none given"
+    loose = check(floats_only(raw("paper-3f.json")), tol=verify.parse_tolerance("1e-3", None))
+    assert loose.passed and any("wider than the ties" in n for n in loose.notes)
+    assert not any("wider" in n for n in check(floats_only(raw("paper-3f.json"))).notes)
