@@ -233,7 +233,30 @@ def read_golden(path, limit: int | None = None) -> dict:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as e:
         raise InputError(f"{name}: not UTF-8 text (byte {e.start})") from None
-    return upgrade(parse_analysis(text, source=name))
+    doc = parse_analysis(text, source=name)
+    inexact = _first_inexact(doc)
+    if inexact is not None:
+        raise InputError(f"{name}: not a golden file: the number at {inexact or '/'} has no "
+                         f"exact value (golden files are exactgrasp analyses)")
+    return upgrade(doc)
+
+
+def _first_inexact(o, where: str = "") -> str | None:
+    """Where a parsed golden document still has a number that is not exact (a JSON float, or a
+    number object without "exact"), else None."""
+    if isinstance(o, float) or (isinstance(o, dict) and "float" in o and "exact" not in o):
+        return where
+    if isinstance(o, dict):
+        items = o.items()
+    elif isinstance(o, list):
+        items = enumerate(o)
+    else:
+        return None
+    for k, v in items:
+        found = _first_inexact(v, f"{where}/{k}")
+        if found is not None:
+            return found
+    return None
 
 
 # ------------------------------------------------------------------------------ metric checks

@@ -17,10 +17,14 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from exactgrasp import analysis, cli, golden, verify, verify_report
+from exactgrasp import analysis, cli, golden, report, verify, verify_report
 from exactgrasp.inputs import load_problem
 from exactgrasp.numbers import sqrt
+from exactgrasp.polygon import make_polygon
+from strategies_geom import candidates, mus, polygons
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "golden"
@@ -394,7 +398,9 @@ def test_cli_bad_input_is_one_line_exit_2(tmp_path, planted):
     (tmp_path / "input.json").write_text((EXAMPLES / "paper.json").read_text())
     (tmp_path / "nan.json").write_text('{"schema": "exactgrasp.analysis/2", "candidates": [], '
                                        '"input": {"fingers": NaN}}')
+    (tmp_path / "floaty.json").write_text(json.dumps(floats_only(raw("paper-2f.json"))))
     for argv, needle in [
+        (["verify", tmp_path / "floaty.json", theirs / "paper-2f.json"], "not a golden file"),
         (["verify", gold / "paper-3f.json", tmp_path / "bad.json"], "invalid JSON"),
         (["verify", gold / "paper-3f.json", tmp_path / "input.json"], "not an analysis"),
         (["verify", gold / "paper-3f.json", tmp_path / "nan.json"], "NaN"),
@@ -432,3 +438,69 @@ def test_a_missing_centre_fails_and_a_wide_tolerance_is_noted():
     loose = check(floats_only(raw("paper-3f.json")), tol=verify.parse_tolerance("1e-3", None))
     assert loose.passed and any("wider than the ties" in n for n in loose.notes)
     assert not any("wider" in n for n in check(floats_only(raw("paper-3f.json"))).notes)
+
+
+# ------------------------------------------------------------------------------ properties
+
+
+def _pair(res_analysis):
+    """(golden document, their document as floats) of an exact analysis."""
+    text = report.analysis_json(res_analysis)
+    gdoc = golden.upgrade(golden.parse_analysis(text))
+    return gdoc, floats_only(json.loads(text))
+
+
+def _verify(gdoc, theirs, tol=TOL):
+    tdoc = golden.upgrade(verify._exactify(verify._loads(json.dumps(theirs).encode(), "t"), "t"))
+    return verify.verify_documents(gdoc, tdoc, tol)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(verts=polygons(None, 3, 6), data=st.data())
+def test_random_exact_analyses_pass_as_floats_and_fail_when_a_radius_moves(verts, data):
+    poly = make_polygon(verts)
+    ms = data.draw(mus(len(poly.edges)))
+    res = analysis.analyze(poly, ms, 2)
+    gdoc, theirs = _pair(res)
+    out = _verify(gdoc, theirs)
+    assert out.passed, out.failures[:3]
+    balls = [(c, p) for c in theirs["candidates"] for p in c.get("pieces", [])
+             if "inscribed_ball" in p]
+    if not balls:
+        return
+    c, p = data.draw(st.sampled_from(balls))
+    r = p["inscribed_ball"]["radius"]
+    r["float"] = r["float"] * (1 + 1e-6)
+    got = whats(_verify(gdoc, theirs))
+    name = f"V^{p['side']}_{p['q']}{p['r']}"
+    assert (tuple(c["edges"]), name, "inscribed radius") in got
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(cand=candidates(2, pieces=True), data=st.data())
+def test_optimal_centre_check_agrees_with_the_exact_distances(cand, data):
+    """verify's test (facets of the golden file, exact square roots) against the distances to
+    every defining constraint of the exact piece (eq. 46), at zero tolerance."""
+    _, _, c = cand
+    full = [p for p in c.pieces if p.ball is not None]
+    if not full:
+        return
+    pr = data.draw(st.sampled_from(full))
+    L = [e.length for e in c.edges]
+    offsets = data.draw(st.lists(st.fractions(-1, 1, max_denominator=8), min_size=len(L),
+                                 max_size=len(L)))
+    scale = data.draw(st.sampled_from([Fraction(0), Fraction(1, 1000), Fraction(1, 10)]))
+    point = [Fraction(round(float(x) * 64), 64) + scale * o
+             for x, o in zip(pr.ball.center_l, offsets)]
+    s = [x / Li for x, Li in zip(point, L)]
+    exact_ok = min(con.slack(s) / con.nu for con in pr.piece.constraints) >= pr.radius
+    doc = golden.parse_analysis(json.dumps({"schema": report.SCHEMA, "candidates": [
+        json.loads(report.candidate_json(c))]}))
+    gp = next(p for p in doc["candidates"][0]["pieces"]
+              if (p["q"], p["r"], p["side"]) == pr.piece.key)
+    res = verify.FileResult("g", "t")
+    zero = verify.parse_tolerance("0", "0")
+    radius = gp["inscribed_ball"]["radius"]
+    assert verify._optimal_centre(res, zero, point, gp, radius, "here") == exact_ok
+    # the canonical centre itself, exact, is optimal at zero tolerance
+    assert verify._optimal_centre(res, zero, list(pr.ball.center_l), gp, radius, "here")
