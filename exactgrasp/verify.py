@@ -526,7 +526,14 @@ def _pieces(res, tol, lab, gc, tc, m, n, theirs_doc, where) -> dict:
 
 def _choice(res, tol, lab, what, mine, gold, ties, radius, name_of):
     """THEIR choice (stable piece or best candidate) against the golden one and its recorded
-    ties: True when it passes; a tie within the tolerance passes and is reported."""
+    ties: None when it is the golden choice, the tie (a dict of ``ties``) when it is a recorded
+    tie within the tolerance, False (a failure recorded) otherwise. Every recorded tie within
+    the tolerance is reported, whichever side they chose."""
+    if ties is None:
+        ties = []
+        if not any(n.startswith("the golden file records no ties") for n in res.notes):
+            res.notes.append("the golden file records no ties (schema version 1): only the "
+                             "golden choices pass; 'exactgrasp golden' writes version 2")
     close = [t for t in ties if t["radius_gap"] <= tol.bound(radius)]
     if tol.bound(radius) > NEAR_TIE * radius and not _wide_noted(res):
         res.notes.append(f"the tolerance is wider than the ties golden files record (a radius "
@@ -567,7 +574,8 @@ def _stable(res, tol, lab, gc, tc, m, gps, edges, where) -> None:
     mine = (tq, tr, ts["side"]) if tq < tr else (tr, tq, 3 - ts["side"])
     gold = _key(gs)
     tied = _choice(res, tol, lab, "stable piece", {"key": mine}, {"key": gold},
-                   [{"key": _key(t), "radius_gap": t["radius_gap"]} for t in gs.get("ties", [])],
+                   None if "ties" not in gs else
+                   [{"key": _key(t), "radius_gap": t["radius_gap"]} for t in gs["ties"]],
                    gs["radius"], lambda d: _name(d["key"]))
     if tied is False:
         return
@@ -653,8 +661,9 @@ def _best(res, tol, gdoc, tdoc) -> None:
     gold = {k: gb[k] for k in ("edges", "q", "r", "side")}
     tied = _choice(res, tol, None, "best candidate", {"edges": mine["edges"]},
                    {"edges": gold["edges"]},
-                   [{"edges": t["edges"], "radius_gap": t["radius_gap"]}
-                    for t in gb.get("ties", [])], gb["radius"], lambda d: _text(d["edges"]))
+                   None if "ties" not in gb else
+                   [{"edges": t["edges"], "radius_gap": t["radius_gap"]} for t in gb["ties"]],
+                   gb["radius"], lambda d: _text(d["edges"]))
     if tied is False:
         return
     ref = gb if tied is None else {"radius": gb["radius"] - tied["radius_gap"]}

@@ -504,3 +504,12 @@ def test_optimal_centre_check_agrees_with_the_exact_distances(cand, data):
     assert verify._optimal_centre(res, zero, point, gp, radius, "here") == exact_ok
     # the canonical centre itself, exact, is optimal at zero tolerance
     assert verify._optimal_centre(res, zero, list(pr.ball.center_l), gp, radius, "here")
+
+
+def test_a_version_1_golden_file_has_no_ties_to_accept(tmp_path):
+    v1 = DATA / "paper-2f-schema1.json"
+    theirs = floats_only(raw("paper-2f.json"))
+    (tmp_path / "paper-2f-schema1.json").write_text(json.dumps(theirs))
+    res = verify.verify_paths(v1, tmp_path / "paper-2f-schema1.json", TOL).files[0]
+    assert res.passed and res.ties == []
+    assert any("records no ties" in n for n in res.notes)
