@@ -189,3 +189,29 @@ def test_piece_class_failures_are_compares_disagreements(float_examples, name):
     ours = {(tuple(d["candidate"]), d["piece"]) for d in run(float_examples, name).failures
             if d["what"] in ("piece", "dimension")}
     assert ours == theirs and ours
+
+
+def test_engine_float_at_detail_summary_and_pieces_verifies(tmp_path):
+    """Their file may leave out what its "detail" says; the rest is still checked."""
+    prob = load_problem(str(EXAMPLES / "paper.json"))
+    res = facade_json.float_analyze_request(prob.polygon.vertices, prob.mus, 2, None,
+                                            compare.DEFAULT_TOL)
+    gdoc = verify.read_golden(GOLDEN / "paper-2f.json")
+    for detail in ("summary", "pieces"):
+        text = facade_json.float_analysis_json(res, detail)
+        doc = json.loads(text)
+        assert doc["detail"] == detail
+        assert all(("pieces" in c) == (detail == "pieces") for c in doc["candidates"]
+                   if c["graspable"])
+        tdoc = golden.upgrade(verify._exactify(verify._loads(text.encode(), "t"), "t"))
+        out = verify.verify_documents(gdoc, tdoc, TOL)
+        assert out.passed, out.failures[:3]
+        assert out.errors["radii"].count > 0 and out.errors["centres"].count > 0
+        if detail == "pieces":
+            assert out.errors["vertices"].count == 0 and out.errors["volumes"].count > 0
+    # without "detail", the same file leaves out what the golden file has: named failures
+    doc = json.loads(facade_json.float_analysis_json(res, "summary"))
+    del doc["detail"]
+    tdoc = golden.upgrade(verify._exactify(verify._loads(json.dumps(doc).encode(), "t"), "t"))
+    w = {d["what"] for d in verify.verify_documents(gdoc, tdoc, TOL).failures}
+    assert w == {"pieces"}
