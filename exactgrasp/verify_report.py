@@ -5,10 +5,9 @@ the order verified, so two runs give the same bytes.
 
 from __future__ import annotations
 
-import json
 import xml.etree.ElementTree as ET
 
-from exactgrasp.report import format_table, shorten
+from exactgrasp.report import dumps, format_table, shorten
 from exactgrasp.verify import KINDS, REFERENCE, FileResult, Verification
 
 __all__ = ["verification_dict", "verification_json", "verification_table",
@@ -64,7 +63,9 @@ def verification_dict(v: Verification) -> dict:
 
 
 def verification_json(v: Verification) -> str:
-    return json.dumps(verification_dict(v), indent=1, ensure_ascii=True, allow_nan=False) + "\n"
+    """The JSON report (schema ``exactgrasp.verify/1``, JSON Schema ``schemas/verify-1.json``),
+    laid out as the analysis files are (one key a line, short lists on one line)."""
+    return dumps(verification_dict(v)) + "\n"
 
 
 def _cand(c) -> str:

@@ -372,6 +372,8 @@ def test_cli_json_and_junit(planted):
     rc, out, _ = run_cli("verify", gold, theirs, "--format", "json")
     assert rc == 1
     d = json.loads(out)
+    import jsonschema
+    jsonschema.validate(d, json.loads((ROOT / "schemas" / "verify-1.json").read_text()))
     assert d["schema"] == "exactgrasp.verify/1" and d["passed"] is False
     assert (d["rtol"], d["atol"]) == ("1/1000000000", "1/1000000000000")
     f = d["files"][1]
