@@ -175,16 +175,11 @@ def _piece_ties(c: Candidate) -> list[dict]:
     """The other full-dimensional pieces whose radius is within NEAR_TIE of the stable one, most
     stable first, each with its exact radius gap (0: an exact tie, decided by volume)."""
     s = c.stable
-    out = []
-    for p in tie_ranked(c.pieces):
-        if p is s:
-            continue
-        gap = s.radius - p.radius
-        if not _near(gap, s.radius):
-            break  # tie_ranked is by radius first: the rest are further away
-        out.append({"q": p.piece.q, "r": p.piece.r, "side": p.piece.side,
-                    "radius_gap": num(gap)})
-    return out
+    # filter first (one exact comparison a piece), then rank the few that are near
+    near = [p for p in c.pieces
+            if p.ball is not None and p is not s and _near(s.radius - p.radius, s.radius)]
+    return [{"q": p.piece.q, "r": p.piece.r, "side": p.piece.side,
+             "radius_gap": num(s.radius - p.radius)} for p in tie_ranked(near)]
 
 
 def _best_ties(a: Analysis) -> list[dict]:
