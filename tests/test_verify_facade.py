@@ -42,6 +42,16 @@ def theirs_doc(stem: str, n: int) -> dict:
     return golden.upgrade(verify._exactify(verify._loads(text.encode(), stem), stem))
 
 
+def _piece_class_failures(res) -> set:
+    return {(tuple(d["candidate"]), d["piece"]) for d in res.failures
+            if d["what"] in ("piece", "dimension")}
+
+
+def _compare_piece_class(c) -> set:
+    return {(tuple(d["candidate"]), d["piece"]) for d in c.disagreements
+            if d["what"] in ("piece empty", "piece dimension")}
+
+
 def whats(res) -> set:
     return {(tuple(d["candidate"]) if d["candidate"] else None, d.get("piece"), d["what"])
             for d in res.failures}
@@ -57,8 +67,10 @@ def test_facade_against_the_golden_corpus(stem, n):
     res = verify.verify_documents(gdoc, theirs_doc(stem, n), TOL)
     if stem in HARD:
         assert not res.passed
-        kinds = {w for _, _, w in whats(res)}
-        assert "piece" in kinds  # empty / flat / full-dimensional decided wrongly
+        # empty / flat / full-dimensional decided wrongly: the pieces compare names too
+        prob = load_problem(str(EXAMPLES / f"{stem}.json"))
+        assert _piece_class_failures(res) == _compare_piece_class(
+            compare.compare(prob.polygon, prob.mus, n)) != set()
         return
     assert res.passed, res.failures[:5]
     assert res.checks > 0 and res.candidates == len(gdoc["candidates"])
@@ -184,11 +196,8 @@ def test_piece_class_failures_are_compares_disagreements(float_examples, name):
     whose emptiness or dimension the facade gets wrong as `verify` on the two files."""
     prob, res, _, _ = float_examples[name]
     c = compare.compare(prob.polygon, prob.mus, 3, exact=res)
-    theirs = {(tuple(d["candidate"]), d["piece"]) for d in c.disagreements
-              if d["what"] in ("piece empty", "piece dimension")}
-    ours = {(tuple(d["candidate"]), d["piece"]) for d in run(float_examples, name).failures
-            if d["what"] in ("piece", "dimension")}
-    assert ours == theirs and ours
+    ours = _piece_class_failures(run(float_examples, name))
+    assert ours == _compare_piece_class(c) and ours
 
 
 def test_engine_float_at_detail_summary_and_pieces_verifies(tmp_path):
