@@ -131,8 +131,16 @@ def verification_junit(v: Verification) -> str:
         cases = ["whole file"] + [f"candidate {_cand(c)}" for c in f.labels]
         cases += [k for k in order if k not in cases]
         nfail = 0
+        ties: dict[str, list[str]] = {}
+        for t in f.ties:
+            key = "whole file" if t["candidate"] is None else "candidate " + _cand(t["candidate"])
+            ties.setdefault(key, []).append(
+                f"tie ({t['what']}): golden {t['golden']}, tied with {', '.join(t['tied'])} "
+                f"(largest gap {_g(t['gap'])}); theirs {t['theirs']}")
         for name in cases:
             case = ET.SubElement(suite, "testcase", classname=_short(f.golden), name=name)
+            if name in ties:  # a tie passes; CI systems show system-out beside the case
+                ET.SubElement(case, "system-out").text = "\n".join(ties[name])
             ds = by.get(name, [])
             if ds:
                 nfail += 1

@@ -392,6 +392,8 @@ def test_cli_json_and_junit(planted):
     failed = [c for c in s3 if c.find("failure") is not None]
     assert [c.get("name") for c in failed] == ["candidate 1-2-4"]
     assert "inscribed radius V^2_14" in failed[0].find("failure").get("message")
+    tie = next(c for c in s3 if c.get("name") == "candidate 1-2-3").find("system-out").text
+    assert tie.startswith("tie (stable piece): golden V^2_26")
 
 
 def test_cli_bad_input_is_one_line_exit_2(tmp_path, planted):
