@@ -24,9 +24,10 @@ Rules (docs/design.md, "exactgrasp verify"):
   ``best.ties``) whose radius gap is within the tolerance, either choice passes and the report
   says "tie".
 
-Which fields are compared is the tables PIECE_CHECKS, STABLE_CHECKS, BEST_CHECKS below: a field
-that is in neither file, or that the tables do not name, is ignored (additive fields of later
-versions pass through), so a new metric is one line in a table.
+Which fields are compared is the tables PIECE_CHECKS, CANDIDATE_CHECKS, STABLE_CHECKS and
+BEST_CHECKS below: a field that the tables do not name is ignored (additive fields of later
+versions pass through), so a new metric is one line in a table; an optional row (the
+independent contact regions' half-widths) is compared only when THEIRS has the field.
 """
 
 from __future__ import annotations
@@ -50,7 +51,8 @@ from exactgrasp.report import NEAR_TIE, SCHEMAS
 
 __all__ = ["Tolerance", "KindError", "FileResult", "Verification", "verify_paths",
            "verify_documents", "read_theirs", "read_golden", "KINDS", "DEFAULT_RTOL",
-           "DEFAULT_ATOL", "MAX_FILE_BYTES", "PIECE_CHECKS", "STABLE_CHECKS"]
+           "DEFAULT_ATOL", "MAX_FILE_BYTES", "PIECE_CHECKS", "CANDIDATE_CHECKS", "STABLE_CHECKS",
+           "BEST_CHECKS"]
 
 #: Default tolerances (text, as on the command line): |x - g| <= atol + rtol * |g|.
 DEFAULT_RTOL = "1e-9"
@@ -60,7 +62,7 @@ MAX_FILE_BYTES = 64_000_000
 
 #: Kinds of metric value, in report order.
 KINDS = ("input", "lengths", "normals", "offsets", "vertices", "volumes", "radii", "centres",
-         "contact points", "canonical centres")
+         "contact points", "icr", "canonical centres")
 #: Kinds reported for reference only (never a failure).
 REFERENCE = ("canonical centres",)
 
@@ -290,22 +292,42 @@ def _get(d, path: Sequence[str]):
     return d
 
 
-#: Metric fields of a piece: (name in reports, kind, path in the piece). Compared where the
-#: golden piece has them; a field missing from THEIRS is a failure unless THEIRS' detail
-#: level leaves it out. (ICR fields of issue 11 are one more line each.)
-PIECE_CHECKS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
-    ("volume", "volumes", ("volume",)),
-    ("inscribed radius", "radii", ("inscribed_ball", "radius")),
+#: Metric fields of a piece: (name in reports, kind, path in the piece, required). Compared
+#: where the golden piece has them; a required field missing from THEIRS is a failure unless
+#: THEIRS' detail level leaves it out, an optional one (a feature their planner may not have,
+#: such as the independent contact regions of issue 11) is compared only when given.
+PIECE_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
+    ("volume", "volumes", ("volume",), True),
+    ("inscribed radius", "radii", ("inscribed_ball", "radius"), True),
+    ("icr half-width", "icr", ("icr", "half_width"), False),
+)
+#: Metric fields of a candidate (the same rules).
+CANDIDATE_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
+    ("icr best half-width", "icr", ("icr", "best_piece", "half_width"), False),
+    ("icr stable-ball half-width", "icr", ("icr", "stable_ball", "half_width"), False),
 )
 #: Metric fields of the stable piece, compared with the golden piece THEIRS chose.
-STABLE_CHECKS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
-    ("stable radius", "radii", ("radius",)),
-    ("stable volume", "volumes", ("volume",)),
+STABLE_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
+    ("stable radius", "radii", ("radius",), True),
+    ("stable volume", "volumes", ("volume",), True),
 )
 #: Metric fields of the best candidate.
-BEST_CHECKS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
-    ("best radius", "radii", ("radius",)),
+BEST_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
+    ("best radius", "radii", ("radius",), True),
 )
+
+
+def _fields(res, tol, lab, table, gd, td, where, piece=None) -> None:
+    """The rows of one check table: each golden value against THEIRS."""
+    for what, kind, path, required in table:
+        g, t = _get(gd, path), _get(td, path)
+        if g is None:
+            continue
+        if t is None:
+            if required:
+                res.fail(lab, what, g, "none given", piece=piece)
+        elif not _scalar_close(res, tol, kind, t, g, where):
+            res.fail(lab, what, g, t, piece=piece)
 
 
 # ------------------------------------------------------------------------------ the centre
@@ -468,14 +490,7 @@ def _piece(res, tol, lab, gp, tp, n, theirs_doc, where) -> None:
             _vertices(res, tol, lab, gp, tp, where)
         elif not _leaves_out(theirs_doc, "full"):
             res.fail(lab, "vertices", f"{len(gp['vertices'])} vertices", "none given", piece=name)
-    for what, kind, path in PIECE_CHECKS:
-        g, t = _get(gp, path), _get(tp, path)
-        if g is None:
-            continue
-        if t is None:
-            res.fail(lab, what, g, "none given", piece=name)
-        elif not _scalar_close(res, tol, kind, t, g, where):
-            res.fail(lab, what, g, t, piece=name)
+    _fields(res, tol, lab, PIECE_CHECKS, gp, tp, where, piece=name)
     if "inscribed_ball" in gp:
         x = _get(tp, ("inscribed_ball", "center"))
         if x is None:
@@ -583,14 +598,7 @@ def _stable(res, tol, lab, gc, tc, m, gps, edges, where) -> None:
     ref = gs if tied is None else {
         "radius": gs["radius"] - tied["radius_gap"],
         "volume": None if chosen is None else chosen["volume"]}
-    for what, kind, path in STABLE_CHECKS:
-        g, t = _get(ref, path), _get(ts, path)
-        if g is None:
-            continue
-        if t is None:
-            res.fail(lab, what, g, "none given")
-        elif not _scalar_close(res, tol, kind, t, g, where):
-            res.fail(lab, what, g, t)
+    _fields(res, tol, lab, STABLE_CHECKS, ref, ts, where)
     x = ts.get("center")
     if chosen is not None and "inscribed_ball" in chosen and x is not None:
         _centre(res, tol, lab, chosen, x, f"{where} stable", "stable " + _name(mine))
@@ -638,6 +646,7 @@ def _candidate(res, tol, gc, tc, gdoc, tdoc) -> None:
         res.notes.append(f"{where}: pieces and stable piece not compared (the numbers of "
                          f"hyperplanes differ)")
         return
+    _fields(res, tol, lab, CANDIDATE_CHECKS, gc, tc, where)
     edges = [gdoc["edges"][i - 1] for i in gc["edges"]]
     gps = _pieces(res, tol, lab, gc, tc, m, len(lab), tdoc, where)
     _stable(res, tol, lab, gc, tc, m, gps, edges, where)
@@ -667,12 +676,7 @@ def _best(res, tol, gdoc, tdoc) -> None:
     if tied is False:
         return
     ref = gb if tied is None else {"radius": gb["radius"] - tied["radius_gap"]}
-    for what, kind, path in BEST_CHECKS:
-        g, t = _get(ref, path), _get(tb, path)
-        if g is not None and t is not None and not _scalar_close(res, tol, kind, t, g, "best"):
-            res.fail(None, what, g, t)
-        elif g is not None and t is None:
-            res.fail(None, what, g, "none given")
+    _fields(res, tol, None, BEST_CHECKS, ref, tb, "best")
 
 
 def _input(res, tol, gdoc, tdoc) -> bool:

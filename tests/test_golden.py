@@ -1,4 +1,4 @@
-"""The golden corpus (issue 4, item 4): examples/, tests/golden/, schemas/analysis-1.json and the
+"""The golden corpus (issue 4, item 4): examples/, tests/golden/, schemas/analysis-2.json and the
 exact loader ``exactgrasp.load_analysis``.
 
 * the corpus has the required kinds of polygon, each checked from its vertices;

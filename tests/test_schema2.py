@@ -130,11 +130,17 @@ def test_version_1_still_read_and_upgraded(stem):
     assert v1["schema"] == "exactgrasp.analysis/1"
     up = golden.upgrade(v1)
     v2 = load_analysis(GOLDEN / f"{stem}.json")
-    for c in v2["candidates"]:  # version 1 never recorded ties
+    # version 1 never recorded ties; the saved version-1 files predate issue 11's additive
+    # independent-contact-region fields (icr, best.icr_half_width, best.rank_by)
+    for c in v2["candidates"]:
+        c.pop("icr", None)
+        for p in c.get("pieces", []):
+            p.pop("icr", None)
         if c.get("stable"):
             del c["stable"]["ties"]
     if v2.get("best"):
-        del v2["best"]["ties"]
+        for k in ("ties", "icr_half_width", "rank_by"):
+            del v2["best"][k]
     assert up == v2
 
 

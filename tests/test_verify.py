@@ -321,18 +321,21 @@ def test_hyperplanes_in_another_order_relabel_the_pieces():
 def test_unknown_additive_fields_are_ignored():
     doc = floats_only(raw("paper-3f.json"))
     for c in doc["candidates"]:
-        c["icr"] = {"radius": {"float": 0.5}}
+        c["grasp_quality"] = {"radius": {"float": 0.5}}
         for p in c.get("pieces", []):
-            p["icr"] = [{"edge": 1, "interval": [0, 1]}]
+            p["epsilon"] = [{"edge": 1, "interval": [0, 1]}]
     doc["epsilon"] = 3
     assert check(doc).passed
 
 
 def test_the_check_tables_name_the_compared_fields():
     # a new metric is one row: (name in reports, kind, path in the piece)
-    assert ("inscribed radius", "radii", ("inscribed_ball", "radius")) in verify.PIECE_CHECKS
-    assert ("volume", "volumes", ("volume",)) in verify.PIECE_CHECKS
-    assert {k for _, k, _ in verify.PIECE_CHECKS + verify.STABLE_CHECKS} <= set(verify.KINDS)
+    assert ("inscribed radius", "radii", ("inscribed_ball", "radius"), True) in verify.PIECE_CHECKS
+    assert ("volume", "volumes", ("volume",), True) in verify.PIECE_CHECKS
+    rows = verify.PIECE_CHECKS + verify.CANDIDATE_CHECKS + verify.STABLE_CHECKS
+    assert {row[1] for row in rows} <= set(verify.KINDS)
+    # the independent contact regions (issue 11) are optional rows: compared when given
+    assert ("icr half-width", "icr", ("icr", "half_width"), False) in verify.PIECE_CHECKS
 
 
 # ------------------------------------------------------------------------------ command line
