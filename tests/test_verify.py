@@ -520,3 +520,20 @@ def test_a_version_1_golden_file_has_no_ties_to_accept(tmp_path):
     res = verify.verify_paths(v1, tmp_path / "paper-2f-schema1.json", TOL).files[0]
     assert res.passed and res.ties == []
     assert any("records no ties" in n for n in res.notes)
+
+
+def test_icr_half_widths_are_compared_when_given_and_optional_otherwise():
+    doc = floats_only(raw("paper-3f.json"))
+    c = cand(doc, (1, 2, 4))
+    assert c["icr"]["best_piece"]["half_width"]["float"] == 1.25  # w = 5/4 (issue 11)
+    piece(c, 1, 4, 2)["icr"]["half_width"]["float"] += 1e-6
+    c["icr"]["stable_ball"]["half_width"]["float"] -= 1e-3
+    res = check(doc)
+    assert whats(res) == {((1, 2, 4), "V^2_14", "icr half-width"),
+                          ((1, 2, 4), None, "icr stable-ball half-width")}
+    assert res.errors["icr"].max_abs == pytest.approx(1e-3, rel=1e-6)
+    for x in doc["candidates"]:  # a planner without independent contact regions passes
+        x.pop("icr", None)
+        for p in x.get("pieces", []):
+            p.pop("icr", None)
+    assert check(doc).passed
