@@ -339,7 +339,7 @@ def test_cli_json_icr_fields_validate_and_load_exactly(tmp_path):
     r = _cli("analyze", "examples/paper.json", "--true-icr", "--format", "json")
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
-    jsonschema.validate(doc, json.loads((ROOT / "schemas" / "analysis-1.json").read_text()))
+    jsonschema.validate(doc, json.loads((ROOT / "schemas" / "analysis-2.json").read_text()))
     path = tmp_path / "paper.json"
     path.write_text(r.stdout)
     loaded = load_analysis(path)
