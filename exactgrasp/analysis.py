@@ -20,6 +20,8 @@ from typing import Sequence
 from exactgrasp import numbers
 from exactgrasp.balls import inscribed_ball, paper_ball
 from exactgrasp.cone import extreme_rays_cdd
+from exactgrasp.epsilon import BestEpsilon, Epsilon, best_epsilon, grasp_epsilon
+from exactgrasp.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, LimitError
 from exactgrasp.friction import ConeEdge, cone_columns
 from exactgrasp.hyperplanes import Hyperplane, boundary_hyperplane
@@ -83,6 +85,10 @@ class Candidate:
     stable: PieceResult | None = None
     #: how many pieces there were when ``pieces`` was not kept (analyze(keep_pieces=False))
     piece_count: int | None = None
+    #: the Ferrari–Canny epsilon at the stable centre (epsilon.py), None without a Stable GFPR
+    epsilon: Epsilon | None = None
+    #: the largest epsilon found over the GFPR (analyze(epsilon_search=True)), else None
+    epsilon_best: BestEpsilon | None = None
 
     @property
     def labels(self) -> tuple[int, ...]:
@@ -124,8 +130,13 @@ class Analysis:
 
 
 def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int], *,
-                      pieces: bool = True, method: str = "lp") -> Candidate:
-    """Everything for one combination of edge labels (1-based)."""
+                      pieces: bool = True, method: str = "lp", torque_scale: object = "radius",
+                      epsilon_search: bool = False) -> Candidate:
+    """Everything for one combination of edge labels (1-based).
+
+    With pieces: the Ferrari–Canny epsilon at the stable centre (``torque_scale`` rho, see
+    epsilon.torque_scale) and, with ``epsilon_search``, the best epsilon found over the GFPR.
+    """
     edges = tuple(polygon.edge(i) for i in labels)
     cols = cone_columns(edges, mus)
     rays = extreme_rays_cdd([[c.v[0] for c in cols], [c.v[1] for c in cols]])
@@ -136,6 +147,12 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
     if pieces:
         cand.pieces = [_piece_result(p, method) for p in make_pieces(cand.hyperplanes)]
         cand.stable = choose_stable(cand.pieces)
+        if cand.stable is not None:
+            cand.epsilon = grasp_epsilon(polygon, mus, labels, cand.stable.ball.center_s,
+                                         scale=torque_scale)
+            if epsilon_search:
+                cand.epsilon_best = best_epsilon(polygon, mus, labels, cand.pieces,
+                                                 scale=torque_scale)
     return cand
 
 
@@ -156,7 +173,8 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, pieces: bool = True, method: str = "lp",
             max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
             jobs: int = 1, progress=None, render=None, sink=None,
-            keep_pieces: bool = True) -> Analysis:
+            keep_pieces: bool = True, torque_scale: object = "radius",
+            epsilon_search: bool = False) -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
     ``jobs`` > 1 analyses the candidates in that many worker processes; the result (and so
@@ -169,6 +187,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     caller renders that candidate itself (its pieces are kept). With ``keep_pieces``
     false the returned candidates keep their stable piece but not the list of pieces (what a
     rendered output needs no more; it saves sending them back from the workers).
+    ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
     """
     N = len(polygon.edges)
     if isinstance(fingers, bool) or not isinstance(fingers, int):
@@ -200,7 +219,9 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
                              f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
                              f"with --max-combinations, or choose --edges)")
         combos = list(itertools.combinations(range(1, N + 1), fingers))
-    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces) for c in combos]
+    rho_of(polygon, torque_scale)  # a bad torque scale is an InputError before any work
+    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces, torque_scale,
+             epsilon_search) for c in combos]
     cands: list[Candidate] = []
 
     def take(i, done):
@@ -241,8 +262,9 @@ def _worker_ignores_sigint() -> None:
 
 
 def _candidate_job(job) -> tuple[Candidate, object]:
-    polygon, mus, labels, pieces, method, render, keep_pieces = job
-    cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method)
+    polygon, mus, labels, pieces, method, render, keep_pieces, scale, search = job
+    cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method,
+                             torque_scale=scale, epsilon_search=search)
     out = None if render is None else render(cand)
     if out is not None and not numbers.printing_is_canonical():
         out = None  # its text could depend on this worker's history: the caller renders it

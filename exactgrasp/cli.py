@@ -1,7 +1,8 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
-                            [--method lp|paper] [--true-ball] [limit options]
+                            [--method lp|paper] [--true-ball] [--torque-scale RHO]
+                            [--epsilon-search] [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
                             [limit options]
@@ -127,6 +128,14 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
+    a.add_argument("--torque-scale", type=str, default="radius", metavar="RHO",
+                   help="torque scale rho of the Ferrari-Canny epsilon: 'radius' (default; "
+                        "GraspIt!'s maxRadius, the largest distance from the centroid to a "
+                        "vertex) or a positive number (1: Dex-Net's torque_scaling 1)")
+    a.add_argument("--epsilon-search", action="store_true",
+                   help="also search the GFPR of each candidate for the finger positions with "
+                        "the largest epsilon (floats propose, exact evaluation decides; "
+                        "about 0.4 s a candidate)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
@@ -332,6 +341,7 @@ def _analyze(args) -> str:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
+                   torque_scale=args.torque_scale, epsilon_search=args.epsilon_search,
                    **_work_limits(args), **kw)
     if pre:
         for i, text in pending:  # made here, after every candidate, as without workers

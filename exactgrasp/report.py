@@ -135,10 +135,48 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
                            "radius": num(s.radius), "volume": num(s.volume),
                            "center": _vec(s.ball.center_l),
                            "contact_points": [_vec(pt) for pt in c.contact_points()]}
+            if c.epsilon is not None:
+                d["stable"]["epsilon"] = epsilon_dict(c.epsilon)
         else:
             d["stable"] = None
+    if c.epsilon_best is not None:
+        d["epsilon_best"] = _epsilon_best_dict(c)
     if hasattr(c, "gfpr_ball"):  # set by `analyze --true-ball` (trueball.py)
         d["gfpr_ball"] = _gfpr_ball_dict(c.gfpr_ball)
+    return d
+
+
+def epsilon_dict(e) -> dict:
+    """The Ferrari–Canny epsilon (epsilon.Epsilon): status, epsilon^2 exact, epsilon exact when
+    it lies in the square-root field, ``expression`` (exact, sympy-parsable: sqrt(epsilon^2) if
+    needed), certified bounds lo <= epsilon <= hi, the nearest facet's wrenches, the number of
+    hull facets and the torque scale rho."""
+    d: dict = {"status": e.status, "epsilon2": num(e.epsilon2)}
+    exact_eps = e.epsilon
+    if exact_eps is not None:
+        d["epsilon"] = num(exact_eps)
+    d["expression"] = e.exact_text
+    d["bounds"] = _vec(e.bounds())
+    d["facet"] = list(e.facet)
+    d["facets"] = e.facets
+    d["torque_scale"] = num(e.rho)
+    return d
+
+
+def _epsilon_best_dict(c: Candidate) -> dict:
+    """The largest epsilon found over the GFPR (analyze --epsilon-search) beside the stable
+    centre's: where (piece, l) and the gap epsilon_best - epsilon_stable (certified bounds)."""
+    b = c.epsilon_best
+    p = b.piece
+    Ls = [e.length for e in c.edges]
+    d = {"q": p.q, "r": p.r, "side": p.side, "center": _vec(L * x for L, x in zip(Ls, b.s)),
+         "epsilon": epsilon_dict(b.epsilon), "proposals": b.proposals,
+         "evaluations": b.evaluations}
+    if c.epsilon is not None:
+        lo_b, hi_b = b.epsilon.bounds()
+        lo_s, hi_s = c.epsilon.bounds()
+        d["gap_bounds"] = _vec((lo_b - hi_s, hi_b - lo_s))
+        d["stable_is_best"] = not (b.epsilon.epsilon2 > c.epsilon.epsilon2)
     return d
 
 
@@ -505,7 +543,29 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
                 ["finger positions l", _dtuple(s.ball.center_l), _tuple(s.ball.center_l)]]
         rows += [[f"contact on edge {e.label}", _dtuple(pt), _tuple(pt)]
                  for e, pt in zip(c.edges, c.contact_points())]
+        if c.epsilon is not None:
+            rows.append(["epsilon (Ferrari-Canny)", _epsilon_text(c.epsilon),
+                         c.epsilon.exact_text])
         out.append(format_table(["", "~", "exact"], rows, indent="    ", exact=1))
+        if c.epsilon is not None:
+            out.append(_epsilon_note(c.epsilon))
+    b = c.epsilon_best
+    if b is not None:
+        Ls = [e.length for e in c.edges]
+        where = b.piece.name if hasattr(b.piece, "name") else "?"
+        out.append(f"  best epsilon found over the GFPR ({b.evaluations} float evaluations, the "
+                   f"{b.proposals} best exact): {_epsilon_text(b.epsilon)} in {where} "
+                   f"at l ~ {_dtuple(L * x for L, x in zip(Ls, b.s))}")
+        out.append(_line("    exact: ", b.epsilon.exact_text))
+        if c.epsilon is not None:
+            if b.epsilon.epsilon2 > c.epsilon.epsilon2:
+                lo_b, hi_b = b.epsilon.bounds()
+                lo_s, hi_s = c.epsilon.bounds()
+                out.append(f"    the stable centre is not the best by epsilon: gap in "
+                           f"[{dec_directed(lo_b - hi_s, 9, up=False)}, "
+                           f"{dec_directed(hi_b - lo_s, 9, up=True)}]")
+            else:
+                out.append("    no proposal beats the stable centre's epsilon")
     tb = getattr(c, "gfpr_ball", None)  # set by `analyze --true-ball` (trueball.py)
     if tb is not None:
         where = "in one piece" if tb.in_single_piece else "in no single piece"
@@ -514,6 +574,27 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
         out.append(_line("    exact bounds: ", f"[{tb.radius_lower}, {tb.radius_upper}]"))
         out.append(f"    centre l ~ {_dtuple(tb.center_l)}")
     return out
+
+
+def _epsilon_text(e) -> str:
+    """epsilon for people: its certified bounds to 9 places, or 0 and why."""
+    if not e.force_closure:
+        return f"0 ({_EPS_WHY[e.status]})"
+    lo, hi = e.bounds()
+    if lo == hi:
+        return dec_directed(lo, 9, up=False)
+    return f"[{dec_directed(lo, 9, up=False)}, {dec_directed(hi, 9, up=True)}]"
+
+
+_EPS_WHY = {"boundary": "not force closure: 0 on a facet of the wrench hull",
+            "outside": "not force closure: 0 outside the wrench hull",
+            "flat": "not force closure: the wrenches span no 3-D hull"}
+
+
+def _epsilon_note(e) -> str:
+    facet = " ".join(e.facet) if e.facet else "-"
+    return (f"    epsilon: unit cone edges, torques about the centroid over rho ~ {dec(e.rho)}; "
+            f"{e.facets} hull facets, nearest {facet}")
 
 
 def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None) -> str:

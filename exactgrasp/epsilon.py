@@ -1,0 +1,485 @@
+"""The Ferrari–Canny epsilon of a grasp, exact: the radius of the largest ball around the origin
+inside the L1 grasp wrench space (Ferrari & Canny 1992; GraspIt!'s ``QualEpsilon``, Dex-Net's
+``ferrari_canny_L1``).
+
+A finger on edge i at arc length l_i (s_i = l_i / L_i) touches r_i = r_0i + s_i d_i (eq. 9) and
+pushes along its friction cone, spanned by the paper's unit cone edges e_ic (eq. 1). Each cone
+edge gives one primitive wrench in the plane,
+
+    w_ic = (e_ic,  ((r_i - c) (x) e_ic) / rho)  in R^3,
+
+with (x) the paper's cross product (eqs. 17-18), c the torque reference and rho the torque
+scale (below). The L1 grasp wrench space is W = conv{w_ic} (total contact force at most 1), and
+
+    epsilon = max{r : B(0, r) ⊂ W} = min over the facets F of W of dist(0, aff F)
+
+when 0 is strictly inside W (force closure), and 0 otherwise. epsilon^2 = h_F^2 / |N_F|^2 for
+the nearest facet with outward normal N_F and offset h_F = N_F . w (w on F): a number of the
+square-root field (numbers.Radical). epsilon itself is exact when epsilon^2 or |N_F|^2 is
+rational, and otherwise given by certified decimal bounds (and exactly as sqrt(epsilon^2)).
+
+Conventions (docs/design.md, "Grasp quality: epsilon"):
+
+* forces: the unit cone edges e_ic, as the paper normalises them (Ferrari–Canny's L1 bound on
+  the sum of force magnitudes). GraspIt! and Dex-Net scale each cone edge to normal component 1
+  (length sqrt(1 + mu^2)); with one mu on every edge their epsilon is sqrt(1 + mu^2) times ours.
+* torque reference c: the polygon's centroid (its centre of mass at uniform density), as both
+  libraries take the object's centre of mass;
+* torque scale rho (:func:`torque_scale`): by default GraspIt!'s, the object's largest distance
+  from c to a vertex ("maxRadius"), which makes epsilon independent of the polygon's size; or an
+  explicit rational rho, e.g. rho = 1, Dex-Net's ``torque_scaling = 1/rho`` (its default 1).
+
+Every decision (which triples span a facet, force closure, the origin on a facet, the nearest
+facet) is exact: certified ball arithmetic (python-flint ``arb``) settles the signs it can
+separate from 0 and exact Radical arithmetic the rest. The hull is found by brute force over the
+triples of the m = 2n (at most 2 per finger) primitive wrenches, O(m^4), which for m <= 12 is
+cheaper than a robust incremental hull and handles coplanar wrenches (four points on one
+facet) and repeated wrenches (a finger at a vertex of the polygon) without special cases.
+
+:func:`best_epsilon` looks for the finger positions with the largest epsilon over the GFPR: a
+float search proposes points (rational convex combinations of each piece's exact vertices, so
+they lie in the piece exactly), the exact evaluation decides what is reported.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import random
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Sequence
+
+import flint
+
+from exactgrasp.errors import InputError
+from exactgrasp.friction import ConeEdge, cone_columns
+from exactgrasp.linalg import cross
+from exactgrasp.numbers import Radical, exact, sqrt
+from exactgrasp.polygon import Edge, Polygon
+
+__all__ = ["Epsilon", "Wrench", "centroid", "torque_scale", "grasp_wrenches", "hull_epsilon",
+           "grasp_epsilon", "BestEpsilon", "best_epsilon", "TORQUE_SCALES", "float_epsilon"]
+
+#: The named torque scales (--torque-scale); any positive rational is accepted too.
+TORQUE_SCALES = ("radius",)
+
+#: Working precision (bits) of the ball-arithmetic filter; a ball that contains 0 falls through
+#: to exact arithmetic, so this only affects speed.
+_PREC = 128
+
+#: Decimal places of the certified bounds.
+PLACES = 9
+
+
+@dataclass(frozen=True)
+class Wrench:
+    """Primitive wrench w_ic = (e_ic, (r_i - c) (x) e_ic / rho) of cone edge ``name`` (k_ic)."""
+
+    name: str
+    w: tuple[Radical, Radical, Radical]
+
+
+@dataclass(frozen=True)
+class Epsilon:
+    """The Ferrari–Canny epsilon of one grasp.
+
+    ``status``: "force closure" (0 strictly inside the wrench hull), "boundary" (0 on a facet
+    plane of the hull: in it but not inside), "outside" (0 not in the hull), or "flat" (the
+    wrenches span no 3-dimensional hull). ``epsilon2`` is epsilon^2 (0 unless force closure);
+    ``facet`` names the wrenches on the nearest facet (the first in the order of sorted names
+    when several are equally near); ``facets`` counts the hull's facets (0 when flat);
+    ``rho`` is the torque scale used.
+    """
+
+    status: str
+    epsilon2: Radical
+    facet: tuple[str, ...]
+    facets: int
+    rho: Radical
+    #: |N_F|^2 of the nearest facet's outward normal and its offset h_F (for an exact epsilon)
+    _norm2: Radical | None = None
+    _offset: Radical | None = None
+
+    @property
+    def force_closure(self) -> bool:
+        return self.status == "force closure"
+
+    @property
+    def epsilon(self) -> Radical | None:
+        """epsilon exactly, when it lies in the square-root field by the cheap tests:
+        epsilon^2 rational (then sqrt of it), or |N_F|^2 rational (then h_F / sqrt(|N_F|^2));
+        else None (then :meth:`bounds` and sqrt(epsilon2) give it)."""
+        if not self.force_closure:
+            return Radical(0)
+        if self.epsilon2.is_rational():
+            return sqrt(self.epsilon2.as_fraction())
+        if self._norm2 is not None and self._norm2.is_rational():
+            return self._offset * sqrt(1 / self._norm2.as_fraction())
+        return None
+
+    @property
+    def exact_text(self) -> str:
+        """epsilon as an exact sympy-parsable expression (``sqrt(...)`` of epsilon^2 if needed)."""
+        e = self.epsilon
+        return str(e) if e is not None else f"sqrt({self.epsilon2})"
+
+    def bounds(self, places: int = PLACES) -> tuple[Fraction, Fraction]:
+        """Rationals lo <= epsilon <= hi with hi - lo = 10^-places (lo = hi when epsilon has at
+        most ``places`` decimals), decided by exact comparisons of epsilon^2 with squares."""
+        return sqrt_bounds(self.epsilon2, places)
+
+    def __float__(self) -> float:
+        return math.sqrt(float(self.epsilon2))
+
+
+def sqrt_bounds(x: Radical, places: int = PLACES) -> tuple[Fraction, Fraction]:
+    """lo = n / 10^places, n = floor(sqrt(x) 10^places) (exact: n^2 <= x 10^2p < (n+1)^2), and
+    hi = lo or lo + 10^-places."""
+    scale = 10 ** places
+    x = Radical(x)
+    if x.sign() <= 0:
+        return Fraction(0), Fraction(0)
+    target = x * (scale * scale)
+    # a float proposes n; exact comparisons move it until n^2 <= target < (n + 1)^2
+    n = max(0, int(math.isqrt(max(0, int(float(target))))) if float(target) < 1e300 else 0)
+    while n > 0 and target < n * n:
+        n -= max(1, n // (1 << 40))
+    while target >= (n + 1) * (n + 1):
+        n += max(1, n // (1 << 40))
+    while target < n * n:  # a large step may have overshot
+        n -= 1
+    lo = Fraction(n, scale)
+    return (lo, lo) if target == n * n else (lo, lo + Fraction(1, scale))
+
+
+# ------------------------------------------------------------------------------ conventions
+
+
+def centroid(polygon: Polygon) -> tuple[Fraction, Fraction]:
+    """The area centroid of the polygon (shoelace formula), exact: the torque reference c."""
+    vs = polygon.vertices
+    a6 = Fraction(0)
+    cx = cy = Fraction(0)
+    for (x0, y0), (x1, y1) in zip(vs, vs[1:] + vs[:1]):
+        k = x0 * y1 - x1 * y0
+        a6 += 3 * k
+        cx += (x0 + x1) * k
+        cy += (y0 + y1) * k
+    return cx / a6, cy / a6
+
+
+def torque_scale(polygon: Polygon, scale: object = "radius") -> Radical:
+    """rho: "radius" (GraspIt!'s maxRadius: the largest distance from the centroid to a vertex)
+    or a positive exact rational (rho = 1 is Dex-Net's default torque_scaling = 1/rho = 1)."""
+    if scale == "radius":
+        cx, cy = centroid(polygon)
+        return sqrt(max((x - cx) ** 2 + (y - cy) ** 2 for x, y in polygon.vertices))
+    v = exact(scale, "torque scale")
+    if v <= 0:
+        raise InputError(f"torque scale: {v} is not positive (give 'radius' or a number > 0)")
+    return Radical(v)
+
+
+def grasp_wrenches(edges: Sequence[Edge], columns: Sequence[ConeEdge], s: Sequence,
+                   c: Sequence, rho: Radical) -> list[Wrench]:
+    """The primitive wrenches of the grasp with fingers at s (fractions of the edges): one per
+    cone edge (column of E1, eq. 5), in the order of ``columns``."""
+    pos = {e.label: e.point(x) for e, x in zip(edges, s)}
+    inv_rho = 1 / Radical(rho)
+    out = []
+    for col in columns:
+        r = pos[col.edge]
+        inv = sqrt(1 / col.length2)  # e_ic = ê_ic / |ê_ic|, |ê_ic|^2 = L_i^2 (1 + mu_i^2)
+        arm = (r[0] - c[0], r[1] - c[1])
+        out.append(Wrench(col.name, (col.v[0] * inv, col.v[1] * inv,
+                                     cross(arm, col.v) * inv * inv_rho)))
+    return out
+
+
+# ------------------------------------------------------------------------------ exact hull
+
+
+def _sub(a, b):
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def _cross3(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _dot3(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _ball_sign(x) -> int | None:
+    """The sign of an arb ball when it excludes 0, else None (exact arithmetic decides)."""
+    if x > 0:
+        return 1
+    if x < 0:
+        return -1
+    return None
+
+
+def _facets(P: Sequence[tuple[Radical, ...]]):
+    """The facets of conv P in R^3, exactly: a list of (sorted point indices on the facet,
+    outward normal N, a point index on it), or None when conv P is not 3-dimensional.
+
+    A triple of affinely independent points spans a facet plane iff every point lies on one
+    side of it (closed); the points on the plane are the facet's. Signs come from balls that
+    enclose the exact values where they exclude 0, from Radical arithmetic otherwise.
+    """
+    m = len(P)
+    if m < 4:
+        return None
+    old = flint.ctx.prec
+    flint.ctx.prec = _PREC
+    try:
+        B = [tuple(x.enclosure() for x in p) for p in P]
+        found: dict[tuple[int, ...], tuple] = {}
+        for i, j, k in itertools.combinations(range(m), 3):
+            if any(i in f and j in f and k in f for f in found):
+                continue  # a triple of a facet already found
+            nb = _cross3(_sub(B[j], B[i]), _sub(B[k], B[i]))
+            ball = [None if t in (i, j, k) else _ball_sign(_dot3(nb, _sub(B[t], B[i])))
+                    for t in range(m)]
+            if 1 in ball and -1 in ball:
+                continue  # certainly points on both sides
+            N = _cross3(_sub(P[j], P[i]), _sub(P[k], P[i]))
+            if all(x.is_zero() for x in N):
+                continue  # collinear
+            signs = []
+            for t in range(m):
+                if t in (i, j, k):
+                    signs.append(0)
+                elif ball[t] is not None:
+                    signs.append(ball[t])
+                else:
+                    signs.append(_dot3(N, _sub(P[t], P[i])).sign())
+            if 1 in signs and -1 in signs:
+                continue
+            if not any(signs):
+                return None  # every point on one plane: a flat hull
+            if 1 in signs:
+                N = (-N[0], -N[1], -N[2])  # outward: every point on the side N . x <= h
+            on = tuple(t for t in range(m) if signs[t] == 0)
+            found[on] = (on, N, i)
+        return list(found.values()) if found else None
+    finally:
+        flint.ctx.prec = old
+
+
+def hull_epsilon(wrenches: Sequence[Wrench], rho: Radical = Radical(1)) -> Epsilon:
+    """epsilon of the wrench hull conv{w} (module docstring), every decision exact."""
+    P = [w.w for w in wrenches]
+    names = [w.name for w in wrenches]
+    facets = _facets(P)
+    if facets is None:
+        return Epsilon("flat", Radical(0), (), 0, Radical(rho))
+    rows = []
+    for on, N, i in facets:
+        h = _dot3(N, P[i])  # 0 is on the inner side iff h > 0
+        rows.append((tuple(sorted(names[t] for t in on)), N, h))
+    rows.sort(key=lambda r: r[0])
+    signs = [h.sign() for _, _, h in rows]
+    count = len(rows)
+    if -1 in signs:
+        return Epsilon("outside", Radical(0), (), count, Radical(rho))
+    if 0 in signs:
+        return Epsilon("boundary", Radical(0), rows[signs.index(0)][0], count, Radical(rho))
+    # the nearest facet: smallest h^2 / |N|^2, compared without division (h^2 |N'|^2 < ...)
+    best = None
+    for key, N, h in rows:
+        n2 = _dot3(N, N)
+        if best is None or h * h * best[1] < best[2] * best[2] * n2:
+            best = (key, n2, h)
+    key, n2, h = best
+    return Epsilon("force closure", h * h / n2, key, count, Radical(rho), n2, h)
+
+
+def grasp_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int],
+                  s: Sequence, *, scale: object = "radius") -> Epsilon:
+    """epsilon of fingers on the edges ``labels`` at fractions ``s`` (l_i = s_i L_i)."""
+    edges = tuple(polygon.edge(i) for i in labels)
+    cols = cone_columns(edges, mus)
+    rho = torque_scale(polygon, scale)
+    return hull_epsilon(grasp_wrenches(edges, cols, s, centroid(polygon), rho), rho)
+
+
+# ------------------------------------------------------------------------------ float proposals
+
+
+def float_epsilon(points: Sequence[Sequence[float]]) -> float:
+    """epsilon of conv(points) in floats by the same brute force (0 when the origin is not
+    clearly inside): only to *propose* search points, never to report a value."""
+    m = len(points)
+    best = math.inf
+    any_facet = False
+    for i, j, k in itertools.combinations(range(m), 3):
+        a, b, c = points[i], points[j], points[k]
+        u = (b[0] - a[0], b[1] - a[1], b[2] - a[2])
+        v = (c[0] - a[0], c[1] - a[1], c[2] - a[2])
+        n = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+        nn = math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])
+        if nn == 0.0:
+            continue
+        n = (n[0] / nn, n[1] / nn, n[2] / nn)
+        h = n[0] * a[0] + n[1] * a[1] + n[2] * a[2]
+        pos = neg = False
+        for t in range(m):
+            d = n[0] * points[t][0] + n[1] * points[t][1] + n[2] * points[t][2] - h
+            pos = pos or d > 1e-12
+            neg = neg or d < -1e-12
+        if pos and neg:
+            continue
+        any_facet = True
+        dist = -h if pos else h
+        best = min(best, dist)
+    if not any_facet or best <= 0:
+        return 0.0
+    return best
+
+
+@dataclass(frozen=True)
+class BestEpsilon:
+    """The largest epsilon found over the GFPR: at ``s`` (fractions) in piece ``piece``,
+    decided exactly among ``proposals`` float-proposed points (``evaluations`` float ones)."""
+
+    epsilon: Epsilon
+    piece: object
+    s: tuple[Fraction, ...]
+    proposals: int
+    evaluations: int
+
+
+def _float_wrench_fn(edges, columns, c, rho: float):
+    """Float copies of the wrench map s -> points, for proposals."""
+    cf = (float(c[0]), float(c[1]))
+    by_edge = {e.label: e for e in edges}
+    data = []
+    for col in columns:
+        e = by_edge[col.edge]
+        nrm = math.sqrt(float(col.length2))
+        data.append((e, float(col.v[0]) / nrm, float(col.v[1]) / nrm))
+    idx = {e.label: i for i, e in enumerate(edges)}
+
+    def points(s):
+        out = []
+        for e, fx, fy in data:
+            x = float(e.start[0]) + s[idx[e.label]] * float(e.d[0]) - cf[0]
+            y = float(e.start[1]) + s[idx[e.label]] * float(e.d[1]) - cf[1]
+            out.append((fx, fy, (x * fy - y * fx) / rho))
+        return out
+
+    return points
+
+
+def _combo(vertices, weights) -> tuple[Fraction, ...]:
+    tot = sum(weights)
+    n = len(vertices[0])
+    return tuple(sum(Fraction(w, tot) * v[i] for w, v in zip(weights, vertices))
+                 for i in range(n))
+
+
+def _inside(piece, s) -> bool:
+    """s in the closed piece, exactly: every defining half-space c . s + c0 >= 0 (eqs. 37-38)."""
+    return all(sum(ci * x for ci, x in zip(con.c, s)) + con.c0 >= 0 for con in piece.constraints)
+
+
+def _directions(n: int) -> list[tuple[int, ...]]:
+    """The compass directions of the local search: +-e_i and +-e_i +- e_j."""
+    out = []
+    for i in range(n):
+        for sg in (1, -1):
+            out.append(tuple(sg if k == i else 0 for k in range(n)))
+    for i, j in itertools.combinations(range(n), 2):
+        for si in (1, -1):
+            for sj in (1, -1):
+                out.append(tuple(si if k == i else sj if k == j else 0 for k in range(n)))
+    return out
+
+
+def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int], pieces,
+                 *, scale: object = "radius", budget: int = 600, keep: int = 5,
+                 seed: int = 0, min_step: Fraction = Fraction(1, 1 << 16)) -> BestEpsilon | None:
+    """The finger positions with the largest epsilon found over the GFPR (the union of the
+    full-dimensional ``pieces``, PieceResults or Pieces), in fractions s of the edges.
+
+    Floats propose, exact arithmetic decides. Seeds: in each piece, points
+    s = sum w_v v / sum w_v with positive integer weights on its exact vertices v (so they lie
+    in the piece exactly), about ``budget`` in all, scored by :func:`float_epsilon`. From the
+    ``keep`` best, a compass search (steps +-e_i, +-e_i +- e_j of dyadic length, halved down to
+    ``min_step``) moves to rational points that are in some piece (decided exactly) and score
+    higher in floats. The refined points and the best seeds are evaluated exactly and the
+    exactly largest epsilon is returned (ties: the first). A lower bound on the supremum over
+    the GFPR, not a certified maximum. Deterministic for a given ``seed``.
+    """
+    full = [getattr(p, "piece", p) for p in pieces]
+    full = [p for p in full if p.full_dimensional]
+    if not full:
+        return None
+    edges = tuple(polygon.edge(i) for i in labels)
+    cols = cone_columns(edges, mus)
+    c = centroid(polygon)
+    rho = torque_scale(polygon, scale)
+    fpoints = _float_wrench_fn(edges, cols, c, float(rho))
+    rng = random.Random(seed)
+    per = max(4, budget // len(full))
+    evals = 0
+
+    def score(s):
+        nonlocal evals
+        evals += 1
+        return float_epsilon(fpoints([float(x) for x in s]))
+
+    seeds: list[tuple[float, int, tuple, object]] = []  # (float eps, order, s, piece)
+    for piece in full:
+        V = piece.vertices_s
+        for k in range(per):
+            w = [1] * len(V) if k == 0 else [rng.randint(1, 12) for _ in V]
+            if k > 1 and k % 3 == 0:  # near a vertex too: epsilon often peaks on the boundary
+                w[rng.randrange(len(V))] += 60
+            s = _combo(V, w)
+            seeds.append((score(s), len(seeds), s, piece))
+    seeds.sort(key=lambda t: (-t[0], t[1]))
+    dirs = _directions(len(edges))
+    fcons = [(p, [([float(x) for x in con.c], float(con.c0)) for con in p.constraints])
+             for p in full]
+
+    def near(t):
+        tf = [float(x) for x in t]
+        return [p for p, cs in fcons
+                if all(sum(a * x for a, x in zip(cv, tf)) + c0 > -1e-9 for cv, c0 in cs)]
+
+    refined = []
+    for f, o, s, home in seeds[:keep]:
+        step = Fraction(1, 8)
+        while step >= min_step:
+            moved = False
+            for d in dirs:
+                t = tuple(x + step * k for x, k in zip(s, d))
+                # the current piece first: a step mostly stays in it
+                # (another piece: floats propose which, exact arithmetic decides)
+                where = home if _inside(home, t) else next(
+                    (p for p in near(t) if p is not home and _inside(p, t)), None)
+                if where is None:
+                    continue
+                g = score(t)
+                if g > f:
+                    f, s, home, moved = g, t, where, True
+                    break
+            if not moved:
+                step /= 2
+        refined.append((f, o, s))
+    best = None
+    seen = set()
+    for f, o, s in sorted(refined, key=lambda t: (-t[0], t[1])) + [t[:3] for t in seeds[:keep]]:
+        if s in seen:
+            continue
+        seen.add(s)
+        eps = hull_epsilon(grasp_wrenches(edges, cols, s, c, rho), rho)
+        if best is None or eps.epsilon2 > best[0].epsilon2:
+            best = (eps, s)
+    eps, s = best
+    piece = next(p for p in full if _inside(p, s))
+    return BestEpsilon(eps, piece, s, len(seen), evals)
