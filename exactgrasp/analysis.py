@@ -152,7 +152,8 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
                                          scale=torque_scale)
             if epsilon_search:
                 cand.epsilon_best = best_epsilon(polygon, mus, labels, cand.pieces,
-                                                 scale=torque_scale)
+                                                 scale=torque_scale,
+                                                 start=cand.stable.ball.center_s)
     return cand
 
 

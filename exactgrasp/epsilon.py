@@ -342,8 +342,9 @@ def float_epsilon(points: Sequence[Sequence[float]]) -> float:
 
 @dataclass(frozen=True)
 class BestEpsilon:
-    """The largest epsilon found over the GFPR: at ``s`` (fractions) in piece ``piece``,
-    decided exactly among ``proposals`` float-proposed points (``evaluations`` float ones)."""
+    """The largest epsilon found over the GFPR: at ``s`` (fractions of the edges), in ``piece``
+    (the first full-dimensional piece containing s), decided exactly among ``proposals``
+    float-proposed points (``evaluations`` float ones) and the start point."""
 
     epsilon: Epsilon
     piece: object
@@ -401,7 +402,8 @@ def _directions(n: int) -> list[tuple[int, ...]]:
 
 def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int], pieces,
                  *, scale: object = "radius", budget: int = 600, keep: int = 5,
-                 seed: int = 0, min_step: Fraction = Fraction(1, 1 << 16)) -> BestEpsilon | None:
+                 seed: int = 0, min_step: Fraction = Fraction(1, 1 << 16),
+                 start: Sequence | None = None) -> BestEpsilon | None:
     """The finger positions with the largest epsilon found over the GFPR (the union of the
     full-dimensional ``pieces``, PieceResults or Pieces), in fractions s of the edges.
 
@@ -412,7 +414,9 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
     ``min_step``) moves to rational points that are in some piece (decided exactly) and score
     higher in floats. The refined points and the best seeds are evaluated exactly and the
     exactly largest epsilon is returned (ties: the first). A lower bound on the supremum over
-    the GFPR, not a certified maximum. Deterministic for a given ``seed``.
+    the GFPR, not a certified maximum. Deterministic for a given ``seed``. ``start`` (e.g. the
+    stable centre, fractions s, possibly irrational) is evaluated exactly too and wins ties, so
+    the result is never below it.
     """
     full = [getattr(p, "piece", p) for p in pieces]
     full = [p for p in full if p.full_dimensional]
@@ -472,6 +476,9 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
                 step /= 2
         refined.append((f, o, s))
     best = None
+    if start is not None:
+        start = tuple(start)
+        best = (hull_epsilon(grasp_wrenches(edges, cols, start, c, rho), rho), start)
     seen = set()
     for f, o, s in sorted(refined, key=lambda t: (-t[0], t[1])) + [t[:3] for t in seeds[:keep]]:
         if s in seen:
@@ -481,5 +488,5 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
         if best is None or eps.epsilon2 > best[0].epsilon2:
             best = (eps, s)
     eps, s = best
-    piece = next(p for p in full if _inside(p, s))
+    piece = next(p for p in full if _inside(p, s))  # every point tried lies in some piece
     return BestEpsilon(eps, piece, s, len(seen), evals)

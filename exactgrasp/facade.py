@@ -513,3 +513,62 @@ def float_analyze(vertices: Sequence[Sequence[object]], mu: object, fingers: int
         combos = list(itertools.combinations(range(1, N + 1), fingers))
     cands = [float_analyze_candidate(poly, mus, c, tol) for c in combos]
     return FloatAnalysis(poly, mus, fingers, tol, cands)
+
+
+# ------------------------------------------------------------------------------ epsilon
+
+
+def float_centroid(polygon: FloatPolygon) -> np.ndarray:
+    """The area centroid (shoelace formula): the torque reference of epsilon."""
+    v = np.array(polygon.vertices)
+    w = np.roll(v, -1, axis=0)
+    k = v[:, 0] * w[:, 1] - w[:, 0] * v[:, 1]
+    return np.array([((v[:, 0] + w[:, 0]) * k).sum(), ((v[:, 1] + w[:, 1]) * k).sum()]) / (
+        3 * k.sum())
+
+
+def float_torque_scale(polygon: FloatPolygon, scale: object = "radius") -> float:
+    """rho: "radius" (the largest distance from the centroid to a vertex, GraspIt!'s maxRadius)
+    or a positive number (Dex-Net's torque_scaling is 1/rho)."""
+    if scale == "radius":
+        c = float_centroid(polygon)
+        return float(max(math.hypot(x - c[0], y - c[1]) for x, y in polygon.vertices))
+    rho = _to_float(scale, "torque scale")
+    if rho <= 0:
+        raise InputError(f"torque scale: {rho} is not positive")
+    return rho
+
+
+def float_wrenches(polygon: FloatPolygon, mus: Sequence[float], labels: Sequence[int],
+                   l: Sequence[float], scale: object = "radius") -> np.ndarray:
+    """The primitive wrenches (e_ic, (r_i - c) x e_ic / rho), one row per unit cone edge, for
+    fingers at arc lengths l (eq. 9)."""
+    edges = tuple(polygon.edge(i) for i in labels)
+    c = float_centroid(polygon)
+    rho = float_torque_scale(polygon, scale)
+    pos = {e.label: e.start + li * e.t for e, li in zip(edges, l)}
+    rows = []
+    for col in float_columns(edges, mus):
+        arm = pos[col.edge] - c
+        rows.append([col.e[0], col.e[1], _cross(arm, col.e) / rho])
+    return np.array(rows)
+
+
+def float_epsilon(wrenches: np.ndarray, tol: float = 1e-9) -> tuple[str, float]:
+    """(status, epsilon) of conv(wrenches) with scipy's qhull, as GraspIt! and Dex-Net do it:
+    each facet's equation n . x + d <= 0 (n unit, outward) puts the origin at distance -d; the
+    grasp is force closure when the smallest -d exceeds ``tol``. A hull qhull cannot build
+    (coplanar wrenches) is "flat"; -d within ``tol`` of 0 is "boundary"."""
+    try:
+        hull = ConvexHull(wrenches)
+    except (QhullError, ValueError):
+        return "flat", 0.0
+    eps = float(np.min(-hull.equations[:, 3]))
+    if eps > tol:
+        return "force closure", eps
+    if eps >= -tol:
+        return "boundary", 0.0
+    return "outside", 0.0
+
+
+__all__ += ["float_centroid", "float_torque_scale", "float_wrenches", "float_epsilon"]
