@@ -4,7 +4,8 @@ Run ``python -m proofs`` from the repository root (``make proofs``) for the stat
 ``python -m proofs KEY ...`` runs only some claims, ``--quick`` uses smaller bounds.
 Modules: :mod:`proofs.prop12` (Props. 1-2, eq. 31), :mod:`proofs.prop3` (Prop. 3 and the
 non-parallel assumption), :mod:`proofs.balls_claim` (the biggest-ball claim and section 4.3),
-:mod:`proofs.force_closure` (force closure versus the GFPR). See proofs/README.md.
+:mod:`proofs.force_closure` (force closure versus the GFPR), :mod:`proofs.epsilon_claim` (the
+stable centre against the Ferrari–Canny epsilon). See proofs/README.md.
 """
 
 MODULES = {
@@ -12,6 +13,7 @@ MODULES = {
     "prop3": "prop3", "parallel": "prop3",
     "ball": "balls_claim", "n+1": "balls_claim",
     "fc": "force_closure",
+    "epsilon": "epsilon_claim",
 }
 
 #: Extended checks, run only when named: ``python -m proofs triangles`` (about 2 minutes).

@@ -337,3 +337,15 @@ def test_best_epsilon_over_the_gfpr_paper_124():
     again = best_epsilon(poly, mus, (1, 2, 4), c.pieces, start=c.stable.ball.center_s)
     assert again == b   # deterministic
     assert math.isclose(float(b.epsilon), float(grasp_epsilon(poly, mus, (1, 2, 4), b.s)))
+
+
+def test_proofs_epsilon_claim_paper_rows():
+    """proofs/epsilon_claim.py on the paper's object: for each of the 4 candidates a GFPR point
+    beats the stable centre's epsilon exactly, by a certified positive gap."""
+    from proofs import epsilon_claim
+
+    rows = epsilon_claim.paper_rows()
+    assert [x["labels"] for x in rows] == [(1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)]
+    for x in rows:
+        assert x["beaten"] and x["gap_bounds"][0] > 0
+        assert 0.7 < x["ratio"] < 0.85
