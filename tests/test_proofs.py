@@ -130,6 +130,7 @@ def test_small_search_finds_only_consistent_results():
 
 
 def test_main_lists_every_claim():
-    assert set(MODULES) == {"prop1", "prop2", "eq31", "prop3", "parallel", "ball", "n+1", "fc"}
+    assert set(MODULES) == {"prop1", "prop2", "eq31", "prop3", "parallel", "ball", "n+1", "fc",
+                            "epsilon"}
     from proofs.__main__ import main
     assert main(["prop1", "prop3", "--quick"]) == 0
