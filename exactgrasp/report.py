@@ -552,10 +552,10 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
     b = c.epsilon_best
     if b is not None:
         Ls = [e.length for e in c.edges]
-        where = b.piece.name if hasattr(b.piece, "name") else "?"
+        where = b.piece.name
         out.append(f"  best epsilon found over the GFPR ({b.evaluations} float evaluations, the "
-                   f"{b.proposals} best exact): {_epsilon_text(b.epsilon)} in {where} "
-                   f"at l ~ {_dtuple(L * x for L, x in zip(Ls, b.s))}")
+                   f"{b.proposals} best exact): {_epsilon_text(b.epsilon)} in {where}")
+        out += _wrap("    at l ~", [dec(L * x) for L, x in zip(Ls, b.s)], "      ")
         out.append(_line("    exact: ", b.epsilon.exact_text))
         if c.epsilon is not None:
             if b.epsilon.epsilon2 > c.epsilon.epsilon2:
