@@ -7,7 +7,10 @@ Errors, per kind of quantity, with the exact value converted to float (``float(R
 * ``hyperplanes``: unit normal and offset of each P_j (eqs. 58-61), as one vector;
 * ``vertices``: piece vertices in l, matched one to one (least total max-norm distance);
 * ``radii``, ``volumes``: of pieces full-dimensional on both sides;
-* ``centres``: canonical centres of the largest inscribed balls (both full-dimensional).
+* ``centres``: canonical centres of the largest inscribed balls (both full-dimensional);
+* ``epsilon``: the Ferrari–Canny epsilon at the stable centre, where both sides chose the same
+  stable piece and both call it force closure (the float side: scipy's qhull,
+  facade.float_epsilon).
 
 For a vector, the absolute error is the largest coordinate difference and the relative error
 that divided by the largest exact coordinate (norm-wise, so exact zeros do not divide); for a
@@ -16,7 +19,8 @@ scalar, |float - exact| and that over |exact|. A kind with nothing comparable re
 Disagreements (``what``), each with the exact and the float answer: ``graspable``, ``span
 vectors`` (their number), ``span vector supports`` (same number, other supports), ``piece
 empty``, ``piece dimension``, ``piece vertices`` (their number), ``tie`` (the stable radius is
-shared by another piece), ``stable piece`` and ``best candidate`` (``"candidate": null``: it
+shared by another piece), ``stable piece``, ``force closure`` (at the stable centre, by
+epsilon > 0; compared when the stable pieces agree) and ``best candidate`` (``"candidate": null``: it
 concerns the whole analysis). Piece entries also name the
 piece (``"piece": "V^1_16"``). When the span vectors differ, hyperplane labels cannot be matched:
 that candidate's hyperplanes and pieces are not compared (the disagreement says why). Lower
@@ -50,7 +54,7 @@ __all__ = ["KINDS", "Comparison", "compare", "compare_file", "comparison_dict",
            "comparison_json", "comparison_table", "DEFAULT_TOL"]
 
 #: Kinds of quantity, in report order.
-KINDS = ("span_vectors", "hyperplanes", "vertices", "radii", "volumes", "centres")
+KINDS = ("span_vectors", "hyperplanes", "vertices", "radii", "volumes", "centres", "epsilon")
 #: The facade's tolerance when none is given (the facade's own default).
 DEFAULT_TOL = 1e-9
 
@@ -178,6 +182,12 @@ def _compare_candidate(cmp: Comparison, ec: Candidate, fc: FloatCandidate) -> No
     fsn = None if fc.stable is None else fc.stable.name
     if esn != fsn:
         cmp._dis(lab, "stable piece", esn, fsn)
+    elif ec.epsilon is not None and fc.epsilon is not None:
+        efc, ffc = ec.epsilon.force_closure, fc.epsilon[0] == "force closure"
+        if efc != ffc:
+            cmp._dis(lab, "force closure", ec.epsilon.status, fc.epsilon[0], esn)
+        elif efc:
+            err["epsilon"].add([float(ec.epsilon)], [fc.epsilon[1]], f"{name} {esn}")
 
 
 #: What the float pipeline may raise on a valid input: its own input checks (a polygon that
@@ -288,7 +298,7 @@ def comparison_table(c: Comparison, source: str = "") -> str:
     out.append("")
     if c.agree:
         out.append("Combinatorics: exact and float agree (graspable, span vectors, piece empty/"
-                   "dimension/vertices, ties, stable pieces, best candidate)")
+                   "dimension/vertices, ties, stable pieces, force closure, best candidate)")
     else:
         out.append(f"Disagreements: {len(c.disagreements)}")
         out.append(format_table(

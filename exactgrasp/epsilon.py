@@ -46,7 +46,7 @@ from __future__ import annotations
 import itertools
 import math
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
 
@@ -70,6 +70,11 @@ _PREC = 128
 
 #: Decimal places of the certified bounds.
 PLACES = 9
+
+#: Slack of the float *proposals* only (float_epsilon's "one side" test, the search's float
+#: guess of which piece a point is in); nothing reported depends on them.
+_PROPOSAL_SLACK = 1e-12
+_PIECE_SLACK = 1e-9
 
 
 @dataclass(frozen=True)
@@ -98,8 +103,8 @@ class Epsilon:
     facets: int
     rho: Radical
     #: |N_F|^2 of the nearest facet's outward normal and its offset h_F (for an exact epsilon)
-    _norm2: Radical | None = None
-    _offset: Radical | None = None
+    _norm2: Radical | None = field(default=None, compare=False, repr=False)
+    _offset: Radical | None = field(default=None, compare=False, repr=False)
 
     @property
     def force_closure(self) -> bool:
@@ -328,8 +333,8 @@ def float_epsilon(points: Sequence[Sequence[float]]) -> float:
         pos = neg = False
         for t in range(m):
             d = n[0] * points[t][0] + n[1] * points[t][1] + n[2] * points[t][2] - h
-            pos = pos or d > 1e-12
-            neg = neg or d < -1e-12
+            pos = pos or d > _PROPOSAL_SLACK
+            neg = neg or d < -_PROPOSAL_SLACK
         if pos and neg:
             continue
         any_facet = True
@@ -453,7 +458,7 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
     def near(t):
         tf = [float(x) for x in t]
         return [p for p, cs in fcons
-                if all(sum(a * x for a, x in zip(cv, tf)) + c0 > -1e-9 for cv, c0 in cs)]
+                if all(sum(a * x for a, x in zip(cv, tf)) + c0 > -_PIECE_SLACK for cv, c0 in cs)]
 
     refined = []
     for f, o, s, home in seeds[:keep]:

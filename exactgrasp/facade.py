@@ -412,6 +412,8 @@ class FloatCandidate:
     pieces: list[FloatPiece] = field(default_factory=list)
     stable: FloatPiece | None = None
     tied: int = 0  # full-dimensional pieces whose radius is within tol of the stable radius
+    #: (status, value) of the Ferrari–Canny epsilon at the stable centre (float_epsilon)
+    epsilon: tuple[str, float] | None = None
 
     @property
     def labels(self) -> tuple[int, ...]:
@@ -478,6 +480,9 @@ def float_analyze_candidate(polygon: FloatPolygon, mus: Sequence[float], labels:
     full = [p for p in cand.pieces if p.full_dimensional]
     cand.stable, cand.tied = _choose(full, lambda p: p.radius, lambda p: p.volume,
                                      lambda p: p.key, tol)
+    if cand.stable is not None:
+        cand.epsilon = float_epsilon(float_wrenches(polygon, mus, labels, cand.stable.center_l),
+                                     tol)
     return cand
 
 
@@ -554,7 +559,7 @@ def float_wrenches(polygon: FloatPolygon, mus: Sequence[float], labels: Sequence
     return np.array(rows)
 
 
-def float_epsilon(wrenches: np.ndarray, tol: float = 1e-9) -> tuple[str, float]:
+def float_epsilon(wrenches: np.ndarray, tol: float) -> tuple[str, float]:
     """(status, epsilon) of conv(wrenches) with scipy's qhull, as GraspIt! and Dex-Net do it:
     each facet's equation n . x + d <= 0 (n unit, outward) puts the origin at distance -d; the
     grasp is force closure when the smallest -d exceeds ``tol``. A hull qhull cannot build

@@ -297,14 +297,14 @@ def test_contact_at_a_vertex_and_flat_hulls():
     assert e.force_closure == fc.force_closure(tuple(sq.edge(i) for i in (1, 2, 4)), mus,
                                                (F(1), F(0), F(1, 2)))
     fl = facade.float_epsilon(facade.float_wrenches(facade.float_polygon(SQUARE), [1.0] * 4,
-                                                    (1, 2, 4), [2.0, 0.0, 1.0]))
+                                                    (1, 2, 4), [2.0, 0.0, 1.0]), tol=1e-9)
     assert fl[0] == e.status
     if e.force_closure:
         assert abs(fl[1] - float(e)) < 1e-9
     e0 = grasp_epsilon(sq, friction_coefficients(0, 4), (1, 3), (F(1, 2), F(1, 2)))
     assert e0.status == "flat" and e0.epsilon2 == 0 and e0.facets == 0
     assert facade.float_epsilon(facade.float_wrenches(
-        facade.float_polygon(SQUARE), [0.0] * 4, (1, 3), [1.0, 1.0]))[0] == "flat"
+        facade.float_polygon(SQUARE), [0.0] * 4, (1, 3), [1.0, 1.0]), tol=1e-9)[0] == "flat"
 
 
 def test_coplanar_wrenches_on_one_plane_are_flat():
@@ -349,3 +349,28 @@ def test_proofs_epsilon_claim_paper_rows():
     for x in rows:
         assert x["beaten"] and x["gap_bounds"][0] > 0
         assert 0.7 < x["ratio"] < 0.85
+
+
+def test_cli_epsilon_options(capsys):
+    """analyze --torque-scale and --epsilon-search through the command line; a bad torque
+    scale is one line and exit status 2."""
+    from exactgrasp import cli
+
+    paper = str(Path(ROOT) / "examples" / "paper.json")
+    assert cli.main(["analyze", paper, "--edges", "1,2,4", "--format", "json",
+                     "--detail", "summary", "--torque-scale", "1"]) == 0
+    import json
+
+    doc = json.loads(capsys.readouterr().out)
+    eps = doc["candidates"][0]["stable"]["epsilon"]
+    assert eps["torque_scale"]["exact"] == "1" and eps["status"] == "force closure"
+    assert eps["epsilon"]["exact"] == "102*sqrt(3207205)/641441"
+    assert "epsilon_best" not in doc["candidates"][0]
+    assert cli.main(["analyze", paper, "--edges", "1,2,4", "--epsilon-search"]) == 0
+    out = capsys.readouterr().out
+    assert "epsilon (Ferrari-Canny)  [0.140390722, 0.140390723]" in out
+    assert "the stable centre is not the best by epsilon: gap in [" in out
+    assert cli.main(["analyze", paper, "--torque-scale", "-2"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"exactgrasp: {paper}: torque scale: -2 is not positive (give 'radius' or "
+                   f"a number > 0)"]
