@@ -374,3 +374,65 @@ def test_cli_epsilon_options(capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert err == [f"exactgrasp: {paper}: torque scale: -2 is not positive (give 'radius' or "
                    f"a number > 0)"]
+
+
+# ------------------------------------------------------------------------------ cddlib, exactly
+
+#: polygons whose edges all have rational length (axis-aligned or 3-4-5 directions)
+_RATIONAL_POLYGONS = [
+    [[0, 0], [6, 0], [6, 4], [0, 4]],
+    [[0, 0], [6, 0], [0, 8]],
+    [[0, 0], [5, 0], [8, 4], [3, 4]],
+    [[0, 0], [4, 0], [4, 2], [2, 2], [2, 4], [0, 4]],
+    [[0, 0], [9, 0], [9, 12], [3, 4]],
+]
+
+
+def _cdd_epsilon2(W):
+    """epsilon^2 of conv(W) for rational wrenches by cddlib's exact V-to-H conversion (an
+    independent hull): rows b + a . x >= 0; 0 strictly inside iff every b > 0; then
+    epsilon^2 = min b^2 / |a|^2. None when 0 is not strictly inside or the hull is flat."""
+    import cdd.gmp as cddg
+
+    mat = cddg.matrix_from_array([[F(1)] + list(w) for w in W],
+                                 rep_type=cddg.RepType.GENERATOR)
+    H = cddg.copy_inequalities(cddg.polyhedron_from_matrix(mat))
+    if H.lin_set:
+        return None
+    rows = [[F(x) for x in r] for r in H.array]
+    if any(r[0] <= 0 for r in rows):
+        return None
+    return min(r[0] ** 2 / sum(x * x for x in r[1:]) for r in rows)
+
+
+def test_exact_hull_against_cddlib_on_rational_wrenches():
+    """With rational edge lengths, mu in {0, 3/4, 4/3, 5/12} (sqrt(1 + mu^2) rational) and
+    rho = 1 every wrench is rational, so cddlib's exact hull is a second, independent exact
+    method: epsilon^2 and force closure agree exactly on every grasp."""
+    rng = random.Random(7)
+    checked = fc_count = 0
+    for pts in _RATIONAL_POLYGONS:
+        poly = make_polygon(pts)
+        k = len(pts)
+        for n in (2, 3):
+            for labels in itertools.combinations(range(1, k + 1), n):
+                mu = rng.choice(["0", "3/4", "4/3", "5/12"])
+                mus = friction_coefficients(mu, k)
+                s = tuple(F(rng.randint(0, 8), 8) for _ in labels)
+                e = grasp_epsilon(poly, mus, labels, s, scale=1)
+                W = [tuple(x.as_fraction() for x in w.w) for w in _wrenches(poly, mus, labels, s)]
+                ref = _cdd_epsilon2(W)
+                assert e.force_closure == (ref is not None), (pts, mu, labels, s)
+                if ref is not None:
+                    assert e.epsilon2 == ref
+                    fc_count += 1
+                checked += 1
+    assert checked >= 40 and fc_count >= 8
+
+
+def _wrenches(poly, mus, labels, s):
+    from exactgrasp.epsilon import grasp_wrenches
+    from exactgrasp.friction import cone_columns
+
+    edges = tuple(poly.edge(i) for i in labels)
+    return grasp_wrenches(edges, cone_columns(edges, mus), s, centroid(poly), Radical(1))
