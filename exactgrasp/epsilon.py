@@ -140,22 +140,31 @@ class Epsilon:
 
 def sqrt_bounds(x: Radical, places: int = PLACES) -> tuple[Fraction, Fraction]:
     """lo = n / 10^places, n = floor(sqrt(x) 10^places) (exact: n^2 <= x 10^2p < (n+1)^2), and
-    hi = lo or lo + 10^-places."""
+    hi = lo when x 10^2p = n^2, else lo + 10^-places."""
     scale = 10 ** places
     x = Radical(x)
     if x.sign() <= 0:
         return Fraction(0), Fraction(0)
     target = x * (scale * scale)
-    # a float proposes n; exact comparisons move it until n^2 <= target < (n + 1)^2
-    n = max(0, int(math.isqrt(max(0, int(float(target))))) if float(target) < 1e300 else 0)
-    while n > 0 and target < n * n:
-        n -= max(1, n // (1 << 40))
-    while target >= (n + 1) * (n + 1):
-        n += max(1, n // (1 << 40))
-    while target < n * n:  # a large step may have overshot
-        n -= 1
-    lo = Fraction(n, scale)
-    return (lo, lo) if target == n * n else (lo, lo + Fraction(1, scale))
+    # a float proposes n; exact comparisons bracket it (lo^2 <= target < hi^2), then bisect
+    f = math.sqrt(float(x)) * scale
+    g = int(f) if math.isfinite(f) else 0
+    step = max(1, g >> 40)
+    lo, hi = max(0, g - step), g + step
+    while lo > 0 and target < lo * lo:
+        step *= 2
+        lo = max(0, lo - step)
+    while target >= hi * hi:
+        step *= 2
+        hi += step
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if target >= mid * mid:
+            lo = mid
+        else:
+            hi = mid
+    n = Fraction(lo, scale)
+    return (n, n) if target == lo * lo else (n, n + Fraction(1, scale))
 
 
 # ------------------------------------------------------------------------------ conventions
@@ -177,7 +186,7 @@ def centroid(polygon: Polygon) -> tuple[Fraction, Fraction]:
 def torque_scale(polygon: Polygon, scale: object = "radius") -> Radical:
     """rho: "radius" (GraspIt!'s maxRadius: the largest distance from the centroid to a vertex)
     or a positive exact rational (rho = 1 is Dex-Net's default torque_scaling = 1/rho = 1)."""
-    if scale == "radius":
+    if scale in TORQUE_SCALES:  # "radius"
         cx, cy = centroid(polygon)
         return sqrt(max((x - cx) ** 2 + (y - cy) ** 2 for x, y in polygon.vertices))
     v = exact(scale, "torque scale")

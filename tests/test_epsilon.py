@@ -436,3 +436,10 @@ def _wrenches(poly, mus, labels, s):
 
     edges = tuple(poly.edge(i) for i in labels)
     return grasp_wrenches(edges, cone_columns(edges, mus), s, centroid(poly), Radical(1))
+
+
+def test_sqrt_bounds_many_places():
+    """30 places of sqrt(1/8) and of a tiny value: exact brackets, found by bisection."""
+    for x in [Radical(F(1, 8)), Radical(F(2, 10 ** 40)), sqrt(2) / 7]:
+        lo, hi = sqrt_bounds(x, 30)
+        assert lo * lo <= x <= hi * hi and hi - lo == F(1, 10 ** 30)
