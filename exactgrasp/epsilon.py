@@ -55,7 +55,7 @@ import flint
 from exactgrasp.errors import InputError
 from exactgrasp.friction import ConeEdge, cone_columns
 from exactgrasp.linalg import cross
-from exactgrasp.numbers import Radical, exact, sqrt
+from exactgrasp.numbers import Radical, exact, largest_integer, sqrt
 from exactgrasp.polygon import Edge, Polygon
 
 __all__ = ["Epsilon", "Wrench", "centroid", "torque_scale", "grasp_wrenches", "hull_epsilon",
@@ -146,23 +146,10 @@ def sqrt_bounds(x: Radical, places: int = PLACES) -> tuple[Fraction, Fraction]:
     if x.sign() <= 0:
         return Fraction(0), Fraction(0)
     target = x * (scale * scale)
-    # a float proposes n; exact comparisons bracket it (lo^2 <= target < hi^2), then bisect
+    # a float proposes n; exact comparisons decide n^2 <= target < (n + 1)^2
     f = math.sqrt(float(x)) * scale
     g = int(f) if math.isfinite(f) else 0
-    step = max(1, g >> 40)
-    lo, hi = max(0, g - step), g + step
-    while lo > 0 and target < lo * lo:
-        step *= 2
-        lo = max(0, lo - step)
-    while target >= hi * hi:
-        step *= 2
-        hi += step
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if target >= mid * mid:
-            lo = mid
-        else:
-            hi = mid
+    lo = largest_integer(lambda k: k <= 0 or k * k <= target, g, (g >> 40) + 1)
     n = Fraction(lo, scale)
     return (n, n) if target == lo * lo else (n, n + Fraction(1, scale))
 

@@ -864,3 +864,26 @@ def to_exact(value: object) -> Radical:
 def is_exact(value: object) -> bool:
     """True for int, Fraction and Radical values (never for float)."""
     return isinstance(value, (int, Fraction, Radical)) and not isinstance(value, bool)
+
+
+def largest_integer(holds, guess: int, step: int = 1) -> int:
+    """The largest integer n with ``holds(n)``, for a predicate that holds up to some integer and
+    fails beyond it, each answer decided exactly by the caller (e.g. ``n * n <= x`` for a
+    Radical x). ``guess`` and ``step`` (a float's proposal and its error) only start the
+    search: the bracket lo, hi with holds(lo) and not holds(hi) grows by doubling, then bisects.
+    """
+    lo, hi = guess - step, guess + step
+    while not holds(lo):
+        lo -= 2 * (hi - lo)
+    while holds(hi):
+        hi += 2 * (hi - lo)
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if holds(mid):
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+__all__.append("largest_integer")

@@ -17,7 +17,7 @@ from typing import Iterable, Sequence
 from exactgrasp.analysis import Analysis, Candidate
 from exactgrasp.errors import LimitError
 from exactgrasp.hyperplanes import paper_k
-from exactgrasp.numbers import printing_is_canonical, sqrt
+from exactgrasp.numbers import largest_integer, printing_is_canonical, sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
@@ -311,20 +311,8 @@ def _floor_div(v, scale: Fraction) -> int:
     guess = _float(v) / float(scale)
     if not math.isfinite(guess):
         raise LimitError(f"a result ({str(v)[:40]}...) is beyond the range of a double")
-    n = math.floor(guess)
-    step = int(abs(guess) * 2.0 ** -40) + 2
-    lo, hi = n - step, n + step  # invariant sought: lo * scale <= v < hi * scale
-    while v < lo * scale:
-        lo -= 2 * (hi - lo)
-    while v >= hi * scale:
-        hi += 2 * (hi - lo)
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if v >= mid * scale:
-            lo = mid
-        else:
-            hi = mid
-    return lo
+    return largest_integer(lambda n: n * scale <= v, math.floor(guess),
+                           int(abs(guess) * 2.0 ** -40) + 2)
 
 
 def _decimal_text(n: int, e: int) -> str:
