@@ -25,6 +25,7 @@ from exactgrasp.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, LimitError
 from exactgrasp.friction import ConeEdge, cone_columns
 from exactgrasp.hyperplanes import Hyperplane, boundary_hyperplane
+from exactgrasp.icr import ball_cube, best_piece, gfpr_cube, piece_cube
 from exactgrasp.numbers import Radical
 from exactgrasp.polygon import Edge, Polygon
 from exactgrasp.regions import Piece, make_pieces
@@ -32,7 +33,7 @@ from exactgrasp.stable import PieceResult, choose_stable, contact_points, rank_k
 from exactgrasp.volume import volume_l
 
 __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "MAX_COMBINATIONS",
-           "MAX_FINGERS"]
+           "MAX_FINGERS", "RANK_BY"]
 
 #: Default largest number of edge combinations analysed (raise with ``max_combinations``).
 MAX_COMBINATIONS = 500
@@ -89,6 +90,12 @@ class Candidate:
     epsilon: Epsilon | None = None
     #: the largest epsilon found over the GFPR (analyze(epsilon_search=True)), else None
     epsilon_best: BestEpsilon | None = None
+    #: the Ferrari–Canny epsilon at the centre of the best piece's cube (icr), else None
+    epsilon_icr: Epsilon | None = None
+    #: the piece with the largest cube (independent contact regions, icr.best_piece)
+    icr: PieceResult | None = None
+    #: the largest cube of the whole GFPR (icr.gfpr_cube), with analyze(true_icr=True)
+    gfpr_icr: object = None
 
     @property
     def labels(self) -> tuple[int, ...]:
@@ -108,6 +115,20 @@ class Candidate:
             return None
         return contact_points(self.edges, self.stable.ball.center_s)
 
+    @property
+    def ball_cube(self):
+        """The largest cube inside the stable ball (w = r / sqrt(n)), or None."""
+        if self.stable is None:
+            return None
+        return ball_cube(self.stable.ball.center_s, self.stable.radius,
+                         self.stable.piece.lengths2)
+
+
+#: What candidates can be ranked by (``analyze(rank_by=...)``): the stable ball's radius (the
+#: paper's rule, section 4.3), the largest piece cube (the independent contact regions) or the
+#: Ferrari–Canny epsilon at the stable centre (epsilon.py).
+RANK_BY = ("ball", "icr", "epsilon")
+
 
 @dataclass
 class Analysis:
@@ -115,11 +136,24 @@ class Analysis:
     mus: tuple[Fraction, ...]
     fingers: int
     candidates: list[Candidate]
+    rank_by: str = "ball"
 
     @property
     def ranking(self) -> list[Candidate]:
-        """Graspable candidates with a Stable GFPR, most stable first (stable.py)."""
+        """Graspable candidates with a Stable GFPR, most stable first (stable.py); with
+        rank_by "icr", by the best piece's cube half-width (then its volume, then labels); with
+        "epsilon", by the larger epsilon at the stable centre, exactly (then the ball's rule)."""
         have = [c for c in self.candidates if c.stable is not None]
+        if self.rank_by == "epsilon":
+            def by_epsilon(a, b):
+                ea, eb = a.epsilon.epsilon2, b.epsilon.epsilon2
+                return ((eb > ea) - (eb < ea)) or rank_key_compare((a.stable, a.labels),
+                                                                   (b.stable, b.labels))
+            return sorted(have, key=functools.cmp_to_key(by_epsilon))
+        if self.rank_by == "icr":
+            return sorted(have, key=functools.cmp_to_key(
+                lambda a, b: rank_key_compare((a.icr, a.labels), (b.icr, b.labels),
+                                              metric=lambda p: p.cube.half_width)))
         return sorted(have, key=functools.cmp_to_key(
             lambda a, b: rank_key_compare((a.stable, a.labels), (b.stable, b.labels))))
 
@@ -130,12 +164,14 @@ class Analysis:
 
 
 def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int], *,
-                      pieces: bool = True, method: str = "lp", torque_scale: object = "radius",
+                      pieces: bool = True, method: str = "lp",
+                      true_icr: bool = False, torque_scale: object = "radius",
                       epsilon_search: bool = False) -> Candidate:
     """Everything for one combination of edge labels (1-based).
 
-    With pieces: the Ferrari–Canny epsilon at the stable centre (``torque_scale`` rho, see
-    epsilon.torque_scale) and, with ``epsilon_search``, the best epsilon found over the GFPR.
+    With pieces: the Ferrari–Canny epsilon at the stable centre and at the best piece's cube
+    centre (``torque_scale`` rho, see epsilon.torque_scale) and, with ``epsilon_search``, the
+    best epsilon found over the GFPR.
     """
     edges = tuple(polygon.edge(i) for i in labels)
     cols = cone_columns(edges, mus)
@@ -147,6 +183,9 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
     if pieces:
         cand.pieces = [_piece_result(p, method) for p in make_pieces(cand.hyperplanes)]
         cand.stable = choose_stable(cand.pieces)
+        cand.icr = best_piece(cand.pieces)
+        if true_icr and cand.pieces:
+            cand.gfpr_icr = gfpr_cube(cand.hyperplanes, cand.pieces)
         if cand.stable is not None:
             cand.epsilon = grasp_epsilon(polygon, mus, labels, cand.stable.ball.center_s,
                                          scale=torque_scale)
@@ -154,6 +193,9 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
                 cand.epsilon_best = best_epsilon(polygon, mus, labels, cand.pieces,
                                                  scale=torque_scale,
                                                  start=cand.stable.ball.center_s)
+        if cand.icr is not None:
+            cand.epsilon_icr = grasp_epsilon(polygon, mus, labels, cand.icr.cube.center_s,
+                                             scale=torque_scale)
     return cand
 
 
@@ -164,17 +206,19 @@ def _piece_result(piece: Piece, method: str) -> PieceResult:
     # the face masks and integer vertex rows served the volume; the result keeps the piece
     # itself (its value is unchanged: they take no part in ==), at a third of the memory
     lean = dataclasses.replace(piece, tight_masks=(), vertices_h=())
+    cube = piece_cube(piece)
     if method == "paper":
         ball, counts = paper_ball(piece)
-        return PieceResult(lean, volume, ball, counts)
-    return PieceResult(lean, volume, inscribed_ball(piece, "lp"))
+        return PieceResult(lean, volume, ball, counts, cube)
+    return PieceResult(lean, volume, inscribed_ball(piece, "lp"), None, cube)
 
 
 def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, pieces: bool = True, method: str = "lp",
             max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
             jobs: int = 1, progress=None, render=None, sink=None,
-            keep_pieces: bool = True, torque_scale: object = "radius",
+            keep_pieces: bool = True, true_icr: bool = False,
+            rank_by: str = "ball", torque_scale: object = "radius",
             epsilon_search: bool = False) -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
@@ -188,9 +232,13 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     caller renders that candidate itself (its pieces are kept). With ``keep_pieces``
     false the returned candidates keep their stable piece but not the list of pieces (what a
     rendered output needs no more; it saves sending them back from the workers).
+    ``true_icr`` adds the largest cube of each candidate's whole GFPR (icr.gfpr_cube);
+    ``rank_by`` is one of RANK_BY.
     ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
     """
     N = len(polygon.edges)
+    if rank_by not in RANK_BY:
+        raise InputError(f"rank-by: {rank_by!r} is not one of {', '.join(RANK_BY)}")
     if isinstance(fingers, bool) or not isinstance(fingers, int):
         raise InputError(f"fingers: {fingers!r} is not a whole number")
     if fingers < 2:
@@ -221,8 +269,8 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
                              f"with --max-combinations, or choose --edges)")
         combos = list(itertools.combinations(range(1, N + 1), fingers))
     rho_of(polygon, torque_scale)  # a bad torque scale is an InputError before any work
-    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces, torque_scale,
-             epsilon_search) for c in combos]
+    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces, true_icr,
+             torque_scale, epsilon_search) for c in combos]
     cands: list[Candidate] = []
 
     def take(i, done):
@@ -252,7 +300,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     else:
         for i, job in enumerate(work):
             take(i, _candidate_job(job))
-    return Analysis(polygon, tuple(mus), fingers, cands)
+    return Analysis(polygon, tuple(mus), fingers, cands, rank_by)
 
 
 def _worker_ignores_sigint() -> None:
@@ -263,9 +311,9 @@ def _worker_ignores_sigint() -> None:
 
 
 def _candidate_job(job) -> tuple[Candidate, object]:
-    polygon, mus, labels, pieces, method, render, keep_pieces, scale, search = job
+    polygon, mus, labels, pieces, method, render, keep_pieces, true_icr, scale, search = job
     cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method,
-                             torque_scale=scale, epsilon_search=search)
+                             true_icr=true_icr, torque_scale=scale, epsilon_search=search)
     out = None if render is None else render(cand)
     if out is not None and not numbers.printing_is_canonical():
         out = None  # its text could depend on this worker's history: the caller renders it

@@ -1,7 +1,8 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
-                            [--method lp|paper] [--true-ball] [--torque-scale RHO]
+                            [--method lp|paper] [--true-ball] [--true-icr]
+                            [--rank-by ball|icr|epsilon] [--torque-scale RHO]
                             [--epsilon-search] [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
@@ -128,6 +129,14 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
+    a.add_argument("--true-icr", action="store_true",
+                   help="also the largest cube of finger positions (independent contact "
+                        "regions) of the whole GFPR of each candidate, exact (it may lie in no "
+                        "single piece)")
+    a.add_argument("--rank-by", choices=["ball", "icr", "epsilon"], default="ball",
+                   help="rank candidates by the stable ball's radius (the paper's rule), by "
+                        "the largest piece cube, the per-finger freedom, or by the "
+                        "Ferrari-Canny epsilon at the stable centre (default: ball)")
     a.add_argument("--torque-scale", type=str, default="radius", metavar="RHO",
                    help="torque scale rho of the Ferrari-Canny epsilon: 'radius' (default; "
                         "GraspIt!'s maxRadius, the largest distance from the centroid to a "
@@ -341,6 +350,7 @@ def _analyze(args) -> str:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
+                   true_icr=args.true_icr, rank_by=args.rank_by,
                    torque_scale=args.torque_scale, epsilon_search=args.epsilon_search,
                    **_work_limits(args), **kw)
     if pre:

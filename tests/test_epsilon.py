@@ -443,3 +443,26 @@ def test_sqrt_bounds_many_places():
     for x in [Radical(F(1, 8)), Radical(F(2, 10 ** 40)), sqrt(2) / 7]:
         lo, hi = sqrt_bounds(x, 30)
         assert lo * lo <= x <= hi * hi and hi - lo == F(1, 10 ** 30)
+
+
+def test_rank_by_epsilon_and_epsilon_at_the_cube_centre():
+    """analyze(rank_by="epsilon") orders the paper's candidates by epsilon at the stable centre,
+    compared exactly (2-3-4, 1-2-3, 1-2-4, 1-3-4: the paper's 1-2-4 is third); the best piece's
+    cube carries epsilon at its centre (for 1-2-4 the cube and the ball share the centre
+    (5/2, 3, 3), so the two epsilons are equal)."""
+    poly = make_polygon(PAPER)
+    mus = friction_coefficients("1/2", 4)
+    a = analyze(poly, mus, 3, rank_by="epsilon")
+    order = [c.labels for c in a.ranking]
+    assert order == [(2, 3, 4), (1, 2, 3), (1, 2, 4), (1, 3, 4)]
+    eps = [c.epsilon.epsilon2 for c in a.ranking]
+    assert all(x > y for x, y in zip(eps, eps[1:]))
+    assert a.best.labels == (2, 3, 4)
+    c124 = next(c for c in a.candidates if c.labels == (1, 2, 4))
+    assert c124.icr.cube.center_l == c124.stable.ball.center_l
+    assert c124.epsilon_icr == c124.epsilon
+    for c in a.candidates:
+        if c.icr is not None:
+            assert c.epsilon_icr == grasp_epsilon(poly, mus, c.labels, c.icr.cube.center_s)
+    with pytest.raises(InputError, match="rank-by"):
+        analyze(poly, mus, 3, rank_by="quality")
