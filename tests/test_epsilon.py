@@ -466,3 +466,13 @@ def test_rank_by_epsilon_and_epsilon_at_the_cube_centre():
             assert c.epsilon_icr == grasp_epsilon(poly, mus, c.labels, c.icr.cube.center_s)
     with pytest.raises(InputError, match="rank-by"):
         analyze(poly, mus, 3, rank_by="quality")
+
+
+def test_epsilon_search_same_with_worker_processes():
+    """The search is seeded and exact in what it reports: the same result in 2 workers."""
+    poly = make_polygon(PAPER)
+    mus = friction_coefficients("1/2", 4)
+    one = analyze(poly, mus, 3, epsilon_search=True)
+    two = analyze(poly, mus, 3, epsilon_search=True, jobs=2)
+    assert [c.epsilon_best for c in one.candidates] == [c.epsilon_best for c in two.candidates]
+    assert [c.epsilon for c in one.candidates] == [c.epsilon for c in two.candidates]
