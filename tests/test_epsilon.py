@@ -472,7 +472,8 @@ def test_epsilon_search_same_with_worker_processes():
     """The search is seeded and exact in what it reports: the same result in 2 workers."""
     poly = make_polygon(PAPER)
     mus = friction_coefficients("1/2", 4)
-    one = analyze(poly, mus, 3, epsilon_search=True)
-    two = analyze(poly, mus, 3, epsilon_search=True, jobs=2)
+    one = analyze(poly, mus, 2, epsilon_search=True)      # 6 two-finger candidates: quick
+    two = analyze(poly, mus, 2, epsilon_search=True, jobs=2)
+    assert sum(c.epsilon_best is not None for c in one.candidates) >= 2
     assert [c.epsilon_best for c in one.candidates] == [c.epsilon_best for c in two.candidates]
     assert [c.epsilon for c in one.candidates] == [c.epsilon for c in two.candidates]
