@@ -144,7 +144,7 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--epsilon-search", action="store_true",
                    help="also search the GFPR of each candidate for the finger positions with "
                         "the largest epsilon (floats propose, exact evaluation decides; "
-                        "about 0.4 s a candidate)")
+                        "about 0.3 s a 3-finger candidate, 1.2 s at 4)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
