@@ -2,7 +2,8 @@
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
                             [--method lp|paper] [--true-ball] [--true-icr]
-                            [--rank-by ball|icr] [--engine exact|float [--tol T]]
+                            [--rank-by ball|icr|epsilon] [--torque-scale RHO]
+                            [--epsilon-search] [--engine exact|float [--tol T]]
                             [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
@@ -140,9 +141,18 @@ def _parser() -> argparse.ArgumentParser:
                    help="also the largest cube of finger positions (independent contact "
                         "regions) of the whole GFPR of each candidate, exact (it may lie in no "
                         "single piece)")
-    a.add_argument("--rank-by", choices=["ball", "icr"], default="ball",
-                   help="rank candidates by the stable ball's radius (the paper's rule) or by "
-                        "the largest piece cube, the per-finger freedom (default: ball)")
+    a.add_argument("--rank-by", choices=["ball", "icr", "epsilon"], default="ball",
+                   help="rank candidates by the stable ball's radius (the paper's rule), by "
+                        "the largest piece cube, the per-finger freedom, or by the "
+                        "Ferrari-Canny epsilon at the stable centre (default: ball)")
+    a.add_argument("--torque-scale", type=str, default="radius", metavar="RHO",
+                   help="torque scale rho of the Ferrari-Canny epsilon: 'radius' (default; "
+                        "GraspIt!'s maxRadius, the largest distance from the centroid to a "
+                        "vertex) or a positive number (1: Dex-Net's torque_scaling 1)")
+    a.add_argument("--epsilon-search", action="store_true",
+                   help="also search the GFPR of each candidate for the finger positions with "
+                        "the largest epsilon (floats propose, exact evaluation decides; "
+                        "about 0.3 s a 3-finger candidate, 1.2 s at 4)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
@@ -407,7 +417,9 @@ def _analyze(args) -> str:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
-                   true_icr=args.true_icr, rank_by=args.rank_by, **_work_limits(args), **kw)
+                   true_icr=args.true_icr, rank_by=args.rank_by,
+                   torque_scale=args.torque_scale, epsilon_search=args.epsilon_search,
+                   **_work_limits(args), **kw)
     if pre:
         for i, text in pending:  # made here, after every candidate, as without workers
             if text is None:

@@ -18,7 +18,7 @@ from exactgrasp.analysis import Analysis, Candidate
 from exactgrasp.errors import LimitError
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.icr import finger_intervals
-from exactgrasp.numbers import printing_is_canonical, sqrt
+from exactgrasp.numbers import largest_integer, printing_is_canonical, sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
@@ -162,9 +162,13 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
                        "center": _vec(s.ball.center_l),
                        "contact_points": [_vec(pt) for pt in c.contact_points()],
                        "ties": _piece_ties(c)}
+        if c.epsilon is not None:
+            d["stable"]["epsilon"] = epsilon_dict(c.epsilon)
     else:
         d["stable"] = None
     d["icr"] = _icr_dict(c)  # null without a full-dimensional piece (schema 2: always there)
+    if c.epsilon_best is not None:
+        d["epsilon_best"] = _epsilon_best_dict(c)
     if hasattr(c, "gfpr_ball"):  # set by `analyze --true-ball` (trueball.py)
         d["gfpr_ball"] = _gfpr_ball_dict(c.gfpr_ball)
     return d
@@ -200,6 +204,40 @@ def _best_ties(a: Analysis) -> list[dict]:
     return out
 
 
+def epsilon_dict(e) -> dict:
+    """The Ferrari–Canny epsilon (epsilon.Epsilon): status, epsilon^2 exact, epsilon exact when
+    it lies in the square-root field, ``expression`` (exact, sympy-parsable: sqrt(epsilon^2) if
+    needed), certified bounds lo <= epsilon <= hi, the nearest facet's wrenches, the number of
+    hull facets and the torque scale rho."""
+    d: dict = {"status": e.status, "epsilon2": num(e.epsilon2)}
+    exact_eps = e.epsilon
+    if exact_eps is not None:
+        d["epsilon"] = num(exact_eps)
+    d["expression"] = e.exact_text
+    d["bounds"] = _vec(e.bounds())
+    d["facet"] = list(e.facet)
+    d["facets"] = e.facets
+    d["torque_scale"] = num(e.rho)
+    return d
+
+
+def _epsilon_best_dict(c: Candidate) -> dict:
+    """The largest epsilon found over the GFPR (analyze --epsilon-search) beside the stable
+    centre's: where (piece, l) and the gap epsilon_best - epsilon_stable (certified bounds)."""
+    b = c.epsilon_best
+    p = b.piece
+    Ls = [e.length for e in c.edges]
+    d = {"q": p.q, "r": p.r, "side": p.side, "center": _vec(L * x for L, x in zip(Ls, b.s)),
+         "epsilon": epsilon_dict(b.epsilon), "proposals": b.proposals,
+         "evaluations": b.evaluations}
+    if c.epsilon is not None:
+        lo_b, hi_b = b.epsilon.bounds()
+        lo_s, hi_s = c.epsilon.bounds()
+        d["gap_bounds"] = _vec((lo_b - hi_s, hi_b - lo_s))
+        d["stable_is_best"] = not (b.epsilon.epsilon2 > c.epsilon.epsilon2)
+    return d
+
+
 def _cube_dict(edges, cube) -> dict:
     """A cube Q(c, w) (icr.Cube) with each finger's interval [c_i - w, c_i + w] on its edge."""
     return {"half_width": num(cube.half_width), "center": _vec(cube.center_l),
@@ -217,6 +255,8 @@ def _icr_dict(c: Candidate) -> dict | None:
     d = {"best_piece": {"q": b.piece.q, "r": b.piece.r, "side": b.piece.side,
                         "volume": num(b.volume), **_cube_dict(c.edges, b.cube)},
          "stable_ball": _cube_dict(c.edges, c.ball_cube)}
+    if c.epsilon_icr is not None:  # the Ferrari–Canny epsilon at the best cube's centre
+        d["best_piece"]["epsilon"] = epsilon_dict(c.epsilon_icr)
     g = c.gfpr_icr
     if g is not None:
         d["gfpr"] = {**_cube_dict(c.edges, g.cube),
@@ -261,6 +301,8 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
             "icr_half_width": num(b.icr.cube.half_width), "rank_by": a.rank_by}
         if b is not None and a.rank_by == "ball":  # ties of the paper's rule, by radius
             out["best"]["ties"] = _best_ties(a)
+        if b is not None and b.epsilon is not None:
+            out["best"]["epsilon2"] = num(b.epsilon.epsilon2)  # at its stable centre
     return out
 
 
@@ -363,20 +405,8 @@ def _floor_div(v, scale: Fraction) -> int:
     guess = _float(v) / float(scale)
     if not math.isfinite(guess):
         raise LimitError(f"a result ({str(v)[:40]}...) is beyond the range of a double")
-    n = math.floor(guess)
-    step = int(abs(guess) * 2.0 ** -40) + 2
-    lo, hi = n - step, n + step  # invariant sought: lo * scale <= v < hi * scale
-    while v < lo * scale:
-        lo -= 2 * (hi - lo)
-    while v >= hi * scale:
-        hi += 2 * (hi - lo)
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if v >= mid * scale:
-            lo = mid
-        else:
-            hi = mid
-    return lo
+    return largest_integer(lambda n: n * scale <= v, math.floor(guess),
+                           int(abs(guess) * 2.0 ** -40) + 2)
 
 
 def _decimal_text(n: int, e: int) -> str:
@@ -595,7 +625,29 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
                 ["finger positions l", _dtuple(s.ball.center_l), _tuple(s.ball.center_l)]]
         rows += [[f"contact on edge {e.label}", _dtuple(pt), _tuple(pt)]
                  for e, pt in zip(c.edges, c.contact_points())]
+        if c.epsilon is not None:
+            rows.append(["epsilon (Ferrari-Canny)", _epsilon_text(c.epsilon),
+                         c.epsilon.exact_text])
         out.append(format_table(["", "~", "exact"], rows, indent="    ", exact=1))
+        if c.epsilon is not None:
+            out.append(_epsilon_note(c.epsilon))
+    b = c.epsilon_best
+    if b is not None:
+        Ls = [e.length for e in c.edges]
+        where = b.piece.name
+        out.append(f"  best epsilon found over the GFPR ({b.evaluations} float evaluations, the "
+                   f"{b.proposals} best exact): {_epsilon_text(b.epsilon)} in {where}")
+        out += _wrap("    at l ~", [dec(L * x) for L, x in zip(Ls, b.s)], "      ")
+        out.append(_line("    exact: ", b.epsilon.exact_text))
+        if c.epsilon is not None:
+            if b.epsilon.epsilon2 > c.epsilon.epsilon2:
+                lo_b, hi_b = b.epsilon.bounds()
+                lo_s, hi_s = c.epsilon.bounds()
+                out.append(f"    the stable centre is not the best by epsilon: gap in "
+                           f"[{dec_directed(lo_b - hi_s, 9, up=False)}, "
+                           f"{dec_directed(hi_b - lo_s, 9, up=True)}]")
+            else:
+                out.append("    no proposal beats the stable centre's epsilon")
     out += _icr_table(c)
     tb = getattr(c, "gfpr_ball", None)  # set by `analyze --true-ball` (trueball.py)
     if tb is not None:
@@ -605,6 +657,27 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
         out.append(_line("    exact bounds: ", f"[{tb.radius_lower}, {tb.radius_upper}]"))
         out.append(f"    centre l ~ {_dtuple(tb.center_l)}")
     return out
+
+
+def _epsilon_text(e) -> str:
+    """epsilon for people: its certified bounds to 9 places, or 0 and why."""
+    if not e.force_closure:
+        return f"0 ({_EPS_WHY[e.status]})"
+    lo, hi = e.bounds()
+    if lo == hi:
+        return dec_directed(lo, 9, up=False)
+    return f"[{dec_directed(lo, 9, up=False)}, {dec_directed(hi, 9, up=True)}]"
+
+
+_EPS_WHY = {"boundary": "not force closure: 0 on a facet of the wrench hull",
+            "outside": "not force closure: 0 outside the wrench hull",
+            "flat": "not force closure: the wrenches span no 3-D hull"}
+
+
+def _epsilon_note(e) -> str:
+    facet = " ".join(e.facet) if e.facet else "-"
+    return (f"    epsilon: unit cone edges, torques about the centroid over rho ~ {dec(e.rho)}; "
+            f"{e.facets} hull facets, nearest {facet}")
 
 
 def _icr_table(c: Candidate) -> list[str]:
@@ -625,6 +698,9 @@ def _icr_table(c: Candidate) -> list[str]:
         rows.append([f"whole GFPR ({where})", dec(g.cube.half_width), _dtuple(g.cube.center_l),
                      str(g.cube.half_width)])
     out.append(format_table(["cube", "w ~", "centre l ~", "w"], rows, indent="    ", exact=1))
+    if c.epsilon_icr is not None:
+        out.append(_line(f"    epsilon at the best cube's centre: {_epsilon_text(c.epsilon_icr)} = ",
+                         c.epsilon_icr.exact_text))
     out.append(f"    finger intervals of {'the whole GFPR' if g is not None else b.piece.name}"
                f"'s cube (arc length l_i on edge i, and its end points):")
     cube = g.cube if g is not None else b.cube
@@ -669,6 +745,12 @@ def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None)
                                  f"{b.icr.piece.name}, w ~ {dec(b.icr.cube.half_width)} = ",
                                  str(b.icr.cube.half_width)))
                 out += _wrap("Ranking:", [f"{_labels(c)} ({dec(c.icr.cube.half_width)})"
+                                          for c in a.ranking], "  ")
+            elif a.rank_by == "epsilon":
+                out.append(_line(f"Best (by epsilon at the stable centre): edges {_labels(b)}, "
+                                 f"{b.stable.piece.name}, epsilon {_epsilon_text(b.epsilon)} = ",
+                                 b.epsilon.exact_text))
+                out += _wrap("Ranking:", [f"{_labels(c)} ({dec(float(c.epsilon))})"
                                           for c in a.ranking], "  ")
             else:
                 out.append(_line(f"Best: edges {_labels(b)}, {b.stable.piece.name}, radius ~ "

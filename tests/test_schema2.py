@@ -130,17 +130,19 @@ def test_version_1_still_read_and_upgraded(stem):
     assert v1["schema"] == "exactgrasp.analysis/1"
     up = golden.upgrade(v1)
     v2 = load_analysis(GOLDEN / f"{stem}.json")
-    # version 1 never recorded ties; the saved version-1 files predate issue 11's additive
-    # independent-contact-region fields (icr, best.icr_half_width, best.rank_by)
+    # version 1 never recorded ties; the saved version-1 files predate the additive fields of
+    # issue 11 (icr, best.icr_half_width, best.rank_by) and issue 14 (stable.epsilon,
+    # best.epsilon2)
     for c in v2["candidates"]:
         c.pop("icr", None)
         for p in c.get("pieces", []):
             p.pop("icr", None)
         if c.get("stable"):
             del c["stable"]["ties"]
+            c["stable"].pop("epsilon", None)
     if v2.get("best"):
-        for k in ("ties", "icr_half_width", "rank_by"):
-            del v2["best"][k]
+        for k in ("ties", "icr_half_width", "rank_by", "epsilon2"):
+            v2["best"].pop(k, None)
     assert up == v2
 
 
