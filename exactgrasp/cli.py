@@ -360,7 +360,9 @@ def _float_engine(args, req) -> str:
         raise InputError("--engine float writes JSON only (add --format json; 'exactgrasp "
                          "compare' puts the float results beside the exact ones in a table)")
     for bad, given in (("--true-ball", args.true_ball), ("--method paper", args.method != "lp"),
-                       ("--true-icr", args.true_icr), ("--rank-by icr", args.rank_by != "ball")):
+                       ("--true-icr", args.true_icr), (f"--rank-by {args.rank_by}",
+                                                        args.rank_by != "ball"),
+                       ("--epsilon-search", getattr(args, "epsilon_search", False))):
         if given:
             raise InputError(f"--engine float: {bad} is for the exact engine only")
     from exactgrasp import inputs

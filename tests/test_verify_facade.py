@@ -109,6 +109,10 @@ def test_engine_float_cli_output(tmp_path):
     (["--engine", "float"], "JSON only"),
     (["--engine", "float", "--format", "json", "--true-ball"], "--true-ball"),
     (["--engine", "float", "--format", "json", "--method", "paper"], "--method paper"),
+    (["--engine", "float", "--format", "json", "--true-icr"], "--true-icr"),
+    (["--engine", "float", "--format", "json", "--rank-by", "icr"], "--rank-by icr"),
+    (["--engine", "float", "--format", "json", "--rank-by", "epsilon"], "--rank-by epsilon"),
+    (["--engine", "float", "--format", "json", "--epsilon-search"], "--epsilon-search"),
     (["--engine", "float", "--format", "json", "--tol", "-1"], "--tol"),
     (["--tol", "1e-9"], "only with --engine float"),
 ])
