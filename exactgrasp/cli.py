@@ -1,7 +1,10 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
-                            [--method lp|paper] [--true-ball] [limit options]
+                            [--method lp|paper] [--true-ball] [--true-icr]
+                            [--rank-by ball|icr|epsilon] [--torque-scale RHO]
+                            [--epsilon-search] [--engine exact|float [--tol T]]
+                            [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
                             [limit options]
@@ -12,6 +15,7 @@
     exactgrasp corpus --count N --seed S --out DIR [--fingers 2,3,4] [--kinds K,...]
                       [--max-pieces P] [--jobs N | --scheduler ADDRESS] [--task-timeout S]
                       [limit options]
+    exactgrasp verify GOLDEN THEIRS [--rtol R] [--atol A] [--format table|json|junit]
     exactgrasp --version
 
 FILE ``-`` is standard input. The command line overrides the file (inputs.resolve: --edges sets
@@ -78,7 +82,7 @@ exit status: 0 done; 2 bad input, bad usage or output that cannot be written
 """
 
 #: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
-_VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol")
+_VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol", "--rtol", "--atol")
 
 
 def _join_negative_values(argv: list[str]) -> list[str]:
@@ -119,7 +123,7 @@ def _parser() -> argparse.ArgumentParser:
                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
     _input_options(a)
     a.add_argument("--format", choices=["table", "json"], default="table",
-                   help="a human table or the JSON schema exactgrasp.analysis/1 "
+                   help="a human table or the JSON schema exactgrasp.analysis/2 "
                         "(default: table)")
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP or the paper's enumeration "
@@ -129,9 +133,31 @@ def _parser() -> argparse.ArgumentParser:
                         "H-representation; 'pieces' each piece's radius, centre and volume; "
                         "'summary' candidates, stable pieces, balls and the ranking only")
     _jobs_option(a)
+    a.add_argument("--engine", choices=["exact", "float"], default="exact",
+                   help="'exact' (default), or 'float': the float facade (numpy/scipy, one "
+                        "tolerance --tol) written in the same schema with {\"float\": x} "
+                        "numbers, JSON only: an example input for 'exactgrasp verify'")
+    a.add_argument("--tol", type=str, default=None,
+                   help="with --engine float: the facade's tolerance (default: 1e-9)")
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
+    a.add_argument("--true-icr", action="store_true",
+                   help="also the largest cube of finger positions (independent contact "
+                        "regions) of the whole GFPR of each candidate, exact (it may lie in no "
+                        "single piece)")
+    a.add_argument("--rank-by", choices=["ball", "icr", "epsilon"], default="ball",
+                   help="rank candidates by the stable ball's radius (the paper's rule), by "
+                        "the largest piece cube, the per-finger freedom, or by the "
+                        "Ferrari-Canny epsilon at the stable centre (default: ball)")
+    a.add_argument("--torque-scale", type=str, default="radius", metavar="RHO",
+                   help="torque scale rho of the Ferrari-Canny epsilon: 'radius' (default; "
+                        "GraspIt!'s maxRadius, the largest distance from the centroid to a "
+                        "vertex) or a positive number (1: Dex-Net's torque_scaling 1)")
+    a.add_argument("--epsilon-search", action="store_true",
+                   help="also search the GFPR of each candidate for the finger positions with "
+                        "the largest epsilon (floats propose, exact evaluation decides; "
+                        "about 0.3 s a 3-finger candidate, 1.2 s at 4)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
@@ -165,7 +191,7 @@ def _parser() -> argparse.ArgumentParser:
     _limit_options(pl)
     g = command("golden", "write golden analysis files: one per input and finger count, "
                           "OUT/<input stem>-<n>f.json",
-                "Write one analysis file (exactgrasp.analysis/1, every combination of n edges) "
+                "Write one analysis file (exactgrasp.analysis/2, every combination of n edges) "
                 "per input and finger count n, OUT/<input stem>-<n>f.json; the input's own "
                 "'fingers' and 'edges' are ignored. Every input is read and checked before "
                 "anything is written.", _FILE_HELP + "\n" + _EXIT_HELP)
@@ -216,6 +242,27 @@ def _parser() -> argparse.ArgumentParser:
                         "cores); the files are the same for every N")
     _cluster_options(c, "the files are the same as with a local cluster")
     _limit_options(c)
+    v = command("verify", "check another implementation's results against golden files",
+                "Check THEIRS, another implementation's results in the analysis schema (plain "
+                "JSON numbers, {\"float\": x} or {\"exact\": ..., \"float\": ...} objects), "
+                "against GOLDEN, exactgrasp analysis files; files, or directories matched by "
+                "file name. Combinatorial answers must match exactly; metric values within "
+                "|theirs - golden| <= atol + rtol * |golden|; a centre passes when it is an "
+                "optimal centre of the golden piece; a recorded tie within the tolerance passes "
+                "either way. Exit 0 when everything passes, 1 when something fails.",
+                "exit status: 0 everything passed; 1 something failed; 2 bad input or usage\n"
+                "(one line on stderr); 130 interrupted; 141 the reader of the output went away.\n")
+    v.add_argument("golden", metavar="GOLDEN", help="a golden file or a directory of them")
+    v.add_argument("theirs", metavar="THEIRS", help="their file, or a directory with a file of "
+                                                    "the same name per golden file")
+    v.add_argument("--rtol", type=str, default=None,
+                   help="relative tolerance (default 1e-9), exact from its decimal text")
+    v.add_argument("--atol", type=str, default=None,
+                   help="absolute tolerance (default 1e-12), exact from its decimal text")
+    v.add_argument("--format", choices=["table", "json", "junit"], default="table",
+                   help="a table, JSON (exactgrasp.verify/1) or JUnit XML (default: table)")
+    v.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
+                   help="largest file read, in bytes (default 64000000)")
     return p
 
 
@@ -459,10 +506,50 @@ def _run(req, **kw):
         return analysis.analyze(req.problem.polygon, req.mus, req.fingers, req.edges, **kw)
 
 
+def _float_engine(args, req) -> str:
+    """analyze --engine float: the facade's results in the analysis schema (facade_json)."""
+    from exactgrasp import facade_json
+
+    if args.format != "json":
+        raise InputError("--engine float writes JSON only (add --format json; 'exactgrasp "
+                         "compare' puts the float results beside the exact ones in a table)")
+    for bad, given in (("--true-ball", args.true_ball), ("--method paper", args.method != "lp"),
+                       ("--true-icr", args.true_icr), (f"--rank-by {args.rank_by}",
+                                                        args.rank_by != "ball"),
+                       ("--epsilon-search", getattr(args, "epsilon_search", False))):
+        if given:
+            raise InputError(f"--engine float: {bad} is for the exact engine only")
+    from exactgrasp import inputs
+
+    with inputs.naming(req.source):
+        res = facade_json.float_analyze_request(req.problem.polygon.vertices, req.mus,
+                                                req.fingers, req.edges, _tol(args))
+    return facade_json.float_analysis_json(res, args.detail)
+
+
+def _tol(args) -> float:
+    """--tol as a finite float >= 0 (the float facade's tolerance; default 1e-9)."""
+    from exactgrasp import compare
+
+    if args.tol is None:
+        return compare.DEFAULT_TOL
+    try:
+        tol = float(args.tol)
+    except ValueError:
+        raise InputError(f"--tol: {args.tol!r} is not a number") from None
+    if not tol >= 0 or tol == float("inf"):
+        raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
+    return tol
+
+
 def _analyze(args) -> str:
     from exactgrasp import report
 
     req = _problem(args)
+    if args.engine == "float":
+        return _float_engine(args, req)
+    if args.tol is not None:
+        raise InputError("--tol: only with --engine float (the exact engine has no tolerance)")
     jobs = _jobs(args)
     # with worker processes, each candidate's JSON is made in its worker too and collected in
     # order (in a temporary file beyond 64 MB); not with --true-ball, which adds to candidates
@@ -486,6 +573,8 @@ def _analyze(args) -> str:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
+                   true_icr=args.true_icr, rank_by=args.rank_by,
+                   torque_scale=args.torque_scale, epsilon_search=args.epsilon_search,
                    **_work_limits(args), **kw)
     if pre:
         for i, text in pending:  # made here, after every candidate, as without workers
@@ -605,22 +694,25 @@ def _plot(args) -> str:
 def _compare(args) -> str:
     from exactgrasp import compare
 
-    tol = compare.DEFAULT_TOL
-    if args.tol is not None:
-        try:
-            tol = float(args.tol)
-        except ValueError:
-            raise InputError(f"--tol: {args.tol!r} is not a number") from None
-        if not tol >= 0 or tol == float("inf"):
-            raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
-                             tol=tol, max_vertices=args.max_vertices, jobs=_jobs(args),
+                             tol=_tol(args), max_vertices=args.max_vertices, jobs=_jobs(args),
                              **_work_limits(args))
     if args.format == "json":
         return compare.comparison_json(c)
     from exactgrasp import inputs
 
     return compare.comparison_table(c, inputs.source_name(args.file))
+
+
+def _verify(args) -> tuple[str, int]:
+    """exactgrasp verify: the report, and 0 when everything passed, else 1."""
+    from exactgrasp import verify, verify_report
+
+    tol = verify.parse_tolerance(args.rtol, args.atol)
+    v = verify.verify_paths(args.golden, args.theirs, tol, limit=args.max_file_bytes)
+    fmt = {"table": verify_report.verification_table, "json": verify_report.verification_json,
+           "junit": verify_report.verification_junit}[args.format]
+    return fmt(v), 0 if v.passed else 1
 
 
 def _paper(args) -> str:
@@ -657,6 +749,9 @@ def main(argv: list[str] | None = None) -> int:
                 text = _compare(args)
             elif args.command == "plot":
                 text = _plot(args)
+            elif args.command == "verify":
+                text, status = _verify(args)
+                return _emit(text) or status
             else:
                 _parser().print_help()
                 return 2

@@ -7,7 +7,10 @@ Errors, per kind of quantity, with the exact value converted to float (``float(R
 * ``hyperplanes``: unit normal and offset of each P_j (eqs. 58-61), as one vector;
 * ``vertices``: piece vertices in l, matched one to one (least total max-norm distance);
 * ``radii``, ``volumes``: of pieces full-dimensional on both sides;
-* ``centres``: canonical centres of the largest inscribed balls (both full-dimensional).
+* ``centres``: canonical centres of the largest inscribed balls (both full-dimensional);
+* ``epsilon``: the Ferrari–Canny epsilon at the stable centre, where both sides chose the same
+  stable piece and both call it force closure (the float side: scipy's qhull,
+  facade.float_epsilon).
 
 For a vector, the absolute error is the largest coordinate difference and the relative error
 that divided by the largest exact coordinate (norm-wise, so exact zeros do not divide); for a
@@ -16,7 +19,8 @@ scalar, |float - exact| and that over |exact|. A kind with nothing comparable re
 Disagreements (``what``), each with the exact and the float answer: ``graspable``, ``span
 vectors`` (their number), ``span vector supports`` (same number, other supports), ``piece
 empty``, ``piece dimension``, ``piece vertices`` (their number), ``tie`` (the stable radius is
-shared by another piece), ``stable piece`` and ``best candidate`` (``"candidate": null``: it
+shared by another piece), ``stable piece``, ``force closure`` (at the stable centre, by
+epsilon > 0; compared when the stable pieces agree) and ``best candidate`` (``"candidate": null``: it
 concerns the whole analysis). Piece entries also name the
 piece (``"piece": "V^1_16"``). When the span vectors differ, hyperplane labels cannot be matched:
 that candidate's hyperplanes and pieces are not compared (the disagreement says why). Lower
@@ -42,15 +46,15 @@ from scipy.optimize import linear_sum_assignment
 from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_FINGERS
 from exactgrasp.cone import support
 from exactgrasp.errors import GraspError
-from exactgrasp.facade import FloatAnalysis, FloatCandidate, float_analyze
+from exactgrasp.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, float_analyze
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.polygon import Polygon
 
-__all__ = ["KINDS", "Comparison", "compare", "compare_file", "comparison_dict",
+__all__ = ["KINDS", "ErrorStat", "Comparison", "compare", "compare_file", "comparison_dict",
            "comparison_json", "comparison_table", "DEFAULT_TOL"]
 
 #: Kinds of quantity, in report order.
-KINDS = ("span_vectors", "hyperplanes", "vertices", "radii", "volumes", "centres")
+KINDS = ("span_vectors", "hyperplanes", "vertices", "radii", "volumes", "centres", "epsilon")
 #: The facade's tolerance when none is given (the facade's own default).
 DEFAULT_TOL = 1e-9
 
@@ -64,8 +68,10 @@ class _Err:
 
     def add(self, exact: Sequence[float], flt: Sequence[float], where: str) -> None:
         e, f = np.asarray(exact, dtype=float), np.asarray(flt, dtype=float)
-        ab = float(np.max(np.abs(f - e)))
-        scale = float(np.max(np.abs(e)))
+        self.record(float(np.max(np.abs(f - e))), float(np.max(np.abs(e))), where)
+
+    def record(self, ab: float, scale: float, where: str) -> None:
+        """One more error: ``ab`` absolute, ``ab / scale`` relative (none when scale is 0)."""
         self.count += 1
         if self.max_abs is None or ab > self.max_abs:
             self.max_abs, self.worst = ab, where
@@ -73,6 +79,10 @@ class _Err:
             rel = ab / scale
             if self.max_rel is None or rel > self.max_rel:
                 self.max_rel = rel
+
+
+#: The largest error of one kind (also exactgrasp verify's).
+ErrorStat = _Err
 
 
 @dataclass
@@ -178,12 +188,17 @@ def _compare_candidate(cmp: Comparison, ec: Candidate, fc: FloatCandidate) -> No
     fsn = None if fc.stable is None else fc.stable.name
     if esn != fsn:
         cmp._dis(lab, "stable piece", esn, fsn)
+    elif ec.epsilon is not None and fc.epsilon is not None:
+        efc, ffc = ec.epsilon.force_closure, fc.epsilon[0] == "force closure"
+        if efc != ffc:
+            cmp._dis(lab, "force closure", ec.epsilon.status, fc.epsilon[0], esn)
+        elif efc:
+            err["epsilon"].add([float(ec.epsilon)], [fc.epsilon[1]], f"{name} {esn}")
 
 
-#: What the float pipeline may raise on a valid input: its own input checks (a polygon that
-#: rounding made degenerate), overflow in float(), numpy's LinAlgError (a ValueError) and
-#: scipy's QhullError (a RuntimeError).
-_FLOAT_FAILURES = (GraspError, ArithmeticError, ValueError, RuntimeError)
+#: What the float pipeline may raise on a valid input (facade.FLOAT_FAILURES), and any other
+#: GraspError of its own.
+_FLOAT_FAILURES = (GraspError,) + FLOAT_FAILURES
 
 
 def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
@@ -288,7 +303,7 @@ def comparison_table(c: Comparison, source: str = "") -> str:
     out.append("")
     if c.agree:
         out.append("Combinatorics: exact and float agree (graspable, span vectors, piece empty/"
-                   "dimension/vertices, ties, stable pieces, best candidate)")
+                   "dimension/vertices, ties, stable pieces, force closure, best candidate)")
     else:
         out.append(f"Disagreements: {len(c.disagreements)}")
         out.append(format_table(

@@ -1,4 +1,4 @@
-"""The golden corpus (issue 4, item 4): examples/, tests/golden/, schemas/analysis-1.json and the
+"""The golden corpus (issue 4, item 4): examples/, tests/golden/, schemas/analysis-2.json and the
 exact loader ``exactgrasp.load_analysis``.
 
 * the corpus has the required kinds of polygon, each checked from its vertices;
@@ -35,7 +35,7 @@ F = Fraction
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 GOLDEN = ROOT / "tests" / "golden"
-SCHEMA = json.loads((ROOT / "schemas" / "analysis-1.json").read_text())
+SCHEMA = json.loads((ROOT / "schemas" / "analysis-2.json").read_text())
 VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
 
 FILES = [(stem, n) for stem, fs in golden.CORPUS for n in fs]
@@ -213,7 +213,7 @@ BREAKAGES = {
     "exact float text": _set(["edges", 0, "length", "exact"], "1e-9"),
     "number as bare float": _set(["edges", 0, "length"], 5.0),
     "extra top-level field": _set(["extra"], 1),
-    "wrong schema name": _set(["schema"], "exactgrasp.analysis/2"),
+    "wrong schema name": _set(["schema"], "exactgrasp.analysis/1"),
     "fingers 1": _set(["input", "fingers"], 1),
     "side 3": lambda d: _set(["side"], 3)(_nonempty_piece(d)),
     "empty piece with vertices": lambda d: next(
@@ -225,6 +225,18 @@ BREAKAGES = {
     "best without radius": lambda d: d["best"].pop("radius"),
     "cone edge name": lambda d: _set(["name"], "e11")(_graspable(d)["cone_edges"][0]),
     "point with 3 coordinates": lambda d: d["edges"][0]["start"].append(d["edges"][0]["start"][0]),
+    # schema 2 (issue 12): explicit fields a third-party reader asked for
+    "graspable without stable": lambda d: _graspable(d).pop("stable"),
+    "graspable without lengths": lambda d: _graspable(d).pop("lengths"),
+    "piece without full_dimensional": lambda d: _nonempty_piece(d).pop("full_dimensional"),
+    "empty piece full-dimensional": lambda d: next(
+        p for c in d["candidates"] if c["graspable"] for p in c["pieces"] if p["empty"]
+    ).update(full_dimensional=True),
+    "half-space without coordinate": lambda d: _nonempty_piece(d)["inequalities"][0].pop(
+        "coordinate"),
+    "stable without ties": lambda d: next(
+        c for c in d["candidates"] if c.get("stable"))["stable"].pop("ties"),
+    "best without ties": lambda d: d["best"].pop("ties"),
 }
 
 
@@ -251,7 +263,7 @@ def test_schema_allows_null_stable_and_best():
 
 def test_load_paper_exact_values():
     doc = load_analysis(GOLDEN / "paper-3f.json")
-    assert doc["schema"] == "exactgrasp.analysis/1" and doc["input"]["fingers"] == 3
+    assert doc["schema"] == "exactgrasp.analysis/2" and doc["input"]["fingers"] == 3
     assert doc["input"]["mu"] == [F(1, 2)] * 4 and type(doc["input"]["mu"][0]) is Fraction
     assert doc["input"]["vertices"] == [[2, 7], [2, 2], [13, 2], [8, 7]]
     assert [e["length"] for e in doc["edges"]] == [5, 11, 5 * sqrt(2), 6]
@@ -340,29 +352,22 @@ def test_parse_exact_reads_what_radical_prints(terms):
         assert sympy.simplify(sympy.sympify(str(x)) - x.to_sympy()) == 0
 
 
-def test_readme_example_checks_a_float_implementation():
-    """The README's example, with the float facade standing in for the user's own code."""
-    from exactgrasp.facade import float_analyze
+def test_readme_load_analysis_example():
+    """The README's load_analysis block, run as written (from the README text itself)."""
+    import os
 
-    def my_planner(vertices, mu, edges):
-        res = float_analyze(vertices, mu, len(edges), edges)
-        return res.candidates[0].stable  # .radius, .center_l
-
-    # --- README example (keep in step with the report's README text) ---
-    gold = load_analysis(GOLDEN / "paper-3f.json")
-    vertices = [[float(x), float(y)] for x, y in gold["input"]["vertices"]]
-    mu = [float(m) for m in gold["input"]["mu"]]
-
-    def check(mine, exact, rel=1e-9, abs_=1e-12):
-        assert math.isclose(mine, float(exact), rel_tol=rel, abs_tol=abs_), (mine, exact)
-
-    for e in gold["edges"]:
-        (x0, y0), (x1, y1) = e["start"], e["end"]
-        check(math.hypot(float(x1 - x0), float(y1 - y0)), e["length"])
-    for cand in gold["candidates"]:
-        if not cand["graspable"] or cand.get("stable") is None:
-            continue
-        mine = my_planner(vertices, mu, cand["edges"])
-        check(mine.radius, cand["stable"]["radius"])
-        for a, b in zip(mine.center_l, cand["stable"]["center"]):
-            check(a, b)
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    at = readme.index("`exactgrasp.load_analysis` reads a golden file with every number exact")
+    block = readme[readme.index("```python\n", at) + 10:]
+    block = block[:block.index("```")]
+    ns: dict = {}
+    cwd = Path.cwd()
+    try:
+        os.chdir(ROOT)
+        exec(compile(block, "README.md", "exec"), ns)
+    finally:
+        os.chdir(cwd)
+    c = ns["c"]
+    assert c["stable"]["radius"] == 5 * sqrt(2) / 4
+    assert c["lengths"] == [5, 11, 6]
+    assert "# [5, 11, 6]" in block and "5*sqrt(2)/4" in block
