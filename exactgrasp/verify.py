@@ -740,7 +740,10 @@ def _pairs(golden, theirs) -> list[tuple[Path, Path | None]]:
     if g.is_dir():
         if not t.is_dir():
             raise InputError(f"{theirs}: GOLDEN is a directory, so THEIRS must be one too")
-        files = sorted(p for p in g.glob("*.json"))
+        from exactgrasp.cluster import MANIFEST
+
+        # a corpus directory (exactgrasp corpus, golden --scheduler) holds its run record too
+        files = sorted(p for p in g.glob("*.json") if p.name != MANIFEST)
         if not files:
             raise InputError(f"{golden}: no .json file in the directory")
         return [(p, t / p.name if (t / p.name).exists() else None) for p in files]

@@ -536,6 +536,16 @@ def test_every_shipped_golden_file_validates(shipped):
         assert doc["input"]["fingers"] == e["fingers"]
 
 
+def test_verify_reads_a_corpus_directory_past_its_manifest(reference):
+    """exactgrasp verify GOLDEN THEIRS on a corpus directory: every golden file, not
+    manifest.json; the corpus against itself passes."""
+    rc, out, err = run_cli("verify", reference, reference, "--format", "json")
+    assert rc == 0 and err == "", err
+    doc = json.loads(out)
+    names = sorted(Path(f["golden"]).name for f in doc["files"])
+    assert names == sorted(e["output"] for e in manifest(reference)["tasks"])
+
+
 def _sample(tasks):
     """The first file of each kind and finger count: 9 kinds, 2 to 5 fingers."""
     seen, out = set(), []
