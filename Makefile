@@ -6,6 +6,7 @@
 #   make demo     the paper's example through the CLI; its Figs. 7-10 and its html page into out/
 #   make screenshot  the browser test retakes docs/img/html_paper_1-2-4.png (look at it, commit)
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
+#   make corpus   regenerate the shipped corpus tests/corpus (inputs, golden files, manifest)
 #   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers)
 #   make clean    remove .venv and stamp files
 
@@ -25,7 +26,7 @@ CHROMIUM    ?= /usr/bin/chromium
 
 SHELL := /bin/bash
 
-.PHONY: all deps venv .venv setup demo test screenshot proofs bench clean
+.PHONY: all deps venv .venv setup demo test screenshot proofs bench corpus clean
 
 all: setup
 
@@ -89,6 +90,15 @@ proofs: setup
 	else \
 	    echo "proofs: proofs/__main__.py does not exist yet; nothing to run"; \
 	fi
+
+# The shipped corpus (tests/corpus/README.md says why these sizes): 200 inputs of every kind,
+# 2 to 5 fingers; a local Dask cluster of one worker per core.
+CORPUS_ARGS ?= --count 200 --seed 12 --fingers 2:8,3:1,4:4,5:1 --max-pieces 42
+# Everything is computed again (a changed program may write other bytes under the same version);
+# an interrupted `exactgrasp corpus` command, run again as it was, completes only what is missing.
+corpus: setup
+	rm -rf tests/corpus/inputs tests/corpus/*.json
+	$(VENV)/bin/exactgrasp corpus $(CORPUS_ARGS) --out tests/corpus
 
 bench: setup
 	$(VPY) bench/run.py

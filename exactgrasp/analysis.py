@@ -20,6 +20,8 @@ from typing import Sequence
 from exactgrasp import numbers
 from exactgrasp.balls import inscribed_ball, paper_ball
 from exactgrasp.cone import extreme_rays_cdd
+from exactgrasp.epsilon import BestEpsilon, Epsilon, best_epsilon, grasp_epsilon
+from exactgrasp.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, LimitError
 from exactgrasp.friction import ConeEdge, cone_columns
 from exactgrasp.hyperplanes import Hyperplane, boundary_hyperplane
@@ -30,8 +32,8 @@ from exactgrasp.regions import Piece, make_pieces
 from exactgrasp.stable import PieceResult, choose_stable, contact_points, rank_key_compare
 from exactgrasp.volume import volume_l
 
-__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "MAX_COMBINATIONS",
-           "MAX_FINGERS", "RANK_BY"]
+__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
+           "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
 
 #: Default largest number of edge combinations analysed (raise with ``max_combinations``).
 MAX_COMBINATIONS = 500
@@ -54,6 +56,21 @@ def estimated_seconds(fingers: int, combinations: int) -> float:
     k = min(max(fingers, 2), 6)
     return combinations * PIECES_PER_CANDIDATE[k] * SECONDS_PER_PIECE[k] * (
         4 ** max(0, fingers - 6))
+
+
+def check_work(edges: int, fingers: int, max_combinations: int | None = None, *,
+               pieces: bool = True) -> None:
+    """Raise LimitError when every combination of ``fingers`` of ``edges`` edges is more than
+    ``max_combinations`` (default MAX_COMBINATIONS) or, at the default limit and with
+    ``pieces``, estimated (:func:`estimated_seconds`) beyond MAX_ESTIMATED_SECONDS of CPU."""
+    count = math.comb(edges, fingers)
+    limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
+    est = estimated_seconds(fingers, count) if pieces else 0.0
+    if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
+        raise LimitError(f"fingers: {count} combinations of {fingers} of {edges} edges would "
+                         f"take about {_duration(est)} of CPU (the limit is {limit} "
+                         f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
+                         f"with --max-combinations, or choose --edges)")
 
 
 def _duration(seconds: float) -> str:
@@ -84,6 +101,12 @@ class Candidate:
     stable: PieceResult | None = None
     #: how many pieces there were when ``pieces`` was not kept (analyze(keep_pieces=False))
     piece_count: int | None = None
+    #: the Ferrari–Canny epsilon at the stable centre (epsilon.py), None without a Stable GFPR
+    epsilon: Epsilon | None = None
+    #: the largest epsilon found over the GFPR (analyze(epsilon_search=True)), else None
+    epsilon_best: BestEpsilon | None = None
+    #: the Ferrari–Canny epsilon at the centre of the best piece's cube (icr), else None
+    epsilon_icr: Epsilon | None = None
     #: the piece with the largest cube (independent contact regions, icr.best_piece)
     icr: PieceResult | None = None
     #: the largest cube of the whole GFPR (icr.gfpr_cube), with analyze(true_icr=True)
@@ -117,8 +140,9 @@ class Candidate:
 
 
 #: What candidates can be ranked by (``analyze(rank_by=...)``): the stable ball's radius (the
-#: paper's rule, section 4.3) or the largest piece cube (the independent contact regions).
-RANK_BY = ("ball", "icr")
+#: paper's rule, section 4.3), the largest piece cube (the independent contact regions) or the
+#: Ferrari–Canny epsilon at the stable centre (epsilon.py).
+RANK_BY = ("ball", "icr", "epsilon")
 
 
 @dataclass
@@ -132,8 +156,15 @@ class Analysis:
     @property
     def ranking(self) -> list[Candidate]:
         """Graspable candidates with a Stable GFPR, most stable first (stable.py); with
-        rank_by "icr", by the best piece's cube half-width (then its volume, then labels)."""
+        rank_by "icr", by the best piece's cube half-width (then its volume, then labels); with
+        "epsilon", by the larger epsilon at the stable centre, exactly (then the ball's rule)."""
         have = [c for c in self.candidates if c.stable is not None]
+        if self.rank_by == "epsilon":
+            def by_epsilon(a, b):
+                ea, eb = a.epsilon.epsilon2, b.epsilon.epsilon2
+                return ((eb > ea) - (eb < ea)) or rank_key_compare((a.stable, a.labels),
+                                                                   (b.stable, b.labels))
+            return sorted(have, key=functools.cmp_to_key(by_epsilon))
         if self.rank_by == "icr":
             return sorted(have, key=functools.cmp_to_key(
                 lambda a, b: rank_key_compare((a.icr, a.labels), (b.icr, b.labels),
@@ -149,8 +180,14 @@ class Analysis:
 
 def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int], *,
                       pieces: bool = True, method: str = "lp",
-                      true_icr: bool = False) -> Candidate:
-    """Everything for one combination of edge labels (1-based)."""
+                      true_icr: bool = False, torque_scale: object = "radius",
+                      epsilon_search: bool = False) -> Candidate:
+    """Everything for one combination of edge labels (1-based).
+
+    With pieces: the Ferrari–Canny epsilon at the stable centre and at the best piece's cube
+    centre (``torque_scale`` rho, see epsilon.torque_scale) and, with ``epsilon_search``, the
+    best epsilon found over the GFPR.
+    """
     edges = tuple(polygon.edge(i) for i in labels)
     cols = cone_columns(edges, mus)
     rays = extreme_rays_cdd([[c.v[0] for c in cols], [c.v[1] for c in cols]])
@@ -164,6 +201,16 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
         cand.icr = best_piece(cand.pieces)
         if true_icr and cand.pieces:
             cand.gfpr_icr = gfpr_cube(cand.hyperplanes, cand.pieces)
+        if cand.stable is not None:
+            cand.epsilon = grasp_epsilon(polygon, mus, labels, cand.stable.ball.center_s,
+                                         scale=torque_scale)
+            if epsilon_search:
+                cand.epsilon_best = best_epsilon(polygon, mus, labels, cand.pieces,
+                                                 scale=torque_scale,
+                                                 start=cand.stable.ball.center_s)
+        if cand.icr is not None:
+            cand.epsilon_icr = grasp_epsilon(polygon, mus, labels, cand.icr.cube.center_s,
+                                             scale=torque_scale)
     return cand
 
 
@@ -186,7 +233,8 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
             jobs: int = 1, progress=None, render=None, sink=None,
             keep_pieces: bool = True, true_icr: bool = False,
-            rank_by: str = "ball") -> Analysis:
+            rank_by: str = "ball", torque_scale: object = "radius",
+            epsilon_search: bool = False) -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
     ``jobs`` > 1 analyses the candidates in that many worker processes; the result (and so
@@ -201,6 +249,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     rendered output needs no more; it saves sending them back from the workers).
     ``true_icr`` adds the largest cube of each candidate's whole GFPR (icr.gfpr_cube);
     ``rank_by`` is one of RANK_BY.
+    ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
     """
     N = len(polygon.edges)
     if rank_by not in RANK_BY:
@@ -225,17 +274,11 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             raise InputError(f"edges: {labels} names an edge twice (one finger per edge)")
         combos = [tuple(labels)]
     else:
-        count = math.comb(N, fingers)
-        limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
-        est = estimated_seconds(fingers, count) if pieces else 0.0
-        if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
-            raise LimitError(f"fingers: {count} combinations of {fingers} of {N} edges would "
-                             f"take about {_duration(est)} of CPU (the limit is {limit} "
-                             f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
-                             f"with --max-combinations, or choose --edges)")
+        check_work(N, fingers, max_combinations, pieces=pieces)
         combos = list(itertools.combinations(range(1, N + 1), fingers))
-    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces, true_icr)
-            for c in combos]
+    rho_of(polygon, torque_scale)  # a bad torque scale is an InputError before any work
+    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces, true_icr,
+             torque_scale, epsilon_search) for c in combos]
     cands: list[Candidate] = []
 
     def take(i, done):
@@ -276,9 +319,9 @@ def _worker_ignores_sigint() -> None:
 
 
 def _candidate_job(job) -> tuple[Candidate, object]:
-    polygon, mus, labels, pieces, method, render, keep_pieces, true_icr = job
+    polygon, mus, labels, pieces, method, render, keep_pieces, true_icr, scale, search = job
     cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method,
-                             true_icr=true_icr)
+                             true_icr=true_icr, torque_scale=scale, epsilon_search=search)
     out = None if render is None else render(cand)
     if out is not None and not numbers.printing_is_canonical():
         out = None  # its text could depend on this worker's history: the caller renders it

@@ -2,7 +2,9 @@
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
                             [--method lp|paper] [--true-ball] [--true-icr]
-                            [--rank-by ball|icr] [limit options]
+                            [--rank-by ball|icr|epsilon] [--torque-scale RHO]
+                            [--epsilon-search] [--engine exact|float [--tol T]]
+                            [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
                             [limit options]
@@ -10,7 +12,12 @@
                          [limit options]
     exactgrasp html FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--true-icr]
                          [limit options]
-    exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [limit options]
+    exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [--jobs N]
+                              [--scheduler ADDRESS] [--task-timeout S] [limit options]
+    exactgrasp corpus --count N --seed S --out DIR [--fingers 2,3,4] [--kinds K,...]
+                      [--max-pieces P] [--jobs N | --scheduler ADDRESS] [--task-timeout S]
+                      [limit options]
+    exactgrasp verify GOLDEN THEIRS [--rtol R] [--atol A] [--format table|json|junit]
     exactgrasp --version
 
 FILE ``-`` is standard input. The command line overrides the file (inputs.resolve: --edges sets
@@ -22,7 +29,8 @@ Limits (each can be raised by its option): --max-vertices (64), --max-fingers (4
 as in 1e-200), --max-file-bytes (1000000; at most that many bytes plus one are read from any
 source).
 
-Only this module prints or exits. Exit status: 0 done; 2 bad input, bad usage or output that
+Only this module prints or exits. Exit status: 0 done; 1 (corpus, golden --scheduler) some
+task failed or timed out (recorded in the manifest); 2 bad input, bad usage or output that
 cannot be written (one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
 the output went away (a closed pipe; no message, as for a tool stopped by SIGPIPE).
 """
@@ -76,7 +84,7 @@ exit status: 0 done; 2 bad input, bad usage or output that cannot be written
 """
 
 #: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
-_VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol")
+_VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol", "--rtol", "--atol")
 
 
 def _join_negative_values(argv: list[str]) -> list[str]:
@@ -117,7 +125,7 @@ def _parser() -> argparse.ArgumentParser:
                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
     _input_options(a)
     a.add_argument("--format", choices=["table", "json"], default="table",
-                   help="a human table or the JSON schema exactgrasp.analysis/1 "
+                   help="a human table or the JSON schema exactgrasp.analysis/2 "
                         "(default: table)")
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP or the paper's enumeration "
@@ -127,6 +135,12 @@ def _parser() -> argparse.ArgumentParser:
                         "H-representation; 'pieces' each piece's radius, centre and volume; "
                         "'summary' candidates, stable pieces, balls and the ranking only")
     _jobs_option(a)
+    a.add_argument("--engine", choices=["exact", "float"], default="exact",
+                   help="'exact' (default), or 'float': the float facade (numpy/scipy, one "
+                        "tolerance --tol) written in the same schema with {\"float\": x} "
+                        "numbers, JSON only: an example input for 'exactgrasp verify'")
+    a.add_argument("--tol", type=str, default=None,
+                   help="with --engine float: the facade's tolerance (default: 1e-9)")
     a.add_argument("--true-ball", action="store_true",
                    help="also the certified largest ball of the whole GFPR of each candidate "
                         "(it may lie in no single piece)")
@@ -134,9 +148,18 @@ def _parser() -> argparse.ArgumentParser:
                    help="also the largest cube of finger positions (independent contact "
                         "regions) of the whole GFPR of each candidate, exact (it may lie in no "
                         "single piece)")
-    a.add_argument("--rank-by", choices=["ball", "icr"], default="ball",
-                   help="rank candidates by the stable ball's radius (the paper's rule) or by "
-                        "the largest piece cube, the per-finger freedom (default: ball)")
+    a.add_argument("--rank-by", choices=["ball", "icr", "epsilon"], default="ball",
+                   help="rank candidates by the stable ball's radius (the paper's rule), by "
+                        "the largest piece cube, the per-finger freedom, or by the "
+                        "Ferrari-Canny epsilon at the stable centre (default: ball)")
+    a.add_argument("--torque-scale", type=str, default="radius", metavar="RHO",
+                   help="torque scale rho of the Ferrari-Canny epsilon: 'radius' (default; "
+                        "GraspIt!'s maxRadius, the largest distance from the centroid to a "
+                        "vertex) or a positive number (1: Dex-Net's torque_scaling 1)")
+    a.add_argument("--epsilon-search", action="store_true",
+                   help="also search the GFPR of each candidate for the finger positions with "
+                        "the largest epsilon (floats propose, exact evaluation decides; "
+                        "about 0.3 s a 3-finger candidate, 1.2 s at 4)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
@@ -186,7 +209,7 @@ def _parser() -> argparse.ArgumentParser:
     _limit_options(hp)
     g = command("golden", "write golden analysis files: one per input and finger count, "
                           "OUT/<input stem>-<n>f.json",
-                "Write one analysis file (exactgrasp.analysis/1, every combination of n edges) "
+                "Write one analysis file (exactgrasp.analysis/2, every combination of n edges) "
                 "per input and finger count n, OUT/<input stem>-<n>f.json; the input's own "
                 "'fingers' and 'edges' are ignored. Every input is read and checked before "
                 "anything is written.", _FILE_HELP + "\n" + _EXIT_HELP)
@@ -201,8 +224,92 @@ def _parser() -> argparse.ArgumentParser:
                    help="inscribed balls by the certified LP or the paper's enumeration "
                         "(default: lp)")
     _jobs_option(g)
+    _cluster_options(g, "with it, one Dask task per file, OUT/manifest.json and resumable "
+                        "(see 'exactgrasp corpus --help'); without it, the files are computed "
+                        "here, all before the first is written")
     _limit_options(g)
+    c = command("corpus", "generate inputs and their golden files, on a Dask cluster",
+                "Generate COUNT exact input polygons from SEED (the same seed gives the same "
+                "bytes), OUT/inputs/<stem>.json, and compute the golden file of each, "
+                "OUT/<stem>-<n>f.json, as one task per file on a dask.distributed cluster: "
+                "the one at --scheduler, else a local one of --jobs worker processes (--jobs "
+                "1: one after another, no cluster). Every file is written atomically; "
+                "OUT/manifest.json records each input and output with its sha256, the "
+                "versions and each task's status. A task that fails or passes --task-timeout "
+                "is recorded and the run goes on; the same command again computes only what "
+                "is missing.", _CORPUS_HELP + "\n" + _CORPUS_EXIT_HELP)
+    c.add_argument("--count", type=int, required=True, metavar="N",
+                   help="number of inputs (one golden file each)")
+    c.add_argument("--seed", type=int, required=True, metavar="S", help="the seed (>= 0)")
+    c.add_argument("--fingers", type=str, default=None,
+                   help="finger counts drawn from, comma-separated, each with an optional "
+                        "weight N:W (default 2,3,4, i.e. 2:16,3:4,4:1: 4 times rarer per "
+                        "finger); many-fingers takes those of 4 to 6, the other kinds those "
+                        "of 2 and 3")
+    c.add_argument("--kinds", type=str, default=None,
+                   help="kinds of input, comma-separated, taking turns (default: all)")
+    c.add_argument("--max-pieces", type=int, default=None, metavar="P",
+                   help="draw again a polygon with a candidate of more than P pieces (keeps "
+                        "the files small; default: no limit)")
+    c.add_argument("--out", required=True, help="directory for the files (created if needed)")
+    c.add_argument("--method", choices=["lp", "paper"], default="lp",
+                   help="inscribed balls by the certified LP or the paper's enumeration "
+                        "(default: lp)")
+    c.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="worker processes of the local cluster (default: the number of "
+                        "cores); the files are the same for every N")
+    _cluster_options(c, "the files are the same as with a local cluster")
+    _limit_options(c)
+    v = command("verify", "check another implementation's results against golden files",
+                "Check THEIRS, another implementation's results in the analysis schema (plain "
+                "JSON numbers, {\"float\": x} or {\"exact\": ..., \"float\": ...} objects), "
+                "against GOLDEN, exactgrasp analysis files; files, or directories matched by "
+                "file name. Combinatorial answers must match exactly; metric values within "
+                "|theirs - golden| <= atol + rtol * |golden|; a centre passes when it is an "
+                "optimal centre of the golden piece; a recorded tie within the tolerance passes "
+                "either way. Exit 0 when everything passes, 1 when something fails.",
+                "exit status: 0 everything passed; 1 something failed; 2 bad input or usage\n"
+                "(one line on stderr); 130 interrupted; 141 the reader of the output went away.\n")
+    v.add_argument("golden", metavar="GOLDEN", help="a golden file or a directory of them")
+    v.add_argument("theirs", metavar="THEIRS", help="their file, or a directory with a file of "
+                                                    "the same name per golden file")
+    v.add_argument("--rtol", type=str, default=None,
+                   help="relative tolerance (default 1e-9), exact from its decimal text")
+    v.add_argument("--atol", type=str, default=None,
+                   help="absolute tolerance (default 1e-12), exact from its decimal text")
+    v.add_argument("--format", choices=["table", "json", "junit"], default="table",
+                   help="a table, JSON (exactgrasp.verify/1) or JUnit XML (default: table)")
+    v.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
+                   help="largest file read, in bytes (default 64000000)")
     return p
+
+
+_CORPUS_HELP = """\
+kinds: convex, star (star-shaped non-convex), near-tie (a symmetric polygon
+  with one vertex moved by 10^-k; two radii differ by less than 10^-6),
+  parallel (opposite edges parallel),
+  frictionless (mu = 0 on some edges), coords-1e9, coords-1e-9 (exact decimal
+  and fraction strings), nearly-parallel (edges parallel up to 10^-k),
+  many-fingers (4 to 6 fingers on small polygons).
+on a cluster: start 'dask scheduler' on one machine and 'dask worker
+  tcp://HOST:8786' (in an environment with exactgrasp installed) on others, then
+  exactgrasp corpus --count 1000 --seed 1 --out corpus --scheduler tcp://HOST:8786
+"""
+
+_CORPUS_EXIT_HELP = """\
+exit status: 0 every file done; 1 some tasks failed or timed out (see
+OUT/manifest.json; run the same command again to complete them); 2 bad input,
+bad usage or output that cannot be written (one line on stderr); 130
+interrupted.
+"""
+
+
+def _cluster_options(a, scheduler_help: str) -> None:
+    a.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help=f"a running dask scheduler, e.g. tcp://127.0.0.1:8786; {scheduler_help}")
+    a.add_argument("--task-timeout", type=float, default=None, metavar="SECONDS",
+                   help="stop a task after this many seconds and record it as timed out "
+                        "(default: no limit)")
 
 
 def _wrap(text: str) -> str:
@@ -289,18 +396,104 @@ def _work_limits(args) -> dict:
             "max_fingers": args.max_fingers or analysis.MAX_FINGERS}
 
 
+def _finger_list(args) -> list[int] | None:
+    """--fingers 2,3,4 as a list (None when not given)."""
+    if args.fingers is None:
+        return None
+    try:
+        fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
+    except ValueError:
+        raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
+                         f"finger counts") from None
+    if not fingers:
+        raise InputError("--fingers: no finger count given")
+    return fingers
+
+
+def _task_options(args) -> list[str]:
+    """The options of each task's ``exactgrasp golden``: method and the limits given."""
+    opts = ["--method", args.method]
+    for name in ("max_vertices", "max_fingers", "max_combinations", "max_digits",
+                 "max_exponent", "max_file_bytes"):
+        v = getattr(args, name, None)
+        if v is not None:
+            opts += [f"--{name.replace('_', '-')}", str(v)]
+    return opts
+
+
+def _run_cluster(args, tasks, header) -> tuple[str, int]:
+    """Run the tasks (cluster.run_tasks) with a progress bar on a terminal; the summary text
+    and the exit status (1 when a task did not finish)."""
+    from exactgrasp import cluster
+
+    if args.scheduler is not None and args.jobs is not None:
+        raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
+    jobs = _jobs(args)
+    with _progress("files", "file") as tick:
+        if tick is not None:
+            tick.total = len(tasks)
+        res = cluster.run_tasks(tasks, args.out, scheduler=args.scheduler, jobs=jobs,
+                                timeout=args.task_timeout, header=header, progress=tick)
+    lines = [f"{e['status']} {e['output']}: {e['error']}" for e in res.entries
+             if e["status"] != "done"]
+    c = res.counts
+    lines.append(f"{len(tasks)} files: {c['done']} done ({res.skipped} by an earlier run), "
+                 f"{c['failed']} failed, {c['timeout']} timed out, {c['pending']} pending; "
+                 f"manifest {res.manifest}")
+    return "\n".join(lines) + "\n", 0 if res.ok else 1
+
+
+def _corpus(args) -> tuple[str, int]:
+    from exactgrasp import analysis, corpus
+
+    kinds = None
+    if args.kinds is not None:
+        kinds = [k.strip() for k in args.kinds.split(",") if k.strip()]
+    if args.max_pieces is not None and args.max_pieces < 1:
+        raise InputError(f"--max-pieces: {args.max_pieces} is not a positive limit")
+    fingers = None
+    if args.fingers is not None:  # "2,3,4" or with weights "2:8,3:1"
+        try:
+            fingers = [tuple(int(y) for y in x.split(":")) if ":" in x else int(x)
+                       for x in args.fingers.split(",") if x.strip()]
+        except ValueError:
+            raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
+                             f"finger counts, each with an optional :weight") from None
+        if any(isinstance(x, tuple) and len(x) != 2 for x in fingers):
+            raise InputError(f"--fingers: {args.fingers!r}: write a weight as N:W, e.g. 2:8")
+    inputs = corpus.generate(args.count, args.seed, fingers, kinds, max_pieces=args.max_pieces,
+                             **_work_limits(args))
+    weights = corpus.finger_weights(fingers or corpus.DEFAULT_FINGERS,
+                                    args.max_fingers or analysis.MAX_FINGERS)
+    tasks = corpus.write_inputs(inputs, args.out, _task_options(args))
+    header = {"command": "corpus",
+              "parameters": {"count": args.count, "seed": args.seed,
+                             "fingers": [list(p) for p in weights],
+                             "kinds": kinds or list(corpus.KINDS),
+                             "max_pieces": args.max_pieces, "options": _task_options(args)}}
+    return _run_cluster(args, tasks, header)
+
+
+def _golden_cluster(args) -> tuple[str, int]:
+    from exactgrasp import cluster
+
+    tasks, skipped = cluster.golden_tasks(args.inputs, _finger_list(args),
+                                          options=_task_options(args),
+                                          max_vertices=args.max_vertices, **_work_limits(args))
+    header = {"command": "golden",
+              "parameters": {"inputs": [str(p) for p in args.inputs],
+                             "fingers": _finger_list(args), "options": _task_options(args)}}
+    text, rc = _run_cluster(args, tasks, header)
+    lines = [f"skipped {p} at {n} fingers: {why}" for p, n, why in skipped]
+    return "".join(f"{x}\n" for x in lines) + text, rc
+
+
 def _golden(args) -> str:
     from exactgrasp import golden
 
-    fingers = None  # golden.DEFAULT_FINGERS, skipped where an input has fewer edges
-    if args.fingers is not None:
-        try:
-            fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
-        except ValueError:
-            raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
-                             f"finger counts") from None
-        if not fingers:
-            raise InputError("--fingers: no finger count given")
+    fingers = _finger_list(args)  # None: golden.DEFAULT_FINGERS, skipped where fewer edges
+    if args.task_timeout is not None:
+        raise InputError("--task-timeout: only with --scheduler (tasks on a Dask cluster)")
     done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
                                jobs=_jobs(args), max_vertices=args.max_vertices,
                                **_work_limits(args))
@@ -331,10 +524,50 @@ def _run(req, **kw):
         return analysis.analyze(req.problem.polygon, req.mus, req.fingers, req.edges, **kw)
 
 
+def _float_engine(args, req) -> str:
+    """analyze --engine float: the facade's results in the analysis schema (facade_json)."""
+    from exactgrasp import facade_json
+
+    if args.format != "json":
+        raise InputError("--engine float writes JSON only (add --format json; 'exactgrasp "
+                         "compare' puts the float results beside the exact ones in a table)")
+    for bad, given in (("--true-ball", args.true_ball), ("--method paper", args.method != "lp"),
+                       ("--true-icr", args.true_icr), (f"--rank-by {args.rank_by}",
+                                                        args.rank_by != "ball"),
+                       ("--epsilon-search", getattr(args, "epsilon_search", False))):
+        if given:
+            raise InputError(f"--engine float: {bad} is for the exact engine only")
+    from exactgrasp import inputs
+
+    with inputs.naming(req.source):
+        res = facade_json.float_analyze_request(req.problem.polygon.vertices, req.mus,
+                                                req.fingers, req.edges, _tol(args))
+    return facade_json.float_analysis_json(res, args.detail)
+
+
+def _tol(args) -> float:
+    """--tol as a finite float >= 0 (the float facade's tolerance; default 1e-9)."""
+    from exactgrasp import compare
+
+    if args.tol is None:
+        return compare.DEFAULT_TOL
+    try:
+        tol = float(args.tol)
+    except ValueError:
+        raise InputError(f"--tol: {args.tol!r} is not a number") from None
+    if not tol >= 0 or tol == float("inf"):
+        raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
+    return tol
+
+
 def _analyze(args) -> str:
     from exactgrasp import report
 
     req = _problem(args)
+    if args.engine == "float":
+        return _float_engine(args, req)
+    if args.tol is not None:
+        raise InputError("--tol: only with --engine float (the exact engine has no tolerance)")
     jobs = _jobs(args)
     # with worker processes, each candidate's JSON is made in its worker too and collected in
     # order (in a temporary file beyond 64 MB); not with --true-ball, which adds to candidates
@@ -358,7 +591,9 @@ def _analyze(args) -> str:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
-                   true_icr=args.true_icr, rank_by=args.rank_by, **_work_limits(args), **kw)
+                   true_icr=args.true_icr, rank_by=args.rank_by,
+                   torque_scale=args.torque_scale, epsilon_search=args.epsilon_search,
+                   **_work_limits(args), **kw)
     if pre:
         for i, text in pending:  # made here, after every candidate, as without workers
             if text is None:
@@ -409,9 +644,10 @@ def _jobs(args) -> int:
 
 
 @contextlib.contextmanager
-def _progress():
+def _progress(desc: str = "candidates", unit: str = "cand"):
     """A progress bar on stderr (tqdm) when stderr is a terminal; nothing otherwise, so that
-    scripts, pipes and golden files see no difference. Yields the per-candidate callback."""
+    scripts, pipes and golden files see no difference. Yields the callback of each finished
+    candidate (analyze) or task entry (corpus, golden --scheduler)."""
     if not sys.stderr.isatty():
         yield None
         return
@@ -424,14 +660,19 @@ def _progress():
     except OSError:
         width = height = 0
     # a terminal of unknown size reports 0 x 0, and tqdm hides bars below the last row
-    bar = tqdm(desc="candidates", unit="cand", file=sys.stderr, leave=False,
+    bar = tqdm(desc=desc, unit=unit, file=sys.stderr, leave=False,
                ncols=width or 80, nrows=height or 24)
-    pieces = [0]
+    pieces, counts = [0], {}
 
-    def tick(cand):
+    def tick(done):
         if bar.total is None and tick.total:
             bar.total = tick.total
-        pieces[0] += len(cand.pieces) if cand.piece_count is None else cand.piece_count
+        if isinstance(done, dict):  # a task's manifest entry
+            counts[done["status"]] = counts.get(done["status"], 0) + 1
+            bar.update(1)
+            bar.set_postfix(counts, refresh=False)
+            return
+        pieces[0] += len(done.pieces) if done.piece_count is None else done.piece_count
         bar.update(1)
         bar.set_postfix(pieces=pieces[0], refresh=False)
 
@@ -483,22 +724,25 @@ def _html(args) -> str:
 def _compare(args) -> str:
     from exactgrasp import compare
 
-    tol = compare.DEFAULT_TOL
-    if args.tol is not None:
-        try:
-            tol = float(args.tol)
-        except ValueError:
-            raise InputError(f"--tol: {args.tol!r} is not a number") from None
-        if not tol >= 0 or tol == float("inf"):
-            raise InputError(f"--tol: {args.tol} is not a finite number >= 0")
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
-                             tol=tol, max_vertices=args.max_vertices, jobs=_jobs(args),
+                             tol=_tol(args), max_vertices=args.max_vertices, jobs=_jobs(args),
                              **_work_limits(args))
     if args.format == "json":
         return compare.comparison_json(c)
     from exactgrasp import inputs
 
     return compare.comparison_table(c, inputs.source_name(args.file))
+
+
+def _verify(args) -> tuple[str, int]:
+    """exactgrasp verify: the report, and 0 when everything passed, else 1."""
+    from exactgrasp import verify, verify_report
+
+    tol = verify.parse_tolerance(args.rtol, args.atol)
+    v = verify.verify_paths(args.golden, args.theirs, tol, limit=args.max_file_bytes)
+    fmt = {"table": verify_report.verification_table, "json": verify_report.verification_json,
+           "junit": verify_report.verification_junit}[args.format]
+    return fmt(v), 0 if v.passed else 1
 
 
 def _paper(args) -> str:
@@ -519,8 +763,13 @@ def main(argv: list[str] | None = None) -> int:
                 pass
     try:
         args = _parser().parse_args(_join_negative_values(argv))
+        rc = 0
         with _limits(args):
-            if args.command == "golden":
+            if args.command == "corpus":
+                text, rc = _corpus(args)
+            elif args.command == "golden" and args.scheduler is not None:
+                text, rc = _golden_cluster(args)
+            elif args.command == "golden":
                 text = _golden(args)
             elif args.command == "analyze":
                 text = _analyze(args)
@@ -532,12 +781,15 @@ def main(argv: list[str] | None = None) -> int:
                 text = _plot(args)
             elif args.command == "html":
                 text = _html(args)
+            elif args.command == "verify":
+                text, status = _verify(args)
+                return _emit(text) or status
             else:
                 _parser().print_help()
                 return 2
             if not isinstance(text, str):
                 text = _spool(text)
-        return _emit(text)
+        return _emit(text) or rc
     except GraspError as e:
         print(f"exactgrasp: {_one_line(str(e))}", file=sys.stderr)
         return 2

@@ -1,7 +1,7 @@
 """Golden-value corpus: analysis files for testing other implementations, and their exact loader.
 
 A golden file is exactly the output of ``exactgrasp analyze FILE --fingers n --format json``
-(schema ``exactgrasp.analysis/1``, JSON Schema ``schemas/analysis-1.json``) for every
+(schema ``exactgrasp.analysis/2``, JSON Schema ``schemas/analysis-2.json``) for every
 combination of ``n`` edges of the input; it is named ``<input stem>-<n>f.json``. Writing is
 deterministic, so regenerating a corpus gives byte-identical files.
 
@@ -9,7 +9,8 @@ deterministic, so regenerating a corpus gives byte-identical files.
 replaced by its exact value: a :class:`fractions.Fraction` when it is rational, a
 :class:`~exactgrasp.numbers.Radical` otherwise (the two compare exactly with each other). The
 "exact" strings are the ones :class:`Radical` prints (``"-3*sqrt(2)/4 + 1/2"``, ``"5/8"``); a
-small parser reads them without sympy. Other arithmetic spellings of such numbers
+small parser reads them without sympy. Files of schema version 1 are read too (and
+:func:`upgrade` gives them the fields of version 2). Other arithmetic spellings of such numbers
 (``"sqrt(1/2)"``, ``"(1 + sqrt(2))/3"``, ``"2**(1/2)"``) go through a small expression parser,
 still without sympy and without eval.
 """
@@ -28,8 +29,9 @@ from typing import Iterable, Sequence
 from exactgrasp.errors import InputError
 from exactgrasp.numbers import Radical, exact, sqrt
 
-__all__ = ["golden_name", "golden_text", "write_golden", "GoldenResult", "load_analysis",
-           "parse_analysis", "parse_exact", "DEFAULT_FINGERS", "CORPUS"]
+__all__ = ["golden_name", "golden_text", "write_golden", "plan_golden", "write_atomic",
+           "GoldenResult", "load_analysis", "parse_analysis", "parse_exact", "upgrade",
+           "DEFAULT_FINGERS", "CORPUS"]
 
 #: Finger counts written when none are given.
 DEFAULT_FINGERS = (2, 3, 4)
@@ -90,20 +92,17 @@ class GoldenResult:
     skipped: str | None = None
 
 
-def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
-                 fingers: Sequence[int] | None = None, *, method: str = "lp",
-                 max_vertices: int | None = None, max_combinations: int | None = None,
-                 max_fingers: int | None = None, jobs: int = 1) -> list[GoldenResult]:
-    """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count (default
-    DEFAULT_FINGERS).
+def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = None, *,
+                max_vertices: int | None = None, max_combinations: int | None = None,
+                max_fingers: int | None = None):
+    """Read and check every input, and list the (input, problem, finger count) to compute.
 
-    A finger count above the number of edges of an input is skipped for that input (reported in
-    the result, no file); a count given in ``fingers`` that is above the number of edges of
-    every input is an InputError (the default 2, 3, 4 is only skipped on triangles). Any
-    other problem (bad input, a work limit exceeded) raises, naming the input. Every input is
-    read and checked before anything is computed, and every file is computed (under a
-    temporary name in ``out_dir``) before the first one takes its name: an error or an
-    interruption leaves no partial output.
+    Returns ``(problems, plan, limits)``: ``problems`` the ``(input, Problem)`` pairs in order,
+    ``plan`` the ``(input, Problem, n)`` triples with ``n`` at most the input's number of
+    edges, and ``limits`` the keyword arguments of the work limits for
+    :func:`exactgrasp.analysis.analyze`. Raises InputError (naming the input) for a bad input,
+    two inputs with the same stem, a finger count above every input's edges, or a work limit
+    exceeded: all before anything is computed.
     """
     from exactgrasp import analysis
     from exactgrasp import inputs as _inputs
@@ -133,6 +132,32 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     for p, prob, n in plan:  # fail fast: finger counts and work limits, before any analysis
         with _inputs.naming(_inputs.source_name(p)):
             analysis.analyze(prob.polygon, prob.mus, n, None, pieces=False, **limits)
+            # the CPU-time estimate too, which analyze without pieces does not apply
+            analysis.check_work(len(prob.polygon.edges), n, max_combinations)
+    return problems, plan, limits
+
+
+def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
+                 fingers: Sequence[int] | None = None, *, method: str = "lp",
+                 max_vertices: int | None = None, max_combinations: int | None = None,
+                 max_fingers: int | None = None, jobs: int = 1) -> list[GoldenResult]:
+    """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count (default
+    DEFAULT_FINGERS).
+
+    A finger count above the number of edges of an input is skipped for that input (reported in
+    the result, no file); a count given in ``fingers`` that is above the number of edges of
+    every input is an InputError (the default 2, 3, 4 is only skipped on triangles). Any
+    other problem (bad input, a work limit exceeded) raises, naming the input. Every input is
+    read and checked before anything is computed, and every file is computed (under a
+    temporary name in ``out_dir``) before the first one takes its name: an error or an
+    interruption leaves no partial output.
+    """
+    from exactgrasp import inputs as _inputs
+
+    problems, plan, limits = plan_golden(inputs, fingers, max_vertices=max_vertices,
+                                         max_combinations=max_combinations,
+                                         max_fingers=max_fingers)
+    fingers = DEFAULT_FINGERS if fingers is None else fingers
     out = _inputs.output_dir(out_dir)  # before the long part: a bad --out fails at once
     staged: dict[tuple[str, int], tuple[Path, float]] = {}
     try:
@@ -164,11 +189,30 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     return results
 
 
-def _write(path: Path, text: str, target: Path) -> None:
+def _write(path: Path, text: str | bytes, target: Path) -> None:
     try:
-        path.write_text(text, encoding="utf-8", newline="\n")
+        if isinstance(text, bytes):
+            path.write_bytes(text)
+        else:
+            path.write_text(text, encoding="utf-8", newline="\n")
     except OSError as e:
+        path.unlink(missing_ok=True)
         raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
+
+
+def write_atomic(target: str | Path, data: str | bytes) -> Path:
+    """Write ``data`` to ``target`` under a temporary name in the same directory, then rename
+    it: a reader (or a run interrupted at any point) sees the old file or the whole new one,
+    never a part. Text is written as UTF-8 with ``\\n`` line ends."""
+    target = Path(target)
+    part = target.with_name(f".{target.name}.partial")
+    _write(part, data, target)
+    try:
+        part.replace(target)
+    except OSError as e:
+        part.unlink(missing_ok=True)
+        raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
+    return target
 
 
 # ------------------------------------------------------------------------------ exact parsing
@@ -355,7 +399,7 @@ def _close(x, f: float) -> bool:
 
 
 def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False):
-    """An ``exactgrasp.analysis/1`` document (dict or JSON text) with exact numbers.
+    """An ``exactgrasp.analysis/1`` or ``/2`` document (dict or JSON text) with exact numbers.
 
     Every ``{"exact": s, "float": f}`` becomes the exact value of ``s``; everything else is kept
     as it is. With ``check_floats``, each ``f`` must agree with the exact value to 1e-12
@@ -366,8 +410,10 @@ def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False)
             doc = json.loads(doc)
         except (ValueError, RecursionError) as e:
             raise InputError(f"{source}: invalid JSON ({e})") from None
-    if not isinstance(doc, dict) or doc.get("schema") != "exactgrasp.analysis/1":
-        raise InputError(f"{source}: not an exactgrasp.analysis/1 document (no matching "
+    from exactgrasp.report import SCHEMAS
+
+    if not isinstance(doc, dict) or doc.get("schema") not in SCHEMAS:
+        raise InputError(f"{source}: not an exactgrasp.analysis/1 or /2 document (no matching "
                          f"'schema' field)")
     cache: dict[str, object] = {}
 
@@ -393,6 +439,43 @@ def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False)
         return o
 
     return conv(doc, "")
+
+
+def upgrade(doc: dict) -> dict:
+    """A version-1 document (as :func:`parse_analysis` returns it) with the fields version 2
+    adds, in place; a version-2 document unchanged. Version 1 left out ``pieces`` and ``stable``
+    of a graspable candidate with one span vector, said nothing of ``full_dimensional``, of the
+    candidate's ``lengths`` or of the ``coordinate`` a box side bounds, and recorded no ties
+    (``ties`` stays absent: version 1 does not know them)."""
+    from exactgrasp.report import SCHEMA
+
+    if doc.get("schema") == SCHEMA:
+        return doc
+    lengths = {e["label"]: e["length"] for e in doc.get("edges") or []}
+    summary = doc.get("detail") == "summary"
+    for c in doc.get("candidates") or []:
+        if not c.get("graspable"):
+            continue
+        c.setdefault("lengths", [lengths.get(i) for i in c["edges"]])
+        if not summary:
+            c.setdefault("pieces", [])
+        c.setdefault("stable", None)
+        n = len(c["edges"])
+        for p in c.get("pieces", []):
+            p.setdefault("full_dimensional", not p["empty"] and p.get("dimension") == n)
+            for key in ("inequalities", "equalities"):
+                for h in p.get(key, []):
+                    h.setdefault("coordinate", _box_coordinate(h.get("name", ""), c["edges"]))
+    doc["schema"] = SCHEMA
+    return doc
+
+
+def _box_coordinate(name: str, edges) -> int | None:
+    """The coordinate a box side "l4>=0" / "l4<=L4" bounds (1-based in ``edges``), else None."""
+    m = re.fullmatch(r"l([0-9]+)(?:>=0|<=L\1)", name)
+    if m is None or int(m.group(1)) not in edges:
+        return None
+    return list(edges).index(int(m.group(1))) + 1
 
 
 def load_analysis(path: str | Path, *, check_floats: bool = False) -> dict:

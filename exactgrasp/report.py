@@ -1,4 +1,4 @@
-"""Output: the JSON document ``exactgrasp.analysis/1`` (docs/design.md) and the human tables.
+"""Output: the JSON document ``exactgrasp.analysis/2`` (docs/design.md) and the human tables.
 
 Every number in JSON is ``{"exact": "<sympy-parsable>", "float": <number>}``. Lists are in a
 fixed order: edges by label; candidates in lexicographic order of their edge labels; span
@@ -18,17 +18,24 @@ from exactgrasp.analysis import Analysis, Candidate
 from exactgrasp.errors import LimitError
 from exactgrasp.hyperplanes import paper_k
 from exactgrasp.icr import finger_intervals
-from exactgrasp.numbers import printing_is_canonical, sqrt
+from exactgrasp.numbers import largest_integer, printing_is_canonical, sqrt
 from exactgrasp.stable import PieceResult, tie_ranked
 from exactgrasp.volume import gfpr_volume
 
-__all__ = ["num", "dumps", "analysis_json", "analysis_json_chunks", "candidate_json",
+__all__ = ["num", "dumps", "analysis_json", "SCHEMAS", "NEAR_TIE", "piece_fields", "analysis_json_chunks", "candidate_json",
            "analysis_dict", "analysis_table", "dec", "dec_directed",
            "format_table", "shorten", "hyperplane_rows", "piece_rows", "stable_rows", "icr_cube",
-           "icr_rows", "icr_interval_rows", "SCHEMA",
-           "WIDTH", "CUT", "CUT_NOTE"]
+           "icr_rows", "icr_interval_rows", "SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
 
-SCHEMA = "exactgrasp.analysis/1"
+SCHEMA = "exactgrasp.analysis/2"
+#: Every schema version :func:`exactgrasp.load_analysis` reads (version 2: a graspable candidate
+#: always has ``pieces`` and ``stable``, pieces say ``full_dimensional``, candidates repeat their
+#: box ``lengths``, piece half-spaces name the ``coordinate`` they bound, ties are recorded).
+SCHEMAS = ("exactgrasp.analysis/1", SCHEMA)
+#: A piece (a candidate) is recorded in ``stable.ties`` (``best.ties``) when its radius is below
+#: the chosen one by at most this fraction of the chosen radius (decided exactly); a gap of 0 is
+#: an exact tie, decided by volume and then by the (q, r, side) or edge order.
+NEAR_TIE = Fraction(1, 10 ** 6)
 
 
 def num(v) -> dict:
@@ -88,21 +95,34 @@ def _vec(vs: Iterable) -> list[dict]:
 DETAILS = ("full", "pieces", "summary")
 
 
-def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> dict:
-    p = pr.piece
-    d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty}
+def piece_fields(p, volume, detail: str, number) -> dict:
+    """The fields every piece writer shares: q, r, side, empty, full_dimensional and, when not
+    empty, dimension, vertices (at detail full) and volume. ``p`` is an exact regions.Piece or
+    a facade.FloatPiece; ``number`` makes a JSON number of one value (the only converter)."""
+    d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty,
+               "full_dimensional": p.full_dimensional}
     if p.empty:
         return d
     d["dimension"] = p.dimension
     if detail == "full":
-        d["vertices"] = [_vec(v) for v in p.vertices_l]
-    d["volume"] = num(pr.volume)
+        d["vertices"] = [[number(x) for x in v] for v in p.vertices_l]
+    d["volume"] = number(volume)
+    return d
+
+
+def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> dict:
+    p = pr.piece
+    d = piece_fields(p, pr.volume, detail, num)
+    if p.empty:
+        return d
     Ls = [sqrt(L2) for L2 in p.lengths2]
 
     def half(i):
+        # constraints: P_q, P_r, then l_1 >= 0, l_1 <= L_1, l_2 >= 0, ... (regions.Piece); a
+        # box side's name carries the edge label, "coordinate" its place in the candidate
         con = p.constraints[i]
-        return {"name": con.name, "normal": _vec(ci / L for ci, L in zip(con.c, Ls)),
-                "offset": num(con.c0)}
+        return {"name": con.name, "coordinate": None if i < 2 else (i - 2) // 2 + 1,
+                "normal": _vec(ci / L for ci, L in zip(con.c, Ls)), "offset": num(con.c0)}
 
     # exact irredundant H-representation in l: normal . l + offset >= 0 (or = 0)
     if detail == "full":
@@ -122,6 +142,7 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
     d: dict = {"edges": list(c.labels), "graspable": c.graspable}
     if not c.graspable:
         return d
+    d["lengths"] = [num(e.length) for e in c.edges]
     d["cone_edges"] = [{"name": col.name, "e": _vec(col.unit)} for col in c.columns]
     d["span_vectors"] = [{"label": j, "support": [c.columns[i].name for i, x in enumerate(r) if x],
                           "k": _vec(paper_k(r, c.columns))}
@@ -131,20 +152,90 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
         normal, offset = h.unit_form()
         hyps.append({"label": h.label, "normal": _vec(normal), "offset": num(offset)})
     d["hyperplanes"] = hyps
-    if c.pieces:
-        if detail != "summary":
-            d["pieces"] = [_piece_dict(p, c, detail) for p in c.pieces]
-        s = c.stable
-        if s is not None:
-            d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
-                           "radius": num(s.radius), "volume": num(s.volume),
-                           "center": _vec(s.ball.center_l),
-                           "contact_points": [_vec(pt) for pt in c.contact_points()]}
-        else:
-            d["stable"] = None
-        d["icr"] = _icr_dict(c)
+    # schema 2: always both, also for a single span vector (no pair q < r, so no piece): a
+    # missing key would read as "not computed"
+    if detail != "summary":
+        d["pieces"] = [_piece_dict(p, c, detail) for p in c.pieces]
+    s = c.stable
+    if s is not None:
+        d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
+                       "radius": num(s.radius), "volume": num(s.volume),
+                       "center": _vec(s.ball.center_l),
+                       "contact_points": [_vec(pt) for pt in c.contact_points()],
+                       "ties": _piece_ties(c)}
+        if c.epsilon is not None:
+            d["stable"]["epsilon"] = epsilon_dict(c.epsilon)
+    else:
+        d["stable"] = None
+    d["icr"] = _icr_dict(c)  # null without a full-dimensional piece (schema 2: always there)
+    if c.epsilon_best is not None:
+        d["epsilon_best"] = _epsilon_best_dict(c)
     if hasattr(c, "gfpr_ball"):  # set by `analyze --true-ball` (trueball.py)
         d["gfpr_ball"] = _gfpr_ball_dict(c.gfpr_ball)
+    return d
+
+
+def _near(gap, radius) -> bool:
+    """gap <= NEAR_TIE * radius, exactly."""
+    return gap <= NEAR_TIE * radius
+
+
+def _piece_ties(c: Candidate) -> list[dict]:
+    """The other full-dimensional pieces whose radius is within NEAR_TIE of the stable one, most
+    stable first, each with its exact radius gap (0: an exact tie, decided by volume)."""
+    s = c.stable
+    # filter first (one exact comparison a piece), then rank the few that are near
+    near = [p for p in c.pieces
+            if p.ball is not None and p is not s and _near(s.radius - p.radius, s.radius)]
+    return [{"q": p.piece.q, "r": p.piece.r, "side": p.piece.side,
+             "radius_gap": num(s.radius - p.radius)} for p in tie_ranked(near)]
+
+
+def _best_ties(a: Analysis) -> list[dict]:
+    """The other ranked candidates whose stable radius is within NEAR_TIE of the best one's."""
+    ranking = a.ranking
+    b = ranking[0].stable
+    out = []
+    for c in ranking[1:]:
+        gap = b.radius - c.stable.radius
+        if not _near(gap, b.radius):
+            break
+        out.append({"edges": list(c.labels), "q": c.stable.piece.q, "r": c.stable.piece.r,
+                    "side": c.stable.piece.side, "radius_gap": num(gap)})
+    return out
+
+
+def epsilon_dict(e) -> dict:
+    """The Ferrari–Canny epsilon (epsilon.Epsilon): status, epsilon^2 exact, epsilon exact when
+    it lies in the square-root field, ``expression`` (exact, sympy-parsable: sqrt(epsilon^2) if
+    needed), certified bounds lo <= epsilon <= hi, the nearest facet's wrenches, the number of
+    hull facets and the torque scale rho."""
+    d: dict = {"status": e.status, "epsilon2": num(e.epsilon2)}
+    exact_eps = e.epsilon
+    if exact_eps is not None:
+        d["epsilon"] = num(exact_eps)
+    d["expression"] = e.exact_text
+    d["bounds"] = _vec(e.bounds())
+    d["facet"] = list(e.facet)
+    d["facets"] = e.facets
+    d["torque_scale"] = num(e.rho)
+    return d
+
+
+def _epsilon_best_dict(c: Candidate) -> dict:
+    """The largest epsilon found over the GFPR (analyze --epsilon-search) beside the stable
+    centre's: where (piece, l) and the gap epsilon_best - epsilon_stable (certified bounds)."""
+    b = c.epsilon_best
+    p = b.piece
+    Ls = [e.length for e in c.edges]
+    d = {"q": p.q, "r": p.r, "side": p.side, "center": _vec(L * x for L, x in zip(Ls, b.s)),
+         "epsilon": epsilon_dict(b.epsilon), "proposals": b.proposals,
+         "evaluations": b.evaluations}
+    if c.epsilon is not None:
+        lo_b, hi_b = b.epsilon.bounds()
+        lo_s, hi_s = c.epsilon.bounds()
+        d["gap_bounds"] = _vec((lo_b - hi_s, hi_b - lo_s))
+        d["stable_is_best"] = not (b.epsilon.epsilon2 > c.epsilon.epsilon2)
     return d
 
 
@@ -165,6 +256,8 @@ def _icr_dict(c: Candidate) -> dict | None:
     d = {"best_piece": {"q": b.piece.q, "r": b.piece.r, "side": b.piece.side,
                         "volume": num(b.volume), **_cube_dict(c.edges, b.cube)},
          "stable_ball": _cube_dict(c.edges, c.ball_cube)}
+    if c.epsilon_icr is not None:  # the Ferrari–Canny epsilon at the best cube's centre
+        d["best_piece"]["epsilon"] = epsilon_dict(c.epsilon_icr)
     g = c.gfpr_icr
     if g is not None:
         d["gfpr"] = {**_cube_dict(c.edges, g.cube),
@@ -207,12 +300,16 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
             "edges": list(b.labels), "q": b.stable.piece.q, "r": b.stable.piece.r,
             "side": b.stable.piece.side, "radius": num(b.stable.radius),
             "icr_half_width": num(b.icr.cube.half_width), "rank_by": a.rank_by}
+        if b is not None and a.rank_by == "ball":  # ties of the paper's rule, by radius
+            out["best"]["ties"] = _best_ties(a)
+        if b is not None and b.epsilon is not None:
+            out["best"]["epsilon2"] = num(b.epsilon.epsilon2)  # at its stable centre
     return out
 
 
 def _is_leaf(v) -> bool:
-    if isinstance(v, dict):
-        return set(v) == {"exact", "float"}
+    if isinstance(v, dict):  # a number object; {"float": x} alone in the float engine's files
+        return set(v) == {"exact", "float"} or set(v) == {"float"}
     if isinstance(v, list):
         return all(_is_leaf(x) or not isinstance(x, (dict, list)) for x in v)
     return True
@@ -309,20 +406,8 @@ def _floor_div(v, scale: Fraction) -> int:
     guess = _float(v) / float(scale)
     if not math.isfinite(guess):
         raise LimitError(f"a result ({str(v)[:40]}...) is beyond the range of a double")
-    n = math.floor(guess)
-    step = int(abs(guess) * 2.0 ** -40) + 2
-    lo, hi = n - step, n + step  # invariant sought: lo * scale <= v < hi * scale
-    while v < lo * scale:
-        lo -= 2 * (hi - lo)
-    while v >= hi * scale:
-        hi += 2 * (hi - lo)
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if v >= mid * scale:
-            lo = mid
-        else:
-            hi = mid
-    return lo
+    return largest_integer(lambda n: n * scale <= v, math.floor(guess),
+                           int(abs(guess) * 2.0 ** -40) + 2)
 
 
 def _decimal_text(n: int, e: int) -> str:
@@ -496,12 +581,15 @@ def piece_rows(ranked: Sequence[PieceResult]) -> list[list[str]]:
 
 def stable_rows(c: Candidate) -> list[list[str]]:
     """The Stable GFPR of a candidate that has one: [quantity, ~, exact] for its radius, volume,
-    finger positions (the ball's centre) and contact points (eq. 9)."""
+    finger positions (the ball's centre), contact points (eq. 9) and, when computed, the
+    epsilon quality there."""
     s = c.stable
     rows = [["radius", dec(s.radius), str(s.radius)], ["volume", dec(s.volume), str(s.volume)],
             ["finger positions l", _dtuple(s.ball.center_l), _tuple(s.ball.center_l)]]
     rows += [[f"contact on edge {e.label}", _dtuple(pt), _tuple(pt)]
              for e, pt in zip(c.edges, c.contact_points())]
+    if c.epsilon is not None:
+        rows.append(["epsilon (Ferrari-Canny)", _epsilon_text(c.epsilon), c.epsilon.exact_text])
     return rows
 
 
@@ -563,6 +651,25 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
     else:
         out.append(f"  Stable GFPR: {s.piece.name}")
         out.append(format_table(["", "~", "exact"], stable_rows(c), indent="    ", exact=1))
+        if c.epsilon is not None:
+            out.append(_epsilon_note(c.epsilon))
+    b = c.epsilon_best
+    if b is not None:
+        Ls = [e.length for e in c.edges]
+        where = b.piece.name
+        out.append(f"  best epsilon found over the GFPR ({b.evaluations} float evaluations, the "
+                   f"{b.proposals} best exact): {_epsilon_text(b.epsilon)} in {where}")
+        out += _wrap("    at l ~", [dec(L * x) for L, x in zip(Ls, b.s)], "      ")
+        out.append(_line("    exact: ", b.epsilon.exact_text))
+        if c.epsilon is not None:
+            if b.epsilon.epsilon2 > c.epsilon.epsilon2:
+                lo_b, hi_b = b.epsilon.bounds()
+                lo_s, hi_s = c.epsilon.bounds()
+                out.append(f"    the stable centre is not the best by epsilon: gap in "
+                           f"[{dec_directed(lo_b - hi_s, 9, up=False)}, "
+                           f"{dec_directed(hi_b - lo_s, 9, up=True)}]")
+            else:
+                out.append("    no proposal beats the stable centre's epsilon")
     out += _icr_table(c)
     tb = getattr(c, "gfpr_ball", None)  # set by `analyze --true-ball` (trueball.py)
     if tb is not None:
@@ -574,6 +681,27 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
     return out
 
 
+def _epsilon_text(e) -> str:
+    """epsilon for people: its certified bounds to 9 places, or 0 and why."""
+    if not e.force_closure:
+        return f"0 ({_EPS_WHY[e.status]})"
+    lo, hi = e.bounds()
+    if lo == hi:
+        return dec_directed(lo, 9, up=False)
+    return f"[{dec_directed(lo, 9, up=False)}, {dec_directed(hi, 9, up=True)}]"
+
+
+_EPS_WHY = {"boundary": "not force closure: 0 on a facet of the wrench hull",
+            "outside": "not force closure: 0 outside the wrench hull",
+            "flat": "not force closure: the wrenches span no 3-D hull"}
+
+
+def _epsilon_note(e) -> str:
+    facet = " ".join(e.facet) if e.facet else "-"
+    return (f"    epsilon: unit cone edges, torques about the centroid over rho ~ {dec(e.rho)}; "
+            f"{e.facets} hull facets, nearest {facet}")
+
+
 def _icr_table(c: Candidate) -> list[str]:
     """The independent contact regions (icr.py) of a candidate, for people."""
     if c.icr is None:
@@ -582,6 +710,9 @@ def _icr_table(c: Candidate) -> list[str]:
            "others do (cube |l_i - c_i| <= w)"]
     out.append(format_table(["cube", "w ~", "centre l ~", "w"], icr_rows(c), indent="    ",
                             exact=1))
+    if c.epsilon_icr is not None:
+        out.append(_line(f"    epsilon at the best cube's centre: {_epsilon_text(c.epsilon_icr)} = ",
+                         c.epsilon_icr.exact_text))
     g = c.gfpr_icr
     out.append(f"    finger intervals of {'the whole GFPR' if g is not None else c.icr.piece.name}"
                f"'s cube (arc length l_i on edge i, and its end points):")
@@ -655,6 +786,12 @@ def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None)
                                  f"{b.icr.piece.name}, w ~ {dec(b.icr.cube.half_width)} = ",
                                  str(b.icr.cube.half_width)))
                 out += _wrap("Ranking:", [f"{_labels(c)} ({dec(c.icr.cube.half_width)})"
+                                          for c in a.ranking], "  ")
+            elif a.rank_by == "epsilon":
+                out.append(_line(f"Best (by epsilon at the stable centre): edges {_labels(b)}, "
+                                 f"{b.stable.piece.name}, epsilon {_epsilon_text(b.epsilon)} = ",
+                                 b.epsilon.exact_text))
+                out += _wrap("Ranking:", [f"{_labels(c)} ({dec(float(c.epsilon))})"
                                           for c in a.ranking], "  ")
             else:
                 out.append(_line(f"Best: edges {_labels(b)}, {b.stable.piece.name}, radius ~ "

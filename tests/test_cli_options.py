@@ -284,7 +284,7 @@ def test_help_describes_the_input_and_the_defaults(capsys):
 
 
 def test_every_command_has_a_description(capsys):
-    for command in ("analyze", "paper", "compare", "plot", "html", "golden"):
+    for command in ("analyze", "paper", "compare", "plot", "html", "golden", "verify"):
         text = _help(capsys, command)
         usage_end = text.index("options:")
         assert len(text[:usage_end].split("]")[-1].strip()) > 20, command
