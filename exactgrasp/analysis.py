@@ -290,11 +290,10 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             progress(cand)
 
     if jobs > 1 and len(combos) > 1:
-        import multiprocessing
+        import sys
 
-        # fork: the workers inherit the loaded modules (and the limits set for this command)
-        pool = multiprocessing.get_context("fork").Pool(min(jobs, len(combos)),
-                                                        initializer=_worker_ignores_sigint)
+        pool = _pool_context().Pool(min(jobs, len(combos)), initializer=_worker_init,
+                                    initargs=(sys.get_int_max_str_digits(),))
         try:
             for i, done in enumerate(pool.imap(_candidate_job, work, chunksize=1)):
                 take(i, done)
@@ -311,10 +310,30 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     return Analysis(polygon, tuple(mus), fingers, cands, rank_by)
 
 
-def _worker_ignores_sigint() -> None:
-    # Ctrl-C reaches the whole process group: the parent stops the pool, the workers stay quiet
-    import signal
+def _pool_context():
+    """The multiprocessing context of the worker pool: fork when this process runs no other
+    thread (the workers inherit the loaded modules at no cost), forkserver otherwise: a child
+    forked from a process with threads (a dask client's event loop, say, in a library caller or
+    a test run) can block for ever on a lock that another thread held at the fork. The
+    forkserver's own process has one thread and the exact pipeline loaded."""
+    import multiprocessing
+    import threading
 
+    if threading.active_count() == 1:
+        return multiprocessing.get_context("fork")
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["exactgrasp.analysis", "exactgrasp.report"])
+    return ctx
+
+
+def _worker_init(int_max_str_digits: int) -> None:
+    """Each worker: the parent's limit on int <-> str conversions (the CLI lifts it; a forked
+    worker inherits it, a forkserver's does not), and Ctrl-C ignored: it reaches the whole
+    process group, the parent stops the pool and the workers stay quiet."""
+    import signal
+    import sys
+
+    sys.set_int_max_str_digits(int_max_str_digits)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 

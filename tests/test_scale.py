@@ -184,6 +184,30 @@ def test_jobs_give_byte_identical_output(capsys):
     assert report.analysis_json(a1) == report.analysis_json(a2) == outs[0]
 
 
+def test_jobs_with_another_thread_running_use_a_forkserver_and_give_the_same_output(capsys):
+    """A process with a second thread (a dask client's event loop, say) must not fork its
+    workers (a child can block on a lock the other thread held): analyze then takes the
+    forkserver context, with the same results and the CLI's lifted int <-> str limit."""
+    import threading
+
+    prob = parse_problem((ROOT / "examples" / "paper.json").read_text())
+    assert analysis._pool_context().get_start_method() == "fork"
+    one = report.analysis_json(analysis.analyze(prob.polygon, prob.mus, 3, jobs=1))
+    stop = threading.Event()
+    t = threading.Thread(target=stop.wait, daemon=True)
+    t.start()
+    try:
+        assert analysis._pool_context().get_start_method() == "forkserver"
+        two = report.analysis_json(analysis.analyze(prob.polygon, prob.mus, 3, jobs=2))
+        assert main(["analyze", str(ROOT / "examples" / "paper.json"), "--format", "json",
+                     "--jobs", "2"]) == 0
+        cli_two = capsys.readouterr().out
+    finally:
+        stop.set()
+        t.join()
+    assert one == two == cli_two
+
+
 def test_golden_and_compare_take_jobs(tmp_path, capsys):
     src = str(ROOT / "examples" / "square.json")
     compared = []
