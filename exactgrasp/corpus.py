@@ -65,7 +65,8 @@ _DESCRIPTION = {
     "frictionless": "convex polygon with frictionless edges (mu = 0)",
     "coords-1e9": "convex polygon with coordinates near 10^9",
     "coords-1e-9": "convex polygon with coordinates near 10^-9",
-    "nearly-parallel": "zonogon with one vertex moved by 10^-{k}: nearly parallel edges",
+    "nearly-parallel": "zonogon with one vertex moved across an edge by about 10^-{k}: nearly "
+                       "parallel edges",
     "many-fingers": "small convex polygon, one finger per edge",
 }
 
@@ -250,7 +251,12 @@ def _draw(rng: random.Random, kind: str, n: int):
         k = rng.randrange(8, 13)
         pts = _zonogon(rng, v)
         j = rng.randrange(len(pts))
-        pts[j] = (pts[j][0], pts[j][1] + Fraction(1, 10 ** k))
+        # across the next edge, so that it tilts whatever its direction (a vertical move of a
+        # vertex between two vertical edges left them exactly parallel)
+        a, b = pts[j], pts[(j + 1) % len(pts)]
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        step = Fraction(1, 10 ** k) / max(abs(dx), abs(dy))
+        pts[j] = (a[0] - dy * step, a[1] + dx * step)
         return [[_text(x), _text(y)] for x, y in pts], mu, desc.format(k=k)
     if kind == "many-fingers":
         mus = [rng.choice(("0", "0", "1/4", "1/2")) for _ in range(v)]
