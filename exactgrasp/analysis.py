@@ -120,11 +120,6 @@ class Candidate:
     def graspable(self) -> bool:
         return bool(self.rays)
 
-    @property
-    def E1(self) -> list[list[Fraction]]:
-        """E1 of eq. (5) in the rational basis (columns ê_ic)."""
-        return [[c.v[0] for c in self.columns], [c.v[1] for c in self.columns]]
-
     def contact_points(self):
         if self.stable is None:
             return None

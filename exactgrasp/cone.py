@@ -31,7 +31,8 @@ import cdd.gmp as cddg
 from exactgrasp.linalg import nullspace
 
 __all__ = ["extreme_rays_cdd", "extreme_rays_supports", "canonical_ray", "support",
-           "matrix_vertices", "cdd_lp_feasible"]
+           "matrix_vertices", "cdd_lp_feasible", "canonical_hrep", "lp_basis_float",
+           "implicit_equalities"]
 
 Ray = tuple[Fraction, ...]
 
@@ -132,9 +133,6 @@ def cdd_lp_feasible(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] =
     return lp.status == cddg.LPStatusType.OPTIMAL
 
 
-__all__.append("canonical_hrep")
-
-
 _DEVNULL: list[int] = []
 
 
@@ -177,9 +175,6 @@ def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
     return sorted(i for i, _ in lp.dual_solution)
 
 
-__all__.append("lp_basis_float")
-
-
 def implicit_equalities(rows: Sequence[Sequence[Fraction]], lin: set[int] = frozenset()) -> set[int]:
     """Implicit equalities of the rational cone {d : a_j . d >= 0 (j not in lin), a_j . d = 0
     (j in lin)}: the rows j not in ``lin`` with a_j . d = 0 for every d of the cone (exact,
@@ -192,6 +187,3 @@ def implicit_equalities(rows: Sequence[Sequence[Fraction]], lin: set[int] = froz
                                  lin_set={k for k, j in enumerate(keep) if j in lin},
                                  rep_type=cddg.RepType.INEQUALITY)
     return zero | {keep[k] for k in cddg.implicit_linearity_rows(mat)}
-
-
-__all__.append("implicit_equalities")

@@ -20,7 +20,7 @@ from exactgrasp.errors import InputError
 from exactgrasp.numbers import Radical, exact, sqrt
 from exactgrasp.polygon import Edge
 
-__all__ = ["ConeEdge", "friction_coefficients", "cone_edges"]
+__all__ = ["ConeEdge", "friction_coefficients", "cone_edges", "cone_columns"]
 
 
 @dataclass(frozen=True)
@@ -84,6 +84,3 @@ def cone_columns(edges: Sequence[Edge], mus: Sequence[Fraction]) -> list[ConeEdg
     for e in edges:
         cols.extend(cone_edges(e, mus[e.label - 1]))
     return cols
-
-
-__all__.append("cone_columns")

@@ -17,7 +17,7 @@ from typing import Sequence
 
 import flint
 
-__all__ = ["det", "solve", "rank", "nullspace", "rref", "dot", "cross", "is_rational_matrix",
+__all__ = ["det", "solve", "rank", "nullspace", "rref", "cross", "is_rational_matrix",
            "q_inverse", "q_left_null_vector", "q_matmul"]
 
 _QTYPES = (int, Fraction)
@@ -189,14 +189,6 @@ def nullspace(M: Sequence[Sequence], ncols: int | None = None) -> list[list]:
             v[pc] = -R[i][f]
         basis.append(v)
     return basis
-
-
-def dot(a: Sequence, b: Sequence):
-    """Inner product sum a_i b_i."""
-    s = Fraction(0)
-    for x, y in zip(a, b):
-        s = s + x * y
-    return s
 
 
 def cross(a: Sequence, b: Sequence):

@@ -71,8 +71,8 @@ import flint
 
 from exactgrasp.errors import InputError
 
-__all__ = ["printing_is_canonical", "exact", "Radical", "sqrt", "to_exact", "is_exact", "MAX_DIGITS", "MAX_EXPONENT",
-           "TRIAL_BOUND"]
+__all__ = ["printing_is_canonical", "exact", "Radical", "sqrt", "to_exact", "is_exact",
+           "MAX_DIGITS", "MAX_EXPONENT", "TRIAL_BOUND", "largest_integer"]
 
 #: Largest number of digits accepted in one input number (numerator or denominator).
 MAX_DIGITS = 200
@@ -884,6 +884,3 @@ def largest_integer(holds, guess: int, step: int = 1) -> int:
         else:
             hi = mid
     return lo
-
-
-__all__.append("largest_integer")

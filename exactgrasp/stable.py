@@ -21,7 +21,7 @@ from exactgrasp.numbers import Radical
 from exactgrasp.polygon import Edge
 from exactgrasp.regions import Piece
 
-__all__ = ["PieceResult", "choose_stable", "contact_points", "rank_key_compare"]
+__all__ = ["PieceResult", "choose_stable", "contact_points", "rank_key_compare", "tie_ranked"]
 
 
 @dataclass(frozen=True)
@@ -85,6 +85,3 @@ def rank_key_compare(a: tuple, b: tuple, metric=lambda p: p.radius) -> int:
         return 1 if pa is None else -1
     c = _cmp(metric(pb), metric(pa)) or _cmp(pb.volume, pa.volume)
     return c or _cmp(ea, eb)
-
-
-__all__.append("tie_ranked")

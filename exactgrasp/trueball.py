@@ -54,7 +54,8 @@ from exactgrasp.numbers import Radical, sqrt
 from exactgrasp.regions import Piece
 
 __all__ = ["Obstacle", "Projection", "BallCertificate", "TrueBall", "obstacles", "project",
-           "certify_ball", "ball_in_piece", "true_ball", "sqrt_lower", "sqrt_upper"]
+           "certify_ball", "ball_in_piece", "true_ball", "sqrt_lower", "sqrt_upper",
+           "candidate_true_ball"]
 
 #: Resolution of the rational square-root bounds (1/2^40 ~ 1e-12).
 SQRT_DENOMINATOR = 2 ** 40
@@ -667,6 +668,3 @@ def candidate_true_ball(candidate, **kw) -> TrueBall | None:
     if not candidate.graspable or not candidate.pieces:
         return None
     return true_ball(candidate.hyperplanes, candidate.pieces, **kw)
-
-
-__all__.append("candidate_true_ball")
