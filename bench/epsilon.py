@@ -18,9 +18,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from exactgrasp.analysis import analyze  # noqa: E402
-from exactgrasp.epsilon import best_epsilon, grasp_epsilon  # noqa: E402
-from exactgrasp.inputs import load_problem  # noqa: E402
+from exactgrasp.core.analysis import analyze  # noqa: E402
+from exactgrasp.core.epsilon import best_epsilon, grasp_epsilon  # noqa: E402
+from exactgrasp.outputs.inputs import load_problem  # noqa: E402
 
 
 def _cpu(fn):

@@ -21,7 +21,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from exactgrasp import analyze, friction_coefficients, make_polygon  # noqa: E402
-from exactgrasp.facade import float_analyze  # noqa: E402
+from exactgrasp.floating.facade import float_analyze  # noqa: E402
 
 PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
 

@@ -39,14 +39,15 @@ import time
 from fractions import Fraction
 from pathlib import Path
 
-from exactgrasp import analysis, report
-from exactgrasp.balls import lp_ball, paper_ball
-from exactgrasp.cone import extreme_rays_cdd, extreme_rays_supports
-from exactgrasp.friction import cone_columns
-from exactgrasp.hyperplanes import boundary_hyperplane
-from exactgrasp.inputs import parse_problem
-from exactgrasp.regions import make_pieces
-from exactgrasp.volume import volume_l
+from exactgrasp.core import analysis
+from exactgrasp.outputs import report
+from exactgrasp.core.balls import lp_ball, paper_ball
+from exactgrasp.core.cone import extreme_rays_cdd, extreme_rays_supports
+from exactgrasp.core.friction import cone_columns
+from exactgrasp.core.hyperplanes import boundary_hyperplane
+from exactgrasp.outputs.inputs import parse_problem
+from exactgrasp.core.regions import make_pieces
+from exactgrasp.core.volume import volume_l
 
 ROOT = Path(__file__).resolve().parent.parent
 F = Fraction

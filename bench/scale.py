@@ -51,15 +51,16 @@ def _text(source: str) -> str:
 
 def _child(name: str, mode: str) -> dict:
     """One measurement in this (fresh) process: mode exact, exact2 (--jobs 2) or float."""
-    from exactgrasp import analysis, report
-    from exactgrasp.inputs import parse_problem
+    from exactgrasp.core import analysis
+    from exactgrasp.outputs import report
+    from exactgrasp.outputs.inputs import parse_problem
 
     source, fingers, _ = WORKLOADS[name]
     prob = parse_problem(_text(source))
     out: dict = {}
     c0, w0 = time.process_time(), time.perf_counter()
     if mode == "float":
-        from exactgrasp.facade import float_analyze
+        from exactgrasp.floating.facade import float_analyze
 
         fa = float_analyze([[float(x), float(y)] for x, y in prob.polygon.vertices],
                            [float(m) for m in prob.mus], fingers)

@@ -11,14 +11,14 @@ Typical use::
     result.best.stable.radius        # 5*sqrt(2)/4, exact
 """
 
-from exactgrasp.analysis import Analysis, Candidate, analyze, analyze_candidate
+from exactgrasp.core.analysis import Analysis, Candidate, analyze, analyze_candidate
 from exactgrasp.errors import DegenerateError, GraspError, InputError, LimitError
-from exactgrasp.friction import cone_edges, friction_coefficients
-from exactgrasp.golden import load_analysis
-from exactgrasp.inputs import load_problem, parse_problem
-from exactgrasp.numbers import Radical, exact, sqrt
-from exactgrasp.polygon import Polygon, make_polygon
-from exactgrasp.regions import in_gfpr
+from exactgrasp.core.friction import cone_edges, friction_coefficients
+from exactgrasp.outputs.golden import load_analysis
+from exactgrasp.outputs.inputs import load_problem, parse_problem
+from exactgrasp.core.numbers import Radical, exact, sqrt
+from exactgrasp.core.polygon import Polygon, make_polygon
+from exactgrasp.core.regions import in_gfpr
 
 __all__ = ["Analysis", "Candidate", "analyze", "analyze_candidate", "GraspError", "InputError",
            "DegenerateError", "LimitError", "cone_edges", "friction_coefficients",

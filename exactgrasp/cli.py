@@ -335,7 +335,8 @@ def _jobs_option(a) -> None:
 
 
 def _limit_options(a) -> None:
-    from exactgrasp import analysis, inputs, numbers, polygon
+    from exactgrasp.core import analysis, numbers, polygon
+    from exactgrasp.outputs import inputs
 
     a.add_argument("--max-vertices", type=int, default=None, metavar="N",
                    help=f"largest number of polygon vertices (default {polygon.MAX_VERTICES})")
@@ -358,7 +359,8 @@ def _limit_options(a) -> None:
 @contextlib.contextmanager
 def _limits(args):
     """Raise the module-level size limits for this command only (restored afterwards)."""
-    from exactgrasp import inputs, numbers
+    from exactgrasp.outputs import inputs
+    from exactgrasp.core import numbers
 
     saved = []
     for opt, mod, name in (("max_digits", numbers, "MAX_DIGITS"),
@@ -389,7 +391,7 @@ def _limits(args):
 
 def _work_limits(args) -> dict:
     """--max-combinations and --max-fingers as keyword arguments of analyze and compare."""
-    from exactgrasp import analysis
+    from exactgrasp.core import analysis
 
     # max_combinations None: the default limit and analysis's CPU-time estimate
     return {"max_combinations": args.max_combinations,
@@ -424,7 +426,7 @@ def _task_options(args) -> list[str]:
 def _run_cluster(args, tasks, header) -> tuple[str, int]:
     """Run the tasks (cluster.run_tasks) with a progress bar on a terminal; the summary text
     and the exit status (1 when a task did not finish)."""
-    from exactgrasp import cluster
+    from exactgrasp.outputs import cluster
 
     if args.scheduler is not None and args.jobs is not None:
         raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
@@ -444,7 +446,8 @@ def _run_cluster(args, tasks, header) -> tuple[str, int]:
 
 
 def _corpus(args) -> tuple[str, int]:
-    from exactgrasp import analysis, corpus
+    from exactgrasp.core import analysis
+    from exactgrasp.outputs import corpus
 
     kinds = None
     if args.kinds is not None:
@@ -475,7 +478,7 @@ def _corpus(args) -> tuple[str, int]:
 
 
 def _golden_cluster(args) -> tuple[str, int]:
-    from exactgrasp import cluster
+    from exactgrasp.outputs import cluster
 
     tasks, skipped = cluster.golden_tasks(args.inputs, _finger_list(args),
                                           options=_task_options(args),
@@ -489,7 +492,7 @@ def _golden_cluster(args) -> tuple[str, int]:
 
 
 def _golden(args) -> str:
-    from exactgrasp import golden
+    from exactgrasp.outputs import golden
 
     fingers = _finger_list(args)  # None: golden.DEFAULT_FINGERS, skipped where fewer edges
     if args.task_timeout is not None:
@@ -509,7 +512,8 @@ def _golden(args) -> str:
 def _problem(args):
     """The input file with the command line's --mu, --fingers and --edges applied, as an
     inputs.Request (inputs.resolve: the command line overrides the file)."""
-    from exactgrasp import inputs, polygon
+    from exactgrasp.outputs import inputs
+    from exactgrasp.core import polygon
 
     prob = inputs.load_problem(args.file, max_vertices=args.max_vertices or polygon.MAX_VERTICES)
     return inputs.resolve(prob, inputs.source_name(args.file), fingers=args.fingers,
@@ -518,7 +522,8 @@ def _problem(args):
 
 def _run(req, **kw):
     """analysis.analyze on a Request, with errors about fingers and edges naming the file."""
-    from exactgrasp import analysis, inputs
+    from exactgrasp.core import analysis
+    from exactgrasp.outputs import inputs
 
     with inputs.naming(req.source):
         return analysis.analyze(req.problem.polygon, req.mus, req.fingers, req.edges, **kw)
@@ -526,7 +531,7 @@ def _run(req, **kw):
 
 def _float_engine(args, req) -> str:
     """analyze --engine float: the facade's results in the analysis schema (facade_json)."""
-    from exactgrasp import facade_json
+    from exactgrasp.outputs import facade_json
 
     if args.format != "json":
         raise InputError("--engine float writes JSON only (add --format json; 'exactgrasp "
@@ -537,7 +542,7 @@ def _float_engine(args, req) -> str:
                        ("--epsilon-search", getattr(args, "epsilon_search", False))):
         if given:
             raise InputError(f"--engine float: {bad} is for the exact engine only")
-    from exactgrasp import inputs
+    from exactgrasp.outputs import inputs
 
     with inputs.naming(req.source):
         res = facade_json.float_analyze_request(req.problem.polygon.vertices, req.mus,
@@ -547,7 +552,7 @@ def _float_engine(args, req) -> str:
 
 def _tol(args) -> float:
     """--tol as a finite float >= 0 (the float facade's tolerance; default 1e-9)."""
-    from exactgrasp import compare
+    from exactgrasp.outputs import compare
 
     if args.tol is None:
         return compare.DEFAULT_TOL
@@ -561,7 +566,7 @@ def _tol(args) -> float:
 
 
 def _analyze(args) -> str:
-    from exactgrasp import report
+    from exactgrasp.outputs import report
 
     req = _problem(args)
     if args.engine == "float":
@@ -603,7 +608,7 @@ def _analyze(args) -> str:
         return report.analysis_json_chunks(res, detail=args.detail,
                                            candidates_text=iter(lambda: texts.read(1 << 20), ""))
     if args.true_ball:
-        from exactgrasp import trueball
+        from exactgrasp.core import trueball
 
         for c in res.candidates:
             if c.graspable and c.pieces:
@@ -634,7 +639,7 @@ def _plot_candidate(req, res):
 
 
 def _jobs(args) -> int:
-    from exactgrasp import analysis
+    from exactgrasp.core import analysis
 
     if getattr(args, "jobs", None) is None:
         return analysis.default_jobs()
@@ -693,7 +698,7 @@ def _combinations(prob, fingers, edges) -> int | None:
 
 
 def _plot(args) -> str:
-    from exactgrasp import inputs, plot
+    from exactgrasp.outputs import inputs, plot
 
     req = _problem(args)
     cand, why = _plot_candidate(req, _run(req, **_work_limits(args)))
@@ -710,7 +715,7 @@ def _plot(args) -> str:
 
 
 def _html(args) -> str:
-    from exactgrasp import html, inputs, plot
+    from exactgrasp.outputs import html, inputs, plot
 
     req = _problem(args)
     cand, why = _plot_candidate(req, _run(req, true_icr=args.true_icr, **_work_limits(args)))
@@ -722,21 +727,21 @@ def _html(args) -> str:
 
 
 def _compare(args) -> str:
-    from exactgrasp import compare
+    from exactgrasp.outputs import compare
 
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
                              tol=_tol(args), max_vertices=args.max_vertices, jobs=_jobs(args),
                              **_work_limits(args))
     if args.format == "json":
         return compare.comparison_json(c)
-    from exactgrasp import inputs
+    from exactgrasp.outputs import inputs
 
     return compare.comparison_table(c, inputs.source_name(args.file))
 
 
 def _verify(args) -> tuple[str, int]:
     """exactgrasp verify: the report, and 0 when everything passed, else 1."""
-    from exactgrasp import verify, verify_report
+    from exactgrasp.outputs import verify, verify_report
 
     tol = verify.parse_tolerance(args.rtol, args.atol)
     v = verify.verify_paths(args.golden, args.theirs, tol, limit=args.max_file_bytes)
@@ -746,7 +751,7 @@ def _verify(args) -> tuple[str, int]:
 
 
 def _paper(args) -> str:
-    from exactgrasp import paper
+    from exactgrasp.outputs import paper
 
     return paper.paper_json() if args.format == "json" else paper.paper_table()
 

@@ -39,13 +39,13 @@ import math
 import time
 from fractions import Fraction
 
-from exactgrasp.analysis import analyze_candidate
-from exactgrasp.balls import lp_ball, paper_ball
-from exactgrasp.friction import friction_coefficients
-from exactgrasp.linalg import rank
-from exactgrasp.numbers import sqrt
-from exactgrasp.polygon import make_polygon
-from exactgrasp.trueball import (Obstacle, ball_in_piece, candidate_true_ball, certify_ball,
+from exactgrasp.core.analysis import analyze_candidate
+from exactgrasp.core.balls import lp_ball, paper_ball
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.linalg import rank
+from exactgrasp.core.numbers import sqrt
+from exactgrasp.core.polygon import make_polygon
+from exactgrasp.core.trueball import (Obstacle, ball_in_piece, candidate_true_ball, certify_ball,
                                  obstacles, project)
 from proofs.common import Result, paper_candidate, random_instances
 

@@ -15,11 +15,11 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Callable, Iterator, Sequence
 
-from exactgrasp.analysis import Candidate, analyze_candidate
-from exactgrasp.cone import cdd_lp_feasible
+from exactgrasp.core.analysis import Candidate, analyze_candidate
+from exactgrasp.core.cone import cdd_lp_feasible
 from exactgrasp.errors import GraspError
-from exactgrasp.friction import friction_coefficients
-from exactgrasp.polygon import Polygon, make_polygon
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.polygon import Polygon, make_polygon
 
 __all__ = ["Result", "timed", "PAPER_VERTICES", "PAPER_MU", "paper_polygon", "paper_candidate",
            "random_polygon", "random_instances", "alpha_lp", "sample_points", "is_convex"]

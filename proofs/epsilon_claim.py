@@ -3,7 +3,7 @@
 The paper chooses the finger positions as the centre of the largest ball inscribed in a piece
 of the GFPR (eq. 53): the positions that tolerate the largest displacement of the fingers. It
 does not ask how that grasp scores on the field's standard quality measure, the Ferrari–Canny
-epsilon (exactgrasp/epsilon.py: the radius of the largest ball around 0 in the hull of the unit
+epsilon (exactgrasp/core/epsilon.py: the radius of the largest ball around 0 in the hull of the unit
 cone-edge wrenches, torques about the centroid over the largest centroid-to-vertex distance).
 
 Claim checked: "the stable centre maximises epsilon over the GFPR". For each candidate with a
@@ -24,9 +24,9 @@ from __future__ import annotations
 import statistics
 import time
 
-from exactgrasp.epsilon import best_epsilon
-from exactgrasp.friction import friction_coefficients
-from exactgrasp.polygon import make_polygon
+from exactgrasp.core.epsilon import best_epsilon
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.polygon import make_polygon
 from proofs.common import PAPER_MU, Result, paper_candidate, paper_polygon, random_instances
 
 __all__ = ["compare_candidate", "paper_rows", "family", "run"]

@@ -47,11 +47,11 @@ import time
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.analysis import analyze_candidate
-from exactgrasp.cone import cdd_lp_feasible
-from exactgrasp.friction import cone_columns, friction_coefficients
-from exactgrasp.linalg import cross, rank
-from exactgrasp.polygon import make_polygon
+from exactgrasp.core.analysis import analyze_candidate
+from exactgrasp.core.cone import cdd_lp_feasible
+from exactgrasp.core.friction import cone_columns, friction_coefficients
+from exactgrasp.core.linalg import cross, rank
+from exactgrasp.core.polygon import make_polygon
 from proofs.common import Result, paper_candidate, random_instances, sample_points
 
 __all__ = ["wrenches", "force_closure", "paper_force_closure", "predicted", "STEP", "examples",

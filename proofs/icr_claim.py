@@ -37,10 +37,10 @@ from __future__ import annotations
 import time
 from fractions import Fraction
 
-from exactgrasp.hyperplanes import Hyperplane
-from exactgrasp.icr import best_piece, cube_in_piece, gfpr_cube
-from exactgrasp.linalg import cross
-from exactgrasp.stable import PieceResult
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.icr import best_piece, cube_in_piece, gfpr_cube
+from exactgrasp.core.linalg import cross
+from exactgrasp.core.stable import PieceResult
 from proofs.common import Result, paper_candidate, random_instances
 
 __all__ = ["NONGRASP", "monotone", "nongrasp", "run"]
@@ -65,8 +65,8 @@ def monotone(candidate) -> bool:
 
 def nongrasp():
     """(hyperplanes, piece results, GFPRCube) of NONGRASP."""
-    from exactgrasp.analysis import _piece_result
-    from exactgrasp.regions import make_pieces
+    from exactgrasp.core.analysis import _piece_result
+    from exactgrasp.core.regions import make_pieces
 
     L2 = tuple(Fraction(x) for x in NONGRASP["lengths2"])
     hs = [Hyperplane(j, tuple(Fraction(x) for x in c), Fraction(c0), L2)

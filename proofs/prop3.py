@@ -21,9 +21,9 @@ from __future__ import annotations
 
 import time
 
-from exactgrasp.cone import matrix_vertices
-from exactgrasp.linalg import rank
-from exactgrasp.regions import affine_dimension, box_constraints
+from exactgrasp.core.cone import matrix_vertices
+from exactgrasp.core.linalg import rank
+from exactgrasp.core.regions import affine_dimension, box_constraints
 from proofs.common import Result, paper_candidate
 
 __all__ = ["z3_subsets", "parallel_facts", "run"]

@@ -1,4 +1,4 @@
-"""Pages of exactgrasp/html.py shared by tests/test_html.py (the page's data against the exact
+"""Pages of exactgrasp/outputs/html.py shared by tests/test_html.py (the page's data against the exact
 results) and tests/test_html_browser.py (the page in a real browser)."""
 
 from __future__ import annotations
@@ -10,8 +10,8 @@ import re
 from fractions import Fraction
 
 from exactgrasp import friction_coefficients, make_polygon
-from exactgrasp.analysis import analyze_candidate
-from exactgrasp.regions import in_gfpr
+from exactgrasp.core.analysis import analyze_candidate
+from exactgrasp.core.regions import in_gfpr
 
 PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
 SQUARE = [[0, 0], [1, 0], [1, 1], [0, 1]]

@@ -15,12 +15,12 @@ from fractions import Fraction
 from hypothesis import assume
 from hypothesis import strategies as st
 
-from exactgrasp.analysis import analyze_candidate
+from exactgrasp.core.analysis import analyze_candidate
 from exactgrasp.errors import DegenerateError
-from exactgrasp.friction import friction_coefficients
-from exactgrasp.hyperplanes import Hyperplane
-from exactgrasp.polygon import make_polygon
-from exactgrasp.regions import make_piece
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.polygon import make_polygon
+from exactgrasp.core.regions import make_piece
 
 __all__ = ["cross", "convex_hull", "is_convex", "convex_polygons", "star_polygons", "polygons",
            "MUS", "mus", "candidates", "lengths2_st", "hyperplane_pairs", "random_pieces"]
@@ -204,7 +204,7 @@ def random_pieces(draw, n: int, full: bool = True):
 @functools.lru_cache(maxsize=None)
 def paper_object():
     """The exact analysis of the paper's object, 3 fingers, all candidates (computed once)."""
-    from exactgrasp.paper import paper_analysis
+    from exactgrasp.outputs.paper import paper_analysis
     return paper_analysis()
 
 

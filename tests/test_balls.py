@@ -19,10 +19,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import strategies_geom as sg
-from exactgrasp import balls
-from exactgrasp.balls import inscribed_ball, lp_ball, paper_ball
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.regions import make_piece
+from exactgrasp.core import balls
+from exactgrasp.core.balls import inscribed_ball, lp_ball, paper_ball
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.regions import make_piece
 
 SQ2 = sqrt(2)
 

@@ -15,8 +15,9 @@ from pathlib import Path
 
 import pytest
 
-from exactgrasp import __version__, cli, inputs
-from exactgrasp.compare import compare_file
+from exactgrasp import __version__, cli
+from exactgrasp.outputs import inputs
+from exactgrasp.outputs.compare import compare_file
 from exactgrasp.errors import InputError
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -213,7 +214,7 @@ def test_golden_validates_every_input_before_writing(capsys, tmp_path):
 
 
 def test_golden_failure_while_computing_leaves_no_file(capsys, tmp_path, monkeypatch):
-    from exactgrasp import golden
+    from exactgrasp.outputs import golden
     from exactgrasp.errors import LimitError
 
     real, calls = golden.golden_text, []

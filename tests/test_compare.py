@@ -11,9 +11,9 @@ import pytest
 
 from exactgrasp import load_problem
 from exactgrasp.cli import main
-from exactgrasp.compare import (KINDS, compare, compare_file, comparison_dict, comparison_json,
+from exactgrasp.outputs.compare import (KINDS, compare, compare_file, comparison_dict, comparison_json,
                                 comparison_table)
-from exactgrasp.stable import tie_ranked
+from exactgrasp.core.stable import tie_ranked
 
 EX = "examples/"
 
@@ -189,9 +189,9 @@ def test_regression_cdd_float_lp_cycling_falls_back():
     occurs" on this piece of the benchmark 12-gon and crashed the exact analysis; a failed
     guess must fall back to the exact enumeration (found by bench/facade.py)."""
     from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
-    from exactgrasp.balls import lp_ball, paper_ball
-    from exactgrasp.cone import lp_basis_float
-    from exactgrasp.regions import make_pieces
+    from exactgrasp.core.balls import lp_ball, paper_ball
+    from exactgrasp.core.cone import lp_basis_float
+    from exactgrasp.core.regions import make_pieces
 
     poly = make_polygon([[10, 0], ["112/13", "66/13"], ["66/13", "112/13"], [0, 10],
                          ["-1200/241", "2090/241"], ["-7800/901", "4510/901"], [-10, 0],

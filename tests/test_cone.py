@@ -1,4 +1,4 @@
-"""Tests of exactgrasp.cone: graspable candidates and span vectors h_1j (eqs. 4-8).
+"""Tests of exactgrasp.core.cone: graspable candidates and span vectors h_1j (eqs. 4-8).
 
 Oracles: section 5.1 (all four 3-edge combinations are candidates; eq. (56) for 1-2-4, whose
 canonical rational rays are derived by hand below), geometric reasoning for graspable and
@@ -16,13 +16,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from exactgrasp.analysis import analyze_candidate
-from exactgrasp.cone import canonical_ray, extreme_rays_cdd, extreme_rays_supports, support
-from exactgrasp.friction import cone_columns, friction_coefficients
-from exactgrasp.hyperplanes import paper_k
-from exactgrasp.linalg import rank
-from exactgrasp.numbers import sqrt
-from exactgrasp.polygon import make_polygon
+from exactgrasp.core.analysis import analyze_candidate
+from exactgrasp.core.cone import canonical_ray, extreme_rays_cdd, extreme_rays_supports, support
+from exactgrasp.core.friction import cone_columns, friction_coefficients
+from exactgrasp.core.hyperplanes import paper_k
+from exactgrasp.core.linalg import rank
+from exactgrasp.core.numbers import sqrt
+from exactgrasp.core.polygon import make_polygon
 
 from strategies import mu_lists, polygons
 

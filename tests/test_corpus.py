@@ -34,9 +34,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from exactgrasp import analysis, cli, cluster, corpus, golden
+from exactgrasp.core import analysis
+from exactgrasp import cli
+from exactgrasp.outputs import cluster, corpus, golden
 from exactgrasp.errors import InputError
-from exactgrasp.inputs import parse_problem
+from exactgrasp.outputs.inputs import parse_problem
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests" / "corpus"

@@ -1,4 +1,4 @@
-"""The Ferrari–Canny epsilon (issue 14, exactgrasp/epsilon.py): hand-checked grasps, the paper's
+"""The Ferrari–Canny epsilon (issue 14, exactgrasp/core/epsilon.py): hand-checked grasps, the paper's
 stable grasp pinned, exact versus scipy's qhull (the float facade) on random grasps, exact
 versus the independent force-closure LP (proofs/force_closure.py), and degenerate hulls where
 the float hull misjudges."""
@@ -16,14 +16,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from exactgrasp import facade
-from exactgrasp.analysis import analyze
-from exactgrasp.epsilon import (Wrench, best_epsilon, centroid, grasp_epsilon, hull_epsilon,
+from exactgrasp.floating import facade
+from exactgrasp.core.analysis import analyze
+from exactgrasp.core.epsilon import (Wrench, best_epsilon, centroid, grasp_epsilon, hull_epsilon,
                                 sqrt_bounds, torque_scale)
 from exactgrasp.errors import InputError
-from exactgrasp.friction import friction_coefficients
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.polygon import make_polygon
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.polygon import make_polygon
 
 ROOT = str(Path(__file__).resolve().parent.parent)
 if ROOT not in sys.path:
@@ -431,8 +431,8 @@ def test_exact_hull_against_cddlib_on_rational_wrenches():
 
 
 def _wrenches(poly, mus, labels, s):
-    from exactgrasp.epsilon import grasp_wrenches
-    from exactgrasp.friction import cone_columns
+    from exactgrasp.core.epsilon import grasp_wrenches
+    from exactgrasp.core.friction import cone_columns
 
     edges = tuple(poly.edge(i) for i in labels)
     return grasp_wrenches(edges, cone_columns(edges, mus), s, centroid(poly), Radical(1))

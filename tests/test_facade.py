@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from exactgrasp import facade
+from exactgrasp.floating import facade
 from exactgrasp.errors import InputError
-from exactgrasp.facade import float_analyze, float_span_vectors
+from exactgrasp.floating.facade import float_analyze, float_span_vectors
 
 PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
 R2 = math.sqrt(2)
@@ -135,4 +135,6 @@ def test_one_explicit_tolerance_and_no_exact_number_code():
     assert floats.count(1e-9) == 1
     imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
     imported |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
-    assert {m for m in imported if m.startswith("exactgrasp")} == {"exactgrasp.errors"}
+    # structure is shared (which edges: integers), never numbers (tests/test_layers.py)
+    assert {m for m in imported if m.startswith("exactgrasp")} == {"exactgrasp.errors",
+                                                                   "exactgrasp.structure"}

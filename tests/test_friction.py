@@ -1,4 +1,4 @@
-"""Tests of exactgrasp.friction: exact friction coefficients and the cone edges e_ic (eq. 1).
+"""Tests of exactgrasp.core.friction: exact friction coefficients and the cone edges e_ic (eq. 1).
 
 Oracles: section 5's printed e_ij (3 decimals, compared exactly: |e - printed| <= 0.0005),
 hand-derived exact unit vectors, and the docs/design.md formula e_i1/2 = (n_i -/+ mu t_i)/sqrt(1+mu^2)
@@ -14,9 +14,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from exactgrasp.errors import InputError
-from exactgrasp.friction import cone_columns, cone_edges, friction_coefficients
-from exactgrasp.numbers import sqrt
-from exactgrasp.polygon import make_polygon
+from exactgrasp.core.friction import cone_columns, cone_edges, friction_coefficients
+from exactgrasp.core.numbers import sqrt
+from exactgrasp.core.polygon import make_polygon
 
 from strategies import mu_values, polygons
 

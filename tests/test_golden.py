@@ -26,10 +26,12 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from exactgrasp import analysis, cli, golden, load_analysis, report
+from exactgrasp.core import analysis
+from exactgrasp import cli, load_analysis
+from exactgrasp.outputs import golden, report
 from exactgrasp.errors import InputError
-from exactgrasp.inputs import load_problem
-from exactgrasp.numbers import Radical, sqrt
+from exactgrasp.outputs.inputs import load_problem
+from exactgrasp.core.numbers import Radical, sqrt
 
 F = Fraction
 ROOT = Path(__file__).resolve().parent.parent

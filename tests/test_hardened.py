@@ -30,7 +30,9 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from exactgrasp import cli, inputs, numbers
+from exactgrasp import cli
+from exactgrasp.outputs import inputs
+from exactgrasp.core import numbers
 from strategies import convex_polygons
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -438,7 +440,7 @@ def test_regression_ball_beyond_double_range_is_exact():
     # balls.lp_ball: no float guess beyond the double range, the exact enumeration decides;
     # scaling the square by 10^160 scales its Stable GFPR radius by exactly 10^160
     from exactgrasp import analyze, friction_coefficients, make_polygon
-    from exactgrasp.numbers import sqrt
+    from exactgrasp.core.numbers import sqrt
 
     k = 10 ** 160
     mus = friction_coefficients("1/2", 4)

@@ -1,4 +1,4 @@
-"""The interactive page (exactgrasp/html.py, `exactgrasp html`), the Python side: the page's
+"""The interactive page (exactgrasp/outputs/html.py, `exactgrasp html`), the Python side: the page's
 embedded data and tables against the exact results (and against the analysis JSON, a second
 route to the same numbers), the ICR cubes checked exactly in their pieces, escaping of hostile
 input, deterministic bytes, and the command's errors. The page in a real browser is
@@ -18,10 +18,10 @@ import strategies_geom as sg
 
 pytest.importorskip("plotly")
 
-from exactgrasp import html, report  # noqa: E402
+from exactgrasp.outputs import html, report  # noqa: E402
 from exactgrasp.cli import main  # noqa: E402
 from exactgrasp.errors import GraspError, InputError  # noqa: E402
-from exactgrasp.numbers import Radical, sqrt  # noqa: E402
+from exactgrasp.core.numbers import Radical, sqrt  # noqa: E402
 
 from html_pages import (HOSTILE, PAPER, SQUARE, candidate, embedded,  # noqa: E402
                         exact_cells, margin_point)
@@ -162,7 +162,7 @@ def test_two_and_four_fingers():
 
 def test_margin_points_are_decided_exactly():
     """The points the browser test moves the sliders to: the exact pipeline's answers."""
-    from exactgrasp.regions import in_gfpr
+    from exactgrasp.core.regions import in_gfpr
 
     poly, c = candidate(PAPER, "1/2", (1, 2, 4))
     out, inside = margin_point(c, held=False), margin_point(c, held=True)

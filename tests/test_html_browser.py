@@ -1,4 +1,4 @@
-"""The interactive page (exactgrasp/html.py) in a real browser: Debian's headless chromium driven
+"""The interactive page (exactgrasp/outputs/html.py) in a real browser: Debian's headless chromium driven
 by Playwright for Python (Playwright's own browser download is never used; `make deps` installs
 the chromium package).
 
@@ -28,8 +28,8 @@ pytest.importorskip("plotly")
 sync_api = pytest.importorskip("playwright.sync_api",
                                reason="Playwright for Python is not installed (make setup)")
 
-from exactgrasp import html  # noqa: E402
-from exactgrasp.regions import in_gfpr  # noqa: E402
+from exactgrasp.outputs import html  # noqa: E402
+from exactgrasp.core.regions import in_gfpr  # noqa: E402
 
 from html_pages import HOSTILE, PAPER, SQUARE, candidate, margin_point  # noqa: E402
 

@@ -1,4 +1,4 @@
-"""Tests of exactgrasp.hyperplanes: A, b and the boundary hyperplanes P_j (eqs. 13-21).
+"""Tests of exactgrasp.core.hyperplanes: A, b and the boundary hyperplanes P_j (eqs. 13-21).
 
 Oracles: an independent sympy computation from the paper's formulas (14)-(18) with eq. (56)'s
 exact columns; the printed eqs. (58)-(61) to 3 decimals (except P_4's first coefficient, which
@@ -18,12 +18,12 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from exactgrasp.cone import extreme_rays_cdd
-from exactgrasp.friction import cone_columns, friction_coefficients
-from exactgrasp.hyperplanes import boundary_hyperplane, moment_matrices, paper_k
-from exactgrasp.linalg import cross
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.polygon import make_polygon
+from exactgrasp.core.cone import extreme_rays_cdd
+from exactgrasp.core.friction import cone_columns, friction_coefficients
+from exactgrasp.core.hyperplanes import boundary_hyperplane, moment_matrices, paper_k
+from exactgrasp.core.linalg import cross
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.polygon import make_polygon
 
 from strategies import mu_lists, polygons, rationals
 

@@ -24,15 +24,15 @@ import pytest
 from scipy.optimize import linprog
 
 from exactgrasp import load_analysis
-from exactgrasp.analysis import analyze_candidate
-from exactgrasp.friction import friction_coefficients
-from exactgrasp.icr import (ball_cube, cube_corners_l, cube_in_piece, finger_intervals,
+from exactgrasp.core.analysis import analyze_candidate
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.icr import (ball_cube, cube_corners_l, cube_in_piece, finger_intervals,
                             gfpr_cube, linf_distance, piece_cube, piece_cube_enumerated,
                             separating_directions)
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.polygon import make_polygon
-from exactgrasp.regions import in_gfpr
-from exactgrasp.trueball import obstacles
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.polygon import make_polygon
+from exactgrasp.core.regions import in_gfpr
+from exactgrasp.core.trueball import obstacles
 
 from strategies_geom import convex_hull
 

@@ -1,4 +1,4 @@
-"""Tests of exactgrasp.inputs: reading problem files exactly, and refusing bad ones clearly.
+"""Tests of exactgrasp.outputs.inputs: reading problem files exactly, and refusing bad ones clearly.
 
 Every refusal is an InputError whose message names the file (``source``) and the field, vertex
 or edge. The command-line side of the same errors (exit status 2, one line) is in
@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from exactgrasp.errors import DegenerateError, InputError
-from exactgrasp.inputs import MAX_FILE_BYTES, load_problem, parse_problem
+from exactgrasp.outputs.inputs import MAX_FILE_BYTES, load_problem, parse_problem
 
 F = Fraction
 ROOT = Path(__file__).resolve().parent.parent

@@ -1,4 +1,4 @@
-"""Tests of exactgrasp.numbers: exact input parsing and the Radical square-root extension type.
+"""Tests of exactgrasp.core.numbers: exact input parsing and the Radical square-root extension type.
 
 Oracles are independent of the code under test: literal expected Fractions, exact integer
 reasoning (sqrt(a) > r  <=>  a > r*r for r >= 0), sympy expressions built in parallel with the
@@ -20,9 +20,9 @@ import sympy
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-import exactgrasp.numbers
+import exactgrasp.core.numbers
 from exactgrasp.errors import InputError
-from exactgrasp.numbers import (MAX_DIGITS, MAX_EXPONENT, Radical, exact, is_exact, sqrt,
+from exactgrasp.core.numbers import (MAX_DIGITS, MAX_EXPONENT, Radical, exact, is_exact, sqrt,
                                 to_exact)
 
 F = Fraction
@@ -185,7 +185,7 @@ def test_inverse_of_composite_radicands_is_fast():
     # timeout, since a factoring loop in C cannot be interrupted from Python.
     code = textwrap.dedent("""
         import sympy
-        from exactgrasp.numbers import sqrt
+        from exactgrasp.core.numbers import sqrt
         p1, p2, p3 = 10 ** 59 + 19, 3 * 10 ** 59 + 17, 7 * 10 ** 59 + 43   # primes
         a, b, c = sqrt(p1), sqrt(p2), sqrt(p3)
         x = 1 + a * b + b * c - a * c + a
@@ -196,7 +196,7 @@ def test_inverse_of_composite_radicands_is_fast():
         print("ok")
     """)
     # the child imports the same exactgrasp package as this process
-    package_root = os.path.dirname(os.path.dirname(os.path.abspath(exactgrasp.numbers.__file__)))
+    package_root = os.path.dirname(os.path.dirname(os.path.abspath(exactgrasp.core.numbers.__file__)))
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(
         [package_root] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
     try:

@@ -1,4 +1,4 @@
-"""Tests of the coprime base behind :class:`exactgrasp.numbers.Radical` (issue 10).
+"""Tests of the coprime base behind :class:`exactgrasp.core.numbers.Radical` (issue 10).
 
 The base is built by gcds, never by factorisation, and it is refined as radicands come in, so
 these tests use large primes (30 to 40 digits, beyond the word-size splitting and far beyond
@@ -29,8 +29,8 @@ import sympy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from exactgrasp import numbers
-from exactgrasp.numbers import Radical, sqrt
+from exactgrasp.core import numbers
+from exactgrasp.core.numbers import Radical, sqrt
 
 F = Fraction
 ROOT = Path(__file__).resolve().parent.parent
@@ -280,7 +280,7 @@ def test_pickle_across_a_fresh_process():
     blob = pickle.dumps([x, sqrt(p * q)])
     code = (
         "import pickle, sys\n"
-        "from exactgrasp.numbers import sqrt\n"
+        "from exactgrasp.core.numbers import sqrt\n"
         f"p, q = {p}, {q}\n"
         "x, y = pickle.loads(sys.stdin.buffer.read())\n"
         "z = p * sqrt(p) * sqrt(q) / 7 + sqrt(q) - 1 / sqrt(9)\n"

@@ -18,8 +18,9 @@ import sympy
 from scipy.spatial import ConvexHull
 
 import strategies_geom as sg
-from exactgrasp import cli, paper
-from exactgrasp.numbers import Radical
+from exactgrasp import cli
+from exactgrasp.outputs import paper
+from exactgrasp.core.numbers import Radical
 
 F = Fraction
 

@@ -1,4 +1,4 @@
-"""Figures (exactgrasp/plot.py, `exactgrasp plot`): files, sizes, and pixel checks of what is drawn.
+"""Figures (exactgrasp/outputs/plot.py, `exactgrasp plot`): files, sizes, and pixel checks of what is drawn.
 
 The pixel checks read the written PNG back and compare it with exact results: the share of the
 2-finger rectangle covered by the GFPR colour against the region's exact area, the inscribed disc
@@ -17,13 +17,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from exactgrasp import make_polygon, friction_coefficients, plot
-from exactgrasp.analysis import analyze_candidate
+from exactgrasp import make_polygon, friction_coefficients
+from exactgrasp.outputs import plot
+from exactgrasp.core.analysis import analyze_candidate
 from exactgrasp.cli import main
-from exactgrasp.cone import matrix_vertices
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.regions import affine_dimension
-from exactgrasp.stable import tie_ranked
+from exactgrasp.core.cone import matrix_vertices
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.regions import affine_dimension
+from exactgrasp.core.stable import tie_ranked
 
 matplotlib = pytest.importorskip("matplotlib")
 from matplotlib import image as mpimg  # noqa: E402
@@ -128,7 +129,7 @@ def test_svg_output(tmp_path):
 
 
 def test_importing_plot_or_cli_does_not_import_matplotlib():
-    code = ("import sys, exactgrasp, exactgrasp.plot, exactgrasp.cli; "
+    code = ("import sys, exactgrasp, exactgrasp.outputs.plot, exactgrasp.cli; "
             "sys.exit(1 if 'matplotlib' in sys.modules else 0)")
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0
 
@@ -280,7 +281,7 @@ def test_cli_plot_requires_out(capsys):
 def _long_expression_figures(name: str, labels):
     """The figures of a shipped example whose exact values are long, built as write_figures
     builds them (same rc settings), and drawn."""
-    from exactgrasp.inputs import load_problem
+    from exactgrasp.outputs.inputs import load_problem
 
     prob = load_problem(ROOT / "examples" / f"{name}.json")
     cand = analyze_candidate(prob.polygon, prob.mus, labels)

@@ -1,4 +1,4 @@
-"""Tests of exactgrasp.polygon: edges, exact lengths, unit directions, inward normals, refusals.
+"""Tests of exactgrasp.core.polygon: edges, exact lengths, unit directions, inward normals, refusals.
 
 Oracles: the paper's section 5 (vertices, t_i, L_i), hand-derived exact values, and for random
 polygons facts that follow from how tests/strategies.py builds them (a point that sees every
@@ -13,8 +13,8 @@ import pytest
 from hypothesis import given, settings
 
 from exactgrasp.errors import DegenerateError, InputError
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.polygon import MAX_VERTICES, make_polygon
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.polygon import MAX_VERTICES, make_polygon
 
 from strategies import polygons
 

@@ -16,7 +16,7 @@ ROOT = str(Path(__file__).resolve().parent.parent)
 if ROOT not in sys.path:          # `proofs` is a top-level package of the repository
     sys.path.insert(0, ROOT)
 
-from exactgrasp.numbers import sqrt  # noqa: E402
+from exactgrasp.core.numbers import sqrt  # noqa: E402
 from proofs import MODULES, balls_claim, common, prop3, prop12  # noqa: E402
 
 

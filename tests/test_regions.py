@@ -17,12 +17,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import strategies_geom as sg
-from exactgrasp.analysis import analyze_candidate
-from exactgrasp.cone import cdd_lp_feasible
-from exactgrasp.friction import friction_coefficients
-from exactgrasp.numbers import sqrt
-from exactgrasp.polygon import make_polygon
-from exactgrasp.regions import affine_dimension, in_gfpr, make_piece, make_pieces
+from exactgrasp.core.analysis import analyze_candidate
+from exactgrasp.core.cone import cdd_lp_feasible
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.numbers import sqrt
+from exactgrasp.core.polygon import make_polygon
+from exactgrasp.core.regions import affine_dimension, in_gfpr, make_piece, make_pieces
 
 F = Fraction
 
@@ -52,7 +52,7 @@ def to_l(cand, s):
 
 
 def _solve(M, b):
-    """Gauss-Jordan over Fractions (kept here, apart from exactgrasp.linalg); None if singular."""
+    """Gauss-Jordan over Fractions (kept here, apart from exactgrasp.core.linalg); None if singular."""
     n = len(M)
     A = [list(map(F, row)) + [F(v)] for row, v in zip(M, b)]
     for c in range(n):
@@ -185,7 +185,7 @@ def _positive_multiple(u, v) -> bool:
 def test_equalities_of_flat_pieces(labels):
     """A non-empty piece of dimension d has implicit equalities of rank n - d, each tight at
     every vertex; full-dimensional pieces have none."""
-    from exactgrasp.linalg import rank
+    from exactgrasp.core.linalg import rank
     for pr in sg.paper_candidate(labels).pieces:
         p = pr.piece
         if p.empty:

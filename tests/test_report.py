@@ -15,10 +15,10 @@ from pathlib import Path
 
 import pytest
 
-from exactgrasp import report
+from exactgrasp.outputs import report
 from exactgrasp.cli import main
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.report import CUT, CUT_NOTE, WIDTH, dec_directed, format_table, shorten
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.outputs.report import CUT, CUT_NOTE, WIDTH, dec_directed, format_table, shorten
 
 ROOT = Path(__file__).resolve().parent.parent
 

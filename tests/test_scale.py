@@ -16,11 +16,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 import strategies_geom as sg
-from exactgrasp import analysis, balls, report
+from exactgrasp.core import analysis, balls
+from exactgrasp.outputs import report
 from exactgrasp.cli import main
 from exactgrasp.errors import LimitError
-from exactgrasp.inputs import parse_problem
-from exactgrasp.regions import (Constraint, box_constraints, make_piece, make_piece_cdd,
+from exactgrasp.outputs.inputs import parse_problem
+from exactgrasp.core.regions import (Constraint, box_constraints, make_piece, make_piece_cdd,
                                 make_pieces, make_polytope)
 
 ROOT = Path(__file__).resolve().parent.parent

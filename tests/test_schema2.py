@@ -19,7 +19,8 @@ from pathlib import Path
 import jsonschema
 import pytest
 
-from exactgrasp import golden, load_analysis, report
+from exactgrasp.outputs import golden, report
+from exactgrasp import load_analysis
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "golden"

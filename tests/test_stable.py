@@ -10,13 +10,13 @@ from fractions import Fraction
 import pytest
 
 import strategies_geom as sg
-from exactgrasp.balls import Ball, lp_ball, paper_ball
-from exactgrasp.hyperplanes import Hyperplane
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.regions import make_piece
-from exactgrasp.stable import (PieceResult, choose_stable, contact_points, rank_key_compare,
+from exactgrasp.core.balls import Ball, lp_ball, paper_ball
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.regions import make_piece
+from exactgrasp.core.stable import (PieceResult, choose_stable, contact_points, rank_key_compare,
                                tie_ranked)
-from exactgrasp.volume import volume_l, volume_s
+from exactgrasp.core.volume import volume_l, volume_s
 
 F = Fraction
 SQ2 = sqrt(2)
@@ -51,9 +51,9 @@ def test_stable_gfpr_of_124_and_contact_points():
 
 def test_stable_with_the_paper_method_is_the_same():
     """analyze(method="paper") chooses the same pieces with identical balls."""
-    from exactgrasp.analysis import analyze_candidate
-    from exactgrasp.friction import friction_coefficients
-    from exactgrasp.polygon import make_polygon
+    from exactgrasp.core.analysis import analyze_candidate
+    from exactgrasp.core.friction import friction_coefficients
+    from exactgrasp.core.polygon import make_polygon
     poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
     c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4), method="paper")
     ref = sg.paper_candidate((1, 2, 4))

@@ -1,4 +1,4 @@
-"""Tests of exactgrasp/trueball.py: the certified largest ball of the whole GFPR (issue 5)."""
+"""Tests of exactgrasp/core/trueball.py: the certified largest ball of the whole GFPR (issue 5)."""
 
 from __future__ import annotations
 
@@ -14,9 +14,9 @@ import jsonschema
 import pytest
 
 from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
-from exactgrasp.numbers import sqrt
-from exactgrasp.regions import in_gfpr
-from exactgrasp.trueball import (_candidate, ball_in_piece, candidate_true_ball, certify_ball,
+from exactgrasp.core.numbers import sqrt
+from exactgrasp.core.regions import in_gfpr
+from exactgrasp.core.trueball import (_candidate, ball_in_piece, candidate_true_ball, certify_ball,
                                  obstacles, project, sqrt_lower, sqrt_upper)
 
 ROOT = Path(__file__).resolve().parent.parent

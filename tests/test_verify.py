@@ -20,10 +20,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from exactgrasp import analysis, cli, golden, report, verify, verify_report
-from exactgrasp.inputs import load_problem
-from exactgrasp.numbers import sqrt
-from exactgrasp.polygon import make_polygon
+from exactgrasp.core import analysis
+from exactgrasp import cli
+from exactgrasp.outputs import golden, report, verify, verify_report
+from exactgrasp.outputs.inputs import load_problem
+from exactgrasp.core.numbers import sqrt
+from exactgrasp.core.polygon import make_polygon
 from strategies_geom import candidates, mus, polygons
 
 ROOT = Path(__file__).resolve().parent.parent

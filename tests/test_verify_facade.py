@@ -19,9 +19,11 @@ from pathlib import Path
 
 import pytest
 
-from exactgrasp import analysis, cli, compare, facade_json, golden, report, verify
+from exactgrasp.core import analysis
+from exactgrasp import cli
+from exactgrasp.outputs import compare, facade_json, golden, report, verify
 from exactgrasp.errors import InputError
-from exactgrasp.inputs import load_problem
+from exactgrasp.outputs.inputs import load_problem
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "golden"

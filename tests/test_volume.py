@@ -28,9 +28,9 @@ from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
 import strategies_geom as sg
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.regions import make_piece
-from exactgrasp.volume import simplex_volume, triangulate, volume_l, volume_s
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.regions import make_piece
+from exactgrasp.core.volume import simplex_volume, triangulate, volume_l, volume_s
 
 F = Fraction
 needs_lrs = pytest.mark.skipif(not sg.lrs_available(),
@@ -163,8 +163,8 @@ def test_gfpr_volume_of_the_paper_candidate_124():
     Monte Carlo estimate with the membership criterion min g <= 0 <= max g."""
     import random
 
-    from exactgrasp.regions import sign_regions
-    from exactgrasp.volume import gfpr_volume
+    from exactgrasp.core.regions import sign_regions
+    from exactgrasp.core.volume import gfpr_volume
 
     c = next(c for c in sg.paper_object().candidates if c.labels == (1, 2, 4))
     pos, neg = sign_regions(c.hyperplanes)
@@ -188,7 +188,7 @@ def test_gfpr_volume_of_the_paper_candidate_124():
 def test_gfpr_volume_with_two_fingers_is_the_sum_of_the_two_pieces():
     # with two span vectors V^1_12 and V^2_12 meet only on P_1 ∩ P_2 (zero area), so the
     # union's area is the sum: an independent check of the sign-region construction
-    from exactgrasp.volume import gfpr_volume
+    from exactgrasp.core.volume import gfpr_volume
 
     a = sg.paper_object()
     from exactgrasp import analyze, friction_coefficients, make_polygon
@@ -207,10 +207,10 @@ def test_lrs_misprint_is_recognised_and_ours_is_right():
     """A piece where Debian's lrs 7.1 prints 24213870441373327/1677716049085255800 (a zero of
     the denominator dropped): our volume equals sympy's determinant of the same tetrahedron."""
     import sympy
-    from exactgrasp.friction import friction_coefficients
-    from exactgrasp.polygon import make_polygon
-    from exactgrasp import analysis
-    from exactgrasp.regions import make_piece
+    from exactgrasp.core.friction import friction_coefficients
+    from exactgrasp.core.polygon import make_polygon
+    from exactgrasp.core import analysis
+    from exactgrasp.core.regions import make_piece
 
     V = [(F(2), F(11, 2)), (F(0), F(5)), (F(-12), F(4, 3)), (F(-11, 2), F(-12)), (F(2), F(-4)),
          (F(3), F(2))]

@@ -28,7 +28,7 @@ from typing import Sequence
 
 import cdd.gmp as cddg
 
-from exactgrasp.linalg import nullspace
+from exactgrasp.core.linalg import nullspace
 
 __all__ = ["extreme_rays_cdd", "extreme_rays_supports", "canonical_ray", "support",
            "matrix_vertices", "cdd_lp_feasible", "canonical_hrep", "lp_basis_float",

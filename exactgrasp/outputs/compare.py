@@ -43,12 +43,12 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from exactgrasp.analysis import Analysis, Candidate, analyze, MAX_FINGERS
-from exactgrasp.cone import support
+from exactgrasp.core.analysis import Analysis, Candidate, analyze, MAX_FINGERS
+from exactgrasp.core.cone import support
 from exactgrasp.errors import GraspError
-from exactgrasp.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, float_analyze
-from exactgrasp.hyperplanes import paper_k
-from exactgrasp.polygon import Polygon
+from exactgrasp.floating.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, float_analyze
+from exactgrasp.core.hyperplanes import paper_k
+from exactgrasp.core.polygon import Polygon
 
 __all__ = ["KINDS", "ErrorStat", "Comparison", "compare", "compare_file", "comparison_dict",
            "comparison_json", "comparison_table", "DEFAULT_TOL"]
@@ -239,7 +239,8 @@ def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = D
                  max_fingers: int = MAX_FINGERS, jobs: int = 1) -> Comparison:
     """:func:`compare` on an input file (``-``: standard input); ``fingers``, ``edges`` (text
     "1,2,4" or labels) and ``mu`` override it as in ``analyze`` (:func:`inputs.resolve`)."""
-    from exactgrasp import inputs, polygon as polygon_mod
+    from exactgrasp.outputs import inputs
+    from exactgrasp.core import polygon as polygon_mod
 
     prob = inputs.load_problem(path, max_vertices=max_vertices or polygon_mod.MAX_VERTICES)
     req = inputs.resolve(prob, inputs.source_name(path), fingers=fingers, edges=edges, mu=mu)
@@ -288,7 +289,7 @@ def _show(v) -> str:
 
 
 def comparison_table(c: Comparison, source: str = "") -> str:
-    from exactgrasp.report import format_table, shorten
+    from exactgrasp.outputs.report import format_table, shorten
 
     fl = c.float
     head = "exactgrasp compare" + (f": {source}" if source else "")

@@ -8,11 +8,11 @@ kind is ``kinds[i % len(kinds)]``; its finger count is drawn from ``fingers`` (2
 for every kind but many-fingers, 4 to 6 for many-fingers, see :func:`_fingers`) with the
 weights given, by default falling by 4 per finger (cost and file size grow about tenfold per
 finger: section "Scale" of the README). Every coordinate and friction coefficient is exact: a JSON integer or a string
-("2000000007/2", "3e-9", "1/10000000000"), read exactly by :mod:`exactgrasp.inputs`.
+("2000000007/2", "3e-9", "1/10000000000"), read exactly by :mod:`exactgrasp.outputs.inputs`.
 
-Each drawn input is checked as a user's file would be (:func:`exactgrasp.inputs.parse_problem`:
+Each drawn input is checked as a user's file would be (:func:`exactgrasp.outputs.inputs.parse_problem`:
 simple polygon, nonzero area, valid mu) and against the work limits of the analysis
-(:func:`exactgrasp.analysis.analyze` without pieces refuses what ``estimated_seconds`` puts
+(:func:`exactgrasp.core.analysis.analyze` without pieces refuses what ``estimated_seconds`` puts
 beyond its limits); with ``max_pieces``, an input with a candidate of more pieces than that
 (2·C(m, 2) pieces V^1_qr, V^2_qr for m span vectors, eqs. 25-26) is refused too: the size of a
 golden file grows with its pieces (about 16 kB a piece at 4 fingers). A refused polygon is
@@ -101,7 +101,7 @@ def generate(count: int, seed: int, fingers=None, kinds: Sequence[str] | None = 
     Input ``i`` depends only on ``seed``, ``i``, its kind and ``fingers``: a corpus of 200
     starts with the corpus of 100 when both have the same kinds and finger counts.
     """
-    from exactgrasp import analysis
+    from exactgrasp.core import analysis
 
     weights = finger_weights(DEFAULT_FINGERS if fingers is None else fingers,
                              max_fingers or analysis.MAX_FINGERS)
@@ -149,8 +149,8 @@ def finger_weights(fingers, top: int) -> tuple[tuple[int, int], ...]:
 
 def _input(seed: int, i: int, kind: str, fingers: tuple[tuple[int, int], ...], width: int, *,
            max_pieces, max_combinations, max_fingers) -> CorpusInput:
-    from exactgrasp import analysis
-    from exactgrasp.inputs import parse_problem
+    from exactgrasp.core import analysis
+    from exactgrasp.outputs.inputs import parse_problem
 
     # the finger count from a stream of its own: a refused polygon does not change it
     n = _fingers(random.Random(f"exactgrasp-corpus/{seed}/{i}/fingers"), kind, fingers)
@@ -189,7 +189,7 @@ def _has_near_tie(prob, n: int, max_combinations, max_fingers) -> bool:
     """Whether two full-dimensional pieces of the analysis have radii r != r' with
     |r - r'| < NEAR_TIE. Floats only propose the pairs (neighbours in float order); the
     comparison that decides is exact."""
-    from exactgrasp import analysis
+    from exactgrasp.core import analysis
 
     res = analysis.analyze(prob.polygon, prob.mus, n, max_combinations=max_combinations,
                            max_fingers=max_fingers)
@@ -399,10 +399,10 @@ def _zonogon(rng: random.Random, v: int) -> list[tuple[Fraction, Fraction]]:
 
 def write_inputs(inputs: Sequence[CorpusInput], out_dir, options: Sequence[str] = ()):
     """Write each input to ``out_dir/inputs/<stem>.json`` (atomically) and return the tasks
-    (:class:`exactgrasp.cluster.Task`) of their golden files ``out_dir/<stem>-<n>f.json``."""
-    from exactgrasp.cluster import Task
-    from exactgrasp.golden import write_atomic
-    from exactgrasp.inputs import output_dir
+    (:class:`exactgrasp.outputs.cluster.Task`) of their golden files ``out_dir/<stem>-<n>f.json``."""
+    from exactgrasp.outputs.cluster import Task
+    from exactgrasp.outputs.golden import write_atomic
+    from exactgrasp.outputs.inputs import output_dir
 
     folder = output_dir(output_dir(out_dir) / INPUTS)  # --out itself named in its error
     tasks = []

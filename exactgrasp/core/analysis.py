@@ -10,27 +10,27 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import itertools
 import math
 import os
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp import numbers
-from exactgrasp.balls import inscribed_ball, paper_ball
-from exactgrasp.cone import extreme_rays_cdd
-from exactgrasp.epsilon import BestEpsilon, Epsilon, best_epsilon, grasp_epsilon
-from exactgrasp.epsilon import torque_scale as rho_of
+from exactgrasp.core import numbers
+from exactgrasp.core.balls import inscribed_ball, paper_ball
+from exactgrasp.core.cone import extreme_rays_cdd
+from exactgrasp.core.epsilon import BestEpsilon, Epsilon, best_epsilon, grasp_epsilon
+from exactgrasp.core.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, LimitError
-from exactgrasp.friction import ConeEdge, cone_columns
-from exactgrasp.hyperplanes import Hyperplane, boundary_hyperplane
-from exactgrasp.icr import ball_cube, best_piece, gfpr_cube, piece_cube
-from exactgrasp.numbers import Radical
-from exactgrasp.polygon import Edge, Polygon
-from exactgrasp.regions import Piece, make_pieces
-from exactgrasp.stable import PieceResult, choose_stable, contact_points, rank_key_compare
-from exactgrasp.volume import volume_l
+from exactgrasp.structure import check_fingers, edge_combinations
+from exactgrasp.core.friction import ConeEdge, cone_columns
+from exactgrasp.core.hyperplanes import Hyperplane, boundary_hyperplane
+from exactgrasp.core.icr import ball_cube, best_piece, gfpr_cube, piece_cube
+from exactgrasp.core.numbers import Radical
+from exactgrasp.core.polygon import Edge, Polygon
+from exactgrasp.core.regions import Piece, make_pieces
+from exactgrasp.core.stable import PieceResult, choose_stable, contact_points, rank_key_compare
+from exactgrasp.core.volume import volume_l
 
 __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
            "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
@@ -249,28 +249,13 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     N = len(polygon.edges)
     if rank_by not in RANK_BY:
         raise InputError(f"rank-by: {rank_by!r} is not one of {', '.join(RANK_BY)}")
-    if isinstance(fingers, bool) or not isinstance(fingers, int):
-        raise InputError(f"fingers: {fingers!r} is not a whole number")
-    if fingers < 2:
-        raise InputError(f"fingers: {fingers} is too few; force closure needs at least 2")
-    if fingers > N:
-        raise InputError(f"fingers: {fingers} is more than the {N} edges (one finger per edge)")
+    check_fingers(fingers, N)
     if fingers > max_fingers:
         raise LimitError(f"fingers: {fingers} exceeds the limit of {max_fingers} "
                          f"(raise it with --max-fingers)")
-    if edges is not None:
-        labels = list(edges)
-        if len(labels) != fingers:
-            raise InputError(f"edges: {len(labels)} edges given for {fingers} fingers")
-        for e in labels:
-            if isinstance(e, bool) or not isinstance(e, int) or not 1 <= e <= N:
-                raise InputError(f"edges: {e!r} is not an edge label (1..{N})")
-        if len(set(labels)) != len(labels):
-            raise InputError(f"edges: {labels} names an edge twice (one finger per edge)")
-        combos = [tuple(labels)]
-    else:
+    if edges is None:
         check_work(N, fingers, max_combinations, pieces=pieces)
-        combos = list(itertools.combinations(range(1, N + 1), fingers))
+    combos = edge_combinations(N, fingers, edges)
     rho_of(polygon, torque_scale)  # a bad torque scale is an InputError before any work
     work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces, true_icr,
              torque_scale, epsilon_search) for c in combos]
@@ -317,7 +302,7 @@ def _pool_context():
     if threading.active_count() == 1:
         return multiprocessing.get_context("fork")
     ctx = multiprocessing.get_context("forkserver")
-    ctx.set_forkserver_preload(["exactgrasp.analysis", "exactgrasp.report"])
+    ctx.set_forkserver_preload(["exactgrasp.core.analysis", "exactgrasp.outputs.report"])
     return ctx
 
 

@@ -14,13 +14,13 @@ import math
 from fractions import Fraction
 from typing import Iterable, Sequence
 
-from exactgrasp.analysis import Analysis, Candidate
+from exactgrasp.core.analysis import Analysis, Candidate
 from exactgrasp.errors import LimitError
-from exactgrasp.hyperplanes import paper_k
-from exactgrasp.icr import finger_intervals
-from exactgrasp.numbers import largest_integer, printing_is_canonical, sqrt
-from exactgrasp.stable import PieceResult, tie_ranked
-from exactgrasp.volume import gfpr_volume
+from exactgrasp.core.hyperplanes import paper_k
+from exactgrasp.core.icr import finger_intervals
+from exactgrasp.core.numbers import largest_integer, printing_is_canonical, sqrt
+from exactgrasp.core.stable import PieceResult, tie_ranked
+from exactgrasp.core.volume import gfpr_volume
 
 __all__ = ["num", "dumps", "analysis_json", "SCHEMAS", "NEAR_TIE", "piece_fields", "analysis_json_chunks", "candidate_json",
            "analysis_dict", "analysis_table", "dec", "dec_directed",

@@ -48,13 +48,13 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.balls import _lp_stages, _NoCertificate, _stage, _Work, enumeration_centre
-from exactgrasp.cone import canonical_ray, matrix_vertices
-from exactgrasp.hyperplanes import Hyperplane
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.regions import Constraint, Piece, box_constraints
-from exactgrasp.stable import PieceResult, contact_points
-from exactgrasp.trueball import Obstacle, obstacles
+from exactgrasp.core.balls import _lp_stages, _NoCertificate, _stage, _Work, enumeration_centre
+from exactgrasp.core.cone import canonical_ray, matrix_vertices
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.regions import Constraint, Piece, box_constraints
+from exactgrasp.core.stable import PieceResult, contact_points
+from exactgrasp.core.trueball import Obstacle, obstacles
 
 __all__ = ["Cube", "GFPRCube", "l1_column", "piece_cube", "piece_cube_enumerated",
            "ball_cube", "best_piece", "cube_in_piece", "cube_corners_l", "linf_distance",

@@ -46,10 +46,10 @@ from typing import Sequence
 
 import flint
 
-from exactgrasp.cone import implicit_equalities, lp_basis_float
-from exactgrasp.linalg import nullspace, q_inverse, q_left_null_vector, q_matmul, rank
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.regions import Piece
+from exactgrasp.core.cone import implicit_equalities, lp_basis_float
+from exactgrasp.core.linalg import nullspace, q_inverse, q_left_null_vector, q_matmul, rank
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.regions import Piece
 
 __all__ = ["Ball", "EnumerationCounts", "paper_ball", "lp_ball", "inscribed_ball",
            "enumeration_centre"]

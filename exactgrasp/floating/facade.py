@@ -45,6 +45,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
 
 from exactgrasp.errors import InputError
+from exactgrasp.structure import edge_combinations, piece_name
 
 __all__ = ["FloatEdge", "FloatPolygon", "FloatColumn", "FloatHyperplane", "FloatPiece",
            "FloatCandidate", "FloatAnalysis", "float_polygon", "float_columns",
@@ -246,7 +247,7 @@ class FloatPiece:
 
     @property
     def name(self) -> str:
-        return f"V^{self.side}_{self.q}{self.r}"
+        return piece_name(self.side, self.q, self.r)
 
     @property
     def key(self) -> tuple[int, int, int]:
@@ -511,16 +512,7 @@ def float_analyze(vertices: Sequence[Sequence[object]], mu: object, fingers: int
         mus = (_to_float(mu, "mu"),) * N
     if any(m < 0 for m in mus):
         raise InputError("mu: a friction coefficient is negative")
-    if isinstance(fingers, bool) or not isinstance(fingers, int) or not 2 <= fingers <= N:
-        raise InputError(f"fingers: {fingers!r} is not a whole number from 2 to {N}")
-    if edges is not None:
-        labels = tuple(edges)
-        if (len(labels) != fingers or len(set(labels)) != fingers
-                or not all(isinstance(e, int) and 1 <= e <= N for e in labels)):
-            raise InputError(f"edges: {list(labels)} is not {fingers} distinct labels in 1..{N}")
-        combos = [labels]
-    else:
-        combos = list(itertools.combinations(range(1, N + 1), fingers))
+    combos = edge_combinations(N, fingers, edges)
     cands = [float_analyze_candidate(poly, mus, c, tol) for c in combos]
     return FloatAnalysis(poly, mus, fingers, tol, cands)
 

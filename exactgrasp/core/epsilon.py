@@ -53,10 +53,10 @@ from typing import Sequence
 import flint
 
 from exactgrasp.errors import InputError
-from exactgrasp.friction import ConeEdge, cone_columns
-from exactgrasp.linalg import cross
-from exactgrasp.numbers import Radical, exact, largest_integer, sqrt
-from exactgrasp.polygon import Edge, Polygon
+from exactgrasp.core.friction import ConeEdge, cone_columns
+from exactgrasp.core.linalg import cross
+from exactgrasp.core.numbers import Radical, exact, largest_integer, sqrt
+from exactgrasp.core.polygon import Edge, Polygon
 
 __all__ = ["Epsilon", "Wrench", "centroid", "torque_scale", "grasp_wrenches", "hull_epsilon",
            "grasp_epsilon", "BestEpsilon", "best_epsilon", "TORQUE_SCALES", "float_epsilon"]

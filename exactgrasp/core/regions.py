@@ -29,10 +29,11 @@ from typing import Sequence
 
 import flint
 
-from exactgrasp.cone import canonical_hrep, matrix_vertices
-from exactgrasp.hyperplanes import Hyperplane
-from exactgrasp.linalg import rank
-from exactgrasp.numbers import Radical, sqrt
+from exactgrasp.core.cone import canonical_hrep, matrix_vertices
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.linalg import rank
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.structure import piece_name
 
 __all__ = ["Constraint", "Piece", "BoxCuts", "make_piece", "make_piece_cdd", "make_pieces", "make_polytope", "sign_regions",
            "in_gfpr", "box_constraints"]
@@ -127,7 +128,7 @@ class Piece:
 
     @property
     def name(self) -> str:
-        return f"V^{self.side}_{self.q}{self.r}"
+        return piece_name(self.side, self.q, self.r)
 
     @property
     def key(self) -> tuple[int, int, int]:

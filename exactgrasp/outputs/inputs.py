@@ -20,10 +20,10 @@ from fractions import Fraction
 from pathlib import Path
 
 from exactgrasp.errors import InputError
-from exactgrasp.friction import friction_coefficients
-from exactgrasp import numbers as _numbers
-from exactgrasp.numbers import exact
-from exactgrasp.polygon import MAX_VERTICES, Polygon, make_polygon
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core import numbers as _numbers
+from exactgrasp.core.numbers import exact
+from exactgrasp.core.polygon import MAX_VERTICES, Polygon, make_polygon
 
 __all__ = ["Problem", "Request", "load_problem", "parse_problem", "read_source", "resolve",
            "naming", "parse_edges", "source_name", "source_stem", "output_dir", "MAX_FILE_BYTES",

@@ -18,10 +18,10 @@ from typing import Sequence
 
 import flint
 
-from exactgrasp.linalg import det
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.hyperplanes import Hyperplane
-from exactgrasp.regions import Piece, affine_dimension, sign_regions
+from exactgrasp.core.linalg import det
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.regions import Piece, affine_dimension, sign_regions
 
 __all__ = ["triangulate", "volume_s", "volume_l", "simplex_volume", "gfpr_volume"]
 

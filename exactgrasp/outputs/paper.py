@@ -26,12 +26,12 @@ import textwrap
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.analysis import Candidate, analyze
-from exactgrasp.friction import friction_coefficients
-from exactgrasp.hyperplanes import paper_k
-from exactgrasp.numbers import Radical, exact
-from exactgrasp.polygon import make_polygon
-from exactgrasp.report import CUT, CUT_NOTE, WIDTH, dumps, format_table
+from exactgrasp.core.analysis import Candidate, analyze
+from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.hyperplanes import paper_k
+from exactgrasp.core.numbers import Radical, exact
+from exactgrasp.core.polygon import make_polygon
+from exactgrasp.outputs.report import CUT, CUT_NOTE, WIDTH, dumps, format_table
 
 __all__ = ["PAPER_VERTICES", "PAPER_MU", "paper_rows", "paper_table", "paper_json",
            "paper_analysis", "TOLERANCE_PRINTED"]
@@ -153,7 +153,7 @@ def paper_rows() -> list[dict]:
         rows.append(_row(f"t_{i}", "sec. 5", _T[i], poly.edge(i).t))
     for i in range(1, 5):
         rows.append(_row(f"L_{i}", "sec. 5", _L[i], poly.edge(i).length))
-    from exactgrasp.friction import cone_edges
+    from exactgrasp.core.friction import cone_edges
     for (i, c), pv in _E.items():
         rows.append(_row(f"e_{i}{c}", "sec. 5", pv, cone_edges(poly.edge(i), PAPER_MU)[c - 1].unit))
     rows.append(_row("graspable candidates of 3 edges", "sec. 5.1", "4",

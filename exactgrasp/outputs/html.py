@@ -42,16 +42,16 @@ from pathlib import Path
 from typing import Sequence
 
 from exactgrasp import __version__
-from exactgrasp.analysis import Candidate
+from exactgrasp.core.analysis import Candidate
 from exactgrasp.errors import GraspError, InputError
-from exactgrasp.icr import finger_intervals
-from exactgrasp.inputs import output_dir
-from exactgrasp.plot import _faces, _piece_colours, _section, _sort_planar, _vertices_l
-from exactgrasp.polygon import Polygon
-from exactgrasp.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
+from exactgrasp.core.icr import finger_intervals
+from exactgrasp.outputs.inputs import output_dir
+from exactgrasp.outputs.plot import _faces, _piece_colours, _section, _sort_planar, _vertices_l
+from exactgrasp.core.polygon import Polygon
+from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
                                piece_rows, stable_rows)
-from exactgrasp.stable import tie_ranked
-from exactgrasp.volume import gfpr_volume
+from exactgrasp.core.stable import tie_ranked
+from exactgrasp.core.volume import gfpr_volume
 
 __all__ = ["page_data", "page", "write_page", "icr_name", "GRID", "SECTION_PAIRS"]
 

@@ -1,6 +1,6 @@
 """Small exact dense linear algebra over any ordered field.
 
-Entries may be :class:`fractions.Fraction` or :class:`exactgrasp.numbers.Radical` (or ints); the
+Entries may be :class:`fractions.Fraction` or :class:`exactgrasp.core.numbers.Radical` (or ints); the
 generic routines only use + - * / and the exact test ``x == 0`` (never a tolerance). Matrices are
 lists of rows. Nothing here knows which field it works in.
 

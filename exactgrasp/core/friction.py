@@ -17,8 +17,8 @@ from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.errors import InputError
-from exactgrasp.numbers import Radical, exact, sqrt
-from exactgrasp.polygon import Edge
+from exactgrasp.core.numbers import Radical, exact, sqrt
+from exactgrasp.core.polygon import Edge
 
 __all__ = ["ConeEdge", "friction_coefficients", "cone_edges", "cone_columns"]
 

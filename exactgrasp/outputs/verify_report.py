@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from exactgrasp.report import dumps, format_table, shorten
-from exactgrasp.verify import KINDS, REFERENCE, FileResult, Verification
+from exactgrasp.outputs.report import dumps, format_table, shorten
+from exactgrasp.outputs.verify import KINDS, REFERENCE, FileResult, Verification
 
 __all__ = ["verification_dict", "verification_json", "verification_table",
            "verification_junit", "VERIFY_SCHEMA"]

@@ -47,11 +47,11 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.cone import cdd_lp_feasible
-from exactgrasp.hyperplanes import Hyperplane
-from exactgrasp.linalg import solve
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.regions import Piece
+from exactgrasp.core.cone import cdd_lp_feasible
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.linalg import solve
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.regions import Piece
 
 __all__ = ["Obstacle", "Projection", "BallCertificate", "TrueBall", "obstacles", "project",
            "certify_ball", "ball_in_piece", "true_ball", "sqrt_lower", "sqrt_upper",

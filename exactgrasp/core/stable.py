@@ -16,10 +16,10 @@ import functools
 from dataclasses import dataclass
 from typing import Sequence
 
-from exactgrasp.balls import Ball, EnumerationCounts
-from exactgrasp.numbers import Radical
-from exactgrasp.polygon import Edge
-from exactgrasp.regions import Piece
+from exactgrasp.core.balls import Ball, EnumerationCounts
+from exactgrasp.core.numbers import Radical
+from exactgrasp.core.polygon import Edge
+from exactgrasp.core.regions import Piece
 
 __all__ = ["PieceResult", "choose_stable", "contact_points", "rank_key_compare", "tie_ranked"]
 

@@ -7,7 +7,7 @@ deterministic, so regenerating a corpus gives byte-identical files.
 
 :func:`load_analysis` reads such a file back with every number object ``{"exact", "float"}``
 replaced by its exact value: a :class:`fractions.Fraction` when it is rational, a
-:class:`~exactgrasp.numbers.Radical` otherwise (the two compare exactly with each other). The
+:class:`~exactgrasp.core.numbers.Radical` otherwise (the two compare exactly with each other). The
 "exact" strings are the ones :class:`Radical` prints (``"-3*sqrt(2)/4 + 1/2"``, ``"5/8"``); a
 small parser reads them without sympy. Files of schema version 1 are read too (and
 :func:`upgrade` gives them the fields of version 2). Other arithmetic spellings of such numbers
@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Iterable, Sequence
 
 from exactgrasp.errors import InputError
-from exactgrasp.numbers import Radical, exact, sqrt
+from exactgrasp.core.numbers import Radical, exact, sqrt
 
 __all__ = ["golden_name", "golden_text", "write_golden", "plan_golden", "write_atomic",
            "GoldenResult", "load_analysis", "parse_analysis", "parse_exact", "upgrade",
@@ -61,7 +61,7 @@ CORPUS: tuple[tuple[str, tuple[int, ...]], ...] = (
 def golden_name(input_path: str | Path, fingers: int) -> str:
     """The golden file name of ``input_path`` at ``fingers`` fingers: ``<stem>-<n>f.json``
     (``stdin-<n>f.json`` for ``-``, standard input)."""
-    from exactgrasp.inputs import source_stem
+    from exactgrasp.outputs.inputs import source_stem
 
     return f"{source_stem(input_path)}-{fingers}f.json"
 
@@ -70,10 +70,11 @@ def golden_text(problem, fingers: int, *, method: str = "lp", max_combinations: 
                 max_fingers: int | None = None, jobs: int = 1) -> str:
     """The analysis JSON of every combination of ``fingers`` edges of ``problem``.
 
-    ``problem`` is an :class:`~exactgrasp.inputs.Problem`; its own ``fingers`` and ``edges`` are
+    ``problem`` is an :class:`~exactgrasp.outputs.inputs.Problem`; its own ``fingers`` and ``edges`` are
     ignored (a golden file covers all combinations).
     """
-    from exactgrasp import analysis, report
+    from exactgrasp.core import analysis
+    from exactgrasp.outputs import report
 
     res = analysis.analyze(problem.polygon, problem.mus, fingers, None, method=method,
                            max_combinations=max_combinations,
@@ -100,13 +101,13 @@ def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = No
     Returns ``(problems, plan, limits)``: ``problems`` the ``(input, Problem)`` pairs in order,
     ``plan`` the ``(input, Problem, n)`` triples with ``n`` at most the input's number of
     edges, and ``limits`` the keyword arguments of the work limits for
-    :func:`exactgrasp.analysis.analyze`. Raises InputError (naming the input) for a bad input,
+    :func:`exactgrasp.core.analysis.analyze`. Raises InputError (naming the input) for a bad input,
     two inputs with the same stem, a finger count above every input's edges, or a work limit
     exceeded: all before anything is computed.
     """
-    from exactgrasp import analysis
-    from exactgrasp import inputs as _inputs
-    from exactgrasp.polygon import MAX_VERTICES
+    from exactgrasp.core import analysis
+    from exactgrasp.outputs import inputs as _inputs
+    from exactgrasp.core.polygon import MAX_VERTICES
 
     inputs = [str(p) for p in inputs]
     stems: dict[str, str] = {}
@@ -152,7 +153,7 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     temporary name in ``out_dir``) before the first one takes its name: an error or an
     interruption leaves no partial output.
     """
-    from exactgrasp import inputs as _inputs
+    from exactgrasp.outputs import inputs as _inputs
 
     problems, plan, limits = plan_golden(inputs, fingers, max_vertices=max_vertices,
                                          max_combinations=max_combinations,
@@ -410,7 +411,7 @@ def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False)
             doc = json.loads(doc)
         except (ValueError, RecursionError) as e:
             raise InputError(f"{source}: invalid JSON ({e})") from None
-    from exactgrasp.report import SCHEMAS
+    from exactgrasp.outputs.report import SCHEMAS
 
     if not isinstance(doc, dict) or doc.get("schema") not in SCHEMAS:
         raise InputError(f"{source}: not an exactgrasp.analysis/1 or /2 document (no matching "
@@ -447,7 +448,7 @@ def upgrade(doc: dict) -> dict:
     of a graspable candidate with one span vector, said nothing of ``full_dimensional``, of the
     candidate's ``lengths`` or of the ``coordinate`` a box side bounds, and recorded no ties
     (``ties`` stays absent: version 1 does not know them)."""
-    from exactgrasp.report import SCHEMA
+    from exactgrasp.outputs.report import SCHEMA
 
     if doc.get("schema") == SCHEMA:
         return doc

@@ -17,9 +17,9 @@ import math
 from typing import Sequence
 
 from exactgrasp.errors import GraspError, InputError
-from exactgrasp.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, FloatPiece, \
+from exactgrasp.floating.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, FloatPiece, \
     float_analyze
-from exactgrasp.report import DETAILS, SCHEMA, dumps, piece_fields
+from exactgrasp.outputs.report import DETAILS, SCHEMA, dumps, piece_fields
 
 __all__ = ["float_analysis_dict", "float_analysis_json", "float_analyze_request"]
 

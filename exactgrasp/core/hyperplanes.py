@@ -19,10 +19,10 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.friction import ConeEdge
-from exactgrasp.linalg import cross
-from exactgrasp.numbers import Radical, sqrt
-from exactgrasp.polygon import Edge
+from exactgrasp.core.friction import ConeEdge
+from exactgrasp.core.linalg import cross
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.polygon import Edge
 
 __all__ = ["Hyperplane", "boundary_hyperplane", "paper_k", "moment_matrices"]
 

@@ -14,8 +14,8 @@ from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.errors import DegenerateError, InputError
-from exactgrasp.linalg import cross
-from exactgrasp.numbers import Radical, exact, sqrt
+from exactgrasp.core.linalg import cross
+from exactgrasp.core.numbers import Radical, exact, sqrt
 
 __all__ = ["Edge", "Polygon", "make_polygon", "MAX_VERTICES"]
 

@@ -33,16 +33,16 @@ import textwrap
 from pathlib import Path
 from typing import Sequence
 
-from exactgrasp.analysis import Candidate
-from exactgrasp.cone import matrix_vertices
+from exactgrasp.core.analysis import Candidate
+from exactgrasp.core.cone import matrix_vertices
 from exactgrasp.errors import InputError
-from exactgrasp.inputs import output_dir
-from exactgrasp.hyperplanes import Hyperplane
-from exactgrasp.numbers import sqrt
-from exactgrasp.polygon import Polygon
-from exactgrasp.regions import Piece, box_constraints
-from exactgrasp.report import dec
-from exactgrasp.stable import PieceResult, tie_ranked
+from exactgrasp.outputs.inputs import output_dir
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.numbers import sqrt
+from exactgrasp.core.polygon import Polygon
+from exactgrasp.core.regions import Piece, box_constraints
+from exactgrasp.outputs.report import dec
+from exactgrasp.core.stable import PieceResult, tie_ranked
 
 __all__ = ["figures", "write_figures", "object_figure", "region_figure", "hyperplanes_figure",
            "pieces_figure", "balls_figure", "cube_figure", "file_stem", "figure_size",

@@ -2,12 +2,12 @@
 
 A task is one golden file (one input at one finger count). It runs on a Dask worker as a child
 process, ``python -m exactgrasp golden - --fingers n --jobs 1``, which writes the file with
-:func:`exactgrasp.golden.write_golden`; the worker sends the file's bytes back and this process
-writes them under ``out`` with :func:`exactgrasp.golden.write_atomic` (a temporary name, then a
+:func:`exactgrasp.outputs.golden.write_golden`; the worker sends the file's bytes back and this process
+writes them under ``out`` with :func:`exactgrasp.outputs.golden.write_atomic` (a temporary name, then a
 rename). A child process per task, because
 
 * its printed numbers cannot depend on what the worker computed before (a Radical's text can,
-  in rare cases: :func:`exactgrasp.numbers.printing_is_canonical`), so every scheduler, worker
+  in rare cases: :func:`exactgrasp.core.numbers.printing_is_canonical`), so every scheduler, worker
   count and order gives the same bytes;
 * ``--task-timeout`` can stop it (it is killed), and a crash in it fails one task, not the
   worker;
@@ -203,7 +203,7 @@ class _Manifest:
         now = time.monotonic()
         if not force and now - self.last < MANIFEST_EVERY:
             return
-        from exactgrasp.golden import write_atomic
+        from exactgrasp.outputs.golden import write_atomic
 
         doc = {"schema": MANIFEST_SCHEMA, **self.header, "versions": versions(),
                "counts": self.counts()}
@@ -229,8 +229,8 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
     recorded and the run goes on. ``progress`` is called with each finished entry.
     ``compute(task, timeout)`` computes one task (default :func:`golden_task`).
     """
-    from exactgrasp.golden import write_atomic
-    from exactgrasp.inputs import output_dir
+    from exactgrasp.outputs.golden import write_atomic
+    from exactgrasp.outputs.inputs import output_dir
 
     if timeout is not None and not 0 < timeout < math.inf:
         raise InputError(f"--task-timeout: {timeout} is not a positive number of seconds")
@@ -327,10 +327,10 @@ def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
                  max_combinations: int | None = None, max_fingers: int | None = None
                  ) -> tuple[list[Task], list[tuple[str, int, str]]]:
     """The tasks of ``exactgrasp golden INPUT... --scheduler``: every input read and checked
-    first (:func:`exactgrasp.golden.plan_golden`), one task per input and finger count, and the
+    first (:func:`exactgrasp.outputs.golden.plan_golden`), one task per input and finger count, and the
     (input, n, why) of the finger counts skipped because the input has fewer edges."""
-    from exactgrasp import golden
-    from exactgrasp.inputs import STDIN, read_source
+    from exactgrasp.outputs import golden
+    from exactgrasp.outputs.inputs import STDIN, read_source
 
     if STDIN in [str(p) for p in inputs]:
         raise InputError("--scheduler: standard input ('-') cannot be sent to the workers; "

@@ -42,12 +42,12 @@ from typing import Callable, Sequence
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from exactgrasp.compare import ErrorStat
+from exactgrasp.outputs.compare import ErrorStat
 from exactgrasp.errors import InputError
-from exactgrasp.golden import parse_analysis, parse_exact, upgrade
-from exactgrasp.inputs import read_source, source_name
-from exactgrasp.numbers import MAX_DIGITS, Radical, exact, sqrt
-from exactgrasp.report import NEAR_TIE, SCHEMAS
+from exactgrasp.outputs.golden import parse_analysis, parse_exact, upgrade
+from exactgrasp.outputs.inputs import read_source, source_name
+from exactgrasp.core.numbers import MAX_DIGITS, Radical, exact, sqrt
+from exactgrasp.outputs.report import NEAR_TIE, SCHEMAS
 
 __all__ = ["Tolerance", "KindError", "FileResult", "Verification", "verify_paths",
            "verify_documents", "read_theirs", "read_golden", "KINDS", "DEFAULT_RTOL",
@@ -740,7 +740,7 @@ def _pairs(golden, theirs) -> list[tuple[Path, Path | None]]:
     if g.is_dir():
         if not t.is_dir():
             raise InputError(f"{theirs}: GOLDEN is a directory, so THEIRS must be one too")
-        from exactgrasp.cluster import MANIFEST
+        from exactgrasp.outputs.cluster import MANIFEST
 
         # a corpus directory (exactgrasp corpus, golden --scheduler) holds its run record too
         files = sorted(p for p in g.glob("*.json") if p.name != MANIFEST)

@@ -1,0 +1,57 @@
+"""What the exact core and the float facade share: structure, never numbers.
+
+Which edges carry fingers and how a piece is named are integers and strings; both pipelines
+take them from here, so that the facade needs no number code of the core (pycddlib's habit:
+its exact and float modules share the structure of a matrix, not its arithmetic).
+"""
+
+from __future__ import annotations
+
+import itertools
+from typing import Sequence
+
+from exactgrasp.errors import InputError
+
+__all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name"]
+
+
+def check_fingers(fingers: object, n_edges: int) -> int:
+    """``fingers`` as a count from 2 (force closure needs two) to the number of edges (one
+    finger per edge), else InputError naming the value."""
+    if isinstance(fingers, bool) or not isinstance(fingers, int):
+        raise InputError(f"fingers: {fingers!r} is not a whole number")
+    if fingers < 2:
+        raise InputError(f"fingers: {fingers} is too few; force closure needs at least 2")
+    if fingers > n_edges:
+        raise InputError(f"fingers: {fingers} is more than the {n_edges} edges "
+                         f"(one finger per edge)")
+    return fingers
+
+
+def check_edges(edges: Sequence[object], fingers: int, n_edges: int) -> tuple[int, ...]:
+    """``edges`` as ``fingers`` distinct 1-based edge labels, else InputError."""
+    labels = list(edges)
+    if len(labels) != fingers:
+        raise InputError(f"edges: {len(labels)} edges given for {fingers} fingers")
+    for e in labels:
+        if isinstance(e, bool) or not isinstance(e, int) or not 1 <= e <= n_edges:
+            raise InputError(f"edges: {e!r} is not an edge label (1..{n_edges})")
+    if len(set(labels)) != len(labels):
+        raise InputError(f"edges: {labels} names an edge twice (one finger per edge)")
+    return tuple(labels)
+
+
+def edge_combinations(n_edges: int, fingers: int,
+                      edges: Sequence[object] | None = None) -> list[tuple[int, ...]]:
+    """The candidates of section 2.2: every combination of ``fingers`` of the edge labels
+    1..n_edges in lexicographic order, or the one combination ``edges`` (checked)."""
+    check_fingers(fingers, n_edges)
+    if edges is not None:
+        return [check_edges(edges, fingers, n_edges)]
+    return list(itertools.combinations(range(1, n_edges + 1), fingers))
+
+
+def piece_name(side: int, q: int, r: int) -> str:
+    """The paper's name of a piece: V^1_qr = P_q^+ ∩ P_r^- ∩ box, V^2_qr = P_q^- ∩ P_r^+ ∩ box
+    (eqs. 25-26), hyperplanes q < r numbered from 1."""
+    return f"V^{side}_{q}{r}"
