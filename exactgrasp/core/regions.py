@@ -35,8 +35,9 @@ from exactgrasp.core.linalg import rank
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.structure import piece_name
 
-__all__ = ["Constraint", "Piece", "BoxCuts", "make_piece", "make_piece_cdd", "make_pieces", "make_polytope", "sign_regions",
-           "in_gfpr", "box_constraints"]
+__all__ = ["Constraint", "Piece", "BoxCuts", "make_piece", "make_piece_cdd", "make_pieces",
+           "make_polytope", "sign_regions", "in_gfpr", "box_constraints", "affine_dimension",
+           "vertex_masks", "facet_vertices", "section"]
 
 
 @dataclass(frozen=True)
@@ -152,6 +153,34 @@ def affine_dimension(points: Sequence[Sequence[Fraction]]) -> int:
     p0 = points[0]
     diffs = [[a - b for a, b in zip(p, p0)] for p in points[1:]]
     return rank(diffs) if diffs else 0
+
+
+def vertex_masks(piece: Piece) -> tuple[int, ...]:
+    """Per constraint, the bit mask of the vertices (indices into ``vertices_s``) where it is
+    tight: the face lattice of the piece (exact; BoxCuts leaves it ready, else slacks decide)."""
+    if piece.tight_masks:
+        return piece.tight_masks
+    verts = piece.vertices_s
+    return tuple(sum(1 << i for i, v in enumerate(verts) if con.slack(v) == 0)
+                 for con in piece.constraints)
+
+
+def facet_vertices(piece: Piece) -> tuple[tuple[int, ...], ...]:
+    """Per facet (in the order of ``piece.facets``), the indices of the vertices on it."""
+    masks = vertex_masks(piece)
+    return tuple(tuple(i for i in range(len(piece.vertices_s)) if masks[f] >> i & 1)
+                 for f in piece.facets)
+
+
+def section(h: Hyperplane) -> tuple[tuple[Radical, ...], ...]:
+    """Vertices (arc length, exact, in the lexicographic order of s) of the section P_j ∩ box
+    (eqs. 20-21 with the box of eq. 38); none when P_j has a zero normal."""
+    if all(x == 0 for x in h.c):
+        return ()
+    rows = [con.row() for con in box_constraints(h.lengths2)] + [(h.c0,) + h.c]
+    verts, _, _ = matrix_vertices(rows, eq_rows=[len(rows) - 1])
+    Ls = [sqrt(L2) for L2 in h.lengths2]
+    return tuple(tuple(L * x for L, x in zip(Ls, v)) for v in sorted(set(verts)))
 
 
 def make_piece(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:

@@ -21,7 +21,7 @@ import flint
 from exactgrasp.core.linalg import det
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.hyperplanes import Hyperplane
-from exactgrasp.core.regions import Piece, affine_dimension, sign_regions
+from exactgrasp.core.regions import Piece, sign_regions, vertex_masks
 
 __all__ = ["triangulate", "volume_s", "volume_l", "simplex_volume", "gfpr_volume"]
 
@@ -31,15 +31,6 @@ def simplex_volume(points: Sequence[Sequence[Fraction]]) -> Fraction:
     n = len(points) - 1
     M = [[Fraction(1)] * (n + 1)] + [[p[i] for p in points] for i in range(n)]
     return abs(det(M)) / math.factorial(n)
-
-
-def _tight_masks(piece: Piece) -> list[int]:
-    """Per constraint, the bit mask of the piece's vertices where it is tight."""
-    if piece.tight_masks:
-        return list(piece.tight_masks)
-    verts = piece.vertices_s
-    return [sum(1 << i for i, v in enumerate(verts) if con.slack(v) == 0)
-            for con in piece.constraints]
 
 
 def triangulate(piece: Piece) -> list[tuple[int, ...]]:
@@ -52,7 +43,7 @@ def triangulate(piece: Piece) -> list[tuple[int, ...]]:
     """
     if not piece.full_dimensional:
         return []
-    tight = [t for t in set(_tight_masks(piece)) if t]
+    tight = [t for t in set(vertex_masks(piece)) if t]
 
     @lru_cache(maxsize=None)
     def tri(face: int, dim: int) -> tuple[tuple[int, ...], ...]:
