@@ -34,13 +34,11 @@ from pathlib import Path
 from typing import Sequence
 
 from exactgrasp.core.analysis import Candidate
-from exactgrasp.core.cone import matrix_vertices
 from exactgrasp.errors import InputError
 from exactgrasp.outputs.inputs import output_dir
 from exactgrasp.core.hyperplanes import Hyperplane
-from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.polygon import Polygon
-from exactgrasp.core.regions import Piece, box_constraints
+from exactgrasp.core.regions import Piece, facet_vertices, section
 from exactgrasp.outputs.report import dec
 from exactgrasp.core.stable import PieceResult, tie_ranked
 
@@ -185,13 +183,8 @@ def _piece_colours(c: Candidate) -> dict:
 
 
 def _section(h: Hyperplane) -> list[tuple[float, ...]]:
-    """Vertices (arc length, floats) of P_j ∩ box; exact by cddlib, then converted."""
-    if all(x == 0 for x in h.c):
-        return []
-    rows = [con.row() for con in box_constraints(h.lengths2)] + [(h.c0,) + h.c]
-    verts, _, _ = matrix_vertices(rows, eq_rows=[len(rows) - 1])
-    Ls = [sqrt(L2) for L2 in h.lengths2]
-    return [tuple(float(L * x) for L, x in zip(Ls, v)) for v in sorted(set(verts))]
+    """Vertices (arc length, floats) of P_j ∩ box; exact (regions.section), then converted."""
+    return [tuple(float(x) for x in v) for v in section(h)]
 
 
 def _sort_planar(points: Sequence[Sequence[float]], normal: Sequence[float] | None = None):
@@ -227,9 +220,9 @@ def _faces(p: Piece) -> list[list[tuple[float, ...]]]:
     Ls = [math.sqrt(float(L2)) for L2 in p.lengths2]
     vl = _vertices_l(p)
     faces = []
-    for f in p.facets:
+    for f, ids in zip(p.facets, facet_vertices(p)):
         con = p.constraints[f]
-        on = [vl[i] for i, v in enumerate(p.vertices_s) if con.slack(v) == 0]
+        on = [vl[i] for i in ids]
         if len(on) >= 3:
             normal = [float(ci) / L for ci, L in zip(con.c, Ls)]
             faces.append(_sort_planar(on, normal))
