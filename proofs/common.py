@@ -16,7 +16,7 @@ from fractions import Fraction
 from typing import Callable, Iterator, Sequence
 
 from exactgrasp.core.analysis import Candidate, analyze_candidate
-from exactgrasp.core.cone import cdd_lp_feasible
+from exactgrasp.core.cddlib import cdd_lp_feasible
 from exactgrasp.errors import GraspError
 from exactgrasp.core.friction import friction_coefficients
 from exactgrasp.core.polygon import Polygon, make_polygon
@@ -116,7 +116,7 @@ def random_instances(seed: int, count: int, kind: str, fingers: int, kmin: int =
 def alpha_lp(values: Sequence[Fraction]) -> bool:
     """Exact LP: is there alpha >= 0 with sum alpha = 1 and sum alpha_j values_j = 0?
 
-    (cddlib's exact LP via cone.cdd_lp_feasible; rows [b, A] mean b + A alpha >= 0.)
+    (cddlib's exact LP via cddlib.cdd_lp_feasible; rows [b, A] mean b + A alpha >= 0.)
     This is eq. (29) with the paper's implicit "alpha not all zero", normalised.
     """
     m = len(values)

@@ -48,7 +48,7 @@ from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.core.analysis import analyze_candidate
-from exactgrasp.core.cone import cdd_lp_feasible
+from exactgrasp.core.cddlib import cdd_lp_feasible
 from exactgrasp.core.friction import cone_columns, friction_coefficients
 from exactgrasp.core.linalg import cross, rank
 from exactgrasp.core.polygon import make_polygon

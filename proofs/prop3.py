@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import time
 
-from exactgrasp.core.cone import matrix_vertices
+from exactgrasp.core.cddlib import matrix_vertices
 from exactgrasp.core.linalg import rank
 from exactgrasp.core.regions import affine_dimension, box_constraints
 from proofs.common import Result, paper_candidate

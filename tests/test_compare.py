@@ -190,7 +190,7 @@ def test_regression_cdd_float_lp_cycling_falls_back():
     guess must fall back to the exact enumeration (found by bench/facade.py)."""
     from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
     from exactgrasp.core.balls import lp_ball, paper_ball
-    from exactgrasp.core.cone import lp_basis_float
+    from exactgrasp.core.cddlib import lp_basis_float
     from exactgrasp.core.regions import make_pieces
 
     poly = make_polygon([[10, 0], ["112/13", "66/13"], ["66/13", "112/13"], [0, 10],

@@ -21,7 +21,7 @@ from exactgrasp import make_polygon, friction_coefficients
 from exactgrasp.outputs import plot
 from exactgrasp.core.analysis import analyze_candidate
 from exactgrasp.cli import main
-from exactgrasp.core.cone import matrix_vertices
+from exactgrasp.core.cddlib import matrix_vertices
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.regions import affine_dimension
 from exactgrasp.core.stable import tie_ranked

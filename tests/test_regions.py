@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 import strategies_geom as sg
 from exactgrasp.core.analysis import analyze_candidate
-from exactgrasp.core.cone import cdd_lp_feasible
+from exactgrasp.core.cddlib import cdd_lp_feasible
 from exactgrasp.core.friction import friction_coefficients
 from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.polygon import make_polygon

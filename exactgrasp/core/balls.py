@@ -46,7 +46,7 @@ from typing import Sequence
 
 import flint
 
-from exactgrasp.core.cone import implicit_equalities, lp_basis_float
+from exactgrasp.core.cddlib import implicit_equalities, lp_basis_float
 from exactgrasp.core.linalg import nullspace, q_inverse, q_left_null_vector, q_matmul, rank
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.regions import Piece

@@ -1,10 +1,9 @@
 """Span vectors h_1j of the internal-force cone {k >= 0 : E1 k = 0} (eqs. 4-8).
 
-This is the only module that imports cddlib (``cdd.gmp``, exact rationals). Two independent
-methods compute the extreme rays:
+Two independent methods compute the extreme rays:
 
-* :func:`extreme_rays_cdd`: cddlib's double description on the H-representation
-  E1 k = 0 (linearity), k >= 0;
+* :func:`extreme_rays_cdd`: cddlib's exact double description (cddlib.py) on the
+  H-representation E1 k = 0 (linearity), k >= 0;
 * :func:`extreme_rays_supports`: E1 has 2 rows, so an extreme ray's support S has
   rank(E1_S) = |S| - 1 <= 2, i.e. |S| <= 3. A ray of the pointed cone is extreme iff the
   columns of its support have a one-dimensional null space. So: for every support S of size
@@ -18,21 +17,15 @@ lexicographically. For the paper's candidate 1-2-4 this is the paper's own order
 
 from __future__ import annotations
 
-import contextlib
 import itertools
 import math
-import os
-import sys
 from fractions import Fraction
 from typing import Sequence
 
-import cdd.gmp as cddg
-
+from exactgrasp.core.cddlib import matrix_vertices
 from exactgrasp.core.linalg import nullspace
 
-__all__ = ["extreme_rays_cdd", "extreme_rays_supports", "canonical_ray", "support",
-           "matrix_vertices", "cdd_lp_feasible", "canonical_hrep", "lp_basis_float",
-           "implicit_equalities"]
+__all__ = ["extreme_rays_cdd", "extreme_rays_supports", "canonical_ray", "support"]
 
 Ray = tuple[Fraction, ...]
 
@@ -59,13 +52,10 @@ def extreme_rays_cdd(E1: Sequence[Sequence[Fraction]]) -> list[Ray]:
     ncols = len(E1[0])
     rows = [[0] + list(r) for r in E1]
     rows += [[0] + [int(i == j) for i in range(ncols)] for j in range(ncols)]
-    mat = cddg.matrix_from_array(rows, lin_set=set(range(len(E1))),
-                                 rep_type=cddg.RepType.INEQUALITY)
-    gens = cddg.copy_generators(cddg.polyhedron_from_matrix(mat))
-    if gens.lin_set:
+    _, rays, lines = matrix_vertices(rows, eq_rows=range(len(E1)))
+    if lines:
         raise AssertionError("the force cone k >= 0 is pointed; cddlib reported a line")
-    rays = [canonical_ray(g[1:]) for g in gens.array if g[0] == 0 and any(g[1:])]
-    return _order(set(rays))
+    return _order({canonical_ray(r) for r in rays if any(r)})
 
 
 def extreme_rays_supports(E1: Sequence[Sequence[Fraction]]) -> list[Ray]:
@@ -90,100 +80,3 @@ def extreme_rays_supports(E1: Sequence[Sequence[Fraction]]) -> list[Ray]:
                 k[c] = x
             found.add(canonical_ray(k))
     return _order(found)
-
-
-def matrix_vertices(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] = ()):
-    """V-representation of {x : b + A x >= 0} (rows [b, A]); equality rows in ``eq_rows``.
-
-    Returns (vertices, rays, lines) as tuples of Fractions, exact (cddlib gmp).
-    """
-    mat = cddg.matrix_from_array([list(r) for r in ineq], lin_set=set(eq_rows),
-                                 rep_type=cddg.RepType.INEQUALITY)
-    gens = cddg.copy_generators(cddg.polyhedron_from_matrix(mat))
-    verts, rays, lines = [], [], []
-    for i, g in enumerate(gens.array):
-        if i in gens.lin_set:
-            lines.append(tuple(Fraction(x) for x in g[1:]))
-        elif g[0] == 0:
-            rays.append(tuple(Fraction(x) for x in g[1:]))
-        else:
-            verts.append(tuple(Fraction(x) / Fraction(g[0]) for x in g[1:]))
-    return verts, rays, lines
-
-
-def canonical_hrep(ineq: Sequence[Sequence[Fraction]]):
-    """Irredundant H-representation: (rows, implicit equality row indices, kept row indices)."""
-    mat = cddg.matrix_from_array([list(r) for r in ineq], rep_type=cddg.RepType.INEQUALITY)
-    lin, removed, newpos = cddg.matrix_canonicalize(mat)
-    rows = [tuple(Fraction(x) for x in r) for r in mat.array]
-    kept = [i for i, p in enumerate(newpos) if p is not None]
-    kept.sort(key=lambda i: newpos[i])
-    return rows, set(mat.lin_set), kept
-
-
-def cdd_lp_feasible(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] = ()) -> bool:
-    """Is {x : b + A x >= 0, equality rows = 0} nonempty? (cddlib's exact LP)."""
-    rows = [list(r) for r in ineq]
-    ncols = len(rows[0])
-    mat = cddg.matrix_from_array(rows, lin_set=set(eq_rows), rep_type=cddg.RepType.INEQUALITY,
-                                 obj_type=cddg.LPObjType.MAX,
-                                 obj_func=[0] * ncols)
-    lp = cddg.linprog_from_matrix(mat)
-    cddg.linprog_solve(lp)
-    return lp.status == cddg.LPStatusType.OPTIMAL
-
-
-_DEVNULL: list[int] = []
-
-
-@contextlib.contextmanager
-def _quiet_stderr():
-    """File descriptor 2 to /dev/null for the duration (C libraries write there directly)."""
-    try:
-        sys.stderr.flush()
-        saved = os.dup(2)
-    except (OSError, ValueError):  # no stderr to protect
-        yield
-        return
-    if not _DEVNULL:
-        _DEVNULL.append(os.open(os.devnull, os.O_WRONLY))
-    try:
-        os.dup2(_DEVNULL[0], 2)
-        yield
-    finally:
-        os.dup2(saved, 2)
-        os.close(saved)
-
-
-def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
-    """A *guess* of an optimal basis of max c.x s.t. b + A x >= 0, from cddlib's float LP.
-
-    Returns the indices of the rows active in cddlib's optimal dual solution, or None. Callers
-    must certify the guess exactly; a float never decides anything here.
-    """
-    import cdd  # the float build, used only for this guess
-
-    rows = [[float(x) for x in r] for r in ineq] + [[0.0] + [float(x) for x in objective]]
-    lp = cdd.linprog_from_array(rows, cdd.LPObjType.MAX)
-    try:
-        with _quiet_stderr():  # cddlib's C code may print pivoting notes on stderr
-            cdd.linprog_solve(lp)
-    except RuntimeError:  # "Possibly an LP cycling occurs" (float pivoting): no guess, callers
-        return None       # fall back to the exact enumeration (criss-cross only prints noise)
-    if lp.status != cdd.LPStatusType.OPTIMAL:
-        return None
-    return sorted(i for i, _ in lp.dual_solution)
-
-
-def implicit_equalities(rows: Sequence[Sequence[Fraction]], lin: set[int] = frozenset()) -> set[int]:
-    """Implicit equalities of the rational cone {d : a_j . d >= 0 (j not in lin), a_j . d = 0
-    (j in lin)}: the rows j not in ``lin`` with a_j . d = 0 for every d of the cone (exact,
-    cddlib's ``implicit_linearity_rows``). A zero row is always one."""
-    zero = {j for j, a in enumerate(rows) if j not in lin and not any(a)}
-    keep = [j for j in range(len(rows)) if j not in zero]
-    if not keep:
-        return zero
-    mat = cddg.matrix_from_array([[0] + list(rows[j]) for j in keep],
-                                 lin_set={k for k, j in enumerate(keep) if j in lin},
-                                 rep_type=cddg.RepType.INEQUALITY)
-    return zero | {keep[k] for k in cddg.implicit_linearity_rows(mat)}

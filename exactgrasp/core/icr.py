@@ -49,7 +49,8 @@ from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.core.balls import _lp_stages, _NoCertificate, _stage, _Work, enumeration_centre
-from exactgrasp.core.cone import canonical_ray, matrix_vertices
+from exactgrasp.core.cddlib import matrix_vertices
+from exactgrasp.core.cone import canonical_ray
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.regions import Constraint, Piece, box_constraints

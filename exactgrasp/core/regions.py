@@ -29,7 +29,7 @@ from typing import Sequence
 
 import flint
 
-from exactgrasp.core.cone import canonical_hrep, matrix_vertices
+from exactgrasp.core.cddlib import canonical_hrep, matrix_vertices
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.linalg import rank
 from exactgrasp.core.numbers import Radical, sqrt

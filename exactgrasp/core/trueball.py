@@ -17,7 +17,7 @@ since a closed ball misses an open convex set C iff the distance from its centre
 rational s-coordinates (l_i = L_i s_i, so |x - c|^2 = sum_i L_i^2 (x_i - c_i)^2 with M =
 diag(L_i^2)): for an active set S the candidate is x = c + M^-1 G_S^T mu with
 (G_S M^-1 G_S^T) mu = -(G_S c + g0_S); it is the nearest point iff mu >= 0 and x ∈ K (KKT,
-checked exactly). Whether C± is empty is an exact LP (cone.cdd_lp_feasible).
+checked exactly). Whether C± is empty is an exact LP (cddlib.cdd_lp_feasible).
 
 Lower bound: the better of the largest piece ball (balls.py, exact) and a ball found by a float
 local search (successive linearisation from many starts) whose rational centre and rational
@@ -47,7 +47,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.core.cone import cdd_lp_feasible
+from exactgrasp.core.cddlib import cdd_lp_feasible
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.linalg import solve
 from exactgrasp.core.numbers import Radical, sqrt

@@ -1,0 +1,117 @@
+"""The one cddlib adaptor: every call of pycddlib goes through here (eqs. 4-8, 22-31, 39-52).
+
+cddlib's exact module ``cdd.gmp`` works on rational matrices [b, A], a row meaning
+b + A x >= 0 (or = 0 for the rows of the linearity set); the adaptor hands Fractions in and
+returns Fractions, so no other module sees a cdd type. The float build ``cdd`` is used only by
+:func:`lp_basis_float`, whose answer is a guess that the callers certify exactly.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+from fractions import Fraction
+from typing import Iterable, Sequence
+
+import cdd.gmp as cddg
+
+__all__ = ["matrix_vertices", "canonical_hrep", "cdd_lp_feasible", "lp_basis_float",
+           "implicit_equalities"]
+
+
+def matrix_vertices(ineq: Sequence[Sequence[Fraction]], eq_rows: Iterable[int] = ()):
+    """V-representation of {x : b + A x >= 0} (rows [b, A]); equality rows in ``eq_rows``.
+
+    Returns (vertices, rays, lines) as tuples of Fractions, exact (cddlib gmp).
+    """
+    mat = cddg.matrix_from_array([list(r) for r in ineq], lin_set=set(eq_rows),
+                                 rep_type=cddg.RepType.INEQUALITY)
+    gens = cddg.copy_generators(cddg.polyhedron_from_matrix(mat))
+    verts, rays, lines = [], [], []
+    for i, g in enumerate(gens.array):
+        if i in gens.lin_set:
+            lines.append(tuple(Fraction(x) for x in g[1:]))
+        elif g[0] == 0:
+            rays.append(tuple(Fraction(x) for x in g[1:]))
+        else:
+            verts.append(tuple(Fraction(x) / Fraction(g[0]) for x in g[1:]))
+    return verts, rays, lines
+
+
+def canonical_hrep(ineq: Sequence[Sequence[Fraction]]):
+    """Irredundant H-representation: (rows, implicit equality row indices, kept row indices)."""
+    mat = cddg.matrix_from_array([list(r) for r in ineq], rep_type=cddg.RepType.INEQUALITY)
+    lin, removed, newpos = cddg.matrix_canonicalize(mat)
+    rows = [tuple(Fraction(x) for x in r) for r in mat.array]
+    kept = [i for i, p in enumerate(newpos) if p is not None]
+    kept.sort(key=lambda i: newpos[i])
+    return rows, set(mat.lin_set), kept
+
+
+def cdd_lp_feasible(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] = ()) -> bool:
+    """Is {x : b + A x >= 0, equality rows = 0} nonempty? (cddlib's exact LP)."""
+    rows = [list(r) for r in ineq]
+    ncols = len(rows[0])
+    mat = cddg.matrix_from_array(rows, lin_set=set(eq_rows), rep_type=cddg.RepType.INEQUALITY,
+                                 obj_type=cddg.LPObjType.MAX,
+                                 obj_func=[0] * ncols)
+    lp = cddg.linprog_from_matrix(mat)
+    cddg.linprog_solve(lp)
+    return lp.status == cddg.LPStatusType.OPTIMAL
+
+
+_DEVNULL: list[int] = []
+
+
+@contextlib.contextmanager
+def _quiet_stderr():
+    """File descriptor 2 to /dev/null for the duration (C libraries write there directly)."""
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError):  # no stderr to protect
+        yield
+        return
+    if not _DEVNULL:
+        _DEVNULL.append(os.open(os.devnull, os.O_WRONLY))
+    try:
+        os.dup2(_DEVNULL[0], 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
+    """A *guess* of an optimal basis of max c.x s.t. b + A x >= 0, from cddlib's float LP.
+
+    Returns the indices of the rows active in cddlib's optimal dual solution, or None. Callers
+    must certify the guess exactly; a float never decides anything here.
+    """
+    import cdd  # the float build, used only for this guess
+
+    rows = [[float(x) for x in r] for r in ineq] + [[0.0] + [float(x) for x in objective]]
+    lp = cdd.linprog_from_array(rows, cdd.LPObjType.MAX)
+    try:
+        with _quiet_stderr():  # cddlib's C code may print pivoting notes on stderr
+            cdd.linprog_solve(lp)
+    except RuntimeError:  # "Possibly an LP cycling occurs" (float pivoting): no guess, callers
+        return None       # fall back to the exact enumeration (criss-cross only prints noise)
+    if lp.status != cdd.LPStatusType.OPTIMAL:
+        return None
+    return sorted(i for i, _ in lp.dual_solution)
+
+
+def implicit_equalities(rows: Sequence[Sequence[Fraction]], lin: set[int] = frozenset()) -> set[int]:
+    """Implicit equalities of the rational cone {d : a_j . d >= 0 (j not in lin), a_j . d = 0
+    (j in lin)}: the rows j not in ``lin`` with a_j . d = 0 for every d of the cone (exact,
+    cddlib's ``implicit_linearity_rows``). A zero row is always one."""
+    zero = {j for j, a in enumerate(rows) if j not in lin and not any(a)}
+    keep = [j for j in range(len(rows)) if j not in zero]
+    if not keep:
+        return zero
+    mat = cddg.matrix_from_array([[0] + list(rows[j]) for j in keep],
+                                 lin_set={k for k, j in enumerate(keep) if j in lin},
+                                 rep_type=cddg.RepType.INEQUALITY)
+    return zero | {keep[k] for k in cddg.implicit_linearity_rows(mat)}
