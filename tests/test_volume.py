@@ -168,7 +168,7 @@ def test_gfpr_volume_of_the_paper_candidate_124():
 
     c = next(c for c in sg.paper_object().candidates if c.labels == (1, 2, 4))
     pos, neg = sign_regions(c.hyperplanes)
-    assert volume_l(pos) == F(49041, 320) and volume_l(neg) == F(7007, 240)
+    assert volume_l(pos.in_box) == F(49041, 320) and volume_l(neg.in_box) == F(7007, 240)
     v = gfpr_volume(c.hyperplanes)
     assert v == F(141649, 960) == 330 - F(49041, 320) - F(7007, 240)
     # the pieces overlap: their volumes add up to more than the box

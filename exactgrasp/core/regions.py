@@ -25,18 +25,19 @@ import itertools
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import cached_property
 from typing import Sequence
 
 import flint
 
-from exactgrasp.core.cddlib import canonical_hrep, matrix_vertices
+from exactgrasp.core.cddlib import canonical_hrep, cdd_lp_feasible, matrix_vertices
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.linalg import rank
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.structure import piece_name
 
-__all__ = ["Constraint", "Piece", "BoxCuts", "make_piece", "make_piece_cdd", "make_pieces",
-           "make_polytope", "sign_regions", "in_gfpr", "box_constraints", "affine_dimension",
+__all__ = ["Constraint", "Polytope", "Piece", "SignRegion", "BoxCuts", "make_piece",
+           "make_piece_cdd", "make_pieces", "make_polytope", "sign_regions", "in_gfpr", "box_constraints", "affine_dimension",
            "vertex_masks", "facet_vertices", "section"]
 
 
@@ -94,30 +95,29 @@ def _half(h: Hyperplane, sign: int) -> Constraint:
 
 
 @dataclass(frozen=True)
-class Piece:
-    """One convex piece V^side_qr, exact.
+class Polytope:
+    """A bounded polytope {s : c . s + c0 >= 0 for every constraint} (s-coordinates), exact.
 
-    ``constraints`` are the J = 2n + 2 half-spaces of eqs. (37)-(38): the two boundary
-    half-spaces first, then l_1 >= 0, l_1 <= L_1, l_2 >= 0, ... ``vertices_s`` are sorted
-    lexicographically; ``dimension`` is -1 for an empty piece. ``facets`` and ``equalities``
-    index ``constraints``: an irredundant H-representation (cddlib's canonical form).
+    ``vertices_s`` are sorted lexicographically; ``dimension`` is -1 for an empty polytope.
+    ``facets`` and ``equalities`` index ``constraints``: an irredundant H-representation
+    (cddlib's canonical form).
     """
 
-    q: int
-    r: int
-    side: int
     constraints: tuple[Constraint, ...]
     lengths2: tuple[Fraction, ...]
     vertices_s: tuple[tuple[Fraction, ...], ...]
     dimension: int
     facets: tuple[int, ...]
     equalities: tuple[int, ...]
-    #: per constraint, the bit mask of the vertices (indices into vertices_s) where it is tight;
-    #: the face lattice for volume.py (a derived value: not part of ``==``)
+    #: per constraint, the bit mask of the vertices (indices into vertices_s) where it is tight,
+    #: when known (see vertex_masks; a derived value: not part of ``==``)
     tight_masks: tuple[int, ...] = field(default=(), compare=False, repr=False)
     #: the vertices as primitive integer rows (D, x_1, ..., x_n), s = x / D, D > 0, when known
     #: (volume.py's determinants in integers; derived, not part of ``==``)
     vertices_h: tuple[tuple[int, ...], ...] = field(default=(), compare=False, repr=False)
+
+    #: what error messages call it
+    name = "polytope"
 
     @property
     def empty(self) -> bool:
@@ -126,14 +126,6 @@ class Piece:
     @property
     def full_dimensional(self) -> bool:
         return self.dimension == len(self.lengths2)
-
-    @property
-    def name(self) -> str:
-        return piece_name(self.side, self.q, self.r)
-
-    @property
-    def key(self) -> tuple[int, int, int]:
-        return (self.q, self.r, self.side)
 
     @property
     def vertices_l(self) -> tuple[tuple[Radical, ...], ...]:
@@ -146,6 +138,87 @@ class Piece:
         return all(con.slack(s) >= 0 for con in self.constraints)
 
 
+@dataclass(frozen=True)
+class Piece(Polytope):
+    """One convex piece V^side_qr, exact (a Polytope with its label (q, r, side)).
+
+    ``constraints`` are the J = 2n + 2 half-spaces of eqs. (37)-(38): the two boundary
+    half-spaces first, then l_1 >= 0, l_1 <= L_1, l_2 >= 0, ...
+    """
+
+    q: int = field(kw_only=True)
+    r: int = field(kw_only=True)
+    side: int = field(kw_only=True)
+
+    @property
+    def name(self) -> str:
+        return piece_name(self.side, self.q, self.r)
+
+    @property
+    def key(self) -> tuple[int, int, int]:
+        return (self.q, self.r, self.side)
+
+
+@dataclass(frozen=True)
+class SignRegion:
+    """K+ = {s : g_j(s) >= 0 for all j} (sign +1) or K- = {s : g_j(s) <= 0 for all j} (sign -1),
+    s-coordinates: the closure of the open sign region C± = {sign g_j > 0 for all j} when C± is
+    nonempty. The GFPR (m >= 2) is the box minus C+ ∪ C- (module docstring).
+
+    ``halves`` are the m half-spaces sign g_j >= 0 (P_j^+ or P_j^-) in the hyperplanes' order,
+    ``box`` the box constraints. K± itself is not clipped to the box; ``in_box`` is K± ∩ box.
+    """
+
+    sign: int
+    halves: tuple[Constraint, ...]
+    box: tuple[Constraint, ...]
+    lengths2: tuple[Fraction, ...]
+
+    @cached_property
+    def c(self) -> tuple[tuple[Fraction, ...], ...]:
+        """The rows c_j of the half-spaces c_j . s + c0_j >= 0."""
+        return tuple(h.c for h in self.halves)
+
+    @cached_property
+    def c0(self) -> tuple[Fraction, ...]:
+        return tuple(h.c0 for h in self.halves)
+
+    @cached_property
+    def nu2(self) -> tuple[Fraction, ...]:
+        """Squared l-norms of the row normals, sum_i c_ji^2 / L_i^2."""
+        return tuple(h.nu2 for h in self.halves)
+
+    @cached_property
+    def nonempty(self) -> bool:
+        """Is the open set C± nonempty? (If not, it constrains no ball.)  Exact LP."""
+        return _open_nonempty(self.c, self.c0)
+
+    @cached_property
+    def in_box(self) -> Polytope:
+        """K± ∩ box, exact V- and H-representation."""
+        return make_polytope(self.halves + self.box, self.lengths2)
+
+    def value(self, j: int, s: Sequence):
+        """c_j . s + c0_j (exact)."""
+        return self.halves[j].slack(s)
+
+    def contains(self, s: Sequence) -> bool:
+        """Exact membership of s in K± (not clipped to the box)."""
+        return all(h.slack(s) >= 0 for h in self.halves)
+
+
+def _open_nonempty(c: Sequence[Sequence[Fraction]], c0: Sequence[Fraction]) -> bool:
+    """Is {s : c_j . s + c0_j > 0 for all j} nonempty?  Exact.
+
+    Homogenise (s = y / tau, tau > 0): the strict system is scale invariant, so it is solvable
+    iff {(tau, y) : c_j . y + c0_j tau >= 1, tau >= 1} is nonempty (an exact LP).
+    """
+    n = len(c[0])
+    rows = [[Fraction(-1), c0j] + list(cj) for cj, c0j in zip(c, c0)]
+    rows.append([Fraction(-1), Fraction(1)] + [Fraction(0)] * n)
+    return cdd_lp_feasible(rows)
+
+
 def affine_dimension(points: Sequence[Sequence[Fraction]]) -> int:
     """Dimension of the affine hull of the points (-1 for none)."""
     if not points:
@@ -155,9 +228,9 @@ def affine_dimension(points: Sequence[Sequence[Fraction]]) -> int:
     return rank(diffs) if diffs else 0
 
 
-def vertex_masks(piece: Piece) -> tuple[int, ...]:
+def vertex_masks(piece: Polytope) -> tuple[int, ...]:
     """Per constraint, the bit mask of the vertices (indices into ``vertices_s``) where it is
-    tight: the face lattice of the piece (exact; BoxCuts leaves it ready, else slacks decide)."""
+    tight: the face lattice of the polytope (exact; BoxCuts leaves it ready, else slacks decide)."""
     if piece.tight_masks:
         return piece.tight_masks
     verts = piece.vertices_s
@@ -165,7 +238,7 @@ def vertex_masks(piece: Piece) -> tuple[int, ...]:
                  for con in piece.constraints)
 
 
-def facet_vertices(piece: Piece) -> tuple[tuple[int, ...], ...]:
+def facet_vertices(piece: Polytope) -> tuple[tuple[int, ...], ...]:
     """Per facet (in the order of ``piece.facets``), the indices of the vertices on it."""
     masks = vertex_masks(piece)
     return tuple(tuple(i for i in range(len(piece.vertices_s)) if masks[f] >> i & 1)
@@ -196,9 +269,9 @@ def make_piece_cdd(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
 
 
 def make_polytope(cons: Sequence[Constraint], lengths2: Sequence[Fraction],
-                  key: tuple[int, int, int] = (0, 0, 0)) -> Piece:
-    """The bounded polytope {c . s + c0 >= 0 for every constraint} as a Piece (exact V- and
-    irredundant H-representation); ``key`` is its (q, r, side) label."""
+                  key: tuple[int, int, int] | None = None) -> Polytope:
+    """The bounded polytope {c . s + c0 >= 0 for every constraint} (exact V- and irredundant
+    H-representation); a Piece labelled ``key`` = (q, r, side) when given."""
     rows = [con.row() for con in cons]
     verts, rays, lines = matrix_vertices(rows)
     if rays or lines:
@@ -211,17 +284,21 @@ def make_polytope(cons: Sequence[Constraint], lengths2: Sequence[Fraction],
         _, lin, kept = canonical_hrep(rows)
         eqs = tuple(sorted(i for i in kept if _lin_of(i, kept, lin)))
         facets = tuple(sorted(i for i in kept if i not in eqs))
-    return Piece(*key, tuple(cons), tuple(lengths2), verts, dim, facets, eqs)
+    made = (tuple(cons), tuple(lengths2), verts, dim, facets, eqs)
+    return Polytope(*made) if key is None else Piece(*made, **_label(key))
 
 
-def sign_regions(hyperplanes: Sequence[Hyperplane]) -> tuple[Piece, Piece]:
-    """box ∩ {g_j >= 0 for all j} and box ∩ {g_j <= 0 for all j}: the GFPR (m >= 2) is the box
-    minus the interiors-relative-to-the-box of these two, by the membership criterion above."""
+def _label(key: tuple[int, int, int]) -> dict:
+    return dict(zip(("q", "r", "side"), key))
+
+
+def sign_regions(hyperplanes: Sequence[Hyperplane]) -> tuple[SignRegion, SignRegion]:
+    """K+ (all g_j >= 0) and K- (all g_j <= 0) of the hyperplanes P_j: the GFPR (m >= 2) is the
+    box minus the interiors-relative-to-the-box of K± ∩ box, by the membership criterion above."""
     h0 = hyperplanes[0]
-    box = box_constraints(h0.lengths2, h0.edge_labels)
-    pos = make_polytope([_half(h, 1) for h in hyperplanes] + box, h0.lengths2)
-    neg = make_polytope([_half(h, -1) for h in hyperplanes] + box, h0.lengths2)
-    return pos, neg
+    box = tuple(box_constraints(h0.lengths2, h0.edge_labels))
+    return tuple(SignRegion(sign, tuple(_half(h, sign) for h in hyperplanes), box,
+                            tuple(h0.lengths2)) for sign in (1, -1))
 
 
 def _lin_of(i: int, kept: list[int], lin: set[int]) -> bool:
@@ -351,7 +428,7 @@ class BoxCuts:
             self._meet_cache = ((a, b), self._meets(a, b))
         pts.update(self._meet_cache[1])
         if not pts:
-            return Piece(*key, cons, self.lengths2, (), -1, (), ())
+            return Piece(cons, self.lengths2, (), -1, (), (), **_label(key))
         pairs = sorted((_as_fractions(p), p) for p in pts)
         verts = tuple(v for v, _ in pairs)
         order = [p for _, p in pairs]
@@ -377,8 +454,8 @@ class BoxCuts:
         if facets is None:
             _, lin, kept = canonical_hrep([con.row() for con in cons])
             facets = tuple(sorted(kept))
-        return Piece(*key, cons, self.lengths2, verts, dim, facets, (), tuple(masks),
-                     tuple(order))
+        return Piece(cons, self.lengths2, verts, dim, facets, (), tuple(masks), tuple(order),
+                     **_label(key))
 
 
 def _int_row(c0: Fraction, c: Sequence[Fraction]) -> tuple[int, tuple[int, ...]]:

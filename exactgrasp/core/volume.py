@@ -21,7 +21,7 @@ import flint
 from exactgrasp.core.linalg import det
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.hyperplanes import Hyperplane
-from exactgrasp.core.regions import Piece, sign_regions, vertex_masks
+from exactgrasp.core.regions import Polytope, sign_regions, vertex_masks
 
 __all__ = ["triangulate", "volume_s", "volume_l", "simplex_volume", "gfpr_volume"]
 
@@ -33,7 +33,7 @@ def simplex_volume(points: Sequence[Sequence[Fraction]]) -> Fraction:
     return abs(det(M)) / math.factorial(n)
 
 
-def triangulate(piece: Piece) -> list[tuple[int, ...]]:
+def triangulate(piece: Polytope) -> list[tuple[int, ...]]:
     """Simplices (tuples of indices into piece.vertices_s) of a pulling triangulation.
 
     Faces are vertex bit masks. The facets of a face F are the inclusion-maximal proper
@@ -62,7 +62,7 @@ def triangulate(piece: Piece) -> list[tuple[int, ...]]:
     return list(tri((1 << len(piece.vertices_s)) - 1, piece.dimension))
 
 
-def volume_s(piece: Piece) -> Fraction:
+def volume_s(piece: Polytope) -> Fraction:
     """Volume of the piece in s-coordinates (rational); 0 unless full-dimensional."""
     simplices = triangulate(piece)
     if not simplices:
@@ -86,7 +86,7 @@ def _homogeneous(v: Sequence[Fraction]) -> list[int]:
     return [D] + [int(x * D) for x in v]
 
 
-def volume_l(piece: Piece) -> Radical:
+def volume_l(piece: Polytope) -> Radical:
     """Volume in arc-length coordinates: vol_s * prod L_i (exact)."""
     return volume_s(piece) * sqrt(math.prod(piece.lengths2))
 
@@ -102,5 +102,5 @@ def gfpr_volume(hyperplanes: Sequence[Hyperplane]) -> Radical:
     if len(hyperplanes) < 2:
         return Radical(0)
     pos, neg = sign_regions(hyperplanes)
-    vs = Fraction(1) - volume_s(pos) - volume_s(neg)
+    vs = Fraction(1) - volume_s(pos.in_box) - volume_s(neg.in_box)
     return vs * sqrt(math.prod(hyperplanes[0].lengths2))
