@@ -45,8 +45,9 @@ from exactgrasp.core.friction import friction_coefficients
 from exactgrasp.core.linalg import rank
 from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.polygon import make_polygon
-from exactgrasp.core.trueball import (Obstacle, ball_in_piece, candidate_true_ball, certify_ball,
-                                 obstacles, project)
+from exactgrasp.core.ballcert import ball_in_piece, certify_ball, project
+from exactgrasp.core.regions import sign_regions
+from exactgrasp.core.trueball import candidate_true_ball
 from proofs.common import Result, paper_candidate, random_instances
 
 __all__ = ["COUNTEREXAMPLE", "counterexample_candidate", "check_counterexample",
@@ -82,7 +83,7 @@ def check_counterexample() -> dict:
         raise AssertionError("the counterexample's edge lengths should be rational")
     s = tuple(l / L.as_fraction() for l, L in zip(ce["center_l"], Ls))
     r = ce["radius"]
-    ob = obstacles(hyps)
+    ob = sign_regions(hyps)
     cert = certify_ball(hyps, s, r, ob)
     if not cert.inside:
         raise AssertionError("the counterexample ball is not inside the GFPR")
@@ -98,8 +99,7 @@ def check_counterexample() -> dict:
     # the ball lies in V^2_25 ∪ V^2_26: g_2 <= 0 on it, and it misses {g_5 < 0 and g_6 < 0}
     h = {x.label: x for x in hyps}
     g2_ok = -h[2].g_s(s) >= sqrt(h[2].norm2_l) * r
-    sub = Obstacle(-1, (tuple(-c for c in h[5].c), tuple(-c for c in h[6].c)),
-                   (-h[5].c0, -h[6].c0), (h[5].norm2_l, h[6].norm2_l), True)
+    sub = sign_regions([h[5], h[6]])[1]
     p56 = project(sub, L2, s)
     if not (g2_ok and p56.dist2 >= r * r):
         raise AssertionError("the ball is not in V^2_25 ∪ V^2_26")

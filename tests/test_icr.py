@@ -32,7 +32,7 @@ from exactgrasp.core.icr import (ball_cube, cube_corners_l, cube_in_piece, finge
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.polygon import make_polygon
 from exactgrasp.core.regions import in_gfpr
-from exactgrasp.core.trueball import obstacles
+from exactgrasp.core.regions import sign_regions as obstacles
 
 from strategies_geom import convex_hull
 

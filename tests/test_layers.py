@@ -26,10 +26,11 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 #: The core's modules in import order: a module may import only the ones before it.
-CORE_ORDER = ["numbers", "linalg", "cddlib", "cone", "polygon", "friction", "hyperplanes", "regions",
-              "volume", "balls", "stable", "trueball", "icr", "epsilon", "analysis"]
+CORE_ORDER = ["numbers", "linalg", "cddlib", "cone", "polygon", "friction", "hyperplanes",
+              "regions", "volume", "balls", "stable", "ballsearch", "ballcert", "trueball", "icr",
+              "epsilon", "analysis"]
 #: The one core module allowed numpy (its floats only propose candidates, checked exactly).
-FLOAT_GUESS = "exactgrasp.core.trueball"
+FLOAT_GUESS = "exactgrasp.core.ballsearch"
 #: The only importer of pycddlib.
 CDD_ADAPTOR = "exactgrasp.core.cddlib"
 #: Shared by every layer: errors, and structure (integers and names, no numbers).

@@ -16,8 +16,10 @@ import pytest
 from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
 from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.regions import in_gfpr
-from exactgrasp.core.trueball import (_candidate, ball_in_piece, candidate_true_ball, certify_ball,
-                                 obstacles, project, sqrt_lower, sqrt_upper)
+from exactgrasp.core.ballcert import (_candidate, ball_in_piece, certify_ball, project, sqrt_lower,
+                                      sqrt_upper)
+from exactgrasp.core.regions import sign_regions as obstacles
+from exactgrasp.core.trueball import candidate_true_ball
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]

@@ -53,9 +53,8 @@ from exactgrasp.core.cddlib import matrix_vertices
 from exactgrasp.core.cone import canonical_ray
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.numbers import Radical, sqrt
-from exactgrasp.core.regions import Constraint, Piece, box_constraints
+from exactgrasp.core.regions import Constraint, Piece, SignRegion, box_constraints, sign_regions
 from exactgrasp.core.stable import PieceResult, contact_points
-from exactgrasp.core.trueball import Obstacle, obstacles
 
 __all__ = ["Cube", "GFPRCube", "l1_column", "piece_cube", "piece_cube_enumerated",
            "ball_cube", "best_piece", "cube_in_piece", "cube_corners_l", "linf_distance",
@@ -189,7 +188,7 @@ def best_piece(pieces: Sequence[PieceResult]) -> PieceResult | None:
 
 @dataclass(frozen=True)
 class Direction:
-    """A separating direction of an obstacle K = {G s + g0 >= 0} (trueball.Obstacle): a ray
+    """A separating direction of an obstacle K = {G s + g0 >= 0} (regions.SignRegion): a ray
     rho >= 0 of one of the cones C_sigma (gfpr_cube's doc), with the affine function
     alpha(s) = -(rho . (G s + g0)) = a . s + a0 and the l1 norm N = sum_i |(G^T rho)_i| / L_i,
     so that the cube Q(c, w) misses the open set C whenever a . c + a0 - N w >= 0."""
@@ -200,7 +199,7 @@ class Direction:
     N: Radical
 
 
-def separating_directions(K: Obstacle, lengths2: Sequence[Fraction]) -> list[Direction]:
+def separating_directions(K: SignRegion, lengths2: Sequence[Fraction]) -> list[Direction]:
     """Every extreme ray of every cone C_sigma = {rho >= 0 : sigma_i (G^T rho)_i >= 0}, sigma
     in {-1, 1}^n, with N > 0 (cddlib's exact double description), without repeats, in order."""
     m = len(K.c0)
@@ -292,7 +291,7 @@ class GFPRCube:
         inv = _inverse_lengths(L2)
         if not all(si - w * Li >= 0 and 1 - si - w * Li >= 0 for si, Li in zip(c, inv)):
             return False
-        for K in obstacles(hyperplanes):
+        for K in sign_regions(hyperplanes):
             if K.nonempty and linf_distance(separating_directions(K, L2), c) < w:
                 return False
         return True
@@ -355,7 +354,7 @@ def gfpr_cube(hyperplanes: Sequence[Hyperplane], pieces: Sequence[PieceResult]) 
     L2 = tuple(hyperplanes[0].lengths2)
     n = len(L2)
     box = [(con, m) for con, m in zip(box_constraints(L2), l1_column(box_constraints(L2), L2))]
-    Kp, Km = obstacles(hyperplanes)
+    Kp, Km = sign_regions(hyperplanes)
     dp = separating_directions(Kp, L2) if Kp.nonempty else []
     dm = separating_directions(Km, L2) if Km.nonempty else []
     lps = 0
