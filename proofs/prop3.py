@@ -21,9 +21,8 @@ from __future__ import annotations
 
 import time
 
-from exactgrasp.core.cddlib import matrix_vertices
 from exactgrasp.core.linalg import rank
-from exactgrasp.core.regions import affine_dimension, box_constraints
+from exactgrasp.core.regions import box_constraints, half_space, make_polytope
 from proofs.common import Result, paper_candidate
 
 __all__ = ["z3_subsets", "parallel_facts", "run"]
@@ -53,11 +52,9 @@ def z3_subsets(extra: int = 6) -> tuple[str, float]:
 
 
 def _polytope_dim(halfspaces, lengths2):
-    """Affine dimension of {s : c.s + c0 >= 0 for the given (c, c0)} ∩ unit box (-1: empty)."""
-    rows = [(c0,) + tuple(c) for c, c0 in halfspaces]
-    rows += [con.row() for con in box_constraints(lengths2)]
-    verts, rays, lines = matrix_vertices(rows)
-    return affine_dimension(sorted(set(verts))), sorted(set(verts))
+    """Affine dimension (-1: empty) and vertices of the half-spaces ∩ unit box (regions)."""
+    p = make_polytope(list(halfspaces) + box_constraints(lengths2), lengths2)
+    return p.dimension, p.vertices_s
 
 
 def parallel_facts() -> dict:
@@ -71,7 +68,7 @@ def parallel_facts() -> dict:
     shift = h1.c0 - lam * h2.c0
     L2 = h1.lengths2
     pieces = {pr.piece.key: pr.piece for pr in cand.pieces}
-    half = lambda x, sign: (tuple(sign * c for c in x.c), sign * x.c0)
+    half = half_space
     d_v1_13_p2p, v_a = _polytope_dim([half(h1, 1), half(h3, -1), half(h2, 1)], L2)
     d_v1_13_p2m, _ = _polytope_dim([half(h1, 1), half(h3, -1), half(h2, -1)], L2)
     v1_13 = pieces[(1, 3, 1)]

@@ -37,8 +37,9 @@ from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.structure import piece_name
 
 __all__ = ["Constraint", "Polytope", "Piece", "SignRegion", "BoxCuts", "make_piece",
-           "make_piece_cdd", "make_pieces", "make_polytope", "sign_regions", "in_gfpr", "box_constraints", "affine_dimension",
-           "vertex_masks", "facet_vertices", "section"]
+           "make_piece_cdd", "make_pieces", "make_polytope", "half_space", "sign_regions",
+           "in_gfpr", "box_constraints", "affine_dimension", "vertex_masks", "facet_vertices",
+           "section"]
 
 
 @dataclass(frozen=True)
@@ -88,7 +89,8 @@ def box_constraints(lengths2: Sequence[Fraction],
     return out
 
 
-def _half(h: Hyperplane, sign: int) -> Constraint:
+def half_space(h: Hyperplane, sign: int) -> Constraint:
+    """P_j^+ (sign +1: g_j >= 0) or P_j^- (sign -1: g_j <= 0) as a Constraint (eqs. 20-21)."""
     c = h.c if sign > 0 else tuple(-x for x in h.c)
     c0 = h.c0 if sign > 0 else -h.c0
     return Constraint(f"P{h.label}{'+' if sign > 0 else '-'}", c, c0, h.norm2_l)
@@ -264,7 +266,8 @@ def make_piece(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
 def make_piece_cdd(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
     """The same piece by cddlib's double description (the independent method of the tests)."""
     sq, sr = (1, -1) if side == 1 else (-1, 1)
-    cons = [_half(hq, sq), _half(hr, sr)] + box_constraints(hq.lengths2, hq.edge_labels)
+    cons = ([half_space(hq, sq), half_space(hr, sr)]
+            + box_constraints(hq.lengths2, hq.edge_labels))
     return make_polytope(cons, hq.lengths2, (hq.label, hr.label, side))
 
 
@@ -297,7 +300,7 @@ def sign_regions(hyperplanes: Sequence[Hyperplane]) -> tuple[SignRegion, SignReg
     box minus the interiors-relative-to-the-box of K± ∩ box, by the membership criterion above."""
     h0 = hyperplanes[0]
     box = tuple(box_constraints(h0.lengths2, h0.edge_labels))
-    return tuple(SignRegion(sign, tuple(_half(h, sign) for h in hyperplanes), box,
+    return tuple(SignRegion(sign, tuple(half_space(h, sign) for h in hyperplanes), box,
                             tuple(h0.lengths2)) for sign in (1, -1))
 
 
@@ -341,7 +344,7 @@ class BoxCuts:
         self.n = n = len(h0.c)
         self.lengths2 = tuple(h0.lengths2)
         self.box = box_constraints(h0.lengths2, h0.edge_labels)
-        self.halves = [(_half(h, 1), _half(h, -1)) for h in self.hyperplanes]
+        self.halves = [(half_space(h, 1), half_space(h, -1)) for h in self.hyperplanes]
         # g_j(s) = (a0_j + a_j . x) / D at a point (D, x): integer rows, positive scale
         self.rows = [_int_row(h.c0, h.c) for h in self.hyperplanes]
         # values at the cube vertices, vertex mask v (bit i set: s_i = 1)
