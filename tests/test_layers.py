@@ -148,6 +148,15 @@ PLANTED = [
      "proofs.prop3 imports exactgrasp.outputs.report: only exactgrasp.cli"),
     ("exactgrasp/core/polygon.py", "    from exactgrasp.floating import facade",
      "exactgrasp.core.polygon imports exactgrasp.floating.facade: the core imports only"),
+    # the true-ball search: numpy only in its float module, which comes before the driver
+    ("exactgrasp/core/trueball.py", "    import numpy",
+     "exactgrasp.core.trueball imports numpy: the exact core uses no floats (only "
+     "exactgrasp.core.ballsearch may propose)"),
+    ("exactgrasp/core/ballsearch.py", "from exactgrasp.core.trueball import true_ball",
+     "exactgrasp.core.ballsearch imports exactgrasp.core.trueball: against the core's order"),
+    # cone's span vectors go through the adaptor too
+    ("exactgrasp/core/cone.py", "import cdd.gmp as cddg",
+     "exactgrasp.core.cone imports cdd.gmp: only"),
 ]
 
 

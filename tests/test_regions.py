@@ -9,6 +9,7 @@ passed to in_gfpr as l = L s.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from fractions import Fraction
 
@@ -22,7 +23,9 @@ from exactgrasp.core.cddlib import cdd_lp_feasible
 from exactgrasp.core.friction import friction_coefficients
 from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.polygon import make_polygon
-from exactgrasp.core.regions import affine_dimension, in_gfpr, make_piece, make_pieces
+from exactgrasp.core.regions import (Piece, Polytope, affine_dimension, facet_vertices, in_gfpr,
+                                     make_piece, make_pieces, make_polytope, section,
+                                     sign_regions, vertex_masks)
 
 F = Fraction
 
@@ -319,3 +322,69 @@ def test_random_piece_vertices_brute_force(hh, side):
     assert list(p.vertices_s) == verts
     assert p.dimension == affine_dimension(verts)
     assert p.empty == (not verts)
+
+
+# -- the constructions others use: sections, facet vertex sets, polytopes, sign regions -------
+
+def test_sections_of_124_match_brute_force():
+    """regions.section(P_j) = the vertices of P_j ∩ box (as {g_j >= 0, -g_j >= 0} ∩ box)."""
+    cand = sg.paper_candidate((1, 2, 4))
+    Ls = [sqrt(e.length2) for e in cand.edges]
+    n = len(Ls)
+    box = [(tuple(F(int(i == k)) for i in range(n)), F(0)) for k in range(n)]
+    box += [(tuple(F(-int(i == k)) for i in range(n)), F(1)) for k in range(n)]
+    for h in cand.hyperplanes:
+        rows = [(h.c, h.c0), (tuple(-x for x in h.c), -h.c0)] + box
+        want = [tuple(L * x for L, x in zip(Ls, v)) for v in brute_vertices(rows)]
+        assert list(section(h)) == want and len(want) >= 3
+        assert all(h.g_l(v) == 0 for v in want)
+    # P_1 ∥ P_2 (l2 + l4 = 17/2 and 7/2) cut the box in rectangles with 4 vertices
+    assert len(section(_hyper(cand)[1])) == len(section(_hyper(cand)[2])) == 4
+
+
+def test_facet_vertices_with_and_without_the_stored_masks():
+    """BoxCuts stores the tight masks; a piece without them (analysis keeps pieces lean) gives
+    the same facet vertex sets, computed from exact slacks."""
+    cand = sg.paper_candidate((1, 2, 4))
+    for hq, hr in itertools.combinations(cand.hyperplanes, 2):
+        for side in (1, 2):
+            p = make_piece(hq, hr, side)
+            lean = dataclasses.replace(p, tight_masks=(), vertices_h=())
+            assert vertex_masks(p) == vertex_masks(lean)
+            got = facet_vertices(lean)
+            assert got == facet_vertices(p) and len(got) == len(p.facets)
+            for f, ids in zip(p.facets, got):
+                con = p.constraints[f]
+                assert ids == tuple(i for i, v in enumerate(p.vertices_s) if con.slack(v) == 0)
+                if p.full_dimensional:
+                    assert affine_dimension([p.vertices_s[i] for i in ids]) == p.dimension - 1
+
+
+def test_make_polytope_is_a_polytope_unless_labelled():
+    cand = sg.paper_candidate((1, 2, 4))
+    hq, hr = cand.hyperplanes[0], cand.hyperplanes[2]
+    piece = make_piece(hq, hr, 1)
+    plain = make_polytope(piece.constraints, piece.lengths2)
+    assert type(plain) is Polytope and not isinstance(plain, Piece)
+    assert plain.vertices_s == piece.vertices_s and plain.facets == piece.facets
+    labelled = make_polytope(piece.constraints, piece.lengths2, piece.key)
+    assert labelled == piece and labelled.name == "V^1_13"
+
+
+def test_sign_regions_of_124():
+    """K+ and K- of candidate 1-2-4: the half-spaces P_j^+ / P_j^-, nonempty open parts, and
+    K± ∩ box consistent with K± and the box."""
+    cand = sg.paper_candidate((1, 2, 4))
+    kp, km = sign_regions(cand.hyperplanes)
+    m = len(cand.hyperplanes)
+    assert [h.name for h in kp.halves] == [f"P{j}+" for j in range(1, m + 1)]
+    assert [h.name for h in km.halves] == [f"P{j}-" for j in range(1, m + 1)]
+    assert kp.nonempty and km.nonempty
+    for K in (kp, km):
+        box = K.in_box
+        assert type(box) is Polytope and box.full_dimensional
+        assert box.constraints == K.halves + K.box
+        assert all(K.contains(v) for v in box.vertices_s)
+    # outside the box K+ goes on: s = (0, 2, 2) is in K+ (l2 + l4 > 17/2) but not in the box
+    far = (F(0), F(2), F(2))
+    assert kp.contains(far) and not kp.in_box.contains_s(far)

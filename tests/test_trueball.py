@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import itertools
 import json
 import random
@@ -222,3 +223,26 @@ def test_cli_true_ball_table_line():
     # decimal bounds rounded outwards (test_report.py), then the exact ones
     assert "largest GFPR ball (in one piece): radius in [1.767766952, 1.767766953]" in r.stdout
     assert "exact bounds: [5*sqrt(2)/4, 5*sqrt(2)/4]" in r.stdout
+
+
+def _float_literals(path: Path, *, module_level: bool):
+    """(line, value) of the float constants of a module, at module level or inside functions
+    (a unary minus counts with its operand)."""
+    tree = ast.parse(path.read_text())
+    top = {id(n) for stmt in tree.body if not isinstance(stmt, (ast.FunctionDef, ast.ClassDef))
+           for n in ast.walk(stmt)}
+    return [(n.lineno, n.value) for n in ast.walk(tree)
+            if isinstance(n, ast.Constant) and isinstance(n.value, float)
+            and (id(n) in top) == module_level]
+
+
+def test_search_tolerances_are_named_in_one_place():
+    """Every float tolerance of the true-ball search is a named constant of ballsearch.py: the
+    code of ballsearch, ballcert and trueball has no float literal but 0.0 and 1.0."""
+    core = ROOT / "exactgrasp" / "core"
+    for name in ("ballsearch.py", "ballcert.py", "trueball.py"):
+        assert {v for _, v in _float_literals(core / name, module_level=False)} <= {0.0, 1.0}
+    assert not _float_literals(core / "ballcert.py", module_level=True)
+    assert not _float_literals(core / "trueball.py", module_level=True)
+    named = {v for _, v in _float_literals(core / "ballsearch.py", module_level=True)}
+    assert named == {1e-9, 1e-12, 1e-14, 1e-15}
