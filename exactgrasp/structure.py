@@ -12,7 +12,7 @@ from typing import Sequence
 
 from exactgrasp.errors import InputError
 
-__all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name"]
+__all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name", "PieceLabel"]
 
 
 def check_fingers(fingers: object, n_edges: int) -> int:
@@ -55,3 +55,16 @@ def piece_name(side: int, q: int, r: int) -> str:
     """The paper's name of a piece: V^1_qr = P_q^+ ∩ P_r^- ∩ box, V^2_qr = P_q^- ∩ P_r^+ ∩ box
     (eqs. 25-26), hyperplanes q < r numbered from 1."""
     return f"V^{side}_{q}{r}"
+
+
+class PieceLabel:
+    """The label of a piece V^side_qr with attributes q, r, side: its name and key, the same in
+    the exact core (regions.Piece) and the float facade (facade.FloatPiece)."""
+
+    @property
+    def name(self) -> str:
+        return piece_name(self.side, self.q, self.r)
+
+    @property
+    def key(self) -> tuple[int, int, int]:
+        return (self.q, self.r, self.side)

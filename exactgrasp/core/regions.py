@@ -34,7 +34,7 @@ from exactgrasp.core.cddlib import canonical_hrep, cdd_lp_feasible, matrix_verti
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.linalg import rank
 from exactgrasp.core.numbers import Radical, sqrt
-from exactgrasp.structure import piece_name
+from exactgrasp.structure import PieceLabel
 
 __all__ = ["Constraint", "Polytope", "Piece", "SignRegion", "BoxCuts", "make_piece",
            "make_piece_cdd", "make_pieces", "make_polytope", "half_space", "sign_regions",
@@ -141,7 +141,7 @@ class Polytope:
 
 
 @dataclass(frozen=True)
-class Piece(Polytope):
+class Piece(PieceLabel, Polytope):
     """One convex piece V^side_qr, exact (a Polytope with its label (q, r, side)).
 
     ``constraints`` are the J = 2n + 2 half-spaces of eqs. (37)-(38): the two boundary
@@ -151,14 +151,6 @@ class Piece(Polytope):
     q: int = field(kw_only=True)
     r: int = field(kw_only=True)
     side: int = field(kw_only=True)
-
-    @property
-    def name(self) -> str:
-        return piece_name(self.side, self.q, self.r)
-
-    @property
-    def key(self) -> tuple[int, int, int]:
-        return (self.q, self.r, self.side)
 
 
 @dataclass(frozen=True)

@@ -45,7 +45,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
 
 from exactgrasp.errors import InputError
-from exactgrasp.structure import edge_combinations, piece_name
+from exactgrasp.structure import PieceLabel, edge_combinations
 
 __all__ = ["FloatEdge", "FloatPolygon", "FloatColumn", "FloatHyperplane", "FloatPiece",
            "FloatCandidate", "FloatAnalysis", "float_polygon", "float_columns",
@@ -218,7 +218,7 @@ def _hyperplane(label: int, edges: Sequence[FloatEdge], cols: Sequence[FloatColu
 
 
 @dataclass
-class FloatPiece:
+class FloatPiece(PieceLabel):
     """V^side_qr in floats: {l : a_j . l + b_j >= 0} with unit a_j (P_q, P_r, then the box).
 
     ``dimension`` is -1 when empty; ``radius`` and ``center_l`` are the canonical largest
@@ -244,14 +244,6 @@ class FloatPiece:
     @property
     def full_dimensional(self) -> bool:
         return self.dimension == self.a.shape[1]
-
-    @property
-    def name(self) -> str:
-        return piece_name(self.side, self.q, self.r)
-
-    @property
-    def key(self) -> tuple[int, int, int]:
-        return (self.q, self.r, self.side)
 
 
 def _lp(a: np.ndarray, b: np.ndarray, fixed: dict[int, float]):
