@@ -14,11 +14,11 @@ Typical use::
 from exactgrasp.core.analysis import Analysis, Candidate, analyze, analyze_candidate
 from exactgrasp.errors import DegenerateError, GraspError, InputError, LimitError
 from exactgrasp.core.friction import cone_edges, friction_coefficients
-from exactgrasp.outputs.golden import load_analysis
 from exactgrasp.outputs.inputs import load_problem, parse_problem
 from exactgrasp.core.numbers import Radical, exact, sqrt
 from exactgrasp.core.polygon import Polygon, make_polygon
 from exactgrasp.core.regions import in_gfpr
+from exactgrasp.outputs.schema import load_analysis
 
 __all__ = ["Analysis", "Candidate", "analyze", "analyze_candidate", "GraspError", "InputError",
            "DegenerateError", "LimitError", "cone_edges", "friction_coefficients",

@@ -1,5 +1,6 @@
-"""The golden corpus (issue 4, item 4): examples/, tests/golden/, schemas/analysis-2.json and the
-exact loader ``exactgrasp.load_analysis``.
+"""The golden corpus (issue 4, item 4): examples/, tests/golden/ (written by
+exactgrasp.outputs.golden) and schemas/analysis-2.json. The exact reader is tested in
+test_schema.py, the parser of exact strings in test_expression.py.
 
 * the corpus has the required kinds of polygon, each checked from its vertices;
 * every golden file is regenerated and compared byte for byte, and every number in it is
@@ -7,8 +8,6 @@ exact loader ``exactgrasp.load_analysis``.
   the Analysis objects);
 * every golden file, and ``exactgrasp analyze --format json`` output, validates against the JSON
   Schema; documents that break the format do not;
-* load_analysis gives exact Fractions and Radicals (the paper's 5*sqrt(2)/4), its exact parser
-  reads what Radical prints, and it refuses what is not an analysis.
 """
 
 from __future__ import annotations
@@ -16,22 +15,17 @@ from __future__ import annotations
 import contextlib
 import io
 import json
-import math
 from fractions import Fraction
 from pathlib import Path
 
 import jsonschema
 import pytest
-import sympy
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from exactgrasp.core import analysis
 from exactgrasp import cli, load_analysis
 from exactgrasp.outputs import golden, report
 from exactgrasp.errors import InputError
 from exactgrasp.outputs.inputs import load_problem
-from exactgrasp.core.numbers import Radical, sqrt
 
 F = Fraction
 ROOT = Path(__file__).resolve().parent.parent
@@ -259,117 +253,3 @@ def test_schema_allows_null_stable_and_best():
     assert errors(doc) == []
     mu0 = json.loads((GOLDEN / "rectangle-mu0-2f.json").read_text())
     assert mu0["best"] is None and errors(mu0) == []
-
-
-# ------------------------------------------------------------------------------ the loader
-
-def test_load_paper_exact_values():
-    doc = load_analysis(GOLDEN / "paper-3f.json")
-    assert doc["schema"] == "exactgrasp.analysis/2" and doc["input"]["fingers"] == 3
-    assert doc["input"]["mu"] == [F(1, 2)] * 4 and type(doc["input"]["mu"][0]) is Fraction
-    assert doc["input"]["vertices"] == [[2, 7], [2, 2], [13, 2], [8, 7]]
-    assert [e["length"] for e in doc["edges"]] == [5, 11, 5 * sqrt(2), 6]
-    assert isinstance(doc["edges"][2]["length"], Radical)
-    c124 = next(c for c in doc["candidates"] if c["edges"] == [1, 2, 4])
-    st_ = c124["stable"]
-    assert (st_["q"], st_["r"], st_["side"]) == (1, 2, 2)  # V^2_12, section 5.2
-    assert isinstance(st_["radius"], Radical) and st_["radius"] == 5 * sqrt(2) / 4
-    assert st_["volume"] == F(1075, 8)
-    assert str(st_["radius"]) == "5*sqrt(2)/4"
-    # the best candidate is the recomputed one, exactly
-    prob = load_problem(str(EXAMPLES / "paper.json"))
-    best = analysis.analyze(prob.polygon, prob.mus, 3, (2, 3, 4)).best
-    assert doc["best"]["edges"] == [2, 3, 4] and doc["best"]["radius"] == best.stable.radius
-    assert doc["best"]["radius"] > st_["radius"]
-
-
-def test_every_float_copy_matches_its_exact_value():
-    for stem, n in FILES:
-        load_analysis(GOLDEN / golden.golden_name(stem, n), check_floats=True)
-
-
-def test_check_floats_catches_a_wrong_copy(tmp_path):
-    doc = _paper3()
-    doc["edges"][2]["length"]["float"] = 7.0711
-    (tmp_path / "bad.json").write_text(json.dumps(doc))
-    load_analysis(tmp_path / "bad.json")  # not checked by default
-    with pytest.raises(InputError, match="edges/2/length"):
-        load_analysis(tmp_path / "bad.json", check_floats=True)
-
-
-def test_load_refusals(tmp_path):
-    with pytest.raises(InputError, match="cannot read"):
-        load_analysis(tmp_path / "missing.json")
-    (tmp_path / "input.json").write_text((EXAMPLES / "paper.json").read_text())
-    with pytest.raises(InputError, match="not an exactgrasp.analysis/1"):
-        load_analysis(tmp_path / "input.json")
-    (tmp_path / "bad.json").write_text("{")
-    with pytest.raises(InputError, match="invalid JSON"):
-        load_analysis(tmp_path / "bad.json")
-    doc = _paper3()
-    doc["candidates"][0]["cone_edges"][0]["e"][1]["exact"] = "2**(1/3)"
-    (tmp_path / "cube.json").write_text(json.dumps(doc))
-    with pytest.raises(InputError, match="candidates/0/cone_edges/0/e/1"):
-        load_analysis(tmp_path / "cube.json")
-
-
-@pytest.mark.parametrize("text,value", [
-    ("0", F(0)), ("7", F(7)), ("-5/7", F(-5, 7)), ("sqrt(2)", sqrt(2)),
-    ("-sqrt(3)/2", -sqrt(3) / 2), ("5*sqrt(2)/4", 5 * sqrt(2) / 4),
-    ("-3*sqrt(2)/4 + 1/2", F(1, 2) - 3 * sqrt(2) / 4),
-    ("783/4 - 135*sqrt(2) + 189*sqrt(17)/4 - 135*sqrt(34)/4",
-     F(783, 4) - 135 * sqrt(2) + 189 * sqrt(17) / 4 - 135 * sqrt(34) / 4),
-    # not Radical's own format: normalised, or read by the expression parser
-    ("sqrt(8)", 2 * sqrt(2)), ("sqrt(2) - sqrt(2)", F(0)), ("(1 + sqrt(2))/3", (1 + sqrt(2)) / 3),
-    ("sqrt(1/2)", sqrt(2) / 2), ("1/sqrt(3)", sqrt(3) / 3), ("0.25", F(1, 4)), ("-007", F(-7)),
-    ("2**(1/2)", sqrt(2)), ("-(2)**-2", F(-1, 4)), ("2**-1/2", F(1, 4)), (" 1e-9 ", F(1, 10 ** 9)),
-    ("(sqrt(2) + 1)**2", 3 + 2 * sqrt(2)), ("sqrt(12)*sqrt(3)", F(6)),
-])
-def test_parse_exact_values(text, value):
-    v = golden.parse_exact(text)
-    assert v == value
-    assert isinstance(v, Fraction) == (not isinstance(value, Radical) or value.is_rational())
-
-
-@pytest.mark.parametrize("text", [
-    "", "x", "2**(1/3)", "1/0", "0**-1", "sqrt(-2)", "nan", "1 +", "pi", "sqrt(1 + sqrt(2))",
-    "9**9**9", "__import__('os').system('echo unsafe')", "(" * 5000 + "1" + ")" * 5000, "1e999"])
-def test_parse_exact_refusals(text):
-    with pytest.raises(ValueError):
-        golden.parse_exact(text)
-
-
-_terms = st.lists(st.tuples(st.sampled_from([1, 2, 3, 5, 6, 7, 10, 30, 2 * 3 * 5 * 7 * 11 * 13]),
-                            st.fractions(max_denominator=10 ** 12)), max_size=5)
-
-
-@settings(max_examples=200, deadline=None)
-@given(_terms)
-def test_parse_exact_reads_what_radical_prints(terms):
-    x = sum((c * sqrt(m) for m, c in terms), Radical(0))
-    v = golden.parse_exact(str(x))
-    assert v == x and str(v) == str(x)
-    assert isinstance(v, Fraction) == x.is_rational()
-    if terms and len(terms) <= 2:
-        assert sympy.simplify(sympy.sympify(str(x)) - x.to_sympy()) == 0
-
-
-def test_readme_load_analysis_example():
-    """The README's load_analysis block, run as written (from the README text itself)."""
-    import os
-
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    at = readme.index("`exactgrasp.load_analysis` reads a golden file with every number exact")
-    block = readme[readme.index("```python\n", at) + 10:]
-    block = block[:block.index("```")]
-    ns: dict = {}
-    cwd = Path.cwd()
-    try:
-        os.chdir(ROOT)
-        exec(compile(block, "README.md", "exec"), ns)
-    finally:
-        os.chdir(cwd)
-    c = ns["c"]
-    assert c["stable"]["radius"] == 5 * sqrt(2) / 4
-    assert c["lengths"] == [5, 11, 6]
-    assert "# [5, 11, 6]" in block and "5*sqrt(2)/4" in block

@@ -22,8 +22,8 @@ from hypothesis import strategies as st
 
 import exactgrasp.core.numbers
 from exactgrasp.errors import InputError
-from exactgrasp.core.numbers import (MAX_DIGITS, MAX_EXPONENT, Radical, exact, is_exact, sqrt,
-                                to_exact)
+from exactgrasp.core.numbers import (MAX_DIGITS, MAX_EXPONENT, Radical, exact, is_exact,
+                                     parse_radical, sqrt, to_exact)
 
 F = Fraction
 S = sympy.Rational
@@ -673,3 +673,38 @@ def test_only_ascii_digits_are_numbers(text):
     # regression: Python's \d matched Arabic-Indic and full-width digits, taking them as 3
     with pytest.raises(InputError):
         exact(text)
+
+
+# ------------------------------------------------------------------------------ parse_radical
+
+_terms = st.lists(st.tuples(st.sampled_from([1, 2, 3, 5, 6, 7, 10, 30, 2 * 3 * 5 * 7 * 11 * 13]),
+                            st.fractions(max_denominator=10 ** 12)), max_size=5)
+
+
+@settings(max_examples=200, deadline=None)
+@given(_terms)
+def test_parse_radical_reads_what_radical_prints(terms):
+    x = sum((c * sqrt(m) for m, c in terms), Radical(0))
+    v = parse_radical(str(x))
+    assert v == x and str(v) == str(x)
+    assert isinstance(v, Fraction) == x.is_rational()
+    if terms and len(terms) <= 2:
+        assert sympy.simplify(sympy.sympify(str(x)) - x.to_sympy()) == 0
+
+
+
+
+@pytest.mark.parametrize("text,value", [
+    ("0", F(0)), ("-5/7", F(-5, 7)), ("sqrt(8)", 2 * sqrt(2)), ("sqrt(2) - sqrt(2)", F(0)),
+    ("3*sqrt(12)/2 + 1", 1 + 3 * sqrt(3)), ("-sqrt(3)/2", -sqrt(3) / 2)])
+def test_parse_radical_normalises(text, value):
+    v = parse_radical(text)
+    assert v == value and isinstance(v, Fraction) == (not isinstance(value, Radical))
+
+
+@pytest.mark.parametrize("text", [
+    "", "+1", "1 +", "1+1", "0.5", "sqrt(1/2)", "(1 + sqrt(2))/3", "2**(1/2)", "1/sqrt(3)",
+    "-007", "sqrt(0)", "1/0", " 1", "2*sqrt(2)*sqrt(3)", 5])
+def test_parse_radical_refuses_other_spellings(text):
+    with pytest.raises(ValueError):
+        parse_radical(text)

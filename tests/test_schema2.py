@@ -19,7 +19,7 @@ from pathlib import Path
 import jsonschema
 import pytest
 
-from exactgrasp.outputs import golden, report
+from exactgrasp.outputs import report, schema
 from exactgrasp import load_analysis
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -129,7 +129,7 @@ def test_version_1_still_read_and_upgraded(stem):
     assert list(V2.iter_errors(json.loads(v1_text))) != []  # a breaking change: a new version
     v1 = load_analysis(DATA / f"{stem}-schema1.json")
     assert v1["schema"] == "exactgrasp.analysis/1"
-    up = golden.upgrade(v1)
+    up = schema.upgrade(v1)
     v2 = load_analysis(GOLDEN / f"{stem}.json")
     # version 1 never recorded ties; the saved version-1 files predate the additive fields of
     # issue 11 (icr, best.icr_half_width, best.rank_by) and issue 14 (stable.epsilon,

@@ -22,7 +22,7 @@ from hypothesis import strategies as st
 
 from exactgrasp.core import analysis
 from exactgrasp import cli
-from exactgrasp.outputs import golden, report, verify, verify_report
+from exactgrasp.outputs import report, schema, verify, verify_report
 from exactgrasp.outputs.inputs import load_problem
 from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.polygon import make_polygon
@@ -61,7 +61,7 @@ def check(theirs: dict, name: str = "paper-3f.json", tol=TOL) -> verify.FileResu
     """Their document (JSON-like, {"float": x} numbers) against the golden file ``name``."""
     gdoc = verify.read_golden(GOLDEN / name)
     text = json.dumps(theirs)
-    tdoc = golden.upgrade(verify._exactify(verify._loads(text.encode(), "theirs"), "theirs"))
+    tdoc = schema.upgrade(verify._exactify(verify._loads(text.encode(), "theirs"), "theirs"))
     return verify.verify_documents(gdoc, tdoc, tol)
 
 
@@ -455,12 +455,12 @@ def test_a_missing_centre_fails_and_a_wide_tolerance_is_noted():
 def _pair(res_analysis):
     """(golden document, their document as floats) of an exact analysis."""
     text = report.analysis_json(res_analysis)
-    gdoc = golden.upgrade(golden.parse_analysis(text))
+    gdoc = schema.upgrade(schema.parse_analysis(text))
     return gdoc, floats_only(json.loads(text))
 
 
 def _verify(gdoc, theirs, tol=TOL):
-    tdoc = golden.upgrade(verify._exactify(verify._loads(json.dumps(theirs).encode(), "t"), "t"))
+    tdoc = schema.upgrade(verify._exactify(verify._loads(json.dumps(theirs).encode(), "t"), "t"))
     return verify.verify_documents(gdoc, tdoc, tol)
 
 
@@ -503,7 +503,7 @@ def test_optimal_centre_check_agrees_with_the_exact_distances(cand, data):
              for x, o in zip(pr.ball.center_l, offsets)]
     s = [x / Li for x, Li in zip(point, L)]
     exact_ok = min(con.slack(s) / con.nu for con in pr.piece.constraints) >= pr.radius
-    doc = golden.parse_analysis(json.dumps({"schema": report.SCHEMA, "candidates": [
+    doc = schema.parse_analysis(json.dumps({"schema": report.SCHEMA, "candidates": [
         json.loads(report.candidate_json(c))]}))
     gp = next(p for p in doc["candidates"][0]["pieces"]
               if (p["q"], p["r"], p["side"]) == pr.piece.key)

@@ -21,7 +21,7 @@ import pytest
 
 from exactgrasp.core import analysis
 from exactgrasp import cli
-from exactgrasp.outputs import compare, facade_json, golden, report, verify
+from exactgrasp.outputs import compare, facade_json, golden, report, schema, verify
 from exactgrasp.errors import InputError
 from exactgrasp.outputs.inputs import load_problem
 
@@ -41,7 +41,7 @@ def theirs_doc(stem: str, n: int) -> dict:
     res = facade_json.float_analyze_request(prob.polygon.vertices, prob.mus, n, None,
                                             compare.DEFAULT_TOL)
     text = facade_json.float_analysis_json(res)
-    return golden.upgrade(verify._exactify(verify._loads(text.encode(), stem), stem))
+    return schema.upgrade(verify._exactify(verify._loads(text.encode(), stem), stem))
 
 
 def _piece_class_failures(res) -> set:
@@ -136,7 +136,7 @@ def float_examples():
     for p in sorted(EXAMPLES.glob("float-*.json")):
         prob = load_problem(str(p))
         res = analysis.analyze(prob.polygon, prob.mus, 3)
-        gdoc = golden.upgrade(golden.parse_analysis(report.analysis_json(res)))
+        gdoc = schema.upgrade(schema.parse_analysis(report.analysis_json(res)))
         out[p.stem] = (prob, res, gdoc, theirs_doc(p.stem, 3))
     return out
 
@@ -218,7 +218,7 @@ def test_engine_float_at_detail_summary_and_pieces_verifies(tmp_path):
         assert doc["detail"] == detail
         assert all(("pieces" in c) == (detail == "pieces") for c in doc["candidates"]
                    if c["graspable"])
-        tdoc = golden.upgrade(verify._exactify(verify._loads(text.encode(), "t"), "t"))
+        tdoc = schema.upgrade(verify._exactify(verify._loads(text.encode(), "t"), "t"))
         out = verify.verify_documents(gdoc, tdoc, TOL)
         assert out.passed, out.failures[:3]
         assert out.errors["radii"].count > 0 and out.errors["centres"].count > 0
@@ -227,6 +227,6 @@ def test_engine_float_at_detail_summary_and_pieces_verifies(tmp_path):
     # without "detail", the same file leaves out what the golden file has: named failures
     doc = json.loads(facade_json.float_analysis_json(res, "summary"))
     del doc["detail"]
-    tdoc = golden.upgrade(verify._exactify(verify._loads(json.dumps(doc).encode(), "t"), "t"))
+    tdoc = schema.upgrade(verify._exactify(verify._loads(json.dumps(doc).encode(), "t"), "t"))
     w = {d["what"] for d in verify.verify_documents(gdoc, tdoc, TOL).failures}
     assert w == {"pieces"}

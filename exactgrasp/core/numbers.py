@@ -72,7 +72,7 @@ import flint
 from exactgrasp.errors import InputError
 
 __all__ = ["printing_is_canonical", "exact", "Radical", "sqrt", "to_exact", "is_exact",
-           "MAX_DIGITS", "MAX_EXPONENT", "TRIAL_BOUND", "largest_integer"]
+           "parse_radical", "MAX_DIGITS", "MAX_EXPONENT", "TRIAL_BOUND", "largest_integer"]
 
 #: Largest number of digits accepted in one input number (numerator or denominator).
 MAX_DIGITS = 200
@@ -754,6 +754,7 @@ class Radical:
             flint.ctx.prec = old
 
     def __str__(self):
+        # parse_radical (below the class) reads this form back: change the two together.
         if not self._t:
             return "0"
         out = ""
@@ -783,6 +784,62 @@ class Radical:
 
         return sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.sqrt(m)
                            for m, c in self.terms()])
+
+
+# The inverse of Radical.__str__ (and of str(Fraction)): one term is "p", "p/q", "sqrt(m)" or
+# "c*sqrt(m)/q", terms joined by " + " / " - ", a leading "-" on the first.
+_NAT = r"(?:0|[1-9][0-9]*)"
+_POS = r"[1-9][0-9]*"
+_PRINTED_TERM = re.compile(rf"(?:(?:({_POS})\*)?sqrt\(({_POS})\)|({_NAT}))(?:/({_POS}))?")
+_PRINTED_SEP = re.compile(r" ([+-]) ")
+
+
+def parse_radical(text: str) -> Fraction | Radical:
+    """The value of a string in the form :meth:`Radical.__str__` prints (``"5*sqrt(2)/4"``,
+    ``"-3*sqrt(2)/4 + 1/2"``, ``"5/8"``): a Fraction when it is rational, else a Radical.
+
+    The printer's inverse, so ``parse_radical(str(x)) == x`` for every Radical ``x``. A
+    radicand that is not square-free (``"sqrt(8)"``) is normalised, like terms are added.
+    Raises ValueError for any other spelling (see :func:`exactgrasp.outputs.expression.parse_exact`
+    for arithmetic expressions).
+    """
+    terms = _printed_terms(text) if isinstance(text, str) else None
+    if terms is None:
+        raise ValueError(f"{text!r:.60} is not in the form Radical prints")
+    terms = {r: c for r, c in terms.items() if c}
+    if all(r == 1 for r in terms):
+        return terms.get(1, Fraction(0))
+    v = sum((c * sqrt(r) if r != 1 else Radical(c) for r, c in terms.items()), Radical(0))
+    return v.as_fraction() if v.is_rational() else v
+
+
+def _printed_terms(text: str) -> dict[int, Fraction] | None:
+    """{square-free radicand: coefficient} of a printed value, or None when not in that form."""
+    pos, sign, n = 0, 1, len(text)
+    if text.startswith("-"):
+        pos, sign = 1, -1
+    terms: dict[int, Fraction] = {}
+    while True:
+        m = _PRINTED_TERM.match(text, pos)
+        if m is None:
+            return None
+        coeff, radicand, whole, den = m.groups()
+        d = int(den) if den else 1
+        if radicand is None:
+            c, root = Fraction(sign * int(whole), d), 1
+        else:
+            c = Fraction(sign * (int(coeff) if coeff else 1), d)
+            (root, k), = sqrt(int(radicand)).terms()  # normalises a radicand not square-free
+            c *= k
+        terms[root] = terms.get(root, 0) + c
+        pos = m.end()
+        if pos == n:
+            return terms
+        s = _PRINTED_SEP.match(text, pos)
+        if s is None:
+            return None
+        sign = 1 if s.group(1) == "+" else -1
+        pos = s.end()
 
 
 def _interval_sign(terms: dict[int, Fraction]) -> int:

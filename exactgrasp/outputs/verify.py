@@ -44,10 +44,11 @@ from scipy.optimize import linear_sum_assignment
 
 from exactgrasp.outputs.compare import ErrorStat
 from exactgrasp.errors import InputError
-from exactgrasp.outputs.golden import parse_analysis, parse_exact, upgrade
+from exactgrasp.outputs.expression import parse_exact
 from exactgrasp.outputs.inputs import read_source, source_name
 from exactgrasp.core.numbers import MAX_DIGITS, Radical, exact, sqrt
 from exactgrasp.outputs.report import NEAR_TIE, SCHEMAS
+from exactgrasp.outputs.schema import parse_analysis, upgrade
 
 __all__ = ["Tolerance", "KindError", "FileResult", "Verification", "verify_paths",
            "verify_documents", "read_theirs", "read_golden", "KINDS", "DEFAULT_RTOL",
@@ -228,7 +229,7 @@ def read_theirs(path, limit: int | None = None) -> dict:
 
 
 def read_golden(path, limit: int | None = None) -> dict:
-    """A golden file (every number {"exact", "float"}), read exactly (golden.parse_analysis)."""
+    """A golden file (every number {"exact", "float"}), read exactly (schema.parse_analysis)."""
     name = source_name(path)
     raw = read_source(path, limit or MAX_FILE_BYTES)
     try:
