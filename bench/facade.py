@@ -22,8 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from exactgrasp import analyze, friction_coefficients, make_polygon  # noqa: E402
 from exactgrasp.floating.facade import float_analyze  # noqa: E402
-
-PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
+from exactgrasp.outputs.paper import PAPER_VERTICES as PAPER  # noqa: E402
 
 
 def twelve_gon(radius: int = 10) -> list[list[Fraction]]:

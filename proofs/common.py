@@ -24,6 +24,9 @@ from exactgrasp.core.polygon import Polygon, make_polygon
 __all__ = ["Result", "timed", "PAPER_VERTICES", "PAPER_MU", "paper_polygon", "paper_candidate",
            "random_polygon", "random_instances", "alpha_lp", "sample_points", "is_convex"]
 
+# The paper's object (section 5), as examples/paper.json gives it; proofs may not import
+# exactgrasp.outputs (where the paper report keeps its copy): tests/test_paper_data.py checks
+# that the three agree.
 PAPER_VERTICES = [[2, 7], [2, 2], [13, 2], [8, 7]]
 PAPER_MU = "1/2"
 MUS = ("1/4", "1/2", "3/4", "1", "3/2")

@@ -1,5 +1,6 @@
-"""Shared test set-up: tests/strategies.py (hypothesis strategies for exact random polygons) is
-importable as ``strategies`` whatever pytest's import mode."""
+"""Shared test set-up: the helper modules of tests/ (strategies.py, the hypothesis strategies;
+oracles.py, independent reference computations; paper_data.py, the paper's object) are
+importable by name whatever pytest's import mode."""
 
 import sys
 from pathlib import Path

@@ -9,11 +9,12 @@ import json
 import re
 from fractions import Fraction
 
+import paper_data
 from exactgrasp import friction_coefficients, make_polygon
 from exactgrasp.core.analysis import analyze_candidate
 from exactgrasp.core.regions import in_gfpr
 
-PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 SQUARE = [[0, 0], [1, 0], [1, 1], [0, 1]]
 #: a name full of markup and script: the page must show it as text and run none of it
 HOSTILE = ('</script><script>alert("name")</script><img src=x onerror="alert(1)">'

@@ -18,7 +18,9 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import strategies_geom as sg
+import oracles
+import paper_data
+import strategies as sg
 from exactgrasp.core import balls
 from exactgrasp.core.balls import inscribed_ball, lp_ball, paper_ball
 from exactgrasp.core.numbers import Radical, sqrt
@@ -69,10 +71,10 @@ def _same_ball(a, b) -> bool:
 
 
 def _check_float(hq, hr, side, ball, piece=None):
-    r, _ = sg.chebyshev_float(hq, hr, side)
+    r, _ = oracles.chebyshev_float(hq, hr, side)
     assert math.isclose(r, float(ball.radius), rel_tol=1e-7, abs_tol=1e-12)
     piece = piece or make_piece(hq, hr, side)
-    radii, centre = sg.lexicographic_centre_float(hq, hr, side, rows=piece.facets)
+    radii, centre = oracles.lexicographic_centre_float(hq, hr, side, rows=piece.facets)
     exact_centre = np.array([float(v) for v in ball.center_l])
     assert np.max(np.abs(centre - exact_centre)) <= 1e-6 * max(1.0, np.max(np.abs(exact_centre)))
 
@@ -81,14 +83,14 @@ def _check_float(hq, hr, side, ball, piece=None):
 
 @pytest.mark.parametrize("key", sorted(PINNED))
 def test_paper_radii_exact_and_to_three_decimals(key):
-    c = sg.paper_candidate((1, 2, 4))
+    c = paper_data.candidate((1, 2, 4))
     pr = _pieces(c)[key]
     value, printed = PINNED[key]
     assert pr.radius == value
     # "agrees to 3 decimals", decided exactly: |r - printed| <= 0.0005
     assert abs(pr.radius - Fraction(printed)) <= Fraction(5, 10000)
     hq, hr = _hyper(c)[key[0]], _hyper(c)[key[1]]
-    r, _ = sg.chebyshev_float(hq, hr, key[2])
+    r, _ = oracles.chebyshev_float(hq, hr, key[2])
     assert abs(r - float(value)) <= 1e-9
 
 
@@ -97,10 +99,10 @@ def test_paper_ball_exact_certificate_sympy(key):
     """In sympy, not exactgrasp's Radical: the ball at the reported centre lies in the piece
     (distance >= r to all 8 planes, rebuilt from the hyperplanes), and a dual certificate on the
     tight planes proves r maximal: y >= 0, sum y_j u_j = 0, sum y_j = 1 (u_j unit normals)."""
-    c = sg.paper_candidate((1, 2, 4))
+    c = paper_data.candidate((1, 2, 4))
     pr = _pieces(c)[key]
     hq, hr = _hyper(c)[key[0]], _hyper(c)[key[1]]
-    rows = sg.halfspaces_s(hq, hr, key[2])
+    rows = oracles.halfspaces_s(hq, hr, key[2])
     L = [sympy.sqrt(_q(x)) for x in hq.lengths2]
     centre = [v.to_sympy() for v in pr.ball.center_l]
     r = PINNED[key][0].to_sympy()
@@ -132,17 +134,17 @@ def test_canonical_centre_of_v2_12():
     smallest other distance min(l1, 5 - l1, l2, 11 - l2, l4, 6 - l4) is at most 5/2 (from l1) and
     5/2 is reached exactly for l1 = 5/2 with l2, l4 >= 5/2; fixing l1's faces, the next stage
     maximises min(l2, l4, 11 - l2, 6 - l4) on l2 + l4 = 6: l2 = l4 = 3 (value 3)."""
-    pr = _pieces(sg.paper_candidate((1, 2, 4)))[(1, 2, 2)]
+    pr = _pieces(paper_data.candidate((1, 2, 4)))[(1, 2, 2)]
     assert pr.ball.center_l == (Fraction(5, 2), 3, 3)
     assert pr.ball.center_s == (Fraction(1, 2), Fraction(3, 11), Fraction(1, 2))
-    hq, hr = _hyper(sg.paper_candidate((1, 2, 4)))[1], _hyper(sg.paper_candidate((1, 2, 4)))[2]
-    radii, centre = sg.lexicographic_centre_float(hq, hr, 2)
+    hq, hr = _hyper(paper_data.candidate((1, 2, 4)))[1], _hyper(paper_data.candidate((1, 2, 4)))[2]
+    radii, centre = oracles.lexicographic_centre_float(hq, hr, 2)
     assert np.allclose(radii, [5 * 2 ** 0.5 / 4, 2.5, 3.0], atol=1e-9)
     assert np.allclose(centre, [2.5, 3, 3], atol=1e-9)
 
 
 def test_pinned_centres_of_v2_14_and_v1_23():
-    P = _pieces(sg.paper_candidate((1, 2, 4)))
+    P = _pieces(paper_data.candidate((1, 2, 4)))
     assert P[(1, 4, 2)].ball.center_l == (Fraction(253, 41) - 80 * SQ2 / 41,
                                           Fraction(473, 82) - 32 * SQ2 / 41,
                                           Fraction(-48, 41) + 80 * SQ2 / 41)
@@ -155,7 +157,7 @@ def test_methods_agree_on_every_piece_of_the_paper_object():
     """(a) and (b) give identical radius and centre on all 100 pieces of the 4 candidates (71
     full-dimensional), and both agree with scipy's LP and the float lexicographic centre."""
     full = flat = 0
-    for cand in sg.paper_object().candidates:
+    for cand in paper_data.analysis().candidates:
         H = _hyper(cand)
         for pr in cand.pieces:
             p = pr.piece
@@ -183,12 +185,12 @@ def test_enumeration_counts_of_candidate_124():
     """Pinned counts, recomputed in floats: a subset is solvable when its (n+1) x (n+1) system
     [u_j, -1] is nonsingular, inscribed when its solution has r >= 0 and is at distance >= r
     from all 8 planes (eq. 51). The float decisions are checked to be far from ambiguous."""
-    cand = sg.paper_candidate((1, 2, 4))
+    cand = paper_data.candidate((1, 2, 4))
     H = _hyper(cand)
     for key, want in COUNTS_124.items():
         pr = _pieces(cand)[key]
         assert dataclasses.astuple(paper_ball(pr.piece)[1]) == want
-        A, b = sg.halfspaces_l_float(H[key[0]], H[key[1]], key[2])
+        A, b = oracles.halfspaces_l_float(H[key[0]], H[key[1]], key[2])
         nrm = np.linalg.norm(A, axis=1)
         U, beta = -A / nrm[:, None], b / nrm  # distance_j(l) = U_j . l + beta_j
         solvable = inscribed = 0
@@ -208,7 +210,7 @@ def test_enumeration_counts_of_candidate_124():
 
 
 def test_lower_dimensional_pieces_have_no_ball():
-    P = _pieces(sg.paper_candidate((1, 2, 4)))
+    P = _pieces(paper_data.candidate((1, 2, 4)))
     for key in [(1, 4, 1), (2, 3, 2)]:  # single points
         assert P[key].piece.dimension == 0
         assert paper_ball(P[key].piece) == (None, balls.EnumerationCounts())
@@ -232,14 +234,14 @@ def test_centre_independent_of_constraint_order_paper():
     of 1-2-4, and the four pieces of 1-2-3 whose Chebyshev centres are not unique."""
     rng = random.Random(1234)
     ties = [(2, 6, 2), (3, 6, 2), (2, 5, 2), (3, 5, 2)]
-    prs = [pr for pr in sg.paper_candidate((1, 2, 4)).pieces if pr.ball is not None]
-    prs += [_pieces(sg.paper_candidate((1, 2, 3)))[k] for k in ties]
+    prs = [pr for pr in paper_data.candidate((1, 2, 4)).pieces if pr.ball is not None]
+    prs += [_pieces(paper_data.candidate((1, 2, 3)))[k] for k in ties]
     for pr in prs:
         for _ in range(2):
             q = _shuffled(pr.piece, rng)
             assert _same_ball(lp_ball(q), pr.ball)
             assert _same_ball(paper_ball(q)[0], pr.ball)
-    v212 = _pieces(sg.paper_candidate((1, 2, 4)))[(1, 2, 2)].piece
+    v212 = _pieces(paper_data.candidate((1, 2, 4)))[(1, 2, 2)].piece
     for _ in range(10):
         q = _shuffled(v212, rng)
         assert lp_ball(q).center_l == (Fraction(5, 2), 3, 3)
@@ -249,7 +251,7 @@ def test_centre_independent_of_constraint_order_paper():
 def test_lp_falls_back_to_enumeration_when_the_float_basis_is_wrong(monkeypatch):
     """A wrong or missing float basis is caught by the exact certificate; the result is then
     the enumeration's, identical."""
-    P = _pieces(sg.paper_candidate((1, 2, 4)))
+    P = _pieces(paper_data.candidate((1, 2, 4)))
     for key in [(1, 2, 2), (1, 4, 2), (2, 3, 1)]:
         piece, want = P[key].piece, P[key].ball
         for bad in ([0, 1, 2, 3], [4, 5, 6, 7], None, [0, 1]):
@@ -271,7 +273,7 @@ def test_lp_falls_back_to_enumeration_when_the_float_basis_is_wrong(monkeypatch)
 
 
 def test_inscribed_ball_dispatch():
-    piece = _pieces(sg.paper_candidate((1, 2, 4)))[(2, 3, 1)].piece
+    piece = _pieces(paper_data.candidate((1, 2, 4)))[(2, 3, 1)].piece
     assert inscribed_ball(piece, "paper").method == "enumeration"
     assert inscribed_ball(piece).method == "lp"
     assert inscribed_ball(piece).radius == inscribed_ball(piece, "paper").radius

@@ -9,6 +9,7 @@ from fractions import Fraction
 
 import pytest
 
+import paper_data
 from exactgrasp import load_problem
 from exactgrasp.cli import main
 from exactgrasp.outputs.compare import (KINDS, compare, compare_file, comparison_dict, comparison_json,
@@ -178,9 +179,8 @@ def test_cli_table_and_errors(capsys):
 
 
 def test_compare_frictionless_edge_agrees():
-    from exactgrasp import friction_coefficients, make_polygon
-    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
-    c = compare(poly, friction_coefficients([0, "1/2", "1/2", "1/2"], 4), 3, (1, 2, 4))
+    from exactgrasp import friction_coefficients
+    c = compare(paper_data.polygon(), friction_coefficients([0, "1/2", "1/2", "1/2"], 4), 3, (1, 2, 4))
     assert c.agree and len(c.float.candidates[0].columns) == 5
 
 

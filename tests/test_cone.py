@@ -16,6 +16,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import paper_data
 from exactgrasp.core.analysis import analyze_candidate
 from exactgrasp.core.cone import canonical_ray, extreme_rays_cdd, extreme_rays_supports, support
 from exactgrasp.core.friction import cone_columns, friction_coefficients
@@ -27,7 +28,7 @@ from exactgrasp.core.polygon import make_polygon
 from strategies import mu_lists, polygons
 
 F = Fraction
-PAPER = [(2, 7), (2, 2), (13, 2), (8, 7)]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 HALF_MILLI = F(5, 10000)
 
 

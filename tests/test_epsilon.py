@@ -16,6 +16,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import paper_data
 from exactgrasp.floating import facade
 from exactgrasp.core.analysis import analyze
 from exactgrasp.core.epsilon import (Wrench, best_epsilon, centroid, grasp_epsilon, hull_epsilon,
@@ -33,7 +34,7 @@ from proofs import common  # noqa: E402
 from proofs import force_closure as fc  # noqa: E402
 
 SQUARE = [[0, 0], [2, 0], [2, 2], [0, 2]]
-PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 
 
 def test_square_two_opposite_fingers_mu_1():

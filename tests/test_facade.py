@@ -7,11 +7,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import paper_data
 from exactgrasp.floating import facade
 from exactgrasp.errors import InputError
 from exactgrasp.floating.facade import float_analyze, float_span_vectors
 
-PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 R2 = math.sqrt(2)
 
 

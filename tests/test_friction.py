@@ -13,6 +13,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import paper_data
 from exactgrasp.errors import InputError
 from exactgrasp.core.friction import cone_columns, cone_edges, friction_coefficients
 from exactgrasp.core.numbers import sqrt
@@ -21,7 +22,7 @@ from exactgrasp.core.polygon import make_polygon
 from strategies import mu_values, polygons
 
 F = Fraction
-PAPER = [(2, 7), (2, 2), (13, 2), (8, 7)]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 HALF_MILLI = F(5, 10000)
 
 

@@ -14,7 +14,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-import strategies_geom as sg
+import strategies as sg
 
 pytest.importorskip("plotly")
 

@@ -18,6 +18,7 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import paper_data
 from exactgrasp.core.cone import extreme_rays_cdd
 from exactgrasp.core.friction import cone_columns, friction_coefficients
 from exactgrasp.core.hyperplanes import boundary_hyperplane, moment_matrices, paper_k
@@ -28,7 +29,7 @@ from exactgrasp.core.polygon import make_polygon
 from strategies import mu_lists, polygons, rationals
 
 F = Fraction
-PAPER = [(2, 7), (2, 2), (13, 2), (8, 7)]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 HALF_MILLI = F(5, 10000)
 R2 = sqrt(2)
 

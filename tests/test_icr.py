@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 from scipy.optimize import linprog
 
+import paper_data
 from exactgrasp import load_analysis
 from exactgrasp.core.analysis import analyze_candidate
 from exactgrasp.core.friction import friction_coefficients
@@ -34,10 +35,10 @@ from exactgrasp.core.polygon import make_polygon
 from exactgrasp.core.regions import in_gfpr
 from exactgrasp.core.trueball import obstacles
 
-from strategies_geom import convex_hull
+from strategies import convex_hull
 
 ROOT = Path(__file__).resolve().parent.parent
-PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 
 
 def cand(vertices, mu, labels, true_icr=False):

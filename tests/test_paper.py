@@ -17,7 +17,8 @@ import pytest
 import sympy
 from scipy.spatial import ConvexHull
 
-import strategies_geom as sg
+import oracles
+import paper_data
 from exactgrasp import cli
 from exactgrasp.outputs import paper
 from exactgrasp.core.numbers import Radical
@@ -110,7 +111,7 @@ def test_selected_agreeing_rows(rows):
 def test_vertex_rows_match_distinct_exact_vertices(rows):
     """Each printed vertex is compared with the nearest exact vertex; the matches are distinct
     vertices of the piece (so the unfolding of eq. (64) is a bijection onto the 8 vertices)."""
-    P = {p.piece.key: p.piece for p in sg.paper_candidate((1, 2, 4)).pieces}
+    P = {p.piece.key: p.piece for p in paper_data.candidate((1, 2, 4)).pieces}
     for label, key, count in [("V^2_12", (1, 2, 2), 5), ("V^2_34", (3, 4, 2), 8)]:
         got = [tuple(Radical(x) for x in r["exact"][1:-1].split(", "))
                for r in rows if r["quantity"] == f"{label}: vertex"]
@@ -124,7 +125,7 @@ def test_reading_of_eq_64():
     vertices 5-8) lands within 0.002 of the 8 distinct exact vertices; two other readings do
     not give vertices of the piece."""
     M = [[F(x) for x in row] for row in paper._V34_PRINTED]
-    verts = {p.piece.key: p.piece for p in sg.paper_candidate((1, 2, 4)).pieces}[
+    verts = {p.piece.key: p.piece for p in paper_data.candidate((1, 2, 4)).pieces}[
         (3, 4, 2)].vertices_l
 
     def nearest(pt):
@@ -154,7 +155,7 @@ def test_p4_normal_from_the_physics_in_sympy():
     moment sum p_i(l) x F_i as a function of l (sympy, no exactgrasp): the four unit normals are
     (0, 1, 1)/sqrt 2 twice, (4, 3, 5)/(5 sqrt 2) and (4, 5, 3)/(5 sqrt 2). The printed
     (0.506, 0.707, 0.424) is not even a unit vector; with 0.566 it is."""
-    V = [sympy.Matrix(v) for v in ([2, 7], [2, 2], [13, 2], [8, 7])]
+    V = [sympy.Matrix(v) for v in paper_data.VERTICES]
     mu = sympy.Rational(1, 2)
     l1, l2, l4 = sympy.symbols("l1 l2 l4")
     cols, pos = [], []
@@ -206,7 +207,7 @@ def test_v2_34_vertices_by_plane_intersection():
     for v in (a, b):
         assert P4(*v) == 0 and P3(*v) < 0
         assert 0 <= v[0] <= 5 and 0 <= v[1] <= 11 and 0 <= v[2] <= 6
-    P = {p.piece.key: p.piece for p in sg.paper_candidate((1, 2, 4)).pieces}
+    P = {p.piece.key: p.piece for p in paper_data.candidate((1, 2, 4)).pieces}
     assert {a, b} <= set(P[(3, 4, 2)].vertices_l)
     # and the printed points are off P4 by more than rounding of the printed l2 could explain
     for printed in [(0, F("6.098"), 0), (5, F("2.099"), 0)]:
@@ -216,7 +217,7 @@ def test_v2_34_vertices_by_plane_intersection():
 @pytest.mark.parametrize("key,exact_vol,printed", [((1, 4, 2), F(6069, 64), "94.833"),
                                                    ((2, 3, 1), F(35837, 360), "99.532")])
 def test_differing_volumes_by_lrs_and_hull(key, exact_vol, printed):
-    cand = sg.paper_candidate((1, 2, 4))
+    cand = paper_data.candidate((1, 2, 4))
     P = {p.piece.key: p for p in cand.pieces}
     H = {h.label: h for h in cand.hyperplanes}
     assert P[key].volume == exact_vol
@@ -224,16 +225,16 @@ def test_differing_volumes_by_lrs_and_hull(key, exact_vol, printed):
     hull = ConvexHull(pts).volume
     assert math.isclose(hull, float(exact_vol), rel_tol=1e-9)
     assert abs(hull - float(printed)) > 0.004
-    if sg.lrs_available():
+    if oracles.lrs_available():
         # s-coordinates: vol_l = vol_s * 5 * 11 * 6
-        assert sg.lrs_volume(sg.halfspaces_s(H[key[0]], H[key[1]], key[2])) * 330 == exact_vol
+        assert oracles.lrs_volume(oracles.halfspaces_s(H[key[0]], H[key[1]], key[2])) * 330 == exact_vol
 
 
 # -- the command -----------------------------------------------------------------------------
 
 def test_paper_json_api_and_cli_in_process(rows, capsys, monkeypatch):
     """In process, with the (already computed, identical) analysis reused to keep this fast."""
-    monkeypatch.setattr(paper, "paper_analysis", sg.paper_object)
+    monkeypatch.setattr(paper, "paper_analysis", paper_data.analysis)
     text = paper.paper_json()
     assert json.loads(text) == {"rows": json.loads(json.dumps(rows))}
     assert cli.main(["paper", "--format", "json"]) == 0

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import paper_data
 from exactgrasp import make_polygon, friction_coefficients
 from exactgrasp.outputs import plot
 from exactgrasp.core.analysis import analyze_candidate
@@ -31,7 +32,7 @@ from matplotlib import image as mpimg  # noqa: E402
 from matplotlib.colors import rgb_to_hsv, to_rgb  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 SQUARE = [[0, 0], [1, 0], [1, 1], [0, 1]]
 
 

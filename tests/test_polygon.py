@@ -12,6 +12,7 @@ from fractions import Fraction
 import pytest
 from hypothesis import given, settings
 
+import paper_data
 from exactgrasp.errors import DegenerateError, InputError
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.polygon import MAX_VERTICES, make_polygon
@@ -19,7 +20,7 @@ from exactgrasp.core.polygon import MAX_VERTICES, make_polygon
 from strategies import polygons
 
 F = Fraction
-PAPER = [(2, 7), (2, 2), (13, 2), (8, 7)]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 R2 = sqrt(2)
 
 

@@ -16,7 +16,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import strategies_geom as sg
+import oracles
+import paper_data
+import strategies as sg
 from exactgrasp.core.analysis import analyze_candidate
 from exactgrasp.core.cone import cdd_lp_feasible
 from exactgrasp.core.friction import friction_coefficients
@@ -91,7 +93,7 @@ def _pieces(cand):
 def test_hyperplanes_of_124_in_arc_length():
     """P1: l2 + l4 = 17/2, P2: l2 + l4 = 7/2, P3: 4 l1 + 3 l2 + 5 l4 = 75/2,
     P4: 4 l1 + 5 l2 + 3 l4 = 61/2 (positive multiples of the eqs. 58-61 forms)."""
-    H = _hyper(sg.paper_candidate((1, 2, 4)))
+    H = _hyper(paper_data.candidate((1, 2, 4)))
     want = {1: ((0, 1, 1), F(-17, 2)), 2: ((0, 1, 1), F(-7, 2)),
             3: ((4, 3, 5), F(-75, 2)), 4: ((4, 5, 3), F(-61, 2))}
     for j, (a, a0) in want.items():
@@ -105,7 +107,7 @@ def test_v1_12_empty_and_v2_12_ten_vertices():
     """V^2_12 = {7/2 <= l2 + l4 <= 17/2} in the box 5 x 11 x 6: a pentagon
     (7/2,0) (17/2,0) (5/2,6) (0,6) (0,7/2) in (l2, l4), times l1 in {0, 5}. V^1_12 asks
     l2 + l4 >= 17/2 and <= 7/2 at once: empty."""
-    c = sg.paper_candidate((1, 2, 4))
+    c = paper_data.candidate((1, 2, 4))
     P = _pieces(c)
     assert P[(1, 2, 1)].empty and P[(1, 2, 1)].vertices_s == () and P[(1, 2, 1)].dimension == -1
     v = P[(1, 2, 2)]
@@ -123,7 +125,7 @@ def test_v1_12_empty_and_v2_12_ten_vertices():
 def test_flat_pieces_of_124():
     """V^1_14 is the single point (0, 5/2, 6): l2 + l4 >= 17/2 with l4 <= 6 forces
     5 l2 + 3 l4 >= 61/2, so P4^- holds only with equality and l1 = 0, l4 = 6."""
-    P = _pieces(sg.paper_candidate((1, 2, 4)))
+    P = _pieces(paper_data.candidate((1, 2, 4)))
     assert P[(1, 4, 1)].dimension == 0 and P[(1, 4, 1)].vertices_l == ((0, F(5, 2), 6),)
     assert P[(2, 3, 2)].dimension == 0
     assert [k for k, p in P.items() if p.empty] == [(1, 2, 1)]
@@ -133,7 +135,7 @@ def test_v2_34_vertices_by_hand():
     """V^2_34 = P3^- ∩ P4^+: 4 l1 + 3 l2 + 5 l4 <= 75/2, 4 l1 + 5 l2 + 3 l4 >= 61/2. E.g. on
     l1 = l4 = 0, P4 gives l2 = 61/10 (the paper prints 6.098); on l1 = 5, l4 = 0, l2 = 21/10
     (printed 2.099)."""
-    P = _pieces(sg.paper_candidate((1, 2, 4)))
+    P = _pieces(paper_data.candidate((1, 2, 4)))
     want = [(0, F(5, 2), 6), (5, 0, F(7, 2)), (F(9, 8), 11, 0), (0, F(61, 10), 0),
             (5, F(21, 10), 0), (5, F(35, 6), 0), (0, 11, F(9, 10)), (0, 11, 0)]
     assert sorted(P[(3, 4, 2)].vertices_l) == sorted(want)
@@ -141,25 +143,25 @@ def test_v2_34_vertices_by_hand():
 
 @pytest.mark.parametrize("labels", [(1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)])
 def test_vertices_match_brute_force_and_lrs(labels):
-    cand = sg.paper_candidate(labels)
+    cand = paper_data.candidate(labels)
     H = _hyper(cand)
     for pr in cand.pieces:
         p = pr.piece
-        rows = sg.halfspaces_s(H[p.q], H[p.r], p.side)
+        rows = oracles.halfspaces_s(H[p.q], H[p.r], p.side)
         # the piece's constraints are the rebuilt rows, in the documented order
         assert [(c.c, c.c0) for c in p.constraints] == rows
         verts = brute_vertices(rows)
         assert list(p.vertices_s) == verts
         assert p.dimension == affine_dimension(verts)
-        if p.full_dimensional and sg.lrs_available():
-            assert sg.lrs_vertices(rows) == verts
+        if p.full_dimensional and oracles.lrs_available():
+            assert oracles.lrs_vertices(rows) == verts
 
 
 @pytest.mark.parametrize("labels", [(1, 2, 3), (1, 2, 4)])
 def test_facets_are_irredundant(labels):
     """Each reported facet touches n vertices spanning a facet; every constraint whose tight
     vertices span a facet is reported (or repeats a reported one)."""
-    for pr in sg.paper_candidate(labels).pieces:
+    for pr in paper_data.candidate(labels).pieces:
         p = pr.piece
         if not p.full_dimensional:
             continue
@@ -186,7 +188,7 @@ def test_equalities_of_flat_pieces(labels):
     """A non-empty piece of dimension d has implicit equalities of rank n - d, each tight at
     every vertex; full-dimensional pieces have none."""
     from exactgrasp.core.linalg import rank
-    for pr in sg.paper_candidate(labels).pieces:
+    for pr in paper_data.candidate(labels).pieces:
         p = pr.piece
         if p.empty:
             continue
@@ -242,7 +244,7 @@ def _check_points(cand, points):
 
 def test_membership_paper_candidates():
     total = inside = 0
-    for cand in sg.paper_object().candidates:
+    for cand in paper_data.analysis().candidates:
         base = tuple(F(k + 2, 7 + k) for k in range(len(cand.edges)))
         pts = _special_points(cand, base)
         for pr in cand.pieces:
@@ -256,7 +258,7 @@ def test_membership_paper_candidates():
 
 
 def test_canonical_centres_are_members():
-    cand = sg.paper_candidate((1, 2, 4))
+    cand = paper_data.candidate((1, 2, 4))
     for pr in cand.pieces:
         if pr.ball is not None:
             assert in_gfpr(cand.hyperplanes, pr.ball.center_l)
@@ -300,7 +302,7 @@ def test_single_span_vector_is_outside_the_union():
 
 
 def test_in_gfpr_rejects_points_outside_the_box():
-    cand = sg.paper_candidate((1, 2, 4))
+    cand = paper_data.candidate((1, 2, 4))
     centre = [F(5, 2), 3, 3]
     assert in_gfpr(cand.hyperplanes, centre)
     for i, bad in [(0, F(-1, 10**9)), (0, F(5) + F(1, 10**9)), (1, F(11) + F(1, 10**9))]:
@@ -314,7 +316,7 @@ def test_in_gfpr_rejects_points_outside_the_box():
 def test_random_piece_vertices_brute_force(hh, side):
     hq, hr = hh
     p = make_piece(hq, hr, side)
-    rows = sg.halfspaces_s(hq, hr, side)
+    rows = oracles.halfspaces_s(hq, hr, side)
     verts = brute_vertices(rows)
     assert list(p.vertices_s) == verts
     assert p.dimension == affine_dimension(verts)

@@ -15,7 +15,7 @@ import jsonschema
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-import strategies_geom as sg
+import strategies as sg
 from exactgrasp.core import analysis, balls
 from exactgrasp.outputs import report
 from exactgrasp.cli import main

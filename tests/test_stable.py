@@ -9,7 +9,8 @@ from fractions import Fraction
 
 import pytest
 
-import strategies_geom as sg
+import oracles
+import paper_data
 from exactgrasp.core.balls import Ball, lp_ball, paper_ball
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.numbers import Radical, sqrt
@@ -36,7 +37,7 @@ def test_stable_gfpr_of_124_and_contact_points():
     """Stable GFPR V^2_12, centre l = (5/2, 3, 3); on edge 1 (from (2,7), t = (0,-1)):
     (2, 7 - 5/2); edge 2 (from (2,2), t = (1,0)): (2 + 3, 2); edge 4 (from (8,7), t = (-1,0)):
     (8 - 3, 7)."""
-    c = sg.paper_candidate((1, 2, 4))
+    c = paper_data.candidate((1, 2, 4))
     assert c.stable.piece.key == (1, 2, 2) and c.stable.piece.name == "V^2_12"
     assert c.stable.radius == 5 * SQ2 / 4 and c.stable.volume == F(1075, 8)
     assert c.contact_points() == [(2, F(9, 2)), (5, 2), (5, 7)]
@@ -52,11 +53,8 @@ def test_stable_gfpr_of_124_and_contact_points():
 def test_stable_with_the_paper_method_is_the_same():
     """analyze(method="paper") chooses the same pieces with identical balls."""
     from exactgrasp.core.analysis import analyze_candidate
-    from exactgrasp.core.friction import friction_coefficients
-    from exactgrasp.core.polygon import make_polygon
-    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
-    c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4), method="paper")
-    ref = sg.paper_candidate((1, 2, 4))
+    c = analyze_candidate(paper_data.polygon(), paper_data.mus(), (1, 2, 4), method="paper")
+    ref = paper_data.candidate((1, 2, 4))
     assert c.stable.piece.key == ref.stable.piece.key
     assert c.stable.ball.center_l == ref.stable.ball.center_l
     assert [p.piece.key for p in tie_ranked(c.pieces)] == [p.piece.key for p in
@@ -77,7 +75,7 @@ def test_exact_radius_tie_in_123_broken_by_volume():
     """Four pieces tie at radius 5/2: the box bound 0 <= l_1 <= L_1 = 5 caps every radius at
     5/2, and each piece has a centre at distance >= 5/2 from all its planes (checked exactly).
     The volume decides: V^2_26, 2957*sqrt(2)/16."""
-    c = sg.paper_candidate((1, 2, 3))
+    c = paper_data.candidate((1, 2, 3))
     P = _pieces(c)
     assert c.edges[0].length2 == 25
     H = _hyper(c)
@@ -91,11 +89,11 @@ def test_exact_radius_tie_in_123_broken_by_volume():
         assert pr.ball.center_l[0] == F(5, 2)
         # the volume also by lrs (exact) and as vol_s * L1 L2 L3 = vol_s * 5 * 11 * 5 sqrt(2)
         hq, hr = H[key[0]], H[key[1]]
-        if sg.lrs_available():
-            assert sg.lrs_volume(sg.halfspaces_s(hq, hr, key[2])) * 275 * SQ2 == vol
+        if oracles.lrs_available():
+            assert oracles.lrs_volume(oracles.halfspaces_s(hq, hr, key[2])) * 275 * SQ2 == vol
         assert volume_s(pr.piece) * 275 * SQ2 == vol
         # the float LP cannot see a difference between the four radii
-        r, _ = sg.chebyshev_float(hq, hr, key[2])
+        r, _ = oracles.chebyshev_float(hq, hr, key[2])
         assert abs(r - 2.5) < 1e-12
     # every other piece is strictly smaller
     others = [p for k, p in P.items() if k not in TIE_123 and p.ball is not None]
@@ -112,7 +110,7 @@ def test_exact_radius_tie_in_123_broken_by_volume():
 
 
 def test_tie_123_with_both_methods():
-    P = _pieces(sg.paper_candidate((1, 2, 3)))
+    P = _pieces(paper_data.candidate((1, 2, 3)))
     for key in TIE_123:
         a, _ = paper_ball(P[key].piece)
         b = lp_ball(P[key].piece)
@@ -163,7 +161,7 @@ def _fake(piece, radius, volume) -> PieceResult:
 
 
 def test_choose_stable_crafted_results():
-    P = _pieces(sg.paper_candidate((1, 2, 4)))
+    P = _pieces(paper_data.candidate((1, 2, 4)))
     a, b, c = P[(1, 2, 2)].piece, P[(1, 3, 1)].piece, P[(3, 4, 2)].piece
     eps = F(1, 10 ** 30)
     # radius differs by 1e-30: the larger radius wins although its volume is smaller
@@ -204,24 +202,24 @@ def _rational_below(r: Radical, eps: Fraction) -> Fraction:
 def test_ranking_of_the_paper_candidates():
     """Stable radii: 2-3-4 ~ 2.853 (V^1_23), 1-2-3 = 5/2 (V^2_26), 1-2-4 = 5 sqrt(2)/4
     (V^2_12), 1-3-4 ~ 0.553 (V^2_24); best is 2-3-4."""
-    a = sg.paper_object()
+    a = paper_data.analysis()
     assert [c.labels for c in a.ranking] == [(2, 3, 4), (1, 2, 3), (1, 2, 4), (1, 3, 4)]
     assert [c.stable.piece.name for c in a.ranking] == ["V^1_23", "V^2_26", "V^2_12", "V^2_24"]
     assert a.best.labels == (2, 3, 4)
     s = a.best.stable
     assert s.radius == (F(783, 4) - 135 * SQ2 + F(189, 4) * sqrt(17) - F(135, 4) * sqrt(34))
     H = _hyper(a.best)
-    r, _ = sg.chebyshev_float(H[2], H[3], 1)
+    r, _ = oracles.chebyshev_float(H[2], H[3], 1)
     assert abs(r - float(s.radius)) < 1e-9
     for c in a.candidates:  # each stable piece is a max of its candidate, checked by floats too
-        best_float = max(sg.chebyshev_float(_hyper(c)[p.piece.q], _hyper(c)[p.piece.r],
+        best_float = max(oracles.chebyshev_float(_hyper(c)[p.piece.q], _hyper(c)[p.piece.r],
                                             p.piece.side)[0]
                          for p in c.pieces if p.ball is not None)
         assert abs(best_float - float(c.stable.radius)) < 1e-9
 
 
 def test_rank_key_compare():
-    P = _pieces(sg.paper_candidate((1, 2, 4)))
+    P = _pieces(paper_data.candidate((1, 2, 4)))
     a, b = P[(1, 2, 2)].piece, P[(1, 3, 1)].piece
     big, small = _fake(a, 2, 1), _fake(b, 1, 100)
     assert rank_key_compare((big, (1, 2)), (small, (0, 1))) < 0
@@ -236,7 +234,7 @@ def test_rank_key_compare():
 
 @pytest.mark.parametrize("labels", [(1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)])
 def test_stable_is_the_maximum(labels):
-    c = sg.paper_candidate(labels)
+    c = paper_data.candidate(labels)
     s = c.stable
     for p in c.pieces:
         if p.ball is None:

@@ -13,6 +13,7 @@ from pathlib import Path
 import jsonschema
 import pytest
 
+import paper_data
 from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
 from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.regions import in_gfpr
@@ -20,7 +21,7 @@ from exactgrasp.core.trueball import (_candidate, ball_in_piece, candidate_true_
                                  obstacles, project, sqrt_lower, sqrt_upper)
 
 ROOT = Path(__file__).resolve().parent.parent
-PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 TRI345 = [[0, 0], [3, 0], [0, 4]]
 
 

@@ -26,7 +26,7 @@ from exactgrasp.outputs import report, schema, verify, verify_report
 from exactgrasp.outputs.inputs import load_problem
 from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.polygon import make_polygon
-from strategies_geom import candidates, mus, polygons
+from strategies import candidates, mus, vertex_lists
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "golden"
@@ -465,7 +465,7 @@ def _verify(gdoc, theirs, tol=TOL):
 
 
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(verts=polygons(None, 3, 6), data=st.data())
+@given(verts=vertex_lists(None, 3, 6), data=st.data())
 def test_random_exact_analyses_pass_as_floats_and_fail_when_a_radius_moves(verts, data):
     poly = make_polygon(verts)
     ms = data.draw(mus(len(poly.edges)))

@@ -27,13 +27,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
-import strategies_geom as sg
+import oracles
+import paper_data
+import strategies as sg
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.regions import make_piece
 from exactgrasp.core.volume import simplex_volume, triangulate, volume_l, volume_s
 
 F = Fraction
-needs_lrs = pytest.mark.skipif(not sg.lrs_available(),
+needs_lrs = pytest.mark.skipif(not oracles.lrs_available(),
                                reason="Debian's lrs (package lrslib) is not on PATH; "
                                       "install it with `make deps` to cross-check volumes")
 
@@ -60,10 +62,10 @@ def _check_piece(piece, hq, hr, use_lrs=True):
     simplices = triangulate(piece)
     assert all(simplex_volume([piece.vertices_s[i] for i in S]) > 0 for S in simplices)
     assert {i for S in simplices for i in S} <= set(range(len(piece.vertices_s)))
-    if use_lrs and sg.lrs_available():
-        lv = sg.lrs_volume(sg.halfspaces_s(hq, hr, piece.side))
+    if use_lrs and oracles.lrs_available():
+        lv = oracles.lrs_volume(oracles.halfspaces_s(hq, hr, piece.side))
         # else a known misprint of lrs (see lrs_misprint); the float hull below decides
-        assert lv == vs or sg.lrs_misprint(lv, vs), (lv, vs)
+        assert lv == vs or oracles.lrs_misprint(lv, vs), (lv, vs)
     assert math.isclose(_hull_volume_l(piece), float(vl), rel_tol=1e-9)
 
 
@@ -75,16 +77,16 @@ def test_lrs_format():
     a 'Pseudovolume' and no 'Volume=' line."""
     rows = [((F(1), F(0)), F(0)), ((F(-1), F(0)), F(1)), ((F(0), F(1)), F(0)),
             ((F(0), F(-1)), F(1, 2))]
-    text = sg.lrs_h_input(rows)
+    text = oracles.lrs_h_input(rows)
     assert text.splitlines()[1:4] == ["H-representation", "begin", "4 3 rational"]
     assert text.splitlines()[4] == "0 1 0"
-    assert sg.lrs_vertices(rows) == [(0, 0), (0, F(1, 2)), (1, 0), (1, F(1, 2))]
-    assert sg.lrs_v_volume(sg.lrs_vertices(rows)) == F(1, 2)
-    out = sg._run_lrs(text + "volume\n")
+    assert oracles.lrs_vertices(rows) == [(0, 0), (0, F(1, 2)), (1, 0), (1, F(1, 2))]
+    assert oracles.lrs_v_volume(oracles.lrs_vertices(rows)) == F(1, 2)
+    out = oracles.run_lrs(text + "volume\n")
     assert "*Pseudovolume=" in out and "*Volume=" not in out
     # a simplex of volume 1/6 and a non-unimodular one
-    assert sg.lrs_v_volume([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]) == F(1, 6)
-    assert sg.lrs_v_volume([(0, 0), (F(3, 7), 0), (0, F(5, 11))]) == F(15, 154)
+    assert oracles.lrs_v_volume([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]) == F(1, 6)
+    assert oracles.lrs_v_volume([(0, 0), (F(3, 7), 0), (0, F(5, 11))]) == F(15, 154)
 
 
 # -- the paper's object -----------------------------------------------------------------------
@@ -92,25 +94,25 @@ def test_lrs_format():
 def test_v2_12_volume_is_1075_over_8():
     """By hand: the (l2, l4) pentagon {7/2 <= l2 + l4 <= 17/2} in [0,11] x [0,6] has area
     (17/2)^2/2 - (5/2)^2/2 - (7/2)^2/2 = 215/8; times L_1 = 5: 1075/8 = 134.375 (eq. 66)."""
-    pr = {p.piece.key: p for p in sg.paper_candidate((1, 2, 4)).pieces}[(1, 2, 2)]
+    pr = {p.piece.key: p for p in paper_data.candidate((1, 2, 4)).pieces}[(1, 2, 2)]
     assert pr.volume == F(1075, 8)
     assert volume_s(pr.piece) == F(1075, 8) / (5 * 11 * 6)
     assert F(17, 2) ** 2 / 2 - F(5, 2) ** 2 / 2 - F(7, 2) ** 2 / 2 == F(215, 8)
 
 
 def test_pinned_volumes_of_124():
-    P = {p.piece.key: p for p in sg.paper_candidate((1, 2, 4)).pieces}
+    P = {p.piece.key: p for p in paper_data.candidate((1, 2, 4)).pieces}
     assert P[(1, 4, 2)].volume == F(6069, 64)        # paper prints 94.833
     assert P[(2, 3, 1)].volume == F(35837, 360)      # paper prints 99.532
     assert P[(3, 4, 2)].volume == F(176551, 2880)
     # candidate 2-3-4 has L_3 = 5 sqrt(2): the same slab piece has an irrational volume
-    Q = {p.piece.key: p for p in sg.paper_candidate((2, 3, 4)).pieces}
+    Q = {p.piece.key: p for p in paper_data.candidate((2, 3, 4)).pieces}
     assert Q[(1, 2, 2)].volume == F(1075, 8) * SQ2
 
 
 @pytest.mark.parametrize("labels", [(1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)])
 def test_paper_volumes_lrs_and_hull(labels):
-    cand = sg.paper_candidate(labels)
+    cand = paper_data.candidate(labels)
     H = _hyper(cand)
     for pr in cand.pieces:
         p = pr.piece
@@ -152,8 +154,8 @@ def test_simplex_volume_against_lrs(points):
     n = len(pts) - 1
     assert math.isclose(v, abs(np.linalg.det(M[1:] - M[0])) / math.factorial(n),
                         rel_tol=1e-9, abs_tol=1e-12)
-    if v > 0 and sg.lrs_available():
-        assert sg.lrs_v_volume(pts) == v
+    if v > 0 and oracles.lrs_available():
+        assert oracles.lrs_v_volume(pts) == v
 
 
 # ------------------------------------------------------------------ the GFPR's own volume
@@ -166,7 +168,7 @@ def test_gfpr_volume_of_the_paper_candidate_124():
     from exactgrasp.core.regions import sign_regions
     from exactgrasp.core.volume import gfpr_volume
 
-    c = next(c for c in sg.paper_object().candidates if c.labels == (1, 2, 4))
+    c = next(c for c in paper_data.analysis().candidates if c.labels == (1, 2, 4))
     pos, neg = sign_regions(c.hyperplanes)
     assert volume_l(pos) == F(49041, 320) and volume_l(neg) == F(7007, 240)
     v = gfpr_volume(c.hyperplanes)
@@ -190,7 +192,7 @@ def test_gfpr_volume_with_two_fingers_is_the_sum_of_the_two_pieces():
     # union's area is the sum: an independent check of the sign-region construction
     from exactgrasp.core.volume import gfpr_volume
 
-    a = sg.paper_object()
+    a = paper_data.analysis()
     from exactgrasp import analyze, friction_coefficients, make_polygon
 
     for poly, mu in ((make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]]), F(1, 3)),
@@ -222,9 +224,9 @@ def test_lrs_misprint_is_recognised_and_ours_is_right():
     M = sympy.Matrix([[1] * 4] + [[sympy.Rational(v[i].numerator, v[i].denominator)
                                    for v in piece.vertices_s] for i in range(3)])
     assert abs(M.det()) / 6 == sympy.Rational(want.numerator, want.denominator)
-    assert sg.lrs_misprint(F(24213870441373327, 1677716049085255800), want)
-    assert not sg.lrs_misprint(F(24213870441373327, 1677716049085255801), want)
-    assert not sg.lrs_misprint(want, want)
-    if sg.lrs_available():
-        lv = sg.lrs_volume(sg.halfspaces_s(cand.hyperplanes[3], cand.hyperplanes[4], 1))
-        assert lv == want or sg.lrs_misprint(lv, want)
+    assert oracles.lrs_misprint(F(24213870441373327, 1677716049085255800), want)
+    assert not oracles.lrs_misprint(F(24213870441373327, 1677716049085255801), want)
+    assert not oracles.lrs_misprint(want, want)
+    if oracles.lrs_available():
+        lv = oracles.lrs_volume(oracles.halfspaces_s(cand.hyperplanes[3], cand.hyperplanes[4], 1))
+        assert lv == want or oracles.lrs_misprint(lv, want)
