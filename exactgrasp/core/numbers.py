@@ -52,7 +52,8 @@ Order and division:
   1/(a + b*sqrt(r)) = (a - b*sqrt(r)) / (a^2 - r*b^2), where a, b and a^2 - r*b^2 no longer
   contain the elements of r.
 
-``str(x)`` is a sympy-parsable expression such as ``5*sqrt(2)/4`` or ``1/2 - sqrt(3)/2``. It is
+``str(x)`` is a sympy-parsable expression such as ``5*sqrt(2)/4`` or ``1/2 - sqrt(3)/2``, and
+:func:`parse_radical` (beside the printer) reads it back: ``parse_radical(str(x)) == x``. It is
 canonical for the base it is printed in; it can depend on what the process has met only when a
 radicand holds the square of a prime above TRIAL_BOUND inside a cofactor above 2^64
 (sqrt(p^2 q) prints as such until p or q has come up on its own, then as p*sqrt(q)). Equality,
