@@ -14,6 +14,7 @@ from pathlib import Path
 import jsonschema
 import pytest
 
+import paper_data
 from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
 from exactgrasp.core.numbers import sqrt
 from exactgrasp.core.regions import in_gfpr
@@ -23,7 +24,7 @@ from exactgrasp.core.regions import sign_regions as obstacles
 from exactgrasp.core.trueball import candidate_true_ball
 
 ROOT = Path(__file__).resolve().parent.parent
-PAPER = [[2, 7], [2, 2], [13, 2], [8, 7]]
+PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 TRI345 = [[0, 0], [3, 0], [0, 4]]
 
 
