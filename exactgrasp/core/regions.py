@@ -400,38 +400,23 @@ class BoxCuts:
                 out.append(_norm((D,) + pt))
         return out
 
-    def piece(self, a: int, b: int, side: int, key: tuple[int, int, int] | None = None) -> Piece:
-        """V^side of hyperplanes a < b (indices), with the constraints in the documented order."""
-        hq, hr = self.hyperplanes[a], self.hyperplanes[b]
-        sq, sr = (1, -1) if side == 1 else (-1, 1)
-        cons = (self.halves[a][0 if sq > 0 else 1], self.halves[b][0 if sr > 0 else 1],
-                *self.box)
-        key = key or (hq.label, hr.label, side)
-        n = self.n
+    def _points(self, a: int, b: int, sq: int, sr: int) -> set[tuple[int, ...]]:
+        """The vertices (homogeneous) of cube ∩ {sq g_a >= 0} ∩ {sr g_b >= 0}: cube vertices,
+        edge crossings and 2-face meets with the right signs (class docstring)."""
         vq, vr = self.val[a], self.val[b]
-        pts = set()
-        for v in range(1 << n):
-            if sq * vq[v] >= 0 and sr * vr[v] >= 0:
-                pts.add((1,) + tuple(v >> i & 1 for i in range(n)))
-        for pt in self._edges[a]:
-            if sr * self._g(b, pt) >= 0:
-                pts.add(pt)
-        for pt in self._edges[b]:
-            if sq * self._g(a, pt) >= 0:
-                pts.add(pt)
+        pts = {(1,) + tuple(v >> i & 1 for i in range(self.n)) for v in range(1 << self.n)
+               if sq * vq[v] >= 0 and sr * vr[v] >= 0}
+        pts.update(pt for pt in self._edges[a] if sr * self._g(b, pt) >= 0)
+        pts.update(pt for pt in self._edges[b] if sq * self._g(a, pt) >= 0)
         if self._meet_cache[0] != (a, b):  # both sides of a pair share the meets
             self._meet_cache = ((a, b), self._meets(a, b))
         pts.update(self._meet_cache[1])
-        if not pts:
-            return Piece(cons, self.lengths2, (), -1, (), (), **_label(key))
-        pairs = sorted((_as_fractions(p), p) for p in pts)
-        verts = tuple(v for v, _ in pairs)
-        order = [p for _, p in pairs]
-        dim = flint.fmpz_mat([list(p) for p in order]).rank() - 1
-        if dim < n:  # flat: cddlib's canonical form for the facets and the implicit equalities
-            flat = make_polytope(cons, self.lengths2, key)
-            return flat
-        # tight masks: P_q, P_r, then s_i >= 0, 1 - s_i >= 0
+        return pts
+
+    def _masks(self, a: int, b: int, order: Sequence[tuple[int, ...]]) -> list[int]:
+        """Per constraint (P_q, P_r, then s_i >= 0, 1 - s_i >= 0), the bit mask of the points
+        of ``order`` where it is tight (integer signs)."""
+        n = self.n
         masks = [0] * (2 + 2 * n)
         for idx, p in enumerate(order):
             bit = 1 << idx
@@ -439,12 +424,30 @@ class BoxCuts:
                 masks[0] |= bit
             if self._g(b, p) == 0:
                 masks[1] |= bit
-            D = p[0]
             for i in range(n):
                 if p[1 + i] == 0:
                     masks[2 + 2 * i] |= bit
-                elif p[1 + i] == D:
+                elif p[1 + i] == p[0]:
                     masks[3 + 2 * i] |= bit
+        return masks
+
+    def piece(self, a: int, b: int, side: int, key: tuple[int, int, int] | None = None) -> Piece:
+        """V^side of hyperplanes a < b (indices), with the constraints in the documented order."""
+        hq, hr = self.hyperplanes[a], self.hyperplanes[b]
+        sq, sr = (1, -1) if side == 1 else (-1, 1)
+        cons = (self.halves[a][0 if sq > 0 else 1], self.halves[b][0 if sr > 0 else 1],
+                *self.box)
+        key = key or (hq.label, hr.label, side)
+        pts = self._points(a, b, sq, sr)
+        if not pts:
+            return Piece(cons, self.lengths2, (), -1, (), (), **_label(key))
+        pairs = sorted((_as_fractions(p), p) for p in pts)
+        verts = tuple(v for v, _ in pairs)
+        order = [p for _, p in pairs]
+        dim = flint.fmpz_mat([list(p) for p in order]).rank() - 1
+        if dim < self.n:  # flat: cddlib's canonical form for the facets and implicit equalities
+            return make_polytope(cons, self.lengths2, key)
+        masks = self._masks(a, b, order)
         facets = _maximal(masks)
         if facets is None:
             _, lin, kept = canonical_hrep([con.row() for con in cons])
