@@ -352,7 +352,6 @@ def gfpr_cube(hyperplanes: Sequence[Hyperplane], pieces: Sequence[PieceResult]) 
     if best is None and not any(not p.piece.empty for p in pieces):
         return None
     L2 = tuple(hyperplanes[0].lengths2)
-    n = len(L2)
     box = [(con, m) for con, m in zip(box_constraints(L2), l1_column(box_constraints(L2), L2))]
     Kp, Km = obstacles(hyperplanes)
     dp = separating_directions(Kp, L2) if Kp.nonempty else []

@@ -21,7 +21,7 @@ import flint
 from exactgrasp.core.linalg import det
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.hyperplanes import Hyperplane
-from exactgrasp.core.regions import Piece, affine_dimension, sign_regions
+from exactgrasp.core.regions import Piece, sign_regions
 
 __all__ = ["triangulate", "volume_s", "volume_l", "simplex_volume", "gfpr_volume"]
 
