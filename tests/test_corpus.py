@@ -35,6 +35,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from exactgrasp.core import analysis
+from exactgrasp.core.limits import Limits
 from exactgrasp import cli
 from exactgrasp.outputs import cluster, corpus, golden
 from exactgrasp.errors import InputError
@@ -191,12 +192,13 @@ def test_generated_inputs_are_valid_and_within_the_limits(seed, kind, fingers):
 def test_generator_respects_the_work_limits(monkeypatch):
     # 2 fingers on 3 or 4 edges: 3 or 6 combinations, more than a limit of 2
     with pytest.raises(InputError, match="no valid input in"):
-        corpus.generate(1, 0, [2], ["convex"], max_combinations=2)
+        corpus.generate(1, 0, [2], ["convex"], limits=Limits(max_combinations=2))
     # the CPU-time estimate (analysis.estimated_seconds) refuses too, at the default limit
     monkeypatch.setattr(analysis, "MAX_ESTIMATED_SECONDS", 0.01)
     with pytest.raises(InputError, match="no valid input in"):
         corpus.generate(1, 0, [3], ["convex"])
-    assert corpus.generate(1, 0, [3], ["convex"], max_combinations=10)  # lifted, as in analyze
+    # lifted, as in analyze
+    assert corpus.generate(1, 0, [3], ["convex"], limits=Limits(max_combinations=10))
 
 
 def test_corpus_command_errors(tmp_path):

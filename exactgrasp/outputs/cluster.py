@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
+from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.errors import InputError
 
 __all__ = ["Task", "RunSummary", "run_tasks", "golden_task", "golden_tasks", "versions", "MANIFEST",
@@ -323,11 +324,10 @@ def _run_dask(todo, scheduler, jobs, timeout, compute, record) -> None:
 
 
 def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
-                 options: Sequence[str] = (), max_vertices: int | None = None,
-                 max_combinations: int | None = None, max_fingers: int | None = None
+                 options: Sequence[str] = (), limits: Limits = DEFAULT_LIMITS
                  ) -> tuple[list[Task], list[tuple[str, int, str]]]:
     """The tasks of ``exactgrasp golden INPUT... --scheduler``: every input read and checked
-    first (:func:`exactgrasp.outputs.golden.plan_golden`), one task per input and finger count, and the
+    first (:func:`exactgrasp.outputs.golden.plan_golden`, within ``limits``), one task per input and finger count, and the
     (input, n, why) of the finger counts skipped because the input has fewer edges."""
     from exactgrasp.outputs import golden
     from exactgrasp.outputs.inputs import STDIN, read_source
@@ -335,10 +335,8 @@ def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
     if STDIN in [str(p) for p in inputs]:
         raise InputError("--scheduler: standard input ('-') cannot be sent to the workers; "
                          "give a file")
-    problems, plan, _ = golden.plan_golden(inputs, fingers, max_vertices=max_vertices,
-                                           max_combinations=max_combinations,
-                                           max_fingers=max_fingers)
-    texts = {p: read_source(p).decode("utf-8-sig") for p, _ in problems}
+    problems, plan, limits = golden.plan_golden(inputs, fingers, limits=limits)
+    texts = {p: read_source(p, limits.max_file_bytes).decode("utf-8-sig") for p, _ in problems}
     tasks = [Task(golden.golden_name(p, n), str(p), texts[p], n, tuple(options))
              for p, _, n in plan]
     planned = {(p, n) for p, _, n in plan}

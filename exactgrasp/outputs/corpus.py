@@ -35,9 +35,9 @@ import json
 import random
 from dataclasses import dataclass
 from fractions import Fraction
-from pathlib import Path
 from typing import Sequence
 
+from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.errors import GraspError, InputError
 
 __all__ = ["KINDS", "CorpusInput", "generate", "finger_weights", "write_inputs", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
@@ -92,19 +92,18 @@ class CorpusInput:
 
 
 def generate(count: int, seed: int, fingers=None, kinds: Sequence[str] | None = None, *,
-             max_pieces: int | None = None, max_combinations: int | None = None,
-             max_fingers: int | None = None) -> list[CorpusInput]:
+             max_pieces: int | None = None, limits: Limits = DEFAULT_LIMITS
+             ) -> list[CorpusInput]:
     """The first ``count`` inputs of the corpus with ``seed`` (see the module docstring).
 
     ``fingers``: finger counts (``[2, 3, 4]``, weights 4 times smaller per finger) or
     ``(count, weight)`` pairs (``[(2, 8), (3, 1)]``: 2 fingers 8 times as often as 3).
     Input ``i`` depends only on ``seed``, ``i``, its kind and ``fingers``: a corpus of 200
-    starts with the corpus of 100 when both have the same kinds and finger counts.
+    starts with the corpus of 100 when both have the same kinds and finger counts. Each input
+    is checked against ``limits``, as ``analyze`` would.
     """
-    from exactgrasp.core import analysis
-
     weights = finger_weights(DEFAULT_FINGERS if fingers is None else fingers,
-                             max_fingers or analysis.MAX_FINGERS)
+                             limits.max_fingers)
     kinds = tuple(KINDS if kinds is None else kinds)
     if isinstance(count, bool) or not isinstance(count, int) or count < 1:
         raise InputError(f"--count: {count!r} is not a positive number of inputs")
@@ -117,8 +116,7 @@ def generate(count: int, seed: int, fingers=None, kinds: Sequence[str] | None = 
             raise InputError(f"--kinds: unknown kind {k!r} (known: {', '.join(KINDS)})")
     width = max(4, len(str(count - 1)))
     return [_input(seed, i, kinds[i % len(kinds)], weights, width, max_pieces=max_pieces,
-                   max_combinations=max_combinations,
-                   max_fingers=max_fingers or analysis.MAX_FINGERS)
+                   limits=limits)
             for i in range(count)]
 
 
@@ -148,7 +146,7 @@ def finger_weights(fingers, top: int) -> tuple[tuple[int, int], ...]:
 
 
 def _input(seed: int, i: int, kind: str, fingers: tuple[tuple[int, int], ...], width: int, *,
-           max_pieces, max_combinations, max_fingers) -> CorpusInput:
+           max_pieces: int | None, limits: Limits) -> CorpusInput:
     from exactgrasp.core import analysis
     from exactgrasp.outputs.inputs import parse_problem
 
@@ -162,19 +160,18 @@ def _input(seed: int, i: int, kind: str, fingers: tuple[tuple[int, int], ...], w
                "mu": mu, "fingers": n}
         text = json.dumps(doc) + "\n"
         try:
-            prob = parse_problem(text, stem)
+            prob = parse_problem(text, stem, limits=limits)
             # the limits a user's `analyze` meets, with the CPU-time estimate (which analyze
             # without pieces does not apply)
-            analysis.check_work(len(prob.polygon.edges), n, max_combinations)
+            analysis.check_work(len(prob.polygon.edges), n, limits)
             cands = analysis.analyze(prob.polygon, prob.mus, n, pieces=False,
-                                     max_combinations=max_combinations,
-                                     max_fingers=max_fingers).candidates
+                                     limits=limits).candidates
         except GraspError:
             continue  # a degenerate draw or one beyond the limits: draw again
         if max_pieces is not None and any(len(c.rays) * (len(c.rays) - 1) > max_pieces
                                           for c in cands):
             continue
-        if kind == "near-tie" and not _has_near_tie(prob, n, max_combinations, max_fingers):
+        if kind == "near-tie" and not _has_near_tie(prob, n, limits):
             continue
         return CorpusInput(stem, kind, n, text)
     raise InputError(f"corpus: input {i} ({kind}): no valid input in {MAX_ATTEMPTS} draws "
@@ -185,14 +182,13 @@ def _input(seed: int, i: int, kind: str, fingers: tuple[tuple[int, int], ...], w
 NEAR_TIE = Fraction(1, 10 ** 6)
 
 
-def _has_near_tie(prob, n: int, max_combinations, max_fingers) -> bool:
+def _has_near_tie(prob, n: int, limits: Limits) -> bool:
     """Whether two full-dimensional pieces of the analysis have radii r != r' with
     |r - r'| < NEAR_TIE. Floats only propose the pairs (neighbours in float order); the
     comparison that decides is exact."""
     from exactgrasp.core import analysis
 
-    res = analysis.analyze(prob.polygon, prob.mus, n, max_combinations=max_combinations,
-                           max_fingers=max_fingers)
+    res = analysis.analyze(prob.polygon, prob.mus, n, limits=limits)
     radii = sorted({p.radius for c in res.candidates for p in c.pieces if p.ball is not None},
                    key=float)
     return any(a != b and abs(b - a) < NEAR_TIE for a, b in zip(radii, radii[1:]))

@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Iterable, Sequence
 
 from exactgrasp.errors import InputError
+from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.core.numbers import Radical, exact, sqrt
 
 __all__ = ["golden_name", "golden_text", "write_golden", "plan_golden", "write_atomic",
@@ -66,9 +67,10 @@ def golden_name(input_path: str | Path, fingers: int) -> str:
     return f"{source_stem(input_path)}-{fingers}f.json"
 
 
-def golden_text(problem, fingers: int, *, method: str = "lp", max_combinations: int | None = None,
-                max_fingers: int | None = None, jobs: int = 1) -> str:
-    """The analysis JSON of every combination of ``fingers`` edges of ``problem``.
+def golden_text(problem, fingers: int, *, method: str = "lp", limits: Limits = DEFAULT_LIMITS,
+                jobs: int = 1) -> str:
+    """The analysis JSON of every combination of ``fingers`` edges of ``problem`` (within
+    ``limits``).
 
     ``problem`` is an :class:`~exactgrasp.outputs.inputs.Problem`; its own ``fingers`` and ``edges`` are
     ignored (a golden file covers all combinations).
@@ -77,8 +79,7 @@ def golden_text(problem, fingers: int, *, method: str = "lp", max_combinations: 
     from exactgrasp.outputs import report
 
     res = analysis.analyze(problem.polygon, problem.mus, fingers, None, method=method,
-                           max_combinations=max_combinations,
-                           max_fingers=max_fingers or analysis.MAX_FINGERS, jobs=jobs)
+                           limits=limits, jobs=jobs)
     return report.analysis_json(res)
 
 
@@ -94,20 +95,17 @@ class GoldenResult:
 
 
 def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = None, *,
-                max_vertices: int | None = None, max_combinations: int | None = None,
-                max_fingers: int | None = None):
+                limits: Limits = DEFAULT_LIMITS):
     """Read and check every input, and list the (input, problem, finger count) to compute.
 
     Returns ``(problems, plan, limits)``: ``problems`` the ``(input, Problem)`` pairs in order,
     ``plan`` the ``(input, Problem, n)`` triples with ``n`` at most the input's number of
-    edges, and ``limits`` the keyword arguments of the work limits for
-    :func:`exactgrasp.core.analysis.analyze`. Raises InputError (naming the input) for a bad input,
+    edges, and ``limits`` (the limits.Limits used). Raises InputError (naming the input) for a bad input,
     two inputs with the same stem, a finger count above every input's edges, or a work limit
     exceeded: all before anything is computed.
     """
     from exactgrasp.core import analysis
     from exactgrasp.outputs import inputs as _inputs
-    from exactgrasp.core.polygon import MAX_VERTICES
 
     inputs = [str(p) for p in inputs]
     stems: dict[str, str] = {}
@@ -118,30 +116,26 @@ def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = No
                              f"{_inputs.source_name(stems[stem])}; the golden files would "
                              f"overwrite each other")
         stems[stem] = p
-    problems = [(p, _inputs.load_problem(p, max_vertices=max_vertices or MAX_VERTICES))
-                for p in inputs]
+    problems = [(p, _inputs.load_problem(p, limits=limits)) for p in inputs]
     most = max(len(prob.polygon.edges) for _, prob in problems)
     given, fingers = fingers is not None, DEFAULT_FINGERS if fingers is None else fingers
     for n in fingers:
         if given and n > most:
             raise InputError(f"--fingers: {n} is more than the edges of every input "
                              f"(at most {most})")
-    limits = {"max_combinations": max_combinations,
-              "max_fingers": max_fingers or analysis.MAX_FINGERS}
     plan = [(p, prob, n) for p, prob in problems for n in fingers
             if n <= len(prob.polygon.edges)]
     for p, prob, n in plan:  # fail fast: finger counts and work limits, before any analysis
         with _inputs.naming(_inputs.source_name(p)):
-            analysis.analyze(prob.polygon, prob.mus, n, None, pieces=False, **limits)
+            analysis.analyze(prob.polygon, prob.mus, n, None, pieces=False, limits=limits)
             # the CPU-time estimate too, which analyze without pieces does not apply
-            analysis.check_work(len(prob.polygon.edges), n, max_combinations)
+            analysis.check_work(len(prob.polygon.edges), n, limits)
     return problems, plan, limits
 
 
 def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
                  fingers: Sequence[int] | None = None, *, method: str = "lp",
-                 max_vertices: int | None = None, max_combinations: int | None = None,
-                 max_fingers: int | None = None, jobs: int = 1) -> list[GoldenResult]:
+                 limits: Limits = DEFAULT_LIMITS, jobs: int = 1) -> list[GoldenResult]:
     """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count (default
     DEFAULT_FINGERS).
 
@@ -155,9 +149,7 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     """
     from exactgrasp.outputs import inputs as _inputs
 
-    problems, plan, limits = plan_golden(inputs, fingers, max_vertices=max_vertices,
-                                         max_combinations=max_combinations,
-                                         max_fingers=max_fingers)
+    problems, plan, limits = plan_golden(inputs, fingers, limits=limits)
     fingers = DEFAULT_FINGERS if fingers is None else fingers
     out = _inputs.output_dir(out_dir)  # before the long part: a bad --out fails at once
     staged: dict[tuple[str, int], tuple[Path, float]] = {}
@@ -165,7 +157,7 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
         for p, prob, n in plan:  # each file under a temporary name: memory stays bounded
             t0 = time.perf_counter()
             with _inputs.naming(_inputs.source_name(p)):
-                text = golden_text(prob, n, method=method, jobs=jobs, **limits)
+                text = golden_text(prob, n, method=method, jobs=jobs, limits=limits)
             part = out / f".{golden_name(p, n)}.partial"
             _write(part, text, out / golden_name(p, n))
             staged[p, n] = part, time.perf_counter() - t0
