@@ -26,8 +26,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 #: The core's modules in import order: a module may import only the ones before it.
-CORE_ORDER = ["numbers", "linalg", "cone", "polygon", "friction", "hyperplanes", "regions",
-              "volume", "balls", "stable", "trueball", "icr", "epsilon", "analysis"]
+#: ("limits" first: the size limits, integers only, read by the parsers and the analysis.)
+CORE_ORDER = ["limits", "numbers", "linalg", "cone", "polygon", "friction", "hyperplanes",
+              "regions", "volume", "balls", "stable", "trueball", "icr", "epsilon", "analysis"]
 #: The one core module allowed numpy (its floats only propose candidates, checked exactly).
 FLOAT_GUESS = "exactgrasp.core.trueball"
 #: The only importer of pycddlib.
