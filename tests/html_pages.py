@@ -22,7 +22,8 @@ HOSTILE = ('</script><script>alert("name")</script><img src=x onerror="alert(1)"
 
 def candidate(vertices, mu, labels):
     poly = make_polygon(vertices)
-    return poly, analyze_candidate(poly, friction_coefficients(mu, len(poly.edges)), labels)
+    return poly, analyze_candidate(poly, friction_coefficients(mu, len(poly.edges)), labels,
+                                   gfpr_volume=True)
 
 
 def embedded(text: str, what: str = "data") -> dict:

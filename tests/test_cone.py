@@ -137,7 +137,7 @@ def test_square_adjacent_edges_frictionless_not_graspable():
     assert E1 == [[0, -1], [1, 0]]
     assert extreme_rays_cdd(E1) == [] == extreme_rays_supports(E1)
     cand = analyze_candidate(make_polygon(SQUARE), (F(0),) * 4, (1, 2))
-    assert not cand.graspable and cand.hyperplanes == []
+    assert not cand.graspable and cand.hyperplanes == ()
 
 
 def test_square_adjacent_edges_friction_threshold():

@@ -293,7 +293,7 @@ def test_single_span_vector_is_outside_the_union():
     where that force balances (the force LP says yes there)."""
     poly = make_polygon([[0, 0], [4, 0], [4, 2], [0, 2]])
     cand = analyze_candidate(poly, friction_coefficients(0, 4), (1, 3))
-    assert len(cand.rays) == 1 and cand.pieces == []
+    assert len(cand.rays) == 1 and cand.pieces == ()
     s = (F(1, 4), F(3, 4))  # (1, 0) and (1, 2): opposite points
     assert force_lp(cand, s)
     assert not in_gfpr(cand.hyperplanes, to_l(cand, s))
