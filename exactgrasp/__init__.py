@@ -16,6 +16,7 @@ from exactgrasp.errors import DegenerateError, GraspError, InputError, LimitErro
 from exactgrasp.core.friction import cone_edges, friction_coefficients
 from exactgrasp.outputs.golden import load_analysis
 from exactgrasp.outputs.inputs import load_problem, parse_problem
+from exactgrasp.core.limits import Limits
 from exactgrasp.core.numbers import Radical, exact, sqrt
 from exactgrasp.core.polygon import Polygon, make_polygon
 from exactgrasp.core.regions import in_gfpr
@@ -23,6 +24,6 @@ from exactgrasp.core.regions import in_gfpr
 __all__ = ["Analysis", "Candidate", "analyze", "analyze_candidate", "GraspError", "InputError",
            "DegenerateError", "LimitError", "cone_edges", "friction_coefficients",
            "load_problem", "parse_problem", "Radical", "exact", "sqrt", "Polygon",
-           "make_polygon", "in_gfpr", "load_analysis"]
+           "make_polygon", "in_gfpr", "load_analysis", "Limits"]
 
 __version__ = "0.1.0"
