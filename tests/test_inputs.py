@@ -26,7 +26,6 @@ def test_paper_example_file():
     assert p.polygon.vertices == ((2, 7), (2, 2), (13, 2), (8, 7))
     assert p.mus == (F(1, 2),) * 4
     assert p.fingers == 3 and p.edges is None and p.name is None
-    assert p.mu_raw == "1/2"
 
 
 def test_json_decimals_are_exact():

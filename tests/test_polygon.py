@@ -14,6 +14,7 @@ from hypothesis import given, settings
 
 from exactgrasp.errors import DegenerateError, InputError
 from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.limits import Limits
 from exactgrasp.core.polygon import MAX_VERTICES, make_polygon
 
 from strategies import polygons
@@ -162,7 +163,7 @@ def test_too_many_vertices():
     vs = [(i, i * i) for i in range(n)]
     with pytest.raises(InputError, match=f"{n} vertices exceed the limit of {MAX_VERTICES}"):
         make_polygon(vs)
-    assert len(make_polygon(vs, max_vertices=n).edges) == n
+    assert len(make_polygon(vs, limits=Limits(max_vertices=n)).edges) == n
 
 
 def test_repeated_consecutive_vertex():

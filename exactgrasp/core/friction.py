@@ -17,6 +17,7 @@ from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.errors import InputError
+from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.core.numbers import Radical, exact, sqrt
 from exactgrasp.core.polygon import Edge
 
@@ -48,16 +49,18 @@ class ConeEdge:
         return f"k{self.edge}{self.c}"
 
 
-def friction_coefficients(mu: object, n_edges: int, source: str = "mu") -> tuple[Fraction, ...]:
-    """Per-edge exact friction coefficients from one value or a list of one value per edge."""
+def friction_coefficients(mu: object, n_edges: int, source: str = "mu", *,
+                          limits: Limits = DEFAULT_LIMITS) -> tuple[Fraction, ...]:
+    """Per-edge exact friction coefficients from one value or a list of one value per edge
+    (each within the number limits, numbers.exact)."""
     if isinstance(mu, (list, tuple)):
         if len(mu) != n_edges:
             raise InputError(f"{source}: a list of friction coefficients needs one value per "
                              f"edge ({n_edges}), got {len(mu)}")
-        vals = tuple(exact(m, f"{source}, edge {i}") for i, m in enumerate(mu, 1))
+        vals = tuple(exact(m, f"{source}, edge {i}", limits=limits) for i, m in enumerate(mu, 1))
         labels = [f"edge {i}" for i in range(1, n_edges + 1)]
     else:
-        v = exact(mu, source)
+        v = exact(mu, source, limits=limits)
         vals = (v,) * n_edges
         labels = ["" for _ in range(n_edges)]
     for v, lab in zip(vals, labels):

@@ -69,15 +69,14 @@ from numbers import Rational
 
 import flint
 
+from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_DIGITS, MAX_EXPONENT, Limits
 from exactgrasp.errors import InputError
 
 __all__ = ["printing_is_canonical", "exact", "Radical", "sqrt", "to_exact", "is_exact",
            "MAX_DIGITS", "MAX_EXPONENT", "TRIAL_BOUND", "largest_integer"]
 
-#: Largest number of digits accepted in one input number (numerator or denominator).
-MAX_DIGITS = 200
-#: Largest absolute decimal exponent accepted in an input such as "1e-9".
-MAX_EXPONENT = 200
+# MAX_DIGITS and MAX_EXPONENT (limits.py) are the defaults of Limits.max_digits / max_exponent
+
 #: sqrt(n) divides out the primes below this bound (trial division, by gcds with their product),
 #: so their squares are pulled out of every radicand and the output reads as the square-free form.
 #: Larger prime factors never need to be found: the coprime base keeps the representation unique.
@@ -88,20 +87,21 @@ _DECIMAL = re.compile(r"^([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$", re.ASCII
 _FRACTION = re.compile(r"^([+-]?\d+)\s*/\s*([+-]?\d+)$", re.ASCII)
 
 
-def _check_size(q: Fraction, what: str, text: object) -> Fraction:
+def _check_size(q: Fraction, what: str, text: object, max_digits: int) -> Fraction:
     for part in (q.numerator, q.denominator):
-        if part and len(str(abs(part))) > MAX_DIGITS:
-            raise InputError(f"{what}: {text!s:.60} has more than {MAX_DIGITS} digits")
+        if part and len(str(abs(part))) > max_digits:
+            raise InputError(f"{what}: {text!s:.60} has more than {max_digits} digits")
     return q
 
 
-def exact(value: object, what: str = "value") -> Fraction:
+def exact(value: object, what: str = "value", *, limits: Limits = DEFAULT_LIMITS) -> Fraction:
     """Return ``value`` as an exact :class:`Fraction`.
 
     Accepts ints, Fractions (any :class:`numbers.Rational`), and strings: integers, ``"p/q"`` and
     decimals (``"0.1"`` is 1/10, ``"2.5e-3"`` is 1/400). A Python float is refused: it is a binary
     fraction, and taking 0.1 as 3602879701896397/36028797018963968 silently would be a bug.
-    ``what`` names the value in error messages (e.g. ``"vertex 3, x"``).
+    ``what`` names the value in error messages (e.g. ``"vertex 3, x"``). An input number is held
+    to ``limits.max_digits`` digits (numerator and denominator) and ``limits.max_exponent``.
     """
     if isinstance(value, bool):
         raise InputError(f"{what}: {value!r} is a boolean, not a number")
@@ -110,42 +110,44 @@ def exact(value: object, what: str = "value") -> Fraction:
             f"{what}: {value!r} is a float; give it exactly, e.g. as the string "
             f"'{value!r}' (decimal) or as a fraction 'p/q'")
     if isinstance(value, int):
-        return _check_size(Fraction(value), what, value)
+        return _check_size(Fraction(value), what, value, limits.max_digits)
     if isinstance(value, Rational):
-        return _check_size(Fraction(value.numerator, value.denominator), what, value)
+        return _check_size(Fraction(value.numerator, value.denominator), what, value,
+                           limits.max_digits)
     if isinstance(value, Radical):
         if value.is_rational():
             return value.as_fraction()
         raise InputError(f"{what}: {value} is irrational; a rational value is needed here")
     if isinstance(value, str):
-        return _parse_string(value, what)
+        return _parse_string(value, what, limits)
     raise InputError(f"{what}: {value!r} is not a number (expected an integer, 'p/q' or a decimal)")
 
 
-def _parse_string(text: str, what: str) -> Fraction:
+def _parse_string(text: str, what: str, limits: Limits) -> Fraction:
+    digits, exponent = limits.max_digits, limits.max_exponent
     s = text.strip()
     m = _FRACTION.match(s)
     if m:
         num, den = m.group(1), m.group(2)
-        if len(num.lstrip("+-")) > MAX_DIGITS or len(den.lstrip("+-")) > MAX_DIGITS:
-            raise InputError(f"{what}: {text:.60} has more than {MAX_DIGITS} digits")
+        if len(num.lstrip("+-")) > digits or len(den.lstrip("+-")) > digits:
+            raise InputError(f"{what}: {text:.60} has more than {digits} digits")
         if int(den) == 0:
             raise InputError(f"{what}: {text!r} divides by zero")
         return Fraction(int(num), int(den))
     m = _DECIMAL.match(s)
     if m and (m.group(2) or m.group(3)):
         sign, whole, frac, expo = m.group(1), m.group(2) or "", m.group(3) or "", m.group(4)
-        if len(whole) + len(frac) > MAX_DIGITS:
-            raise InputError(f"{what}: {text:.60} has more than {MAX_DIGITS} digits")
+        if len(whole) + len(frac) > digits:
+            raise InputError(f"{what}: {text:.60} has more than {digits} digits")
         e = 0
         if expo is not None:
-            if len(expo.lstrip("+-")) > 6 or abs(int(expo)) > MAX_EXPONENT:
+            if len(expo.lstrip("+-")) > 6 or abs(int(expo)) > exponent:
                 raise InputError(
-                    f"{what}: {text:.60} has an exponent beyond +-{MAX_EXPONENT}")
+                    f"{what}: {text:.60} has an exponent beyond +-{exponent}")
             e = int(expo)
         q = Fraction(int(whole + frac or "0"), 10 ** len(frac)) * Fraction(10) ** e
         q = -q if sign == "-" else q
-        return _check_size(q, what, text)
+        return _check_size(q, what, text, digits)
     raise InputError(f"{what}: {text!r} is not a number (expected an integer, 'p/q' or a decimal)")
 
 

@@ -14,13 +14,13 @@ from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.errors import DegenerateError, InputError
+from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_VERTICES, Limits
 from exactgrasp.core.linalg import cross
 from exactgrasp.core.numbers import Radical, exact, sqrt
 
 __all__ = ["Edge", "Polygon", "make_polygon", "MAX_VERTICES"]
 
-#: Default largest number of vertices accepted (raise with ``make_polygon(..., max_vertices=)``).
-MAX_VERTICES = 64
+# MAX_VERTICES (limits.py) is the default of Limits.max_vertices.
 
 Vec = tuple[Fraction, Fraction]
 
@@ -92,28 +92,30 @@ def _segments_meet(a: Vec, b: Vec, c: Vec, d: Vec) -> bool:
             or (o3 == 0 and _on_segment(c, d, a)) or (o4 == 0 and _on_segment(c, d, b)))
 
 
-def make_polygon(vertices: Sequence[Sequence[object]], *, max_vertices: int = MAX_VERTICES,
+def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAULT_LIMITS,
                  source: str = "polygon") -> Polygon:
     """Validate exact vertices and build the :class:`Polygon`.
 
     Refuses (InputError naming vertex or edge): fewer than 3 vertices, non-numeric or float
     coordinates, a repeated consecutive vertex (zero-length edge), a repeated vertex anywhere,
     a self-intersection (including an edge folding back on its neighbour), and zero area.
-    Collinear consecutive edges pointing the same way are allowed.
+    Collinear consecutive edges pointing the same way are allowed. At most
+    ``limits.max_vertices`` vertices, each coordinate within the number limits (numbers.exact).
     """
     if not isinstance(vertices, (list, tuple)):
         raise InputError(f"{source}: 'vertices' must be a list of [x, y] pairs")
     N = len(vertices)
     if N < 3:
         raise InputError(f"{source}: a polygon needs at least 3 vertices, got {N}")
-    if N > max_vertices:
-        raise InputError(f"{source}: {N} vertices exceed the limit of {max_vertices} "
+    if N > limits.max_vertices:
+        raise InputError(f"{source}: {N} vertices exceed the limit of {limits.max_vertices} "
                          f"(raise it with --max-vertices)")
     pts: list[Vec] = []
     for i, v in enumerate(vertices, 1):
         if not isinstance(v, (list, tuple)) or len(v) != 2:
             raise InputError(f"{source}: vertex {i} must be a pair [x, y], got {v!r:.60}")
-        pts.append((exact(v[0], f"{source}: vertex {i}, x"), exact(v[1], f"{source}: vertex {i}, y")))
+        pts.append((exact(v[0], f"{source}: vertex {i}, x", limits=limits),
+                    exact(v[1], f"{source}: vertex {i}, y", limits=limits)))
     for i in range(N):
         j = (i + 1) % N
         if pts[i] == pts[j]:

@@ -4,13 +4,15 @@ and applying the command line to them (:func:`resolve`).
 JSON numbers are read exactly from their decimal text (0.1 is 1/10); NaN, Infinity, duplicate
 keys, unknown or missing fields, non-UTF-8 bytes and oversized files are refused with an
 InputError naming the file and the field. A file is any readable path (a regular file, a device,
-a pipe) or ``-`` for standard input; at most MAX_FILE_BYTES + 1 bytes are ever read from it. A
-UTF-8 byte-order mark at the start is skipped.
+a pipe) or ``-`` for standard input; at most ``limits.max_file_bytes`` + 1 bytes are ever read
+from it. A UTF-8 byte-order mark at the start is skipped. Every size limit comes from one
+limits.Limits value, passed in (the defaults: ``Limits()``).
 """
 
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import os
 import stat
@@ -21,16 +23,15 @@ from pathlib import Path
 
 from exactgrasp.errors import InputError
 from exactgrasp.core.friction import friction_coefficients
-from exactgrasp.core import numbers as _numbers
+from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_FILE_BYTES, Limits
 from exactgrasp.core.numbers import exact
-from exactgrasp.core.polygon import MAX_VERTICES, Polygon, make_polygon
+from exactgrasp.core.polygon import Polygon, make_polygon
 
-__all__ = ["Problem", "Request", "load_problem", "parse_problem", "read_source", "resolve",
-           "naming", "parse_edges", "source_name", "source_stem", "output_dir", "MAX_FILE_BYTES",
-           "DEFAULT_FINGERS", "STDIN"]
+__all__ = ["Problem", "Request", "load_problem", "load_request", "parse_problem", "read_source",
+           "resolve", "naming", "parse_edges", "source_name", "source_stem", "output_dir",
+           "MAX_FILE_BYTES", "DEFAULT_FINGERS", "STDIN"]
 
-#: Largest input file accepted, in bytes.
-MAX_FILE_BYTES = 1_000_000
+# MAX_FILE_BYTES (limits.py) is the default of Limits.max_file_bytes.
 #: Number of fingers when neither the file nor the command line gives fingers or edges (the
 #: paper's example holds its object with 3; every polygon has at least 3 edges).
 DEFAULT_FINGERS = 3
@@ -46,7 +47,6 @@ class Problem:
     mus: tuple[Fraction, ...]
     fingers: int | None
     edges: tuple[int, ...] | None
-    mu_raw: object
     name: str | None = None
 
 
@@ -67,17 +67,20 @@ def _pairs(pairs):
     return out
 
 
-def _int_text(s: str):
+def _int_text(s: str, max_digits: int):
     # checked before int(): Python's own int-str limit would raise ValueError at 4300 digits
-    if len(s.lstrip("-")) > _numbers.MAX_DIGITS:
-        raise InputError(f"the integer {s[:30]}... has more than {_numbers.MAX_DIGITS} digits")
+    if len(s.lstrip("-")) > max_digits:
+        raise InputError(f"the integer {s[:30]}... has more than {max_digits} digits")
     return int(s)
 
 
-def parse_problem(text: str, source: str = "input", *, max_vertices: int = MAX_VERTICES) -> Problem:
-    """Parse the JSON text of an input file (``source`` names it in errors)."""
+def parse_problem(text: str, source: str = "input", *,
+                  limits: Limits = DEFAULT_LIMITS) -> Problem:
+    """Parse the JSON text of an input file (``source`` names it in errors), every number and
+    the polygon's size within ``limits``."""
     try:
-        data = json.loads(text, parse_float=_Decimal, parse_int=_int_text,
+        data = json.loads(text, parse_float=_Decimal,
+                          parse_int=functools.partial(_int_text, max_digits=limits.max_digits),
                           parse_constant=_reject_constant, object_pairs_hook=_pairs)
     except InputError as e:
         raise InputError(f"{source}: {e}") from None
@@ -94,14 +97,14 @@ def parse_problem(text: str, source: str = "input", *, max_vertices: int = MAX_V
     for key in ("vertices", "mu"):
         if key not in data:
             raise InputError(f"{source}: missing field {key!r}")
-    polygon = make_polygon(data["vertices"], max_vertices=max_vertices, source=source)
+    polygon = make_polygon(data["vertices"], limits=limits, source=source)
     mu = data["mu"]
     if isinstance(mu, (dict, type(None))):
         raise InputError(f"{source}: 'mu' must be a number or a list of numbers")
-    mus = friction_coefficients(mu, len(polygon.edges), source=f"{source}: mu")
+    mus = friction_coefficients(mu, len(polygon.edges), source=f"{source}: mu", limits=limits)
     fingers = data.get("fingers")
     if fingers is not None:
-        fingers = _whole(fingers, f"{source}: fingers")
+        fingers = _whole(fingers, f"{source}: fingers", limits)
     edges = data.get("edges")
     if edges is not None:
         if not isinstance(edges, list):
@@ -109,17 +112,17 @@ def parse_problem(text: str, source: str = "input", *, max_vertices: int = MAX_V
         if not edges:
             raise InputError(f"{source}: edges: the list names no edge (leave 'edges' out to "
                              f"analyse every combination)")
-        edges = tuple(_whole(e, f"{source}: edges") for e in edges)
+        edges = tuple(_whole(e, f"{source}: edges", limits) for e in edges)
     name = data.get("name")
     if name is not None and not isinstance(name, str):
         raise InputError(f"{source}: 'name' must be a string")
-    return Problem(polygon, mus, fingers, edges, mu, name)
+    return Problem(polygon, mus, fingers, edges, name)
 
 
-def _whole(v, what: str) -> int:
+def _whole(v, what: str, limits: Limits) -> int:
     if isinstance(v, bool) or not isinstance(v, (int, str)):
         raise InputError(f"{what}: {v!r} is not a whole number")
-    q = exact(v, what)
+    q = exact(v, what, limits=limits)
     if q.denominator != 1:
         raise InputError(f"{what}: {v} is not a whole number")
     return int(q)
@@ -169,17 +172,17 @@ def read_source(path, limit: int | None = None) -> bytes:
     return raw
 
 
-def load_problem(path: str, *, max_vertices: int = MAX_VERTICES) -> Problem:
-    """Read and validate an input file (``-``: standard input)."""
+def load_problem(path: str, *, limits: Limits = DEFAULT_LIMITS) -> Problem:
+    """Read and validate an input file (``-``: standard input) within ``limits``."""
     name = source_name(path)
-    raw = read_source(path)
+    raw = read_source(path, limits.max_file_bytes)
     try:
         text = raw.decode("utf-8-sig")  # skips one byte-order mark at the start
     except UnicodeDecodeError as e:
         raise InputError(f"{name}: not UTF-8 text (byte {e.start})") from None
     if not text.strip():
         raise InputError(f"{name}: the file is empty")
-    return parse_problem(text, name, max_vertices=max_vertices)
+    return parse_problem(text, name, limits=limits)
 
 
 # ------------------------------------------------------------------ the command line over the file
@@ -207,7 +210,8 @@ def parse_edges(text: str) -> tuple[int, ...]:
                          f"(e.g. --edges 1,2,4)") from None
 
 
-def resolve(problem: Problem, source: str, *, fingers=None, edges=None, mu=None) -> Request:
+def resolve(problem: Problem, source: str, *, fingers=None, edges=None, mu=None,
+            limits: Limits = DEFAULT_LIMITS) -> Request:
     """Apply the command line's ``--fingers``, ``--edges`` and ``--mu`` to ``problem``.
 
     The command line overrides the file:
@@ -222,18 +226,29 @@ def resolve(problem: Problem, source: str, *, fingers=None, edges=None, mu=None)
       combination); with none of them, DEFAULT_FINGERS (3) fingers on every combination.
 
     ``edges`` is text (``"1,2,4"``) or a sequence of labels; ``fingers`` and ``mu`` are exact
-    numbers or their text. Labels and finger counts are range-checked by the analysis; run it
-    inside :func:`naming` so that its errors name the file.
+    numbers or their text (within ``limits``). Labels and finger counts are range-checked by
+    the analysis; run it inside :func:`naming` so that its errors name the file.
     """
     with naming(source):
-        return _resolve(problem, source, fingers, edges, mu)
+        return _resolve(problem, source, fingers, edges, mu, limits)
 
 
-def _resolve(problem: Problem, source: str, fingers, edges, mu) -> Request:
+def load_request(path, *, fingers=None, edges=None, mu=None,
+                 limits: Limits = DEFAULT_LIMITS) -> Request:
+    """The input file ``path`` (``-``: standard input) with the command line's ``fingers``,
+    ``edges`` and ``mu`` applied: :func:`load_problem`, then :func:`resolve`. The one way a
+    command (analyze, compare, plot, html) turns its input and options into a Request."""
+    problem = load_problem(path, limits=limits)
+    return resolve(problem, source_name(path), fingers=fingers, edges=edges, mu=mu,
+                   limits=limits)
+
+
+def _resolve(problem: Problem, source: str, fingers, edges, mu, limits: Limits) -> Request:
     mus = problem.mus
     if mu is not None:
-        mus = friction_coefficients(mu, len(problem.polygon.edges), source="--mu")
-    n = None if fingers is None else _whole(fingers, "--fingers")
+        mus = friction_coefficients(mu, len(problem.polygon.edges), source="--mu",
+                                    limits=limits)
+    n = None if fingers is None else _whole(fingers, "--fingers", limits)
     if edges is not None:
         labels = parse_edges(edges) if isinstance(edges, str) else tuple(edges)
         if n is not None and n != len(labels):
