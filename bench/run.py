@@ -175,9 +175,9 @@ def bench_end_to_end(table: Table, workload: str, prob, fingers: int, combos, me
                      n_graspable: int | None = None):
     def run():
         res = analysis.analyze(prob.polygon, prob.mus, fingers, method=method) if combos is None \
-            else analysis.Analysis(prob.polygon, prob.mus, fingers, [
+            else analysis.Analysis(prob.polygon, prob.mus, fingers, tuple(
                 analysis.analyze_candidate(prob.polygon, prob.mus, c, method=method)
-                for c in combos])
+                for c in combos))
         return report.analysis_json(res)
 
     _, dt = timed(run)

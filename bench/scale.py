@@ -52,6 +52,7 @@ def _text(source: str) -> str:
 def _child(name: str, mode: str) -> dict:
     """One measurement in this (fresh) process: mode exact, exact2 (--jobs 2) or float."""
     from exactgrasp.core import analysis
+    from exactgrasp.core.limits import Limits
     from exactgrasp.outputs import report
     from exactgrasp.outputs.inputs import parse_problem
 
@@ -75,8 +76,9 @@ def _child(name: str, mode: str) -> dict:
             kw = dict(render=functools.partial(report.candidate_json),
                       sink=lambda i, text: sizes.__setitem__(0, sizes[0] + len(text or '') + 4 * (i > 0)),
                       keep_pieces=False)
-        res = analysis.analyze(prob.polygon, prob.mus, fingers, max_fingers=6,
-                               max_combinations=10**6, jobs=jobs, **kw)
+        res = analysis.analyze(prob.polygon, prob.mus, fingers,
+                               limits=Limits(max_fingers=6, max_combinations=10**6),
+                               jobs=jobs, **kw)
         out["analysis_cpu"] = time.process_time() - c0
         # the JSON as analyze writes it (in chunks), its size counted, not kept
         if jobs > 1:

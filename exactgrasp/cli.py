@@ -24,7 +24,7 @@ FILE ``-`` is standard input. The command line overrides the file (inputs.resolv
 the combination and so the number of fingers; --fingers N drops the file's edges unless they name
 N edges; with neither in the file nor on the command line, 3 fingers).
 
-Limits (each can be raised by its option): --max-vertices (64), --max-fingers (4),
+Limits (each can be raised by its option; limits.Limits): --max-vertices (64), --max-fingers (6),
 --max-combinations (500), --max-digits (200 digits in one input number), --max-exponent (200,
 as in 1e-200), --max-file-bytes (1000000; at most that many bytes plus one are read from any
 source).
@@ -335,67 +335,54 @@ def _jobs_option(a) -> None:
 
 
 def _limit_options(a) -> None:
-    from exactgrasp.core import analysis, numbers, polygon
-    from exactgrasp.outputs import inputs
+    from exactgrasp.core import limits
 
     a.add_argument("--max-vertices", type=int, default=None, metavar="N",
-                   help=f"largest number of polygon vertices (default {polygon.MAX_VERTICES})")
+                   help=f"largest number of polygon vertices (default {limits.MAX_VERTICES})")
     a.add_argument("--max-fingers", type=int, default=None, metavar="N",
-                   help=f"largest number of fingers (default {analysis.MAX_FINGERS})")
+                   help=f"largest number of fingers (default {limits.MAX_FINGERS})")
     a.add_argument("--max-combinations", type=int, default=None, metavar="N",
                    help=f"largest number of edge combinations analysed "
-                        f"(default {analysis.MAX_COMBINATIONS})")
+                        f"(default {limits.MAX_COMBINATIONS})")
     a.add_argument("--max-digits", type=int, default=None, metavar="N",
                    help=f"largest number of digits in one input number, numerator or "
-                        f"denominator (default {numbers.MAX_DIGITS})")
+                        f"denominator (default {limits.MAX_DIGITS})")
     a.add_argument("--max-exponent", type=int, default=None, metavar="N",
                    help=f"largest decimal exponent in an input number such as 1e-9 "
-                        f"(default {numbers.MAX_EXPONENT})")
+                        f"(default {limits.MAX_EXPONENT})")
     a.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
-                   help=f"largest input file, in bytes (default {inputs.MAX_FILE_BYTES}); no "
+                   help=f"largest input file, in bytes (default {limits.MAX_FILE_BYTES}); no "
                         f"more than that plus one byte is read from any file, device or pipe")
 
 
-@contextlib.contextmanager
-def _limits(args):
-    """Raise the module-level size limits for this command only (restored afterwards)."""
-    from exactgrasp.outputs import inputs
-    from exactgrasp.core import numbers
+#: The limit options, in the order Limits checks them.
+_LIMIT_NAMES = ("max_digits", "max_exponent", "max_file_bytes", "max_vertices", "max_fingers",
+                "max_combinations")
 
-    saved = []
-    for opt, mod, name in (("max_digits", numbers, "MAX_DIGITS"),
-                           ("max_exponent", numbers, "MAX_EXPONENT"),
-                           ("max_file_bytes", inputs, "MAX_FILE_BYTES")):
-        v = getattr(args, opt, None)
-        if v is not None:
-            if v < 1:
-                raise InputError(f"--{opt.replace('_', '-')}: {v} is not a positive limit")
-            saved.append((mod, name, getattr(mod, name)))
-            setattr(mod, name, v)
-    for opt in ("max_vertices", "max_fingers", "max_combinations"):
-        v = getattr(args, opt, None)
-        if v is not None and v < 1:
-            raise InputError(f"--{opt.replace('_', '-')}: {v} is not a positive limit")
-    # Input numbers are length-checked before int() (MAX_DIGITS), so Python's guard against
-    # slow int <-> str conversions is not needed; it would only turn a long exact result into a
-    # ValueError.
+
+def _limits(args):
+    """The command's limits.Limits: the ``--max-...`` options given, the defaults for the rest
+    (Limits refuses one that is not positive, naming the option). Built once and passed to
+    every parser, loader and analysis of the command."""
+    from exactgrasp.core.limits import Limits
+
+    given = {k: getattr(args, k) for k in _LIMIT_NAMES if getattr(args, k, None) is not None}
+    return Limits(**given)
+
+
+@contextlib.contextmanager
+def _no_int_str_limit():
+    """Lift Python's limit on int <-> str conversions for this command (restored afterwards).
+    Input numbers are length-checked before int() (Limits.max_digits), so the guard is not
+    needed; it would only turn a long exact result into a ValueError while printing. It stays a
+    process setting (sys.set_int_max_str_digits is one): it guards no input of ours, only
+    Python's own conversions, which every module and worker process shares."""
     old_int = sys.get_int_max_str_digits()
     sys.set_int_max_str_digits(0)
     try:
         yield
     finally:
         sys.set_int_max_str_digits(old_int)
-        for mod, name, v in reversed(saved):
-            setattr(mod, name, v)
-
-
-def _work_limits(args) -> dict:
-    """--max-combinations and --max-fingers as keyword arguments of analyze and compare."""
-    from exactgrasp.core import analysis
-
-    # max_combinations None: the default limit and analysis's CPU-time estimate
-    return {"max_combinations": args.max_combinations,
-            "max_fingers": args.max_fingers or analysis.MAX_FINGERS}
 
 
 def _finger_list(args) -> list[int] | None:
@@ -445,8 +432,7 @@ def _run_cluster(args, tasks, header) -> tuple[str, int]:
     return "\n".join(lines) + "\n", 0 if res.ok else 1
 
 
-def _corpus(args) -> tuple[str, int]:
-    from exactgrasp.core import analysis
+def _corpus(args, limits) -> tuple[str, int]:
     from exactgrasp.outputs import corpus
 
     kinds = None
@@ -465,9 +451,8 @@ def _corpus(args) -> tuple[str, int]:
         if any(isinstance(x, tuple) and len(x) != 2 for x in fingers):
             raise InputError(f"--fingers: {args.fingers!r}: write a weight as N:W, e.g. 2:8")
     inputs = corpus.generate(args.count, args.seed, fingers, kinds, max_pieces=args.max_pieces,
-                             **_work_limits(args))
-    weights = corpus.finger_weights(fingers or corpus.DEFAULT_FINGERS,
-                                    args.max_fingers or analysis.MAX_FINGERS)
+                             limits=limits)
+    weights = corpus.finger_weights(fingers or corpus.DEFAULT_FINGERS, limits.max_fingers)
     tasks = corpus.write_inputs(inputs, args.out, _task_options(args))
     header = {"command": "corpus",
               "parameters": {"count": args.count, "seed": args.seed,
@@ -477,12 +462,11 @@ def _corpus(args) -> tuple[str, int]:
     return _run_cluster(args, tasks, header)
 
 
-def _golden_cluster(args) -> tuple[str, int]:
+def _golden_cluster(args, limits) -> tuple[str, int]:
     from exactgrasp.outputs import cluster
 
     tasks, skipped = cluster.golden_tasks(args.inputs, _finger_list(args),
-                                          options=_task_options(args),
-                                          max_vertices=args.max_vertices, **_work_limits(args))
+                                          options=_task_options(args), limits=limits)
     header = {"command": "golden",
               "parameters": {"inputs": [str(p) for p in args.inputs],
                              "fingers": _finger_list(args), "options": _task_options(args)}}
@@ -491,15 +475,14 @@ def _golden_cluster(args) -> tuple[str, int]:
     return "".join(f"{x}\n" for x in lines) + text, rc
 
 
-def _golden(args) -> str:
+def _golden(args, limits) -> str:
     from exactgrasp.outputs import golden
 
     fingers = _finger_list(args)  # None: golden.DEFAULT_FINGERS, skipped where fewer edges
     if args.task_timeout is not None:
         raise InputError("--task-timeout: only with --scheduler (tasks on a Dask cluster)")
     done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
-                               jobs=_jobs(args), max_vertices=args.max_vertices,
-                               **_work_limits(args))
+                               jobs=_jobs(args), limits=limits)
     lines = []
     for r in done:
         if r.path is None:
@@ -509,15 +492,13 @@ def _golden(args) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _problem(args):
+def _problem(args, limits):
     """The input file with the command line's --mu, --fingers and --edges applied, as an
-    inputs.Request (inputs.resolve: the command line overrides the file)."""
+    inputs.Request (inputs.load_request: the command line overrides the file)."""
     from exactgrasp.outputs import inputs
-    from exactgrasp.core import polygon
 
-    prob = inputs.load_problem(args.file, max_vertices=args.max_vertices or polygon.MAX_VERTICES)
-    return inputs.resolve(prob, inputs.source_name(args.file), fingers=args.fingers,
-                          edges=args.edges, mu=args.mu)
+    return inputs.load_request(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
+                               limits=limits)
 
 
 def _run(req, **kw):
@@ -565,18 +546,18 @@ def _tol(args) -> float:
     return tol
 
 
-def _analyze(args) -> str:
+def _analyze(args, limits) -> str:
     from exactgrasp.outputs import report
 
-    req = _problem(args)
+    req = _problem(args, limits)
     if args.engine == "float":
         return _float_engine(args, req)
     if args.tol is not None:
         raise InputError("--tol: only with --engine float (the exact engine has no tolerance)")
     jobs = _jobs(args)
     # with worker processes, each candidate's JSON is made in its worker too and collected in
-    # order (in a temporary file beyond 64 MB); not with --true-ball, which adds to candidates
-    pre = args.format == "json" and jobs > 1 and not args.true_ball
+    # order (in a temporary file beyond 64 MB)
+    pre = args.format == "json" and jobs > 1
     texts = _new_spool() if pre else None
     kw = {}
     if pre:
@@ -595,10 +576,12 @@ def _analyze(args) -> str:
     with _progress() as progress:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
+        # the GFPR's volume only for the table, which prints it (JSON has no field for it)
         res = _run(req, method=args.method, jobs=jobs, progress=progress,
-                   true_icr=args.true_icr, rank_by=args.rank_by,
+                   true_icr=args.true_icr, true_ball=args.true_ball,
+                   gfpr_volume=args.format == "table", rank_by=args.rank_by,
                    torque_scale=args.torque_scale, epsilon_search=args.epsilon_search,
-                   **_work_limits(args), **kw)
+                   limits=limits, **kw)
     if pre:
         for i, text in pending:  # made here, after every candidate, as without workers
             if text is None:
@@ -607,12 +590,6 @@ def _analyze(args) -> str:
         texts.seek(0)
         return report.analysis_json_chunks(res, detail=args.detail,
                                            candidates_text=iter(lambda: texts.read(1 << 20), ""))
-    if args.true_ball:
-        from exactgrasp.core import trueball
-
-        for c in res.candidates:
-            if c.graspable and c.pieces:
-                c.gfpr_ball = trueball.candidate_true_ball(c)
     if args.format == "json":
         return report.analysis_json_chunks(res, detail=args.detail)
     return report.analysis_table(res, name=req.problem.name)
@@ -677,7 +654,7 @@ def _progress(desc: str = "candidates", unit: str = "cand"):
             bar.update(1)
             bar.set_postfix(counts, refresh=False)
             return
-        pieces[0] += len(done.pieces) if done.piece_count is None else done.piece_count
+        pieces[0] += done.piece_count
         bar.update(1)
         bar.set_postfix(pieces=pieces[0], refresh=False)
 
@@ -697,11 +674,11 @@ def _combinations(prob, fingers, edges) -> int | None:
     return math.comb(n, fingers) if isinstance(fingers, int) and 0 <= fingers <= n else None
 
 
-def _plot(args) -> str:
+def _plot(args, limits) -> str:
     from exactgrasp.outputs import inputs, plot
 
-    req = _problem(args)
-    cand, why = _plot_candidate(req, _run(req, **_work_limits(args)))
+    req = _problem(args, limits)
+    cand, why = _plot_candidate(req, _run(req, limits=limits))
     source = "stdin" if args.file == inputs.STDIN else args.file
     written = plot.write_figures(req.problem.polygon, cand, args.out,
                                  plot.file_stem(source, cand), args.format,
@@ -714,11 +691,12 @@ def _plot(args) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _html(args) -> str:
+def _html(args, limits) -> str:
     from exactgrasp.outputs import html, inputs, plot
 
-    req = _problem(args)
-    cand, why = _plot_candidate(req, _run(req, true_icr=args.true_icr, **_work_limits(args)))
+    req = _problem(args, limits)
+    cand, why = _plot_candidate(req, _run(req, true_icr=args.true_icr, gfpr_volume=True,
+                                          limits=limits))
     source = "stdin" if args.file == inputs.STDIN else args.file
     path = html.write_page(req.problem.polygon, cand, args.out, plot.file_stem(source, cand),
                            name=req.problem.name)
@@ -726,12 +704,11 @@ def _html(args) -> str:
             f"wrote {path}: the interactive page (open it in a browser; it needs no network)\n")
 
 
-def _compare(args) -> str:
+def _compare(args, limits) -> str:
     from exactgrasp.outputs import compare
 
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
-                             tol=_tol(args), max_vertices=args.max_vertices, jobs=_jobs(args),
-                             **_work_limits(args))
+                             tol=_tol(args), limits=limits, jobs=_jobs(args))
     if args.format == "json":
         return compare.comparison_json(c)
     from exactgrasp.outputs import inputs
@@ -768,30 +745,12 @@ def main(argv: list[str] | None = None) -> int:
                 pass
     try:
         args = _parser().parse_args(_join_negative_values(argv))
-        rc = 0
-        with _limits(args):
-            if args.command == "corpus":
-                text, rc = _corpus(args)
-            elif args.command == "golden" and args.scheduler is not None:
-                text, rc = _golden_cluster(args)
-            elif args.command == "golden":
-                text = _golden(args)
-            elif args.command == "analyze":
-                text = _analyze(args)
-            elif args.command == "paper":
-                text = _paper(args)
-            elif args.command == "compare":
-                text = _compare(args)
-            elif args.command == "plot":
-                text = _plot(args)
-            elif args.command == "html":
-                text = _html(args)
-            elif args.command == "verify":
-                text, status = _verify(args)
-                return _emit(text) or status
-            else:
-                _parser().print_help()
-                return 2
+        if args.command is None:
+            _parser().print_help()
+            return 2
+        limits = _limits(args)
+        with _no_int_str_limit():
+            text, rc = _command(args, limits)
             if not isinstance(text, str):
                 text = _spool(text)
         return _emit(text) or rc
@@ -804,6 +763,22 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("exactgrasp: interrupted", file=sys.stderr)
         return 130
+
+
+def _command(args, limits) -> tuple[object, int]:
+    """Run the command: its output (text or JSON chunks) and exit status."""
+    if args.command == "corpus":
+        return _corpus(args, limits)
+    if args.command == "golden":
+        if args.scheduler is not None:
+            return _golden_cluster(args, limits)
+        return _golden(args, limits), 0
+    if args.command == "verify":
+        return _verify(args)
+    if args.command == "paper":
+        return _paper(args), 0
+    run = {"analyze": _analyze, "compare": _compare, "plot": _plot, "html": _html}
+    return run[args.command](args, limits), 0
 
 
 def _emit(text) -> int:

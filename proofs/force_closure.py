@@ -121,16 +121,7 @@ def predicted(cand, s) -> bool:
 
 
 def _fc1(cand, s) -> bool:
-    return rank([list(w) for w in wrenches(cand.edges, _mu_list(cand), s)]) == 3
-
-
-def _mu_list(cand):
-    # cone_columns indexes mus by edge label - 1; build a list long enough for every label
-    top = max(e.label for e in cand.edges)
-    mus = [Fraction(0)] * top
-    for c in cand.columns:
-        mus[c.edge - 1] = c.mu
-    return mus
+    return rank([list(w) for w in wrenches(cand.edges, cand.mus, s)]) == 3
 
 
 def step_candidate():
@@ -150,8 +141,8 @@ def examples() -> dict:
     out["zero finger force"] = dict(candidate="paper 1-2-4", l=(1, 2, Fraction(3, 2)), s=s,
                                     g_signs=[(x > 0) - (x < 0) for x in g],
                                     in_gfpr=any(pr.piece.contains_s(s) for pr in c.pieces),
-                                    fc=force_closure(c.edges, _mu_list(c), s),
-                                    paper_fc=paper_force_closure(c.edges, _mu_list(c), s))
+                                    fc=force_closure(c.edges, c.mus, s),
+                                    paper_fc=paper_force_closure(c.edges, c.mus, s))
     # (2) paper 1-2-4 on P_3 alone (others > 0 or < 0 with one sign): k = h_3 = (k11, k21, k42),
     #     every finger force on a friction-cone edge
     h3 = c.hyperplanes[2]
@@ -171,16 +162,16 @@ def examples() -> dict:
     if s3 is not None:
         out["cone edges only"] = dict(candidate="paper 1-2-4", s=s3,
                                       in_gfpr=any(pr.piece.contains_s(s3) for pr in c.pieces),
-                                      fc=force_closure(c.edges, _mu_list(c), s3),
-                                      paper_fc=paper_force_closure(c.edges, _mu_list(c), s3))
+                                      fc=force_closure(c.edges, c.mus, s3),
+                                      paper_fc=paper_force_closure(c.edges, c.mus, s3))
     # (3) paper object, 2 fingers on edges 2 and 3 at their shared vertex (13, 2)
     c23 = paper_candidate((2, 3))
     s23 = (Fraction(1), Fraction(0))
     out["coincident contacts"] = dict(candidate="paper 2-3 (two fingers)", s=s23,
                                       point=c23.edges[0].point(1),
                                       in_gfpr=any(pr.piece.contains_s(s23) for pr in c23.pieces),
-                                      fc=force_closure(c23.edges, _mu_list(c23), s23),
-                                      paper_fc=paper_force_closure(c23.edges, _mu_list(c23), s23))
+                                      fc=force_closure(c23.edges, c23.mus, s23),
+                                      paper_fc=paper_force_closure(c23.edges, c23.mus, s23))
     # (4) interior point of the GFPR of STEP: not force closure
     st = step_candidate()
     L = [e.length.as_fraction() for e in st.edges]
@@ -193,12 +184,12 @@ def examples() -> dict:
         full_dim=any(pr.piece.full_dimensional for pr in st.pieces),
         m=len(st.hyperplanes), used=len(_used_columns(st, range(len(st.rays)))),
         columns=len(st.columns),
-        fc=force_closure(st.edges, _mu_list(st), sp),
-        paper_fc=paper_force_closure(st.edges, _mu_list(st), sp))
+        fc=force_closure(st.edges, st.mus, sp),
+        paper_fc=paper_force_closure(st.edges, st.mus, sp))
     # (5) the paper's Stable GFPR centre (5/2, 3, 3) of 1-2-4 is force closure
     sc = (Fraction(1, 2), Fraction(3, 11), Fraction(1, 2))
     out["paper stable centre"] = dict(candidate="paper 1-2-4", s=sc,
-                                      fc=force_closure(c.edges, _mu_list(c), sc))
+                                      fc=force_closure(c.edges, c.mus, sc))
     return out
 
 
@@ -209,7 +200,7 @@ def check_random(cands, rng: random.Random, per: int) -> dict:
           "interior_unused": 0, "interior_unused_fc": 0, "gfpr_not_fc": 0,
           "paper_fc_not_fc": 0}
     for cand in cands:
-        mus = _mu_list(cand)
+        mus = cand.mus
         all_used = len(_used_columns(cand, range(len(cand.rays)))) == len(cand.columns)
         for s in sample_points(cand, rng, per):
             fc = force_closure(cand.edges, mus, s)

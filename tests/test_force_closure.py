@@ -36,7 +36,7 @@ def test_examples():
 
 def test_force_closure_lp_on_known_points():
     c = common.paper_candidate((1, 2, 4))
-    mus = fc._mu_list(c)
+    mus = c.mus
     # the stable centre l = (5/2, 3, 3) is force closure; a box corner far outside is not
     assert fc.force_closure(c.edges, mus, (Fraction(1, 2), Fraction(3, 11), Fraction(1, 2)))
     assert not fc.force_closure(c.edges, mus, (Fraction(1), Fraction(1), Fraction(1)))
@@ -44,7 +44,7 @@ def test_force_closure_lp_on_known_points():
 
 def test_step_interior_points_are_never_force_closure():
     st = fc.step_candidate()
-    mus = fc._mu_list(st)
+    mus = st.mus
     rng = random.Random(2)
     interior = 0
     for _ in range(60):
@@ -62,7 +62,7 @@ def test_interior_points_of_the_paper_gfpr_are_force_closure():
     rng = random.Random(4)
     for labels in ((1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)):
         c = common.paper_candidate(labels)
-        mus = fc._mu_list(c)
+        mus = c.mus
         assert len(fc._used_columns(c, range(len(c.rays)))) == len(c.columns)
         hits = 0
         for _ in range(25):

@@ -12,33 +12,32 @@ import dataclasses
 import functools
 import math
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.core import numbers
+from exactgrasp.core import numbers, trueball
 from exactgrasp.core.balls import inscribed_ball, paper_ball
 from exactgrasp.core.cone import extreme_rays_cdd
-from exactgrasp.core.epsilon import BestEpsilon, Epsilon, best_epsilon, grasp_epsilon
+from exactgrasp.core.epsilon import TORQUE_SCALES, BestEpsilon, Epsilon, best_epsilon, \
+    grasp_epsilon
 from exactgrasp.core.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, LimitError
 from exactgrasp.structure import check_fingers, edge_combinations
 from exactgrasp.core.friction import ConeEdge, cone_columns
 from exactgrasp.core.hyperplanes import Hyperplane, boundary_hyperplane
-from exactgrasp.core.icr import ball_cube, best_piece, gfpr_cube, piece_cube
-from exactgrasp.core.numbers import Radical
+from exactgrasp.core.icr import GFPRCube, ball_cube, best_piece, gfpr_cube, piece_cube
+from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_COMBINATIONS, MAX_FINGERS, Limits
+from exactgrasp.core.numbers import Radical, exact
 from exactgrasp.core.polygon import Edge, Polygon
 from exactgrasp.core.regions import Piece, make_pieces
 from exactgrasp.core.stable import PieceResult, choose_stable, contact_points, rank_key_compare
-from exactgrasp.core.volume import volume_l
+from exactgrasp.core.volume import gfpr_volume as union_volume, volume_l
 
 __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
            "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
 
-#: Default largest number of edge combinations analysed (raise with ``max_combinations``).
-MAX_COMBINATIONS = 500
-#: Default largest number of fingers (raise with ``max_fingers``).
-MAX_FINGERS = 6
+# MAX_COMBINATIONS and MAX_FINGERS (limits.py) are the defaults of Limits.
 #: With the default combination limit, a job whose estimated CPU time (below) exceeds this
 #: many seconds is refused too, so that the default limits never start a job of hours; an
 #: explicit ``max_combinations`` lifts it.
@@ -58,12 +57,13 @@ def estimated_seconds(fingers: int, combinations: int) -> float:
         4 ** max(0, fingers - 6))
 
 
-def check_work(edges: int, fingers: int, max_combinations: int | None = None, *,
+def check_work(edges: int, fingers: int, limits: Limits = DEFAULT_LIMITS, *,
                pieces: bool = True) -> None:
     """Raise LimitError when every combination of ``fingers`` of ``edges`` edges is more than
-    ``max_combinations`` (default MAX_COMBINATIONS) or, at the default limit and with
+    ``limits.max_combinations`` (None: MAX_COMBINATIONS) or, at that default and with
     ``pieces``, estimated (:func:`estimated_seconds`) beyond MAX_ESTIMATED_SECONDS of CPU."""
     count = math.comb(edges, fingers)
+    max_combinations = limits.max_combinations
     limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
     est = estimated_seconds(fingers, count) if pieces else 0.0
     if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
@@ -89,18 +89,29 @@ def default_jobs() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-@dataclass
+@dataclass(frozen=True)
 class Candidate:
-    """One combination of edges and everything computed for it."""
+    """One combination of edges and everything computed for it, built once by
+    :func:`analyze_candidate` and frozen: outputs only format it.
+
+    A candidate that is not graspable has no rays and nothing after them; one analysed without
+    pieces (``analyze(pieces=False)``) stops at its hyperplanes.
+    """
 
     edges: tuple[Edge, ...]
-    columns: list[ConeEdge]
-    rays: list[tuple[Fraction, ...]]
-    hyperplanes: list[Hyperplane] = field(default_factory=list)
-    pieces: list[PieceResult] = field(default_factory=list)
+    #: the friction coefficient of every edge of the polygon (``mus[label - 1]``), as analysed
+    mus: tuple[Fraction, ...]
+    #: the columns of E1 (eq. 5): the cone edges of the fingers, in finger order
+    columns: tuple[ConeEdge, ...]
+    #: the span vectors h_1j in the columns' basis (cone.py's canonical order)
+    rays: tuple[tuple[Fraction, ...], ...]
+    hyperplanes: tuple[Hyperplane, ...] = ()
+    #: each P_j as (unit normal, offset) in l-coordinates, eqs. (58)-(61) (Hyperplane.unit_form)
+    unit_hyperplanes: tuple[tuple[tuple[Radical, ...], Radical], ...] = ()
+    pieces: tuple[PieceResult, ...] = ()
+    #: how many pieces there are, also when ``pieces`` was not kept (analyze(keep_pieces=False))
+    piece_count: int = 0
     stable: PieceResult | None = None
-    #: how many pieces there were when ``pieces`` was not kept (analyze(keep_pieces=False))
-    piece_count: int | None = None
     #: the Ferrari–Canny epsilon at the stable centre (epsilon.py), None without a Stable GFPR
     epsilon: Epsilon | None = None
     #: the largest epsilon found over the GFPR (analyze(epsilon_search=True)), else None
@@ -110,7 +121,14 @@ class Candidate:
     #: the piece with the largest cube (independent contact regions, icr.best_piece)
     icr: PieceResult | None = None
     #: the largest cube of the whole GFPR (icr.gfpr_cube), with analyze(true_icr=True)
-    gfpr_icr: object = None
+    gfpr_icr: GFPRCube | None = None
+    #: the exact volume of the GFPR (eq. 31, volume.gfpr_volume), with analyze(gfpr_volume=True)
+    #: and pieces, else None
+    gfpr_volume: Radical | None = None
+    #: whether the largest ball of the whole GFPR was searched (analyze(true_ball=True), pieces)
+    gfpr_ball_searched: bool = False
+    #: that ball (trueball.TrueBall), None when not searched or when the GFPR is empty
+    gfpr_ball: "trueball.TrueBall | None" = None
 
     @property
     def labels(self) -> tuple[int, ...]:
@@ -121,6 +139,7 @@ class Candidate:
         return bool(self.rays)
 
     def contact_points(self):
+        """The contact points (eq. 9) of the stable centre, or None without a Stable GFPR."""
         if self.stable is None:
             return None
         return contact_points(self.edges, self.stable.ball.center_s)
@@ -140,32 +159,24 @@ class Candidate:
 RANK_BY = ("ball", "icr", "epsilon")
 
 
-@dataclass
+@dataclass(frozen=True)
 class Analysis:
+    """Every candidate of one polygon, in lexicographic order of their labels (frozen)."""
+
     polygon: Polygon
     mus: tuple[Fraction, ...]
     fingers: int
-    candidates: list[Candidate]
+    candidates: tuple[Candidate, ...]
     rank_by: str = "ball"
 
-    @property
-    def ranking(self) -> list[Candidate]:
+    @functools.cached_property
+    def ranking(self) -> tuple[Candidate, ...]:
         """Graspable candidates with a Stable GFPR, most stable first (stable.py); with
         rank_by "icr", by the best piece's cube half-width (then its volume, then labels); with
-        "epsilon", by the larger epsilon at the stable centre, exactly (then the ball's rule)."""
+        "epsilon", by the larger epsilon at the stable centre, exactly (then the ball's rule).
+        Sorted once, on first use (a cache: the analysis itself does not change)."""
         have = [c for c in self.candidates if c.stable is not None]
-        if self.rank_by == "epsilon":
-            def by_epsilon(a, b):
-                ea, eb = a.epsilon.epsilon2, b.epsilon.epsilon2
-                return ((eb > ea) - (eb < ea)) or rank_key_compare((a.stable, a.labels),
-                                                                   (b.stable, b.labels))
-            return sorted(have, key=functools.cmp_to_key(by_epsilon))
-        if self.rank_by == "icr":
-            return sorted(have, key=functools.cmp_to_key(
-                lambda a, b: rank_key_compare((a.icr, a.labels), (b.icr, b.labels),
-                                              metric=lambda p: p.cube.half_width)))
-        return sorted(have, key=functools.cmp_to_key(
-            lambda a, b: rank_key_compare((a.stable, a.labels), (b.stable, b.labels))))
+        return tuple(sorted(have, key=functools.cmp_to_key(_RANK_COMPARE[self.rank_by])))
 
     @property
     def best(self) -> Candidate | None:
@@ -173,40 +184,92 @@ class Analysis:
         return r[0] if r else None
 
 
+def _by_ball(a: Candidate, b: Candidate) -> int:
+    return rank_key_compare((a.stable, a.labels), (b.stable, b.labels))
+
+
+def _by_icr(a: Candidate, b: Candidate) -> int:
+    return rank_key_compare((a.icr, a.labels), (b.icr, b.labels),
+                            metric=lambda p: p.cube.half_width)
+
+
+def _by_epsilon(a: Candidate, b: Candidate) -> int:
+    ea, eb = a.epsilon.epsilon2, b.epsilon.epsilon2
+    return ((eb > ea) - (eb < ea)) or _by_ball(a, b)
+
+
+_RANK_COMPARE = {"ball": _by_ball, "icr": _by_icr, "epsilon": _by_epsilon}
+
+
+@dataclass(frozen=True)
+class _Options:
+    """What analyze_candidate computes beyond the pieces (see :func:`analyze`)."""
+
+    pieces: bool = True
+    method: str = "lp"
+    true_icr: bool = False
+    true_ball: bool = False
+    gfpr_volume: bool = False
+    torque_scale: object = "radius"
+    epsilon_search: bool = False
+
+
 def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int], *,
                       pieces: bool = True, method: str = "lp",
-                      true_icr: bool = False, torque_scale: object = "radius",
+                      true_icr: bool = False, true_ball: bool = False,
+                      gfpr_volume: bool = False, torque_scale: object = "radius",
                       epsilon_search: bool = False) -> Candidate:
-    """Everything for one combination of edge labels (1-based).
+    """Everything for one combination of edge labels (1-based), built once.
 
-    With pieces: the Ferrari–Canny epsilon at the stable centre and at the best piece's cube
-    centre (``torque_scale`` rho, see epsilon.torque_scale) and, with ``epsilon_search``, the
-    best epsilon found over the GFPR.
+    The cone columns and span vectors (eqs. 4-8), the boundary hyperplanes P_j (eqs. 13-21)
+    and, with ``pieces``, the pieces V^s_qr (eqs. 22-31) with their balls, volumes and cubes,
+    the Stable GFPR, the Ferrari–Canny epsilon at the stable centre and at the best piece's
+    cube centre (``torque_scale`` rho, see epsilon.torque_scale) and, on request, the best
+    epsilon found over the GFPR (``epsilon_search``), the largest cube (``true_icr``) and the
+    largest ball (``true_ball``) of the whole GFPR and its volume (``gfpr_volume``).
     """
+    return _build_candidate(polygon, mus, labels, _Options(
+        pieces, method, true_icr, true_ball, gfpr_volume, torque_scale, epsilon_search))
+
+
+def _build_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int],
+                     opts: _Options) -> Candidate:
     edges = tuple(polygon.edge(i) for i in labels)
-    cols = cone_columns(edges, mus)
-    rays = extreme_rays_cdd([[c.v[0] for c in cols], [c.v[1] for c in cols]])
-    cand = Candidate(edges, cols, rays)
+    mus = tuple(mus)
+    cols = tuple(cone_columns(edges, mus))
+    rays = tuple(extreme_rays_cdd([[c.v[0] for c in cols], [c.v[1] for c in cols]]))
     if not rays:
+        return Candidate(edges, mus, cols, rays)
+    hyps = tuple(boundary_hyperplane(j, edges, cols, r) for j, r in enumerate(rays, 1))
+    cand = Candidate(edges, mus, cols, rays, hyps, tuple(h.unit_form() for h in hyps))
+    if not opts.pieces:
         return cand
-    cand.hyperplanes = [boundary_hyperplane(j, edges, cols, r) for j, r in enumerate(rays, 1)]
-    if pieces:
-        cand.pieces = [_piece_result(p, method) for p in make_pieces(cand.hyperplanes)]
-        cand.stable = choose_stable(cand.pieces)
-        cand.icr = best_piece(cand.pieces)
-        if true_icr and cand.pieces:
-            cand.gfpr_icr = gfpr_cube(cand.hyperplanes, cand.pieces)
-        if cand.stable is not None:
-            cand.epsilon = grasp_epsilon(polygon, mus, labels, cand.stable.ball.center_s,
-                                         scale=torque_scale)
-            if epsilon_search:
-                cand.epsilon_best = best_epsilon(polygon, mus, labels, cand.pieces,
-                                                 scale=torque_scale,
-                                                 start=cand.stable.ball.center_s)
-        if cand.icr is not None:
-            cand.epsilon_icr = grasp_epsilon(polygon, mus, labels, cand.icr.cube.center_s,
-                                             scale=torque_scale)
-    return cand
+    results = tuple(_piece_result(p, opts.method) for p in make_pieces(hyps))
+    return dataclasses.replace(cand, pieces=results, piece_count=len(results),
+                               **_gfpr_fields(polygon, mus, labels, hyps, results, opts))
+
+
+def _gfpr_fields(polygon: Polygon, mus: tuple[Fraction, ...], labels: Sequence[int],
+                 hyps: tuple[Hyperplane, ...], results: tuple[PieceResult, ...],
+                 opts: _Options) -> dict:
+    """The candidate's fields that follow from its pieces: the Stable GFPR (eq. 53), the best
+    cube (icr), the epsilons and whatever ``opts`` asks for over the whole GFPR."""
+    stable, icr = choose_stable(results), best_piece(results)
+    out = dict(stable=stable, icr=icr)
+    if results:
+        out.update(gfpr_icr=gfpr_cube(hyps, results) if opts.true_icr else None,
+                   gfpr_volume=union_volume(hyps) if opts.gfpr_volume else None,
+                   gfpr_ball_searched=opts.true_ball,
+                   gfpr_ball=trueball.true_ball(hyps, results) if opts.true_ball else None)
+    scale = opts.torque_scale
+    if stable is not None:
+        out["epsilon"] = grasp_epsilon(polygon, mus, labels, stable.ball.center_s, scale=scale)
+        if opts.epsilon_search:
+            out["epsilon_best"] = best_epsilon(polygon, mus, labels, results, scale=scale,
+                                               start=stable.ball.center_s)
+    if icr is not None:
+        out["epsilon_icr"] = grasp_epsilon(polygon, mus, labels, icr.cube.center_s, scale=scale)
+    return out
 
 
 def _piece_result(piece: Piece, method: str) -> PieceResult:
@@ -223,18 +286,41 @@ def _piece_result(piece: Piece, method: str) -> PieceResult:
     return PieceResult(lean, volume, inscribed_ball(piece, "lp"), None, cube)
 
 
+def _check_request(polygon: Polygon, fingers: int, edges: Sequence[int] | None,
+                   limits: Limits, pieces: bool, rank_by: str, torque_scale: object):
+    """The combinations to analyse and the torque scale to use, after every check that can
+    refuse the request before any work: rank_by, fingers (structure.check_fingers and
+    ``limits.max_fingers``), the amount of work (check_work), edges, the torque scale."""
+    N = len(polygon.edges)
+    if rank_by not in RANK_BY:
+        raise InputError(f"rank-by: {rank_by!r} is not one of {', '.join(RANK_BY)}")
+    check_fingers(fingers, N)
+    if fingers > limits.max_fingers:
+        raise LimitError(f"fingers: {fingers} exceeds the limit of {limits.max_fingers} "
+                         f"(raise it with --max-fingers)")
+    if edges is None:
+        check_work(N, fingers, limits, pieces=pieces)
+    combos = edge_combinations(N, fingers, edges)
+    if not (isinstance(torque_scale, str) and torque_scale in TORQUE_SCALES):
+        # parsed here, within the number limits; the workers get the exact value
+        torque_scale = Radical(exact(torque_scale, "torque scale", limits=limits))
+    rho_of(polygon, torque_scale)  # a bad torque scale is an InputError before any work
+    return combos, torque_scale
+
+
 def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, pieces: bool = True, method: str = "lp",
-            max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
-            jobs: int = 1, progress=None, render=None, sink=None,
-            keep_pieces: bool = True, true_icr: bool = False,
+            limits: Limits = DEFAULT_LIMITS, jobs: int = 1, progress=None, render=None,
+            sink=None, keep_pieces: bool = True, true_icr: bool = False,
+            true_ball: bool = False, gfpr_volume: bool = False,
             rank_by: str = "ball", torque_scale: object = "radius",
             epsilon_search: bool = False) -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
-    ``jobs`` > 1 analyses the candidates in that many worker processes; the result (and so
-    every output) is the same for every ``jobs``: candidates are independent and are collected
-    in their order. ``progress``, if given, is called with each finished Candidate.
+    ``limits`` bounds the fingers and the combinations (limits.Limits). ``jobs`` > 1 analyses
+    the candidates in that many worker processes; the result (and so every output) is the same
+    for every ``jobs``: candidates are independent and are collected in their order.
+    ``progress``, if given, is called with each finished Candidate.
     ``render`` (a picklable function of a Candidate, e.g. its JSON text) runs beside the
     analysis, in the worker that made the candidate, and ``sink(index, result)`` receives its
     results in candidate order: so an output is made in parallel too; a result is None when
@@ -242,23 +328,15 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     caller renders that candidate itself (its pieces are kept). With ``keep_pieces``
     false the returned candidates keep their stable piece but not the list of pieces (what a
     rendered output needs no more; it saves sending them back from the workers).
-    ``true_icr`` adds the largest cube of each candidate's whole GFPR (icr.gfpr_cube);
-    ``rank_by`` is one of RANK_BY.
+    ``true_icr`` adds the largest cube of each candidate's whole GFPR (icr.gfpr_cube),
+    ``true_ball`` its certified largest ball (trueball.true_ball), ``gfpr_volume`` its volume
+    (volume.gfpr_volume; what the tables print); ``rank_by`` is one of RANK_BY.
     ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
     """
-    N = len(polygon.edges)
-    if rank_by not in RANK_BY:
-        raise InputError(f"rank-by: {rank_by!r} is not one of {', '.join(RANK_BY)}")
-    check_fingers(fingers, N)
-    if fingers > max_fingers:
-        raise LimitError(f"fingers: {fingers} exceeds the limit of {max_fingers} "
-                         f"(raise it with --max-fingers)")
-    if edges is None:
-        check_work(N, fingers, max_combinations, pieces=pieces)
-    combos = edge_combinations(N, fingers, edges)
-    rho_of(polygon, torque_scale)  # a bad torque scale is an InputError before any work
-    work = [(polygon, tuple(mus), c, pieces, method, render, keep_pieces, true_icr,
-             torque_scale, epsilon_search) for c in combos]
+    combos, scale = _check_request(polygon, fingers, edges, limits, pieces, rank_by,
+                                   torque_scale)
+    opts = _Options(pieces, method, true_icr, true_ball, gfpr_volume, scale, epsilon_search)
+    work = [(polygon, tuple(mus), c, opts, render, keep_pieces) for c in combos]
     cands: list[Candidate] = []
 
     def take(i, done):
@@ -270,24 +348,29 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             progress(cand)
 
     if jobs > 1 and len(combos) > 1:
-        import sys
-
-        pool = _pool_context().Pool(min(jobs, len(combos)), initializer=_worker_init,
-                                    initargs=(sys.get_int_max_str_digits(),))
-        try:
-            for i, done in enumerate(pool.imap(_candidate_job, work, chunksize=1)):
-                take(i, done)
-        except BaseException:
-            # an error or Ctrl-C: stop the workers now, not after the queued candidates
-            pool.terminate()
-            raise
-        finally:
-            pool.close()
-            pool.join()
+        _run_pool(work, min(jobs, len(combos)), take)
     else:
         for i, job in enumerate(work):
             take(i, _candidate_job(job))
-    return Analysis(polygon, tuple(mus), fingers, cands, rank_by)
+    return Analysis(polygon, tuple(mus), fingers, tuple(cands), rank_by)
+
+
+def _run_pool(work: list, processes: int, take) -> None:
+    """_candidate_job on every job in worker processes, ``take(i, result)`` in job order."""
+    import sys
+
+    pool = _pool_context().Pool(processes, initializer=_worker_init,
+                                initargs=(sys.get_int_max_str_digits(),))
+    try:
+        for i, done in enumerate(pool.imap(_candidate_job, work, chunksize=1)):
+            take(i, done)
+    except BaseException:
+        # an error or Ctrl-C: stop the workers now, not after the queued candidates
+        pool.terminate()
+        raise
+    finally:
+        pool.close()
+        pool.join()
 
 
 def _pool_context():
@@ -295,14 +378,15 @@ def _pool_context():
     thread (the workers inherit the loaded modules at no cost), forkserver otherwise: a child
     forked from a process with threads (a dask client's event loop, say, in a library caller or
     a test run) can block for ever on a lock that another thread held at the fork. The
-    forkserver's own process has one thread and the exact pipeline loaded."""
+    forkserver's own process has one thread and the exact pipeline loaded (a ``render``
+    function's module is imported by each worker when it first unpickles one)."""
     import multiprocessing
     import threading
 
     if threading.active_count() == 1:
         return multiprocessing.get_context("fork")
     ctx = multiprocessing.get_context("forkserver")
-    ctx.set_forkserver_preload(["exactgrasp.core.analysis", "exactgrasp.outputs.report"])
+    ctx.set_forkserver_preload(["exactgrasp.core.analysis"])
     return ctx
 
 
@@ -318,13 +402,11 @@ def _worker_init(int_max_str_digits: int) -> None:
 
 
 def _candidate_job(job) -> tuple[Candidate, object]:
-    polygon, mus, labels, pieces, method, render, keep_pieces, true_icr, scale, search = job
-    cand = analyze_candidate(polygon, mus, labels, pieces=pieces, method=method,
-                             true_icr=true_icr, torque_scale=scale, epsilon_search=search)
+    polygon, mus, labels, opts, render, keep_pieces = job
+    cand = _build_candidate(polygon, mus, labels, opts)
     out = None if render is None else render(cand)
     if out is not None and not numbers.printing_is_canonical():
         out = None  # its text could depend on this worker's history: the caller renders it
     if out is not None and not keep_pieces:
-        cand.piece_count = len(cand.pieces)
-        cand.pieces = []
+        cand = dataclasses.replace(cand, pieces=())  # piece_count keeps their number
     return cand, out

@@ -43,11 +43,12 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from exactgrasp.core.analysis import Analysis, Candidate, analyze, MAX_FINGERS
+from exactgrasp.core.analysis import Analysis, Candidate, analyze
 from exactgrasp.core.cone import support
 from exactgrasp.errors import GraspError
 from exactgrasp.floating.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, float_analyze
 from exactgrasp.core.hyperplanes import paper_k
+from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.core.polygon import Polygon
 
 __all__ = ["KINDS", "ErrorStat", "Comparison", "compare", "compare_file", "comparison_dict",
@@ -156,8 +157,7 @@ def _compare_candidate(cmp: Comparison, ec: Candidate, fc: FloatCandidate) -> No
     err = cmp.errors
     for j, (r, fk) in enumerate(zip(ec.rays, fc.rays), 1):
         err["span_vectors"].add(_vec(paper_k(r, ec.columns)), fk, f"{name} h{j}")
-    for eh, fh in zip(ec.hyperplanes, fc.hyperplanes):
-        en, eo = eh.unit_form()
+    for eh, (en, eo), fh in zip(ec.hyperplanes, ec.unit_hyperplanes, fc.hyperplanes):
         fn, fo = fh.unit_form()
         err["hyperplanes"].add(_vec(en) + [float(eo)], list(fn) + [fo], f"{name} P{eh.label}")
     for ep, fp in zip(ec.pieces, fc.pieces):
@@ -203,16 +203,16 @@ _FLOAT_FAILURES = (GraspError,) + FLOAT_FAILURES
 
 def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, tol: float = DEFAULT_TOL,
-            max_combinations: int | None = None, max_fingers: int = MAX_FINGERS,
-            exact: Analysis | None = None, jobs: int = 1) -> Comparison:
-    """Run the exact pipeline and the float facade (inputs converted to float) and compare.
+            limits: Limits = DEFAULT_LIMITS, exact: Analysis | None = None,
+            jobs: int = 1) -> Comparison:
+    """Run the exact pipeline (within ``limits``) and the float facade (inputs converted to
+    float) and compare.
 
     ``exact`` is an exact analysis of the same problem to reuse (e.g. for a sweep over tol).
     """
     ex = exact
     if ex is None:
-        ex = analyze(polygon, mus, fingers, edges, max_combinations=max_combinations,
-                     max_fingers=max_fingers, jobs=jobs)
+        ex = analyze(polygon, mus, fingers, edges, limits=limits, jobs=jobs)
     try:
         fl = float_analyze([[float(x), float(y)] for x, y in polygon.vertices],
                            [float(m) for m in mus], fingers, edges, tol=tol)
@@ -235,18 +235,15 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
 
 
 def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = DEFAULT_TOL,
-                 max_vertices: int | None = None, max_combinations: int | None = None,
-                 max_fingers: int = MAX_FINGERS, jobs: int = 1) -> Comparison:
+                 limits: Limits = DEFAULT_LIMITS, jobs: int = 1) -> Comparison:
     """:func:`compare` on an input file (``-``: standard input); ``fingers``, ``edges`` (text
-    "1,2,4" or labels) and ``mu`` override it as in ``analyze`` (:func:`inputs.resolve`)."""
+    "1,2,4" or labels) and ``mu`` override it as in ``analyze`` (:func:`inputs.load_request`)."""
     from exactgrasp.outputs import inputs
-    from exactgrasp.core import polygon as polygon_mod
 
-    prob = inputs.load_problem(path, max_vertices=max_vertices or polygon_mod.MAX_VERTICES)
-    req = inputs.resolve(prob, inputs.source_name(path), fingers=fingers, edges=edges, mu=mu)
+    req = inputs.load_request(path, fingers=fingers, edges=edges, mu=mu, limits=limits)
     with inputs.naming(req.source):
-        return compare(prob.polygon, req.mus, req.fingers, req.edges, tol=tol,
-                       max_combinations=max_combinations, max_fingers=max_fingers, jobs=jobs)
+        return compare(req.problem.polygon, req.mus, req.fingers, req.edges, tol=tol,
+                       limits=limits, jobs=jobs)
 
 
 # --------------------------------------------------------------------------- output

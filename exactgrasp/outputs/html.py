@@ -51,7 +51,6 @@ from exactgrasp.core.polygon import Polygon
 from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
                                piece_rows, stable_rows)
 from exactgrasp.core.stable import tie_ranked
-from exactgrasp.core.volume import gfpr_volume
 
 __all__ = ["page_data", "page", "write_page", "icr_name", "GRID", "SECTION_PAIRS"]
 
@@ -439,8 +438,8 @@ def _tables(c: Candidate) -> str:
         notes.append("lower-dimensional (radius 0): " + ", ".join(flat))
     if empty:
         notes.append("empty: " + ", ".join(empty))
-    if c.pieces:
-        gv = gfpr_volume(c.hyperplanes)
+    gv = c.gfpr_volume  # analysed with gfpr_volume=True (the html command asks for it)
+    if gv is not None:
         notes.append(f"GFPR (the union of the pieces, eq. 31): volume ~ {dec(gv)} = {gv}")
     parts += [f'<p class="exact">{_html.escape(t)}</p>' for t in notes]
     if c.stable is not None:

@@ -27,11 +27,11 @@ from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.core.analysis import Candidate, analyze
-from exactgrasp.core.friction import friction_coefficients
+from exactgrasp.core.friction import cone_edges, friction_coefficients
 from exactgrasp.core.hyperplanes import paper_k
 from exactgrasp.core.numbers import Radical, exact
 from exactgrasp.core.polygon import make_polygon
-from exactgrasp.outputs.report import CUT, CUT_NOTE, WIDTH, dumps, format_table
+from exactgrasp.outputs.report import CUT, CUT_NOTE, dumps, format_table
 
 __all__ = ["PAPER_VERTICES", "PAPER_MU", "paper_rows", "paper_table", "paper_json",
            "paper_analysis", "TOLERANCE_PRINTED"]
@@ -115,8 +115,7 @@ def _match_hyperplanes(c: Candidate) -> dict[int, int]:
     out = {}
     for j, (normal, offset) in _P.items():
         best, best_d = None, None
-        for h in c.hyperplanes:
-            n, o = h.unit_form()
+        for h, (n, o) in zip(c.hyperplanes, c.unit_hyperplanes):
             d = _diff(list(n) + [o], list(normal) + [offset])
             if best_d is None or d < best_d:
                 best, best_d = h.label, d
@@ -153,7 +152,6 @@ def paper_rows() -> list[dict]:
         rows.append(_row(f"t_{i}", "sec. 5", _T[i], poly.edge(i).t))
     for i in range(1, 5):
         rows.append(_row(f"L_{i}", "sec. 5", _L[i], poly.edge(i).length))
-    from exactgrasp.core.friction import cone_edges
     for (i, c), pv in _E.items():
         rows.append(_row(f"e_{i}{c}", "sec. 5", pv, cone_edges(poly.edge(i), PAPER_MU)[c - 1].unit))
     rows.append(_row("graspable candidates of 3 edges", "sec. 5.1", "4",
@@ -167,8 +165,7 @@ def paper_rows() -> list[dict]:
                          paper_k(ours, c124.columns),
                          note=f"support {' '.join(c124.columns[i].name for i, x in enumerate(ours) if x)}"))
     for j, (normal, offset) in _P.items():
-        h = c124.hyperplanes[hmap[j] - 1]
-        n, o = h.unit_form()
+        n, o = c124.unit_hyperplanes[hmap[j] - 1]
         eq = str(57 + j)
         rows.append(_row(f"P_{j} normal", eq, normal, n, note=f"matched to exactgrasp P{hmap[j]}"))
         rows.append(_row(f"P_{j} offset", eq, offset, o))

@@ -20,7 +20,6 @@ from exactgrasp.core.hyperplanes import paper_k
 from exactgrasp.core.icr import finger_intervals
 from exactgrasp.core.numbers import largest_integer, printing_is_canonical, sqrt
 from exactgrasp.core.stable import PieceResult, tie_ranked
-from exactgrasp.core.volume import gfpr_volume
 
 __all__ = ["num", "dumps", "analysis_json", "SCHEMAS", "NEAR_TIE", "piece_fields", "analysis_json_chunks", "candidate_json",
            "analysis_dict", "analysis_table", "dec", "dec_directed",
@@ -110,7 +109,7 @@ def piece_fields(p, volume, detail: str, number) -> dict:
     return d
 
 
-def _piece_dict(pr: PieceResult, candidate: Candidate, detail: str = "full") -> dict:
+def _piece_dict(pr: PieceResult, detail: str = "full") -> dict:
     p = pr.piece
     d = piece_fields(p, pr.volume, detail, num)
     if p.empty:
@@ -147,15 +146,12 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
     d["span_vectors"] = [{"label": j, "support": [c.columns[i].name for i, x in enumerate(r) if x],
                           "k": _vec(paper_k(r, c.columns))}
                          for j, r in enumerate(c.rays, 1)]
-    hyps = []
-    for h in c.hyperplanes:
-        normal, offset = h.unit_form()
-        hyps.append({"label": h.label, "normal": _vec(normal), "offset": num(offset)})
-    d["hyperplanes"] = hyps
+    d["hyperplanes"] = [{"label": h.label, "normal": _vec(normal), "offset": num(offset)}
+                        for h, (normal, offset) in zip(c.hyperplanes, c.unit_hyperplanes)]
     # schema 2: always both, also for a single span vector (no pair q < r, so no piece): a
     # missing key would read as "not computed"
     if detail != "summary":
-        d["pieces"] = [_piece_dict(p, c, detail) for p in c.pieces]
+        d["pieces"] = [_piece_dict(p, detail) for p in c.pieces]
     s = c.stable
     if s is not None:
         d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
@@ -170,7 +166,7 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
     d["icr"] = _icr_dict(c)  # null without a full-dimensional piece (schema 2: always there)
     if c.epsilon_best is not None:
         d["epsilon_best"] = _epsilon_best_dict(c)
-    if hasattr(c, "gfpr_ball"):  # set by `analyze --true-ball` (trueball.py)
+    if c.gfpr_ball_searched:  # analyze --true-ball (trueball.py); null: an empty GFPR
         d["gfpr_ball"] = _gfpr_ball_dict(c.gfpr_ball)
     return d
 
@@ -563,11 +559,8 @@ def _mu_text(mus: Sequence) -> str:
 def hyperplane_rows(c: Candidate) -> list[list[str]]:
     """Per boundary hyperplane P_j in unit normal form (eqs. 58-61): [P, normal ~, offset ~,
     normal, offset], decimals first (the text table and the html page share these cells)."""
-    rows = []
-    for h in c.hyperplanes:
-        normal, offset = h.unit_form()
-        rows.append([f"P{h.label}", _dlist(normal), dec(offset), _elist(normal), str(offset)])
-    return rows
+    return [[f"P{h.label}", _dlist(normal), dec(offset), _elist(normal), str(offset)]
+            for h, (normal, offset) in zip(c.hyperplanes, c.unit_hyperplanes)]
 
 
 def piece_rows(ranked: Sequence[PieceResult]) -> list[list[str]]:
@@ -613,8 +606,8 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
         return out
     if not c.pieces:
         h = c.hyperplanes[0].label if c.hyperplanes else 1
-        out.append(f"  no pieces: with one span vector there is no pair q < r, so eq. (31) gives "
-                   f"no piece V^s_qr and the GFPR is empty;")
+        out.append("  no pieces: with one span vector there is no pair q < r, so eq. (31) gives "
+                   "no piece V^s_qr and the GFPR is empty;")
         out.append(f"    the positions on P{h} balance the object, with h{h} as the only "
                    f"internal force")
         out.append("  Stable GFPR: none (no pieces)")
@@ -643,8 +636,10 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
         out += _wrap("    lower-dimensional (radius 0):", flat, "      ")
     if empty:
         out += _wrap("    empty:", empty, "      ")
-    gv = gfpr_volume(c.hyperplanes)
-    out.append(_line(f"  GFPR (the union of the pieces, eq. 31): volume ~ {dec(gv)} = ", str(gv)))
+    gv = c.gfpr_volume  # analysed with gfpr_volume=True (the analyze command's table asks)
+    if gv is not None:
+        out.append(_line(f"  GFPR (the union of the pieces, eq. 31): volume ~ {dec(gv)} = ",
+                         str(gv)))
     s = c.stable
     if s is None:
         out.append("  Stable GFPR: none (no full-dimensional piece)")
@@ -671,7 +666,7 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
             else:
                 out.append("    no proposal beats the stable centre's epsilon")
     out += _icr_table(c)
-    tb = getattr(c, "gfpr_ball", None)  # set by `analyze --true-ball` (trueball.py)
+    tb = c.gfpr_ball  # analyze --true-ball (trueball.py)
     if tb is not None:
         where = "in one piece" if tb.in_single_piece else "in no single piece"
         out.append(f"  largest GFPR ball ({where}): radius in [{_bound(tb.radius_lower, False)}, "
