@@ -46,10 +46,11 @@ from scipy.optimize import linear_sum_assignment
 from exactgrasp.core.analysis import Analysis, Candidate, analyze
 from exactgrasp.core.cone import support
 from exactgrasp.errors import GraspError
-from exactgrasp.floating.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, float_analyze
+from exactgrasp.floating.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate
 from exactgrasp.core.hyperplanes import paper_k
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.core.polygon import Polygon
+from exactgrasp.outputs.facade_json import float_analyze_exact
 
 __all__ = ["KINDS", "ErrorStat", "Comparison", "compare", "compare_file", "comparison_dict",
            "comparison_json", "comparison_table", "DEFAULT_TOL"]
@@ -214,8 +215,7 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     if ex is None:
         ex = analyze(polygon, mus, fingers, edges, limits=limits, jobs=jobs)
     try:
-        fl = float_analyze([[float(x), float(y)] for x, y in polygon.vertices],
-                           [float(m) for m in mus], fingers, edges, tol=tol)
+        fl = float_analyze_exact(polygon.vertices, mus, fingers, edges, tol)
     except _FLOAT_FAILURES as e:
         cmp = Comparison(ex, None, tol=tol)
         why = str(e) if isinstance(e, GraspError) else f"{type(e).__name__}: {e}"

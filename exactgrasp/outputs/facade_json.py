@@ -21,7 +21,8 @@ from exactgrasp.floating.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandi
     float_analyze
 from exactgrasp.outputs.report import DETAILS, SCHEMA, dumps, piece_fields
 
-__all__ = ["float_analysis_dict", "float_analysis_json", "float_analyze_request"]
+__all__ = ["float_analysis_dict", "float_analysis_json", "float_analyze_exact",
+           "float_analyze_request"]
 
 
 def _f(x) -> dict:
@@ -91,13 +92,20 @@ def float_analysis_json(a: FloatAnalysis, detail: str = "full") -> str:
     return dumps(float_analysis_dict(a, detail)) + "\n"
 
 
+def float_analyze_exact(vertices: Sequence, mus: Sequence, fingers: int,
+                        edges: Sequence[int] | None, tol: float) -> FloatAnalysis:
+    """The facade on exact inputs: vertices and mu converted to float once, here (the one
+    place where exact inputs become the facade's floats; compare and --engine float use it)."""
+    return float_analyze([[float(x), float(y)] for x, y in vertices],
+                         [float(m) for m in mus], fingers, edges, tol=tol)
+
+
 def float_analyze_request(vertices: Sequence, mus: Sequence, fingers: int,
                           edges: Sequence[int] | None, tol: float) -> FloatAnalysis:
-    """The facade on an exact request (vertices and mu converted to float once); a failure of
-    the float pipeline on a valid input is an InputError saying so (the CLI's one line)."""
+    """:func:`float_analyze_exact`; a failure of the float pipeline on a valid input is an
+    InputError saying so (the CLI's one line)."""
     try:
-        return float_analyze([[float(x), float(y)] for x, y in vertices],
-                             [float(m) for m in mus], fingers, edges, tol=tol)
+        return float_analyze_exact(vertices, mus, fingers, edges, tol)
     except FLOAT_FAILURES as e:
         why = str(e) if isinstance(e, GraspError) else f"{type(e).__name__}: {e}"
         raise InputError(f"the float engine failed ({why})") from None
