@@ -334,25 +334,26 @@ def _jobs_option(a) -> None:
                         "the output is the same for every N")
 
 
+#: The limit options in the order of --help, each with its help text ({} is its default).
+_LIMIT_HELP = (
+    ("max_vertices", "MAX_VERTICES", "largest number of polygon vertices (default {})"),
+    ("max_fingers", "MAX_FINGERS", "largest number of fingers (default {})"),
+    ("max_combinations", "MAX_COMBINATIONS",
+     "largest number of edge combinations analysed (default {})"),
+    ("max_digits", "MAX_DIGITS",
+     "largest number of digits in one input number, numerator or denominator (default {})"),
+    ("max_exponent", "MAX_EXPONENT",
+     "largest decimal exponent in an input number such as 1e-9 (default {})"),
+    ("max_file_bytes", "MAX_FILE_BYTES", "largest input file, in bytes (default {}); no more "
+     "than that plus one byte is read from any file, device or pipe"))
+
+
 def _limit_options(a) -> None:
     from exactgrasp.core import limits
 
-    a.add_argument("--max-vertices", type=int, default=None, metavar="N",
-                   help=f"largest number of polygon vertices (default {limits.MAX_VERTICES})")
-    a.add_argument("--max-fingers", type=int, default=None, metavar="N",
-                   help=f"largest number of fingers (default {limits.MAX_FINGERS})")
-    a.add_argument("--max-combinations", type=int, default=None, metavar="N",
-                   help=f"largest number of edge combinations analysed "
-                        f"(default {limits.MAX_COMBINATIONS})")
-    a.add_argument("--max-digits", type=int, default=None, metavar="N",
-                   help=f"largest number of digits in one input number, numerator or "
-                        f"denominator (default {limits.MAX_DIGITS})")
-    a.add_argument("--max-exponent", type=int, default=None, metavar="N",
-                   help=f"largest decimal exponent in an input number such as 1e-9 "
-                        f"(default {limits.MAX_EXPONENT})")
-    a.add_argument("--max-file-bytes", type=int, default=None, metavar="N",
-                   help=f"largest input file, in bytes (default {limits.MAX_FILE_BYTES}); no "
-                        f"more than that plus one byte is read from any file, device or pipe")
+    for name, default, text in _LIMIT_HELP:
+        a.add_argument("--" + name.replace("_", "-"), type=int, default=None, metavar="N",
+                       help=text.format(getattr(limits, default)))
 
 
 #: The limit options, in the order Limits checks them.
