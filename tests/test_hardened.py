@@ -467,3 +467,61 @@ def test_regression_raised_digit_limit_beyond_python_int_str_limit(tmp_path):
     assert err.startswith(f"exactgrasp: {tmp_path / 'x.json'}: fingers: 7777")
     assert err.endswith("...\n")
     assert sys.get_int_max_str_digits() == INT_STR_LIMIT  # restored
+
+
+# ------------------------------------------------------------------ one Limits value (issue 15)
+
+def test_limits_are_a_value_passed_in_not_module_globals(tmp_path, monkeypatch):
+    """The raised limits reach the parsers as a Limits value: a 250-digit number passes with
+    Limits(max_digits=300) and is refused with the defaults, and no module global changes
+    while a command runs (the CLI used to setattr numbers.MAX_DIGITS for the command)."""
+    from exactgrasp import Limits, exact
+    from exactgrasp.core import analysis
+    from exactgrasp.errors import InputError
+
+    big = "4." + "0" * 248 + "1"  # 250 digits, about 4
+    assert exact(big, limits=Limits(max_digits=300)) == 4 + Fraction(1, 10 ** 249)
+    with pytest.raises(InputError, match="has more than 200 digits"):
+        exact(big)
+    text = '{"vertices": [[0, 0], ["%s", 0], [0, 3]], "mu": 1, "fingers": 2}' % big
+    poly = inputs.parse_problem(text, limits=Limits(max_digits=300)).polygon
+    assert poly.vertices[1][0] == exact(big, limits=Limits(max_digits=300))
+    seen, real = [], analysis.analyze
+
+    def probe(*a, **kw):  # the globals as the analysis sees them, mid-command
+        seen.append((numbers.MAX_DIGITS, numbers.MAX_EXPONENT, inputs.MAX_FILE_BYTES,
+                     kw["limits"]))
+        return real(*a, **kw)
+
+    monkeypatch.setattr(analysis, "analyze", probe)
+    small = b'{"vertices": [[0, 0], [4, 0], [0, 3]], "mu": 1, "fingers": 2}'
+    rc, out, err = run_main(tmp_path / "tri.json", small, "--max-digits", "300",
+                            "--max-file-bytes", "2000")
+    assert rc == 0 and err == "", err
+    assert seen == [(200, 200, 1_000_000, Limits(max_digits=300, max_file_bytes=2000))]
+
+
+def test_limits_refuse_a_limit_that_is_not_positive():
+    from exactgrasp import Limits
+    from exactgrasp.errors import InputError
+
+    for name in ("max_digits", "max_exponent", "max_file_bytes", "max_vertices", "max_fingers",
+                 "max_combinations"):
+        with pytest.raises(InputError, match=f"--{name.replace('_', '-')}: 0 is not a positive"):
+            Limits(**{name: 0})
+    assert Limits().max_combinations is None  # the default: MAX_COMBINATIONS and the estimate
+
+
+def test_torque_scale_is_read_within_the_given_limits():
+    """--torque-scale is parsed with the command's limits (once, in analyze), not the
+    defaults: the workers receive the exact value."""
+    from exactgrasp import Limits, analyze, friction_coefficients, make_polygon
+    from exactgrasp.errors import InputError
+
+    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+    mus = friction_coefficients("1/2", 4)
+    rho = "1" + "0" * 210 + "/" + "3" + "0" * 210  # 1/3 with 211-digit terms
+    with pytest.raises(InputError, match="torque scale: .* more than 200 digits"):
+        analyze(poly, mus, 3, (1, 2, 4), torque_scale=rho)
+    a = analyze(poly, mus, 3, (1, 2, 4), torque_scale=rho, limits=Limits(max_digits=300))
+    assert a.candidates[0].epsilon.rho == Fraction(1, 3)

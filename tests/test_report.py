@@ -266,3 +266,88 @@ def test_paper_report_keeps_exact_values_whole(paper_analysis_table):
                                 "differs"]
     assert text.rstrip().endswith("57 numbers compared, 5 differ.")
     assert report.WIDTH == 160
+
+
+# ------------------------------------------------------------------ results built once (issue 15)
+
+@pytest.fixture(scope="module")
+def paper_frozen():
+    from exactgrasp import analyze, friction_coefficients, make_polygon
+
+    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+    mus = friction_coefficients("1/2", 4)
+    return mus, analyze(poly, mus, 3, gfpr_volume=True, true_ball=True, true_icr=True)
+
+
+def test_analyze_returns_complete_frozen_results(paper_frozen):
+    import dataclasses
+
+    from exactgrasp.core import trueball
+    from exactgrasp.core.volume import gfpr_volume
+
+    mus, a = paper_frozen
+    assert isinstance(a.candidates, tuple) and isinstance(a.ranking, tuple)
+    for c in a.candidates:
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            c.pieces = ()
+        assert c.mus == mus
+        if not c.graspable:
+            assert c.hyperplanes == () and c.gfpr_volume is None and not c.gfpr_ball_searched
+            continue
+        assert all(isinstance(x, tuple) for x in (c.columns, c.rays, c.hyperplanes, c.pieces))
+        assert c.unit_hyperplanes == tuple(h.unit_form() for h in c.hyperplanes)
+        assert c.piece_count == len(c.pieces)
+        assert c.gfpr_volume == gfpr_volume(c.hyperplanes)
+        assert c.gfpr_ball_searched and c.gfpr_ball == trueball.candidate_true_ball(c)
+        assert c.gfpr_icr is not None
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        a.rank_by = "icr"
+
+
+def test_outputs_only_format(paper_frozen, monkeypatch):
+    """The table and the JSON of an analysis compute no volume, ball or cube of their own
+    (before: report.analysis_table ran volume.gfpr_volume, cli set gfpr_ball on candidates)."""
+    from exactgrasp.core import icr, trueball, volume
+
+    _, a = paper_frozen
+    for mod, name in ((volume, "gfpr_volume"), (volume, "volume_s"), (trueball, "true_ball"),
+                      (icr, "gfpr_cube"), (icr, "piece_cube")):
+        monkeypatch.setattr(mod, name, lambda *a, **k: pytest.fail("computed while printing"))
+    text = report.analysis_table(a)
+    assert "GFPR (the union of the pieces, eq. 31): volume ~ 147.551 = 141649/960" in text
+    assert "largest GFPR ball" in text
+    doc = json.loads(report.analysis_json(a))
+    assert all("gfpr_ball" in c for c in doc["candidates"] if c["graspable"])
+
+
+def test_gfpr_volume_is_asked_for_and_changes_no_json():
+    """analyze(gfpr_volume=True) is what the table asks for; JSON has no field for it, so the
+    JSON path does not pay for it and its bytes are the same either way."""
+    from exactgrasp import analyze, friction_coefficients, make_polygon
+
+    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+    mus = friction_coefficients("1/2", 4)
+    plain, full = analyze(poly, mus, 3), analyze(poly, mus, 3, gfpr_volume=True)
+    assert all(c.gfpr_volume is None for c in plain.candidates)
+    assert report.analysis_json(plain) == report.analysis_json(full)
+    assert "GFPR (the union" not in report.analysis_table(plain)
+
+
+def test_keep_pieces_false_replaces_not_mutates():
+    """analyze(keep_pieces=False) with a render: the candidates come back without their pieces
+    (dataclasses.replace), their number kept in piece_count, the stable piece kept."""
+    import functools
+
+    from exactgrasp import analyze, friction_coefficients, make_polygon
+
+    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+    mus = friction_coefficients("1/2", 4)
+    full = analyze(poly, mus, 3)
+    texts = {}
+    lean = analyze(poly, mus, 3, render=functools.partial(report.candidate_json),
+                   sink=texts.__setitem__, keep_pieces=False)
+    for c, f in zip(lean.candidates, full.candidates):
+        assert c.pieces == () and c.piece_count == len(f.pieces)
+        assert c.stable == f.stable
+    assert [texts[i] for i in range(len(full.candidates))] == [
+        report.candidate_json(c) for c in full.candidates]
