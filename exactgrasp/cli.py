@@ -556,44 +556,53 @@ def _analyze(args, limits) -> str:
     if args.tol is not None:
         raise InputError("--tol: only with --engine float (the exact engine has no tolerance)")
     jobs = _jobs(args)
-    # with worker processes, each candidate's JSON is made in its worker too and collected in
-    # order (in a temporary file beyond 64 MB)
-    pre = args.format == "json" and jobs > 1
-    texts = _new_spool() if pre else None
-    kw = {}
-    if pre:
-        import functools
+    if args.format == "json" and jobs > 1:
+        return _json_in_workers(args, req, limits, jobs)
+    res = _exact_analysis(args, req, limits, jobs)
+    if args.format == "json":
+        return report.analysis_json_chunks(res, detail=args.detail)
+    return report.analysis_table(res, name=req.problem.name)
 
-        pending: list = []  # from the first text a worker could not make: (index, text)
 
-        def sink(i, text):
-            if text is None or pending:
-                pending.append((i, text))
-            else:
-                texts.write(("  " if i == 0 else ",\n  ") + text)
-
-        kw = dict(render=functools.partial(report.candidate_json, detail=args.detail),
-                  sink=sink, keep_pieces=False)
+def _exact_analysis(args, req, limits, jobs: int, **kw):
+    """analyze's exact analysis of the request with the command's options (a progress bar on
+    a terminal); ``kw``: analyze's render, sink and keep_pieces."""
     with _progress() as progress:
         if progress is not None:
             progress.total = _combinations(req.problem, req.fingers, req.edges)
         # the GFPR's volume only for the table, which prints it (JSON has no field for it)
-        res = _run(req, method=args.method, jobs=jobs, progress=progress,
-                   true_icr=args.true_icr, true_ball=args.true_ball,
-                   gfpr_volume=args.format == "table", rank_by=args.rank_by,
-                   torque_scale=args.torque_scale, epsilon_search=args.epsilon_search,
-                   limits=limits, **kw)
-    if pre:
-        for i, text in pending:  # made here, after every candidate, as without workers
-            if text is None:
-                text = report.candidate_json(res.candidates[i], detail=args.detail)
+        return _run(req, method=args.method, jobs=jobs, progress=progress,
+                    true_icr=args.true_icr, true_ball=args.true_ball,
+                    gfpr_volume=args.format == "table", rank_by=args.rank_by,
+                    torque_scale=args.torque_scale, epsilon_search=args.epsilon_search,
+                    limits=limits, **kw)
+
+
+def _json_in_workers(args, req, limits, jobs: int):
+    """analyze --format json with worker processes: each candidate's JSON is made in its
+    worker too and collected in order (in a temporary file beyond 64 MB); the JSON chunks."""
+    import functools
+
+    from exactgrasp.outputs import report
+
+    texts = _new_spool()
+    pending: list = []  # from the first text a worker could not make: (index, text)
+
+    def sink(i, text):
+        if text is None or pending:
+            pending.append((i, text))
+        else:
             texts.write(("  " if i == 0 else ",\n  ") + text)
-        texts.seek(0)
-        return report.analysis_json_chunks(res, detail=args.detail,
-                                           candidates_text=iter(lambda: texts.read(1 << 20), ""))
-    if args.format == "json":
-        return report.analysis_json_chunks(res, detail=args.detail)
-    return report.analysis_table(res, name=req.problem.name)
+
+    res = _exact_analysis(args, req, limits, jobs, sink=sink, keep_pieces=False,
+                          render=functools.partial(report.candidate_json, detail=args.detail))
+    for i, text in pending:  # made here, after every candidate, as without workers
+        if text is None:
+            text = report.candidate_json(res.candidates[i], detail=args.detail)
+        texts.write(("  " if i == 0 else ",\n  ") + text)
+    texts.seek(0)
+    return report.analysis_json_chunks(res, detail=args.detail,
+                                       candidates_text=iter(lambda: texts.read(1 << 20), ""))
 
 
 def _plot_candidate(req, res):
