@@ -12,7 +12,8 @@ from typing import Sequence
 
 from exactgrasp.errors import InputError
 
-__all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name"]
+__all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name",
+           "CandidateStructure"]
 
 
 def check_fingers(fingers: object, n_edges: int) -> int:
@@ -55,3 +56,19 @@ def piece_name(side: int, q: int, r: int) -> str:
     """The paper's name of a piece: V^1_qr = P_q^+ ∩ P_r^- ∩ box, V^2_qr = P_q^- ∩ P_r^+ ∩ box
     (eqs. 25-26), hyperplanes q < r numbered from 1."""
     return f"V^{side}_{q}{r}"
+
+
+class CandidateStructure:
+    """What a candidate of either pipeline says about its structure: the labels of its edges
+    (``edges``, each with a ``label``) and whether it is graspable, i.e. has a span vector
+    (``rays``; section 2.2). Mixed into analysis.Candidate and facade.FloatCandidate."""
+
+    __slots__ = ()
+
+    @property
+    def labels(self) -> tuple[int, ...]:
+        return tuple(e.label for e in self.edges)
+
+    @property
+    def graspable(self) -> bool:
+        return bool(self.rays)

@@ -23,7 +23,7 @@ from exactgrasp.core.epsilon import TORQUE_SCALES, BestEpsilon, Epsilon, best_ep
     grasp_epsilon
 from exactgrasp.core.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, LimitError
-from exactgrasp.structure import check_fingers, edge_combinations
+from exactgrasp.structure import CandidateStructure, check_fingers, edge_combinations
 from exactgrasp.core.friction import ConeEdge, cone_columns
 from exactgrasp.core.hyperplanes import Hyperplane, boundary_hyperplane
 from exactgrasp.core.icr import GFPRCube, ball_cube, best_piece, gfpr_cube, piece_cube
@@ -90,7 +90,7 @@ def default_jobs() -> int:
 
 
 @dataclass(frozen=True)
-class Candidate:
+class Candidate(CandidateStructure):
     """One combination of edges and everything computed for it, built once by
     :func:`analyze_candidate` and frozen: outputs only format it.
 
@@ -129,14 +129,6 @@ class Candidate:
     gfpr_ball_searched: bool = False
     #: that ball (trueball.TrueBall), None when not searched or when the GFPR is empty
     gfpr_ball: "trueball.TrueBall | None" = None
-
-    @property
-    def labels(self) -> tuple[int, ...]:
-        return tuple(e.label for e in self.edges)
-
-    @property
-    def graspable(self) -> bool:
-        return bool(self.rays)
 
     def contact_points(self):
         """The contact points (eq. 9) of the stable centre, or None without a Stable GFPR."""

@@ -45,7 +45,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
 
 from exactgrasp.errors import InputError
-from exactgrasp.structure import edge_combinations, piece_name
+from exactgrasp.structure import CandidateStructure, edge_combinations, piece_name
 
 __all__ = ["FloatEdge", "FloatPolygon", "FloatColumn", "FloatHyperplane", "FloatPiece",
            "FloatCandidate", "FloatAnalysis", "float_polygon", "float_columns",
@@ -409,7 +409,7 @@ def _choose(items: Sequence, radius, volume, key, tol: float):
 
 
 @dataclass
-class FloatCandidate:
+class FloatCandidate(CandidateStructure):
     edges: tuple[FloatEdge, ...]
     columns: list[FloatColumn]
     supports: list[tuple[int, ...]]
@@ -420,14 +420,6 @@ class FloatCandidate:
     tied: int = 0  # full-dimensional pieces whose radius is within tol of the stable radius
     #: (status, value) of the Ferrari–Canny epsilon at the stable centre (float_epsilon)
     epsilon: tuple[str, float] | None = None
-
-    @property
-    def labels(self) -> tuple[int, ...]:
-        return tuple(e.label for e in self.edges)
-
-    @property
-    def graspable(self) -> bool:
-        return bool(self.rays)
 
     @property
     def tie(self) -> bool:
