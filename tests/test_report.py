@@ -339,6 +339,7 @@ def test_keep_pieces_false_replaces_not_mutates():
     import functools
 
     from exactgrasp import analyze, friction_coefficients, make_polygon
+    from exactgrasp.core.numbers import printing_is_canonical
 
     poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
     mus = friction_coefficients("1/2", 4)
@@ -346,8 +347,11 @@ def test_keep_pieces_false_replaces_not_mutates():
     texts = {}
     lean = analyze(poly, mus, 3, render=functools.partial(report.candidate_json),
                    sink=texts.__setitem__, keep_pieces=False)
+    # once this process met an unsplit radicand, a worker's text could depend on its history:
+    # then none is made there and the candidates keep their pieces (the caller renders them)
+    canonical = printing_is_canonical()
     for c, f in zip(lean.candidates, full.candidates):
-        assert c.pieces == () and c.piece_count == len(f.pieces)
-        assert c.stable == f.stable
+        assert c.pieces == (() if canonical else f.pieces)
+        assert c.piece_count == len(f.pieces) and c.stable == f.stable
     assert [texts[i] for i in range(len(full.candidates))] == [
-        report.candidate_json(c) for c in full.candidates]
+        report.candidate_json(c) if canonical else None for c in full.candidates]
