@@ -52,7 +52,7 @@ from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.regions import Piece
 
 __all__ = ["Ball", "EnumerationCounts", "paper_ball", "lp_ball", "inscribed_ball",
-           "enumeration_centre"]
+           "enumeration_centre", "lp_stages", "stage_solutions", "NoCertificate", "Work"]
 
 
 @dataclass(frozen=True)
@@ -131,12 +131,16 @@ def _solve_basic(C: Sequence[Sequence[Fraction]], nu_col: Sequence[Radical],
 
 # -- (b) certified LP stages --------------------------------------------------------------------
 
-class _NoCertificate(Exception):
-    """A float proposal that the exact certificate rejects: the enumeration decides."""
+class NoCertificate(Exception):
+    """Raised by :func:`lp_stages` when the exact certificate rejects cddlib's float proposal
+    (or there is none): the caller lets the enumeration decide (:func:`enumeration_centre`)."""
 
 
 @dataclass
-class _Work:
+class Work:
+    """Work counts of one canonical centre: exact basic solves and LP stages (``Ball.solves``,
+    ``Ball.stages``; figures for the benchmark, not part of any value)."""
+
     solves: int = 0
     stages: int = 0
 
@@ -168,12 +172,17 @@ def _float(x) -> float:
         return math.inf
 
 
-def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work, first_only: bool = False):
-    """Lexicographic max-min centre by certified LP stages (module doc): (s, r_1).
+def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
+              first_only: bool = False):
+    """Lexicographic max-min centre by certified LP stages (module doc): (s, r_1), for the LP
+    max r s.t. c_j . s + c0_j - nu_j r >= 0 over the facets j (eqs. 46-52 as an LP).
 
     ``piece`` needs only ``constraints``, ``facets`` and ``lengths2``, and ``nus`` may be any
     positive column (icr.py solves the largest cube with the l1 norms). ``first_only`` stops
-    after the first stage: (an optimal vertex, the certified optimum r_1)."""
+    after the first stage: (an optimal vertex, the certified optimum r_1). ``work`` (optional)
+    counts the solves and stages. Raises :class:`NoCertificate` when a float proposal is
+    rejected: the caller falls back to :func:`enumeration_centre`."""
+    work = Work() if work is None else work
     cons = piece.constraints
     n = len(piece.lengths2)
     free = list(piece.facets)
@@ -210,14 +219,14 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work, first_only: bo
         basis = _float_basis(A, Bf, nuf)
         if (basis is None or len(set(basis)) != d + 1
                 or not all(0 <= i < len(free) for i in basis)):
-            raise _NoCertificate
+            raise NoCertificate
         work.solves += 1
         x = _solve_basic([A[i] for i in basis], [nu[i] for i in basis], [-b(i) for i in basis])
         if x is None:
-            raise _NoCertificate
+            raise NoCertificate
         dsign = x.D.sign()
         if any(wi * dsign < 0 for wi in x.w):           # a negative multiplier: not optimal
-            raise _NoCertificate
+            raise NoCertificate
         # primal feasibility; basis rows hold with equality by construction
         in_basis = set(basis)
         active = sorted(in_basis)
@@ -229,7 +238,7 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work, first_only: bo
             sg = filt.sign(A[i], bi, nu[i], ua, ra,
                            lambda i=i: _dot(A[i], x.u) + b(i) - nu[i] * x.rho)
             if sg < 0:                                  # not primal feasible
-                raise _NoCertificate
+                raise NoCertificate
             if sg == 0:
                 active.append(i)
         if r1 is None:
@@ -255,7 +264,7 @@ def _lp_stages(piece: Piece, nus: Sequence[Radical], work: _Work, first_only: bo
             M = q_matmul(M, list(zip(*N)))
         free = [j for i, j in enumerate(free) if i not in tight]
         if not free:  # cannot happen for a bounded piece (the optimal set would be unbounded)
-            raise _NoCertificate
+            raise NoCertificate
 
 
 class _ArbFilter:
@@ -307,10 +316,13 @@ class _ArbFilter:
 
 # -- (a) enumeration ---------------------------------------------------------------------------
 
-def _stage(piece: Piece, nus: Sequence[Radical], rows: Sequence[int], fixed: dict[int, Radical],
-           counts: EnumerationCounts | None = None, work: _Work | None = None) -> list[tuple]:
-    """Feasible basic solutions (s, rho, subset) of: max rho over the constraints ``rows``, the
-    ``fixed`` ones at their radius, the others at distance >= rho (every basis enumerated)."""
+def stage_solutions(piece: Piece, nus: Sequence[Radical], rows: Sequence[int],
+                    fixed: dict[int, Radical], counts: EnumerationCounts | None = None,
+                    work: Work | None = None) -> list[tuple]:
+    """Feasible basic solutions (s, rho, subset) of one enumerated stage: max rho over the
+    constraints ``rows``, the ``fixed`` ones at their radius, the others at distance >= rho
+    (every basis enumerated: the paper's (n+1)-subsets, eqs. 47-51, when nothing is fixed).
+    ``nus`` is the column of norms (nu_j for balls, icr.l1_column for cubes)."""
     cons = piece.constraints
     n = len(piece.lengths2)
     free = [j for j in rows if j not in fixed]
@@ -347,7 +359,7 @@ def _stage(piece: Piece, nus: Sequence[Radical], rows: Sequence[int], fixed: dic
 
 
 def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
-                       work: _Work | None = None):
+                       work: Work | None = None):
     """The lexicographic max-min centre (module doc) by enumerating every basis of every stage,
     on the irredundant H-representation: (s, r_1). The independent check of the LP stages.
 
@@ -359,7 +371,7 @@ def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
     fixed: dict[int, Radical] = {}
     r1 = None
     while True:
-        sols = _stage(piece, nus, rows, fixed, work=work)
+        sols = stage_solutions(piece, nus, rows, fixed, work=work)
         if work is not None:
             work.stages += 1
         rho = max(b[1] for b in sols)
@@ -375,9 +387,9 @@ def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
             fixed[j] = rho
 
 
-def _ball(piece: Piece, s, rho, method, work: _Work | None = None) -> Ball:
+def _ball(piece: Piece, s, rho, method, work: Work | None = None) -> Ball:
     Ls = [sqrt(L2) for L2 in piece.lengths2]
-    w = work or _Work()
+    w = work or Work()
     return Ball(rho, tuple(s), tuple(L * x for L, x in zip(Ls, s)), method, w.solves, w.stages)
 
 
@@ -389,8 +401,8 @@ def paper_ball(piece: Piece) -> tuple[Ball | None, EnumerationCounts]:
     if not piece.full_dimensional:
         return None, counts
     nus = _nus(piece)
-    work = _Work()
-    sols = _stage(piece, nus, range(len(piece.constraints)), {}, counts, work)
+    work = Work()
+    sols = stage_solutions(piece, nus, range(len(piece.constraints)), {}, counts, work)
     if not sols:
         raise AssertionError(f"{piece.name}: no inscribed ball found for a full-dimensional piece")
     radius = max(b[1] for b in sols)
@@ -405,11 +417,11 @@ def lp_ball(piece: Piece) -> Ball | None:
     if not piece.full_dimensional:
         return None
     nus = _nus(piece)
-    work = _Work()
+    work = Work()
     try:
-        centre, radius = _lp_stages(piece, nus, work)
+        centre, radius = lp_stages(piece, nus, work)
         method = "lp"
-    except _NoCertificate:
+    except NoCertificate:
         centre, radius = enumeration_centre(piece, nus, work)
         method = "lp-fallback"
     return _ball(piece, centre, radius, method, work)

@@ -48,7 +48,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.core.balls import _lp_stages, _NoCertificate, _stage, _Work, enumeration_centre
+from exactgrasp.core.balls import NoCertificate, enumeration_centre, lp_stages, stage_solutions
 from exactgrasp.core.cone import canonical_ray, matrix_vertices
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.numbers import Radical, sqrt
@@ -104,9 +104,9 @@ def piece_cube(piece: Piece) -> Cube | None:
         return None
     ms = l1_column(piece.constraints, piece.lengths2)
     try:
-        s, w = _lp_stages(piece, ms, _Work())
+        s, w = lp_stages(piece, ms)
         method = "lp"
-    except _NoCertificate:
+    except NoCertificate:
         s, w = enumeration_centre(piece, ms)
         method = "lp-fallback"
     return _cube(piece.lengths2, s, w, method)
@@ -119,7 +119,7 @@ def piece_cube_enumerated(piece: Piece) -> Cube | None:
     if not piece.full_dimensional:
         return None
     ms = l1_column(piece.constraints, piece.lengths2)
-    sols = _stage(piece, ms, range(len(piece.constraints)), {})
+    sols = stage_solutions(piece, ms, range(len(piece.constraints)), {})
     w = max(b[1] for b in sols)
     s, w1 = enumeration_centre(piece, ms)
     if w1 != w:  # redundant constraints cannot change the largest cube
@@ -245,7 +245,7 @@ def linf_distance(directions: Sequence[Direction], s: Sequence) -> Radical:
 
 @dataclass(frozen=True)
 class _Rows:
-    """An LP region for balls._lp_stages: constraints, the rows that take part, dimension."""
+    """An LP region for balls.lp_stages: constraints, the rows that take part, dimension."""
 
     constraints: tuple[Constraint, ...]
     facets: tuple[int, ...]
@@ -316,8 +316,8 @@ def _solve(rows: Sequence[tuple[Constraint, Radical]], lengths2, full: bool):
     region = _Rows(tuple(r[0] for r in rows), tuple(range(len(rows))), tuple(lengths2))
     col = [r[1] for r in rows]
     try:
-        return _lp_stages(region, col, _Work(), first_only=not full)
-    except _NoCertificate:
+        return lp_stages(region, col, first_only=not full)
+    except NoCertificate:
         s, w = enumeration_centre(region, col)
         return s, w
 
