@@ -1,4 +1,4 @@
-"""Figures (exactgrasp/outputs/plot.py, `exactgrasp plot`): files, sizes, and pixel checks of what is drawn.
+"""Figures (exactgrasp/outputs/plot/, `exactgrasp plot`): files, sizes, and pixel checks of what is drawn.
 
 The pixel checks read the written PNG back and compare it with exact results: the share of the
 2-finger rectangle covered by the GFPR colour against the region's exact area, the inscribed disc
@@ -19,6 +19,7 @@ import pytest
 
 from exactgrasp import make_polygon, friction_coefficients
 from exactgrasp.outputs import plot
+from exactgrasp.outputs.plot import geometry, style, text
 from exactgrasp.core.analysis import analyze_candidate
 from exactgrasp.cli import main
 from exactgrasp.core.cone import matrix_vertices
@@ -43,7 +44,7 @@ def _candidate(vertices, mu, labels):
 def _render(fig):
     """The figure as written by write_figures (same dpi, rc settings), read back as RGB floats."""
     buf = io.BytesIO()
-    with matplotlib.rc_context(plot._RC):
+    with matplotlib.rc_context(style.RC):
         fig.savefig(buf, format="png", dpi=plot.DPI)
     buf.seek(0)
     return mpimg.imread(buf)[..., :3]
@@ -214,12 +215,12 @@ def test_hyperplanes_figure_sections_are_exact_and_inside_the_box():
     poly, cand = _candidate(PAPER, "1/2", (1, 2, 4))
     L = [float(e.length) for e in cand.edges]
     for h in cand.hyperplanes:
-        sec = plot._section(h)
+        sec = geometry.section(h)
         assert len(sec) >= 3
         for v in sec:
             assert all(-1e-12 <= x <= Li + 1e-12 for x, Li in zip(v, L))
     # P_1: l_2 + l_4 = 17/2 meets the box in a rectangle with l_2 from 5/2 to 11 ... (eq. 58)
-    p1 = sorted(plot._section(cand.hyperplanes[0]))
+    p1 = sorted(geometry.section(cand.hyperplanes[0]))
     assert p1 == [(0.0, 2.5, 6.0), (0.0, 8.5, 0.0), (5.0, 2.5, 6.0), (5.0, 8.5, 0.0)]
 
 
@@ -285,7 +286,7 @@ def _long_expression_figures(name: str, labels):
 
     prob = load_problem(ROOT / "examples" / f"{name}.json")
     cand = analyze_candidate(prob.polygon, prob.mus, labels)
-    with matplotlib.rc_context(plot._RC):
+    with matplotlib.rc_context(style.RC):
         figs = plot.figures(prob.polygon, cand, prob.name)
         for _, fig in figs:
             fig.canvas.draw()
@@ -378,11 +379,11 @@ def test_input_name_heads_the_object_title():
 
 
 def test_show_gives_decimals_for_long_values():
-    assert plot._show(sqrt(2) * Fraction(5, 4)) == "5*sqrt(2)/4 ≈ 1.768"
-    assert plot._show(Radical(7)) == "7"
+    assert text.show(sqrt(2) * Fraction(5, 4)) == "5*sqrt(2)/4 ≈ 1.768"
+    assert text.show(Radical(7)) == "7"
     long = sqrt(10 ** 22 + 1) / 10 ** 11
-    assert plot._show(long, 24) == "≈ 1.000" and plot._equals("r", long, 24) == "r ≈ 1.000"
-    assert plot._equals("r", sqrt(2), 24) == "r = sqrt(2) ≈ 1.414"
+    assert text.show(long, 24) == "≈ 1.000" and text.equals("r", long, 24) == "r ≈ 1.000"
+    assert text.equals("r", sqrt(2), 24) == "r = sqrt(2) ≈ 1.414"
 
 
 # ------------------------------------------------------------------ independent contact regions
@@ -439,7 +440,7 @@ def test_object_figure_draws_the_independent_intervals_not_plus_minus_r():
     assert "r/√3 ≈ 1.021" in joined
     img = _render(fig)
     ax = fig.axes[0]
-    colour = plot._FINGER_COLOURS[0]
+    colour = style.FINGER_COLOURS[0]
     # edge 1 runs from (2, 7) down to (2, 2): l_1 = 7 - y; the bar covers l_1 in [5/4, 15/4]
     target = np.array(to_rgb(colour))
     def bar_at(y):

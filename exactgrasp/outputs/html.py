@@ -46,7 +46,8 @@ from exactgrasp.core.analysis import Candidate
 from exactgrasp.errors import GraspError, InputError
 from exactgrasp.core.icr import finger_intervals
 from exactgrasp.outputs.inputs import output_dir
-from exactgrasp.outputs.plot import _faces, _piece_colours, _section, _sort_planar, _vertices_l
+from exactgrasp.outputs.plot.geometry import faces, section, sort_planar, vertices_l
+from exactgrasp.outputs.plot.style import BALL_COLOUR, GFPR_COLOUR, piece_colours
 from exactgrasp.core.polygon import Polygon
 from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
                                piece_rows, stable_rows)
@@ -60,7 +61,6 @@ GRID = 61
 #: Most 2-D sections drawn for more than 3 fingers (all pairs of fingers up to this many, else
 #: the pairs of consecutive fingers).
 SECTION_PAIRS = 6
-_BALL = "#d62728"
 _POINT = "#111111"
 _FINGER_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02")
 
@@ -272,13 +272,13 @@ def _region3_figure(go, c: Candidate, data: dict):
     fig.add_scatter3d(x=bx, y=by, z=bz, mode="lines", line=dict(color="#888888", width=2),
                       name="box 0 <= l <= L", hoverinfo="skip")
     for h in c.hyperplanes:
-        sec = _section(h)
+        sec = section(h)
         if len(sec) >= 3:
             nrm = [float(a) for a in h.normal_l]
-            fig.add_trace(_mesh(go, [_sort_planar(sec, nrm)], name=f"P{h.label}", opacity=0.35,
+            fig.add_trace(_mesh(go, [sort_planar(sec, nrm)], name=f"P{h.label}", opacity=0.35,
                                 color="#999999", visible="legendonly", showlegend=True,
                                 hoverinfo="name"))
-    colours = _piece_colours(c)
+    colours = piece_colours(c)
     st = c.stable
     for pr in c.pieces:
         p = pr.piece
@@ -287,25 +287,25 @@ def _region3_figure(go, c: Candidate, data: dict):
         stable = st is not None and p.key == st.piece.key
         label = p.name + (" (Stable GFPR)" if stable else "")
         if p.full_dimensional:
-            fig.add_trace(_mesh(go, _faces(p), name=label, color=_hex(colours[p.key]),
+            fig.add_trace(_mesh(go, faces(p), name=label, color=_hex(colours[p.key]),
                                 opacity=0.45 if stable else 0.18, showlegend=True,
                                 hoverinfo="name",
                                 visible=True if stable else "legendonly"))
         else:
-            vl = _vertices_l(p)
+            vl = vertices_l(p)
             fig.add_scatter3d(x=[v[0] for v in vl], y=[v[1] for v in vl],
                               z=[v[2] for v in vl], mode="markers+lines" if len(vl) > 1
                               else "markers", marker=dict(size=3, color="black"),
                               name=f"{p.name} (dim {p.dimension})", visible="legendonly")
     full = [pr for pr in c.pieces if pr.piece.full_dimensional]
     if full:  # the GFPR: the union of the pieces (eq. 31), drawn as the pieces together
-        fig.add_trace(_mesh(go, [f for pr in full for f in _faces(pr.piece)],
-                            name="GFPR (union of the pieces)", color="#66c2a5", opacity=0.12,
+        fig.add_trace(_mesh(go, [f for pr in full for f in faces(pr.piece)],
+                            name="GFPR (union of the pieces)", color=GFPR_COLOUR, opacity=0.12,
                             showlegend=True, hoverinfo="name"))
     if st is not None:
         ctr, r = data["stable"]["centre"], data["stable"]["radius"]
         fig.add_trace(_sphere(go, ctr, r, name=f"stable ball (r ~ {dec(st.radius)})",
-                              color=_BALL, opacity=0.55, showlegend=True, hoverinfo="name"))
+                              color=BALL_COLOUR, opacity=0.55, showlegend=True, hoverinfo="name"))
         for cube, label, colour, shown in ((data["icr"], "ICR cube", "#ffd92f", True),
                                            (data["ball_cube"], "cube in the stable ball",
                                             "#ff7f00", "legendonly")):
@@ -335,19 +335,19 @@ def _region2_figure(go, c: Candidate, data: dict):
     L = [f["length"] for f in data["fingers"]]
     fig.add_scatter(x=[0, L[0], L[0], 0, 0], y=[0, 0, L[1], L[1], 0], mode="lines",
                     line=dict(color="#888888"), name="box 0 <= l <= L", hoverinfo="skip")
-    colours = _piece_colours(c)
+    colours = piece_colours(c)
     for pr in c.pieces:
         p = pr.piece
         if p.empty:
             continue
-        vl = _sort_planar(_vertices_l(p))
+        vl = sort_planar(vertices_l(p))
         fig.add_scatter(x=[v[0] for v in vl] + [vl[0][0]], y=[v[1] for v in vl] + [vl[0][1]],
                         mode="lines+markers" if not p.full_dimensional else "lines",
                         fill="toself" if p.full_dimensional else None,
                         fillcolor=_hex(colours[p.key]) if p.full_dimensional else None,
                         opacity=0.6, line=dict(color="black", width=1), name=p.name)
     for h in c.hyperplanes:
-        sec = _section(h)
+        sec = section(h)
         if len(sec) == 2:
             fig.add_scatter(x=[p[0] for p in sec], y=[p[1] for p in sec], mode="lines",
                             line=dict(dash="dash", width=1.5), name=f"P{h.label}")
@@ -356,7 +356,7 @@ def _region2_figure(go, c: Candidate, data: dict):
         (cx, cy), r = data["stable"]["centre"], data["stable"]["radius"]
         t = [2 * math.pi * a / 96 for a in range(97)]
         fig.add_scatter(x=[cx + r * math.cos(a) for a in t], y=[cy + r * math.sin(a) for a in t],
-                        mode="lines", line=dict(color=_BALL, width=2),
+                        mode="lines", line=dict(color=BALL_COLOUR, width=2),
                         name=f"stable disc (r ~ {dec(st.radius)})")
         for cube, label, colour in ((data["icr"], "ICR square", "#e6ab02"),
                                     (data["ball_cube"], "square in the stable disc", "#ff7f00")):
@@ -389,7 +389,7 @@ def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
     Li, Lj = data["fingers"][i]["length"], data["fingers"][j]["length"]
     fig.add_heatmap(x=[Li * a / (GRID - 1) for a in range(GRID)],
                     y=[Lj * a / (GRID - 1) for a in range(GRID)], z=[],
-                    zmin=0, zmax=1, colorscale=[[0, "#ffffff"], [1, "#66c2a5"]],
+                    zmin=0, zmax=1, colorscale=[[0, "#ffffff"], [1, GFPR_COLOUR]],
                     showscale=False, hoverinfo="skip", name="GFPR section")
     fig.add_scatter(x=[], y=[], mode="markers", marker=dict(size=10, color=_POINT),
                     name="current point", showlegend=False)

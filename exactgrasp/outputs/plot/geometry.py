@@ -1,0 +1,84 @@
+"""What is drawn, as float coordinates of exact results (the figures' and the html page's).
+
+Which vertices lie on a facet and where a hyperplane cuts the box are decided exactly; the
+coordinates are converted to float only to be drawn, and floats only sort a face's vertices by
+angle (and place labels).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+from exactgrasp.core.analysis import Candidate
+from exactgrasp.core.cone import matrix_vertices
+from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.numbers import sqrt
+from exactgrasp.core.regions import Piece, box_constraints
+
+__all__ = ["lengths", "section", "sort_planar", "vertices_l", "faces", "inside"]
+
+
+def lengths(c: Candidate) -> list[float]:
+    """The fingers' edge lengths L_i (floats: the box 0 <= l_i <= L_i drawn)."""
+    return [float(e.length) for e in c.edges]
+
+
+def section(h: Hyperplane) -> list[tuple[float, ...]]:
+    """Vertices (arc length, floats) of P_j ∩ box; exact by cddlib, then converted."""
+    if all(x == 0 for x in h.c):
+        return []
+    rows = [con.row() for con in box_constraints(h.lengths2)] + [(h.c0,) + h.c]
+    verts, _, _ = matrix_vertices(rows, eq_rows=[len(rows) - 1])
+    Ls = [sqrt(L2) for L2 in h.lengths2]
+    return [tuple(float(L * x) for L, x in zip(Ls, v)) for v in sorted(set(verts))]
+
+
+def sort_planar(points: Sequence[Sequence[float]], normal: Sequence[float] | None = None):
+    """Points of a convex polygon (in 2D or on a plane in 3D) in angular order around their mean."""
+    import numpy as np
+
+    P = np.asarray(points, dtype=float)
+    if len(P) < 3:
+        return [tuple(p) for p in P]
+    m = P.mean(axis=0)
+    D = P - m
+    if P.shape[1] == 2:
+        ang = np.arctan2(D[:, 1], D[:, 0])
+    else:
+        if normal is None:
+            _, _, vt = np.linalg.svd(D)
+            normal = vt[2]
+        nrm = np.asarray(normal, dtype=float)
+        u = D[np.argmax(np.linalg.norm(D, axis=1))]
+        u = u / np.linalg.norm(u)
+        w = np.cross(nrm, u)
+        w = w / np.linalg.norm(w)
+        ang = np.arctan2(D @ w, D @ u)
+    return [tuple(P[i]) for i in np.argsort(ang, kind="stable")]
+
+
+def vertices_l(p: Piece) -> list[tuple[float, ...]]:
+    """The piece's vertices in arc length l, as floats."""
+    return [tuple(float(x) for x in v) for v in p.vertices_l]
+
+
+def faces(p: Piece) -> list[list[tuple[float, ...]]]:
+    """The facets of a full-dimensional 3D piece as polygons (vertex sets exact, order by angle)."""
+    Ls = [math.sqrt(float(L2)) for L2 in p.lengths2]
+    vl = vertices_l(p)
+    faces = []
+    for f in p.facets:
+        con = p.constraints[f]
+        on = [vl[i] for i, v in enumerate(p.vertices_s) if con.slack(v) == 0]
+        if len(on) >= 3:
+            normal = [float(ci) / L for ci, L in zip(con.c, Ls)]
+            faces.append(sort_planar(on, normal))
+    return faces
+
+
+def inside(p: Piece, l: Sequence[float]) -> bool:
+    """Float membership of a point (arc length) in a piece: only to place a label."""
+    s = [x / math.sqrt(float(L2)) for x, L2 in zip(l, p.lengths2)]
+    return all(float(con.c0) + sum(float(c) * x for c, x in zip(con.c, s)) >= 0
+               for con in p.constraints)
