@@ -32,6 +32,7 @@ from exactgrasp.core.hyperplanes import paper_k
 from exactgrasp.core.numbers import Radical, exact
 from exactgrasp.core.polygon import make_polygon
 from exactgrasp.outputs.report import CUT, CUT_NOTE, WIDTH, dumps, format_table
+from exactgrasp.structure import piece_name
 
 __all__ = ["PAPER_VERTICES", "PAPER_MU", "paper_rows", "paper_table", "paper_json",
            "paper_analysis", "TOLERANCE_PRINTED"]
@@ -181,11 +182,11 @@ def paper_rows() -> list[dict]:
     rows += _vertex_rows(pieces[_map_piece((3, 4, 2), hmap)], _unfold64(), "64", "V^2_34", 8)
     for key, radius, volume, eq in _BALLS:
         pr = pieces[_map_piece(key, hmap)]
-        name = f"V^{key[2]}_{key[0]}{key[1]}"
+        name = piece_name(key[2], key[0], key[1])
         rows.append(_row(f"{name}: inscribed radius", eq, radius, pr.radius))
         rows.append(_row(f"{name}: volume", eq, volume, pr.volume))
     s = c124.stable.piece
-    ours = f"V^{s.side}_{s.q}{s.r}"
+    ours = piece_name(s.side, s.q, s.r)
     rows.append({"quantity": "Stable GFPR of 1-2-4", "equation": "sec. 5.2", "paper": "V^2_12",
                  "exact": ours, "float": None,
                  "verdict": "agrees" if _map_piece((1, 2, 2), hmap) == s.key else "differs"})

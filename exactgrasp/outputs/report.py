@@ -21,6 +21,7 @@ from exactgrasp.core.icr import finger_intervals
 from exactgrasp.core.numbers import largest_integer, printing_is_canonical, sqrt
 from exactgrasp.core.stable import PieceResult, tie_ranked
 from exactgrasp.core.volume import gfpr_volume
+from exactgrasp.structure import piece_name
 
 __all__ = ["num", "dumps", "analysis_json", "SCHEMAS", "NEAR_TIE", "piece_fields", "analysis_json_chunks", "candidate_json",
            "analysis_dict", "analysis_table", "dec", "dec_directed",
@@ -754,7 +755,7 @@ def icr_interval_rows(c: Candidate) -> list[list[str]]:
 
 def _piece_name(key) -> str:
     q, r, side = key
-    return f"V^{side}_{q}{r}"
+    return piece_name(side, q, r)
 
 
 def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None) -> str:

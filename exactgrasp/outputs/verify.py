@@ -48,6 +48,7 @@ from exactgrasp.outputs.golden import parse_analysis, parse_exact, upgrade
 from exactgrasp.outputs.inputs import read_source, source_name
 from exactgrasp.core.numbers import MAX_DIGITS, Radical, exact, sqrt
 from exactgrasp.outputs.report import NEAR_TIE, SCHEMAS
+from exactgrasp.structure import piece_name
 
 __all__ = ["Tolerance", "KindError", "FileResult", "Verification", "verify_paths",
            "verify_documents", "read_theirs", "read_golden", "KINDS", "DEFAULT_RTOL",
@@ -391,7 +392,7 @@ def _canonical(res: FileResult, x, g, where: str) -> None:
 
 def _name(key) -> str:
     q, r, side = key
-    return f"V^{side}_{q}{r}"
+    return piece_name(side, q, r)
 
 
 def _key(p: dict):
