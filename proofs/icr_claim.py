@@ -65,13 +65,13 @@ def monotone(candidate) -> bool:
 
 def nongrasp():
     """(hyperplanes, piece results, GFPRCube) of NONGRASP."""
-    from exactgrasp.core.analysis import _piece_result
+    from exactgrasp.core.analysis import piece_result
     from exactgrasp.core.regions import make_pieces
 
     L2 = tuple(Fraction(x) for x in NONGRASP["lengths2"])
     hs = [Hyperplane(j, tuple(Fraction(x) for x in c), Fraction(c0), L2)
           for j, (c, c0) in enumerate(NONGRASP["hyperplanes"], 1)]
-    prs: list[PieceResult] = [_piece_result(p, "lp") for p in make_pieces(hs)]
+    prs: list[PieceResult] = [piece_result(p, "lp") for p in make_pieces(hs)]
     return hs, prs, gfpr_cube(hs, prs)
 
 

@@ -33,7 +33,7 @@ from exactgrasp.core.stable import PieceResult, choose_stable, contact_points, r
 from exactgrasp.core.volume import volume_l
 
 __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
-           "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
+           "piece_result", "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
 
 #: Default largest number of edge combinations analysed (raise with ``max_combinations``).
 MAX_COMBINATIONS = 500
@@ -191,7 +191,7 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
         return cand
     cand.hyperplanes = [boundary_hyperplane(j, edges, cols, r) for j, r in enumerate(rays, 1)]
     if pieces:
-        cand.pieces = [_piece_result(p, method) for p in make_pieces(cand.hyperplanes)]
+        cand.pieces = [piece_result(p, method) for p in make_pieces(cand.hyperplanes)]
         cand.stable = choose_stable(cand.pieces)
         cand.icr = best_piece(cand.pieces)
         if true_icr and cand.pieces:
@@ -209,7 +209,10 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
     return cand
 
 
-def _piece_result(piece: Piece, method: str) -> PieceResult:
+def piece_result(piece: Piece, method: str) -> PieceResult:
+    """The PieceResult of a piece: its exact volume (eq. 54), largest inscribed ball (by
+    ``method``, "lp" or "paper": eqs. 39-52) and largest cube (icr.piece_cube); an empty
+    piece gets volume 0 and no ball."""
     if piece.empty:
         return PieceResult(piece, Radical(0), None)
     volume = volume_l(piece)
