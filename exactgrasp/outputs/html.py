@@ -152,24 +152,9 @@ def _object_figure(go, polygon: Polygon, c: Candidate, data: dict):
                     fillcolor="#eeeeee", line=dict(color="black", width=2), name="object",
                     hoverinfo="skip")
     size = max(max(xs) - min(xs), max(ys) - min(ys))
-    lx, ly, lt = [], [], []
-    for e in polygon.edges:
-        (sx, sy), (ex, ey) = [float(x) for x in e.start], [float(x) for x in e.end]
-        L = math.hypot(ex - sx, ey - sy)
-        nx, ny = float(e.inward[0]) / L, float(e.inward[1]) / L
-        lx.append((sx + ex) / 2 - 0.1 * size * nx)
-        ly.append((sy + ey) / 2 - 0.1 * size * ny)
-        lt.append(f"edge {e.label}")
-    fig.add_scatter(x=lx, y=ly, text=lt, mode="text", showlegend=False, hoverinfo="skip",
-                    textfont=dict(size=13))
-    for k, f in enumerate(data["fingers"]):
-        colour = _FINGER_COLOURS[k % len(_FINGER_COLOURS)]
-        if data["icr"] is not None:
-            (a, b), (sx, sy), (tx, ty) = data["icr"]["intervals"][k], f["start"], f["t"]
-            fig.add_scatter(x=[sx + a * tx, sx + b * tx], y=[sy + a * ty, sy + b * ty],
-                            mode="lines", line=dict(color=colour, width=9), opacity=0.7,
-                            name=f"ICR on edge {f['label']} (independent contact region)",
-                            hoverinfo="name")
+    _add_edge_labels(fig, polygon, size)
+    if data["icr"] is not None:
+        _add_icr_bars(fig, data)
     # where each finger's arc length starts: l_i = 0 at r_0i, growing along t_i
     fig.add_scatter(x=[f["start"][0] for f in data["fingers"]],
                     y=[f["start"][1] for f in data["fingers"]],
@@ -198,15 +183,40 @@ def _object_figure(go, polygon: Polygon, c: Candidate, data: dict):
     return fig, traces
 
 
+def _add_edge_labels(fig, polygon: Polygon, size: float) -> None:
+    """'edge i' outside the middle of every edge."""
+    lx, ly, lt = [], [], []
+    for e in polygon.edges:
+        (sx, sy), (ex, ey) = [float(x) for x in e.start], [float(x) for x in e.end]
+        L = math.hypot(ex - sx, ey - sy)
+        nx, ny = float(e.inward[0]) / L, float(e.inward[1]) / L
+        lx.append((sx + ex) / 2 - 0.1 * size * nx)
+        ly.append((sy + ey) / 2 - 0.1 * size * ny)
+        lt.append(f"edge {e.label}")
+    fig.add_scatter(x=lx, y=ly, text=lt, mode="text", showlegend=False, hoverinfo="skip",
+                    textfont=dict(size=13))
+
+
+def _add_icr_bars(fig, data: dict) -> None:
+    """Each finger's ICR interval [c_i - w, c_i + w] as a thick bar on its edge."""
+    for k, f in enumerate(data["fingers"]):
+        colour = _FINGER_COLOURS[k % len(_FINGER_COLOURS)]
+        (a, b), (sx, sy), (tx, ty) = data["icr"]["intervals"][k], f["start"], f["t"]
+        fig.add_scatter(x=[sx + a * tx, sx + b * tx], y=[sy + a * ty, sy + b * ty],
+                        mode="lines", line=dict(color=colour, width=9), opacity=0.7,
+                        name=f"ICR on edge {f['label']} (independent contact region)",
+                        hoverinfo="name")
+
+
 def _fan(face: Sequence[Sequence[float]], offset: int):
     """Triangles (i, j, k) of a convex polygon's vertices in order, numbered from ``offset``."""
     return [(offset, offset + a, offset + a + 1) for a in range(1, len(face) - 1)]
 
 
-def _mesh(go, faces, **kw):
+def _mesh(go, polygons, **kw):
     """A Mesh3d of convex planar faces (each a list of points in order)."""
     x, y, z, tri = [], [], [], []
-    for face in faces:
+    for face in polygons:
         tri += _fan(face, len(x))
         for p in face:
             x.append(p[0])
@@ -271,6 +281,25 @@ def _region3_figure(go, c: Candidate, data: dict):
     bx, by, bz = _box_lines(L)
     fig.add_scatter3d(x=bx, y=by, z=bz, mode="lines", line=dict(color="#888888", width=2),
                       name="box 0 <= l <= L", hoverinfo="skip")
+    _add_planes(go, fig, c)
+    _add_pieces3(go, fig, c)
+    if c.stable is not None:
+        _add_ball_and_cubes(go, fig, c, data)
+    traces = {"point": len(fig.data)}
+    fig.add_scatter3d(x=[], y=[], z=[], mode="markers", marker=dict(size=6, color=_POINT),
+                      name="current finger positions l")
+    la = c.labels
+    fig.update_layout(
+        title="Finger positions l: the box, the pieces and the stable ball (drag to turn)",
+        scene=dict(xaxis_title=f"l{la[0]} (edge {la[0]})", yaxis_title=f"l{la[1]} (edge {la[1]})",
+                   zaxis_title=f"l{la[2]} (edge {la[2]})", aspectmode="data",
+                   camera=dict(eye=dict(x=1.9, y=-1.9, z=1.2))),
+        legend=dict(orientation="h", y=0), margin=dict(l=0, r=0, t=50, b=0), height=760)
+    return fig, traces
+
+
+def _add_planes(go, fig, c: Candidate) -> None:
+    """Each boundary plane P_j clipped to the box (hidden until chosen in the legend)."""
     for h in c.hyperplanes:
         sec = section(h)
         if len(sec) >= 3:
@@ -278,6 +307,10 @@ def _region3_figure(go, c: Candidate, data: dict):
             fig.add_trace(_mesh(go, [sort_planar(sec, nrm)], name=f"P{h.label}", opacity=0.35,
                                 color="#999999", visible="legendonly", showlegend=True,
                                 hoverinfo="name"))
+
+
+def _add_pieces3(go, fig, c: Candidate) -> None:
+    """Every nonempty piece (the Stable GFPR shown, the others in the legend), then the GFPR."""
     colours = piece_colours(c)
     st = c.stable
     for pr in c.pieces:
@@ -302,31 +335,23 @@ def _region3_figure(go, c: Candidate, data: dict):
         fig.add_trace(_mesh(go, [f for pr in full for f in faces(pr.piece)],
                             name="GFPR (union of the pieces)", color=GFPR_COLOUR, opacity=0.12,
                             showlegend=True, hoverinfo="name"))
-    if st is not None:
-        ctr, r = data["stable"]["centre"], data["stable"]["radius"]
-        fig.add_trace(_sphere(go, ctr, r, name=f"stable ball (r ~ {dec(st.radius)})",
-                              color=BALL_COLOUR, opacity=0.55, showlegend=True, hoverinfo="name"))
-        for cube, label, colour, shown in ((data["icr"], "ICR cube", "#ffd92f", True),
-                                           (data["ball_cube"], "cube in the stable ball",
-                                            "#ff7f00", "legendonly")):
-            lo, hi = zip(*cube["intervals"])
-            fig.add_trace(_mesh(go, _box_faces(lo, hi),
-                                name=f"{label} (w ~ {cube['half_width']:.3f})", color=colour,
-                                opacity=0.3, showlegend=True, hoverinfo="name", visible=shown))
-        fig.add_scatter3d(x=[ctr[0]], y=[ctr[1]], z=[ctr[2]], mode="markers",
-                          marker=dict(size=4, color="white", line=dict(color="black", width=1)),
-                          name="stable centre")
-    traces = {"point": len(fig.data)}
-    fig.add_scatter3d(x=[], y=[], z=[], mode="markers", marker=dict(size=6, color=_POINT),
-                      name="current finger positions l")
-    la = c.labels
-    fig.update_layout(
-        title="Finger positions l: the box, the pieces and the stable ball (drag to turn)",
-        scene=dict(xaxis_title=f"l{la[0]} (edge {la[0]})", yaxis_title=f"l{la[1]} (edge {la[1]})",
-                   zaxis_title=f"l{la[2]} (edge {la[2]})", aspectmode="data",
-                   camera=dict(eye=dict(x=1.9, y=-1.9, z=1.2))),
-        legend=dict(orientation="h", y=0), margin=dict(l=0, r=0, t=50, b=0), height=760)
-    return fig, traces
+
+
+def _add_ball_and_cubes(go, fig, c: Candidate, data: dict) -> None:
+    """The stable ball, the ICR cube, the cube inside the ball and the stable centre."""
+    ctr, r = data["stable"]["centre"], data["stable"]["radius"]
+    fig.add_trace(_sphere(go, ctr, r, name=f"stable ball (r ~ {dec(c.stable.radius)})",
+                          color=BALL_COLOUR, opacity=0.55, showlegend=True, hoverinfo="name"))
+    for cube, label, colour, shown in ((data["icr"], "ICR cube", "#ffd92f", True),
+                                       (data["ball_cube"], "cube in the stable ball",
+                                        "#ff7f00", "legendonly")):
+        lo, hi = zip(*cube["intervals"])
+        fig.add_trace(_mesh(go, _box_faces(lo, hi),
+                            name=f"{label} (w ~ {cube['half_width']:.3f})", color=colour,
+                            opacity=0.3, showlegend=True, hoverinfo="name", visible=shown))
+    fig.add_scatter3d(x=[ctr[0]], y=[ctr[1]], z=[ctr[2]], mode="markers",
+                      marker=dict(size=4, color="white", line=dict(color="black", width=1)),
+                      name="stable centre")
 
 
 def _region2_figure(go, c: Candidate, data: dict):
@@ -618,6 +643,16 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
                          f"GFPR to show")
     go, pio, get_plotlyjs = _plotly()
     data = page_data(polygon, c, name)
+    figs = _page_figures(go, pio, polygon, c, data)
+    data["grid"] = GRID
+    data["start"] = (data["stable"]["centre"] if c.stable is not None
+                     else [f["length"] / 2 for f in data["fingers"]])
+    return _document(c, name, data, figs, get_plotlyjs())
+
+
+def _page_figures(go, pio, polygon: Polygon, c: Candidate, data: dict) -> dict:
+    """The figures as plotly JSON: the object, and the region (2 or 3 fingers) or the sections
+    (more); the traces the script moves go into ``data["traces"]``."""
     n = len(c.edges)
     obj, obj_traces = _object_figure(go, polygon, c, data)
     figs = {"object": _figure_json(pio, obj), "region": None, "sections": []}
@@ -630,37 +665,53 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
             fig, tr = _section_figure(go, c, data, i, j)
             figs["sections"].append(_figure_json(pio, fig))
             data["traces"]["sections"].append(tr)
-    data["grid"] = GRID
-    st = c.stable
-    data["start"] = (data["stable"]["centre"] if st is not None
-                     else [f["length"] / 2 for f in data["fingers"]])
-    labels = "-".join(map(str, c.labels))
-    esc = _html.escape
-    sliders = "\n".join(
+    return figs
+
+
+def _sliders(data: dict) -> str:
+    """A range slider and a number field per finger (arc length 0 to L_i)."""
+    return "\n".join(
         f'<div class="slider"><label for="l{i}">l{f["label"]} on edge {f["label"]}</label>'
         f'<input type="range" id="l{i}" min="0" max="{f["length"]!r}" step="any">'
         f'<input type="number" id="l{i}-num" min="0" max="{f["length"]!r}" step="any" '
         f'aria-label="l{f["label"]}"></div>'
         for i, f in enumerate(data["fingers"]))
+
+
+def _views(n: int, sections: int) -> str:
+    """The plots' places: the object, and the region or the ``sections`` sections."""
     views = '<div id="object-view"></div>\n'
     if n in (2, 3):
-        views += '<div id="region-view"></div>\n'
-    else:
-        views += '<div class="sections">' + "".join(
-            f'<div id="section-{k}"></div>' for k in range(len(figs["sections"]))) + "</div>\n"
+        return views + '<div id="region-view"></div>\n'
+    return views + '<div class="sections">' + "".join(
+        f'<div id="section-{k}"></div>' for k in range(sections)) + "</div>\n"
+
+
+def _intro(c: Candidate) -> str:
+    """What the page shows, in words: the fingers, the GFPR, the stable ball and the ICR."""
+    mu = sorted({str(col.mu) for col in c.columns})
+    return (f"Fingers on edges {', '.join(map(str, c.labels))} (friction mu = "
+            f"{', '.join(mu)}). Each slider sets a finger's arc length l_i on its edge. "
+            f"The Graspable Finger Position Region (GFPR) is where an internal force in the "
+            f"friction cones balances the object (closed cones: its boundary counts). "
+            f"The stable ball (radius r, centre c) allows any joint move of the fingers with "
+            f"|l - c| <= r (the length of the vector of all the moves), not r for every finger "
+            f"at once; within the independent contact regions (ICR: an interval on each "
+            f"finger's edge) every finger may move at once and on its own.")
+
+
+def _document(c: Candidate, name: str | None, data: dict, figs: dict, plotlyjs: str) -> str:
+    """The HTML text: head (style, plotly), sliders and views, the exact tables, the data."""
+    st = c.stable
+    labels = "-".join(map(str, c.labels))
+    esc = _html.escape
+    sliders = _sliders(data)
+    views = _views(len(c.edges), len(figs["sections"]))
     name_html = f' <span class="name">{esc(name)}</span>' if name else ""
     title = f"exactgrasp: candidate {labels}" + (f" ({name})" if name else "")
-    mu = sorted({str(col.mu) for col in c.columns})
-    intro = (f"Fingers on edges {', '.join(map(str, c.labels))} (friction mu = "
-             f"{', '.join(mu)}). Each slider sets a finger's arc length l_i on its edge. "
-             f"The Graspable Finger Position Region (GFPR) is where an internal force in the "
-             f"friction cones balances the object (closed cones: its boundary counts). "
-             f"The stable ball (radius r, centre c) allows any joint move of the fingers with "
-             f"|l - c| <= r (the length of the vector of all the moves), not r for every finger "
-             f"at once; within the independent contact regions (ICR: an interval on each "
-             f"finger's edge) every finger may move at once and on its own.")
-    stable_line = ("" if st is None else
-                   f'<p id="ball"></p>')
+    intro = _intro(c)
+    stable_line = "" if st is None else '<p id="ball"></p>'
+    button = "back to the recommended contacts" if st is not None else "back to the middle"
     return f"""<!DOCTYPE html>
 <html lang="en">
 <head>
@@ -668,7 +719,7 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
 <meta name="generator" content="exactgrasp {esc(__version__)}">
 <title>{esc(title)}</title>
 <style>{_STYLE}</style>
-<script>{get_plotlyjs()}</script>
+<script>{plotlyjs}</script>
 </head>
 <body>
 <h1>Candidate {labels}{name_html}</h1>
@@ -677,8 +728,7 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
 <div class="pictures">
 <h2>Move the fingers</h2>
 {sliders}
-<p><button id="to-centre" type="button">{"back to the recommended contacts" if st is not None
-    else "back to the middle"}</button></p>
+<p><button id="to-centre" type="button">{button}</button></p>
 <p>Object: <strong id="verdict"></strong> <span id="why"></span></p>
 <p class="float-note">(the GFPR test min_j g_j(l) &lt;= 0 &lt;= max_j g_j(l) on the hyperplanes
 P_j, evaluated in this browser in floating point: near a boundary it may err; the exact tables
