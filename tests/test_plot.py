@@ -386,6 +386,16 @@ def test_show_gives_decimals_for_long_values():
     assert text.equals("r", sqrt(2), 24) == "r = sqrt(2) ≈ 1.414"
 
 
+def test_piece_names_in_figures_are_the_one_spelling_as_mathtext():
+    # structure.piece_name spells V^s_qr everywhere; the figures' mathtext is derived from it
+    poly, cand = _candidate(PAPER, "1/2", (1, 2, 4))
+    for pr in cand.pieces:
+        p = pr.piece
+        assert text.piece_tex(p) == f"$V^{{{p.side}}}_{{{p.q}{p.r}}}$"
+        assert text.piece_tex(p) == text.tex_name(p.name)
+    assert text.tex_name("V^2_1011") == "$V^{2}_{1011}$"
+
+
 # ------------------------------------------------------------------ independent contact regions
 
 def test_region_figure_square_lies_in_the_gfpr_at_its_exact_size():
