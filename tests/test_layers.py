@@ -10,6 +10,8 @@ exactgrasp/outputs   inputs and outputs: may import everything above; only exact
                      top package's re-exports and outputs itself import it.
 cdd                  imported by the one cddlib adaptor module only.
 proofs/              the machine-checked propositions: core only.
+private names        no module imports another module's _private name: what two modules
+                     share is public API of one of them.
 
 The checker is a function of a directory, so the test below also plants bad imports in a copy
 of the tree and sees each one reported.
@@ -68,6 +70,14 @@ def imports(root: Path, path: Path) -> list[tuple[int, str]]:
     return found
 
 
+def private_names(path: Path) -> list[tuple[int, str]]:
+    """(line, module.name) of every ``from module import _name`` in the file, at any depth."""
+    tree = ast.parse(path.read_text(), str(path))
+    return [(node.lineno, f"{node.module or '.'}.{a.name}") for node in ast.walk(tree)
+            if isinstance(node, ast.ImportFrom)
+            for a in node.names if a.name.startswith("_") and not a.name.startswith("__")]
+
+
 def _within(name: str, package: str) -> bool:
     return name == package or name.startswith(package + ".")
 
@@ -115,6 +125,8 @@ def violations(root: Path) -> list[str]:
                 if top == "exactgrasp" and not (_within(name, "exactgrasp.floating")
                                                 or name in SHARED):
                     bad("the float facade shares structure only (exactgrasp.structure)")
+        for line, name in private_names(path):
+            out.append(f"{where}:{line}: {me} imports {name}: a private name of another module")
     return out
 
 
@@ -147,6 +159,8 @@ PLANTED = [
      "proofs.prop3 imports exactgrasp.outputs.report: only exactgrasp.cli"),
     ("exactgrasp/core/polygon.py", "    from exactgrasp.floating import facade",
      "exactgrasp.core.polygon imports exactgrasp.floating.facade: the core imports only"),
+    ("exactgrasp/outputs/html.py", "from exactgrasp.outputs.plot.geometry import _planted",
+     "exactgrasp.outputs.html imports exactgrasp.outputs.plot.geometry._planted: a private"),
 ]
 
 
