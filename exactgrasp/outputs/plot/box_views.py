@@ -96,7 +96,8 @@ def pieces_figure(candidate: Candidate):
     full = [pr for pr in candidate.pieces if pr.piece.full_dimensional]
     nrows, ncols = pieces_grid(len(full))
     left, right = fig.subfigures(1, 2, width_ratios=[6.5, 2.1 * max(ncols, 2)])
-    panels = _union_panel(left, candidate, full)
+    panels = _panels(full)
+    _union_panel(left, candidate, full, cut=len(panels) < len(full))
     colours = piece_colours(candidate)
     for i, pr in enumerate(panels):
         _piece_panel(right.add_subplot(nrows, ncols, i + 1, projection="3d"), candidate, pr,
@@ -111,9 +112,17 @@ def pieces_figure(candidate: Candidate):
     return fig
 
 
-def _union_panel(left, candidate: Candidate, full: list[PieceResult]) -> list[PieceResult]:
+def _panels(full: list[PieceResult]) -> list[PieceResult]:
+    """The pieces drawn one by one, in (q, r, side) order: all, or the MAX_PANELS most stable."""
+    if len(full) <= MAX_PANELS:
+        return full
+    keep = {pr.piece.key for pr in tie_ranked(full)[:MAX_PANELS]}
+    return [pr for pr in full if pr.piece.key in keep]
+
+
+def _union_panel(left, candidate: Candidate, full: list[PieceResult], cut: bool) -> None:
     """The union of the pieces (the GFPR) in the left subfigure, the lower-dimensional pieces
-    named; returns the pieces to draw one by one (at most MAX_PANELS, the most stable)."""
+    named; ``cut``: not every piece has a panel of its own."""
     flat = [pr for pr in candidate.pieces if not pr.piece.empty and not pr.piece.full_dimensional]
     empty = [pr for pr in candidate.pieces if pr.piece.empty]
     ax = left.add_subplot(projection="3d")
@@ -127,10 +136,7 @@ def _union_panel(left, candidate: Candidate, full: list[PieceResult]) -> list[Pi
         ax.text(gx, gy, gz, "  " + piece_tex(pr.piece), fontsize=10, ha="left", va="bottom",
                 zorder=10)
     notes = _union_notes(candidate, flat, empty)
-    panels = full
-    if len(full) > MAX_PANELS:
-        keep = {pr.piece.key for pr in tie_ranked(full)[:MAX_PANELS]}
-        panels = [pr for pr in full if pr.piece.key in keep]
+    if cut:
         notes.append(f"right: the {MAX_PANELS} with the largest inscribed balls")
     if len(candidate.hyperplanes) < 2:
         notes.append("one span vector: no pieces, the union of eq. (31) is empty; the positions "
@@ -138,7 +144,6 @@ def _union_panel(left, candidate: Candidate, full: list[PieceResult]) -> list[Pi
     ax.set_title("\n".join(textwrap.wrap(
         f"GFPR of candidate {candidate_label(candidate)}: the union of the {len(full)} "
         f"full-dimensional pieces" + ("; " + "; ".join(notes) if notes else ""), 62)))
-    return panels
 
 
 def _union_notes(candidate: Candidate, flat: list[PieceResult],
