@@ -35,7 +35,7 @@ from exactgrasp.core.stable import PieceResult, choose_stable, contact_points, r
 from exactgrasp.core.volume import gfpr_volume as union_volume, volume_l
 
 __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
-           "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
+           "piece_result", "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
 
 # MAX_COMBINATIONS and MAX_FINGERS (limits.py) are the defaults of Limits.
 #: With the default combination limit, a job whose estimated CPU time (below) exceeds this
@@ -236,7 +236,7 @@ def _build_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence
     cand = Candidate(edges, mus, cols, rays, hyps, tuple(h.unit_form() for h in hyps))
     if not opts.pieces:
         return cand
-    results = tuple(_piece_result(p, opts.method) for p in make_pieces(hyps))
+    results = tuple(piece_result(p, opts.method) for p in make_pieces(hyps))
     return dataclasses.replace(cand, pieces=results, piece_count=len(results),
                                **_gfpr_fields(polygon, mus, labels, hyps, results, opts))
 
@@ -264,7 +264,10 @@ def _gfpr_fields(polygon: Polygon, mus: tuple[Fraction, ...], labels: Sequence[i
     return out
 
 
-def _piece_result(piece: Piece, method: str) -> PieceResult:
+def piece_result(piece: Piece, method: str) -> PieceResult:
+    """The PieceResult of a piece: its exact volume (eq. 54), largest inscribed ball (by
+    ``method``, "lp" or "paper": eqs. 39-52) and largest cube (icr.piece_cube); an empty
+    piece gets volume 0 and no ball."""
     if piece.empty:
         return PieceResult(piece, Radical(0), None)
     volume = volume_l(piece)
