@@ -12,7 +12,8 @@ from typing import Sequence
 
 from exactgrasp.errors import InputError
 
-__all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name", "PieceLabel"]
+__all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name", "PieceLabel",
+           "CandidateStructure"]
 
 
 def check_fingers(fingers: object, n_edges: int) -> int:
@@ -61,6 +62,8 @@ class PieceLabel:
     """The label of a piece V^side_qr with attributes q, r, side: its name and key, the same in
     the exact core (regions.Piece) and the float facade (facade.FloatPiece)."""
 
+    __slots__ = ()
+
     @property
     def name(self) -> str:
         return piece_name(self.side, self.q, self.r)
@@ -68,3 +71,19 @@ class PieceLabel:
     @property
     def key(self) -> tuple[int, int, int]:
         return (self.q, self.r, self.side)
+
+
+class CandidateStructure:
+    """What a candidate of either pipeline says about its structure: the labels of its edges
+    (``edges``, each with a ``label``) and whether it is graspable, i.e. has a span vector
+    (``rays``; section 2.2). Mixed into analysis.Candidate and facade.FloatCandidate."""
+
+    __slots__ = ()
+
+    @property
+    def labels(self) -> tuple[int, ...]:
+        return tuple(e.label for e in self.edges)
+
+    @property
+    def graspable(self) -> bool:
+        return bool(self.rays)

@@ -27,6 +27,7 @@ import paper_data
 from exactgrasp import analyze
 from exactgrasp.core.analysis import (MAX_COMBINATIONS, MAX_ESTIMATED_SECONDS, MAX_FINGERS,
                                       RANK_BY, check_work, estimated_seconds)
+from exactgrasp.core.limits import Limits
 from exactgrasp.errors import InputError, LimitError
 from exactgrasp.outputs.inputs import load_problem
 from exactgrasp.structure import piece_name
@@ -68,28 +69,31 @@ def test_check_work_limits():
     with pytest.raises(LimitError, match=f"{math.comb(N + 1, 2)} combinations"):
         check_work(N + 1, 2)
     with pytest.raises(LimitError, match="--max-combinations"):
-        check_work(5, 3, max_combinations=math.comb(5, 3) - 1)
-    check_work(5, 3, max_combinations=math.comb(5, 3))
+        check_work(5, 3, Limits(max_combinations=math.comb(5, 3) - 1))
+    check_work(5, 3, Limits(max_combinations=math.comb(5, 3)))
     N6 = _first_refused_by_time(6)
     assert N6 is not None
     with pytest.raises(LimitError, match="CPU"):
         check_work(N6, 6)  # within the combination limit, beyond the time estimate
     check_work(N6 - 1, 6)
     check_work(N6, 6, pieces=False)  # no pieces: no estimate
-    check_work(N6, 6, max_combinations=MAX_COMBINATIONS)  # an explicit limit lifts it
+    check_work(N6, 6, Limits(max_combinations=MAX_COMBINATIONS))  # an explicit limit lifts it
 
 
 def test_analyze_applies_the_limits_before_any_work():
     prob = problem("hexagon")
     seen = []
     with pytest.raises(LimitError):
-        analyze(prob.polygon, prob.mus, 3, max_combinations=math.comb(6, 3) - 1,
+        analyze(prob.polygon, prob.mus, 3, limits=Limits(max_combinations=math.comb(6, 3) - 1),
                 progress=seen.append)
     assert seen == []
     with pytest.raises(LimitError, match="max-fingers"):
-        analyze(prob.polygon, prob.mus, 3, max_fingers=2)
+        analyze(prob.polygon, prob.mus, 3, limits=Limits(max_fingers=2))
     # explicit edges are one combination: the combination limit does not apply
-    a = analyze(prob.polygon, prob.mus, 3, (1, 3, 5), max_combinations=0)
+    one = Limits(max_combinations=1)
+    with pytest.raises(LimitError, match="20 combinations"):
+        analyze(prob.polygon, prob.mus, 3, limits=one)
+    a = analyze(prob.polygon, prob.mus, 3, (1, 3, 5), limits=one)
     assert [c.labels for c in a.candidates] == [(1, 3, 5)]
     assert MAX_FINGERS >= 4
 
@@ -119,7 +123,7 @@ def test_candidates_are_every_combination_in_order(stem, n):
     assert a.fingers == n and a.mus == tuple(prob.mus) and a.polygon is prob.polygon
     for c in a.candidates:
         assert c.graspable == bool(c.rays) and len(c.hyperplanes) == len(c.rays)
-        assert c.pieces == [] and c.stable is None  # pieces=False
+        assert c.pieces == () and c.stable is None  # pieces=False
 
 
 def test_the_papers_candidate_1_2_4():
@@ -189,7 +193,7 @@ def test_ranking_leaves_out_candidates_without_a_stable_gfpr():
     prob = problem("rectangle-mu0")  # mu = 0: one span vector at most, no pieces
     a = analyze(prob.polygon, prob.mus, 3)
     assert all(c.stable is None for c in a.candidates)
-    assert a.ranking == [] and a.best is None
+    assert a.ranking == () and a.best is None
 
 
 # ------------------------------------------------------------------------------ jobs, pieces
@@ -214,7 +218,7 @@ def test_keep_pieces_false_drops_the_piece_list_after_rendering():
                 sink=got.__setitem__)
     assert got == {i: str(c.labels) for i, c in enumerate(full.candidates)}
     for lean, c in zip(a.candidates, full.candidates):
-        assert lean.pieces == [] and lean.piece_count == len(c.pieces) > 0
+        assert lean.pieces == () and lean.piece_count == len(c.pieces) > 0
         assert lean.stable == c.stable and lean.labels == c.labels
     assert a.best.labels == full.best.labels
     kept = analyze(paper_data.polygon(), paper_data.mus(), 3, (1, 2, 4), render=_render,

@@ -10,6 +10,8 @@ exactgrasp/outputs   inputs and outputs: may import everything above; only exact
                      top package's re-exports and outputs itself import it.
 cdd                  imported by the one cddlib adaptor module only.
 proofs/              the machine-checked propositions: core only.
+private names        no module imports another module's _private name: what two modules
+                     share is public API of one of them.
 
 The checker is a function of a directory, so the test below also plants bad imports in a copy
 of the tree and sees each one reported.
@@ -26,9 +28,10 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 #: The core's modules in import order: a module may import only the ones before it.
-CORE_ORDER = ["numbers", "linalg", "cddlib", "cone", "polygon", "friction", "hyperplanes",
-              "regions", "volume", "balls", "stable", "ballsearch", "ballcert", "trueball", "icr",
-              "epsilon", "analysis"]
+#: ("limits" first: the size limits, integers only, read by the parsers and the analysis.)
+CORE_ORDER = ["limits", "numbers", "linalg", "cddlib", "cone", "polygon", "friction",
+              "hyperplanes", "regions", "volume", "balls", "stable", "ballsearch", "ballcert",
+              "trueball", "icr", "epsilon", "analysis"]
 #: The one core module allowed numpy (its floats only propose candidates, checked exactly).
 FLOAT_GUESS = "exactgrasp.core.ballsearch"
 #: The only importer of pycddlib.
@@ -67,6 +70,14 @@ def imports(root: Path, path: Path) -> list[tuple[int, str]]:
                              or (root / Path(*sub.split(".")) / "__init__.py").exists())
                 found.append((node.lineno, sub if is_module else base))
     return found
+
+
+def private_names(path: Path) -> list[tuple[int, str]]:
+    """(line, module.name) of every ``from module import _name`` in the file, at any depth."""
+    tree = ast.parse(path.read_text(), str(path))
+    return [(node.lineno, f"{node.module or '.'}.{a.name}") for node in ast.walk(tree)
+            if isinstance(node, ast.ImportFrom)
+            for a in node.names if a.name.startswith("_") and not a.name.startswith("__")]
 
 
 def _within(name: str, package: str) -> bool:
@@ -116,6 +127,8 @@ def violations(root: Path) -> list[str]:
                 if top == "exactgrasp" and not (_within(name, "exactgrasp.floating")
                                                 or name in SHARED):
                     bad("the float facade shares structure only (exactgrasp.structure)")
+        for line, name in private_names(path):
+            out.append(f"{where}:{line}: {me} imports {name}: a private name of another module")
     return out
 
 
@@ -157,6 +170,8 @@ PLANTED = [
     # cone's span vectors go through the adaptor too
     ("exactgrasp/core/cone.py", "import cdd.gmp as cddg",
      "exactgrasp.core.cone imports cdd.gmp: only"),
+    ("exactgrasp/outputs/html.py", "from exactgrasp.outputs.plot.geometry import _planted",
+     "exactgrasp.outputs.html imports exactgrasp.outputs.plot.geometry._planted: a private"),
 ]
 
 
