@@ -437,3 +437,28 @@ def test_without_monotone_moments_the_gfpr_cube_beats_every_piece():
     Ls = [sqrt(x) for x in L2]
     box = min(min(L * x, L * (1 - x)) for L, x in zip(Ls, g.cube.center_s))
     assert min(dists + [box]) == 1
+
+
+@pytest.mark.parametrize("stem, fingers", [("float-tiny", 2), ("float-tiny", 3),
+                                           ("mu-1e-150", 3)])
+def test_gfpr_cube_where_the_lp_certificate_fails(stem, fingers):
+    """Inputs whose cddlib float LP gives no certificate, so every separation LP falls back to
+    the enumeration of bases; some of those LPs have a negative optimum (no cube of half-width
+    >= 0 meets their rows), which the enumeration once left out and then took the max of
+    nothing (a ValueError). The answer, independently of the LPs: the largest GFPR cube lies in
+    one piece (proofs/icr_claim.py), so it equals the best piece's cube, and it is certified."""
+    from exactgrasp import analyze
+    from exactgrasp.outputs.inputs import load_problem
+
+    prob = load_problem(str(Path(__file__).parents[1] / "examples" / f"{stem}.json"))
+    res = analyze(prob.polygon, prob.mus, fingers, true_icr=True)
+    checked = 0
+    for c in res.candidates:
+        if c.gfpr_icr is None or c.icr is None:
+            continue
+        g = c.gfpr_icr
+        assert g.certify(c.hyperplanes)
+        assert g.cube.half_width == c.icr.cube.half_width
+        assert not g.exceeds_pieces and g.piece is not None
+        checked += 1
+    assert checked >= 1

@@ -318,11 +318,13 @@ class _ArbFilter:
 
 def stage_solutions(piece: Piece, nus: Sequence[Radical], rows: Sequence[int],
                     fixed: dict[int, Radical], counts: EnumerationCounts | None = None,
-                    work: Work | None = None) -> list[tuple]:
+                    work: Work | None = None, negative: bool = False) -> list[tuple]:
     """Feasible basic solutions (s, rho, subset) of one enumerated stage: max rho over the
     constraints ``rows``, the ``fixed`` ones at their radius, the others at distance >= rho
     (every basis enumerated: the paper's (n+1)-subsets, eqs. 47-51, when nothing is fixed).
-    ``nus`` is the column of norms (nu_j for balls, icr.l1_column for cubes)."""
+    ``nus`` is the column of norms (nu_j for balls, icr.l1_column for cubes). A negative rho
+    (no ball, no cube) is left out unless ``negative``: an LP's optimum may be below 0 (icr's
+    separation LPs, whose rows no cube of half-width >= 0 satisfies), and it is still exact."""
     cons = piece.constraints
     n = len(piece.lengths2)
     free = [j for j in rows if j not in fixed]
@@ -346,7 +348,7 @@ def stage_solutions(piece: Piece, nus: Sequence[Radical], rows: Sequence[int],
         if counts is not None:
             counts.solvable += 1
         s, rho = x.u, x.rho
-        if rho < 0:
+        if rho < 0 and not negative:
             continue
         if not all(cons[j].slack(s) - nus[j] * rho >= 0 for j in free):
             continue
@@ -359,9 +361,10 @@ def stage_solutions(piece: Piece, nus: Sequence[Radical], rows: Sequence[int],
 
 
 def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
-                       work: Work | None = None):
+                       work: Work | None = None, negative: bool = False):
     """The lexicographic max-min centre (module doc) by enumerating every basis of every stage,
     on the irredundant H-representation: (s, r_1). The independent check of the LP stages.
+    With ``negative`` the optimum may be below 0 (see stage_solutions).
 
     Each stage's optimal set is the convex hull of its optimal basic solutions, so "at distance
     r_k from every optimal centre" is "tight at every optimal basic solution".
@@ -371,7 +374,7 @@ def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
     fixed: dict[int, Radical] = {}
     r1 = None
     while True:
-        sols = stage_solutions(piece, nus, rows, fixed, work=work)
+        sols = stage_solutions(piece, nus, rows, fixed, work=work, negative=negative)
         if work is not None:
             work.stages += 1
         rho = max(b[1] for b in sols)

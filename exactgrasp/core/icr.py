@@ -318,8 +318,10 @@ def _solve(rows: Sequence[tuple[Constraint, Radical]], lengths2, full: bool):
     try:
         return lp_stages(region, col, first_only=not full)
     except NoCertificate:
-        s, w = enumeration_centre(region, col)
-        return s, w
+        # the LP is always feasible (w below every bound) and its optimum may be negative:
+        # rows that no cube of half-width >= 0 satisfies (a corner of the box that both
+        # obstacles cut off, say); the exact value still orders and prunes the pairs
+        return enumeration_centre(region, col, negative=True)
 
 
 def gfpr_cube(hyperplanes: Sequence[Hyperplane], pieces: Sequence[PieceResult]) -> GFPRCube | None:
