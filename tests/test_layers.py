@@ -191,3 +191,20 @@ def test_a_planted_bad_import_is_reported(tmp_path, rel, line, expect):
     assert found and any(expect in f for f in found), found
     assert len({f.split(": ")[0] for f in found}) == 1, found
     assert found[0].startswith(rel + ":")
+
+
+def test_one_all_per_module():
+    """Each module says its public names once: one ``__all__ = [...]``, never extended."""
+    bad = []
+    for path in sorted((ROOT / "exactgrasp").rglob("*.py")) + sorted((ROOT / "proofs").rglob("*.py")):
+        tree = ast.parse(path.read_text())
+        assigns = [n for n in ast.walk(tree) if isinstance(n, ast.Assign)
+                   and any(isinstance(t, ast.Name) and t.id == "__all__" for t in n.targets)]
+        grown = [n for n in ast.walk(tree) if isinstance(n, ast.AugAssign)
+                 and isinstance(n.target, ast.Name) and n.target.id == "__all__"]
+        grown += [n for n in ast.walk(tree) if isinstance(n, ast.Call)
+                  and isinstance(n.func, ast.Attribute) and n.func.attr in ("append", "extend")
+                  and isinstance(n.func.value, ast.Name) and n.func.value.id == "__all__"]
+        if len(assigns) > 1 or grown:
+            bad.append(str(path.relative_to(ROOT)))
+    assert bad == []

@@ -49,7 +49,8 @@ from exactgrasp.structure import CandidateStructure, PieceLabel, edge_combinatio
 
 __all__ = ["FloatEdge", "FloatPolygon", "FloatColumn", "FloatHyperplane", "FloatPiece",
            "FloatCandidate", "FloatAnalysis", "float_polygon", "float_columns",
-           "float_span_vectors", "float_analyze", "float_analyze_candidate", "FLOAT_FAILURES"]
+           "float_span_vectors", "float_analyze", "float_analyze_candidate", "FLOAT_FAILURES",
+           "float_centroid", "float_torque_scale", "float_wrenches", "float_epsilon"]
 
 #: What the float pipeline may raise on a valid input: its own input checks (a polygon that
 #: rounding made degenerate), overflow in float(), numpy's LinAlgError (a ValueError) and
@@ -556,5 +557,3 @@ def float_epsilon(wrenches: np.ndarray, tol: float) -> tuple[str, float]:
         return "boundary", 0.0
     return "outside", 0.0
 
-
-__all__ += ["float_centroid", "float_torque_scale", "float_wrenches", "float_epsilon"]
