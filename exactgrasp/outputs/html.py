@@ -117,8 +117,7 @@ def page_data(polygon: Polygon, c: Candidate, name: str | None = None) -> dict:
             "centre": None if st is None else _f(st.ball.center_l[k]),
         })
     hyps = []
-    for h in c.hyperplanes:
-        normal, offset = h.unit_form()
+    for h, (normal, offset) in zip(c.hyperplanes, c.unit_hyperplanes):
         hyps.append({"label": h.label, "normal": _fs(normal), "offset": _f(offset)})
     pieces = []
     for pr in c.pieces:
