@@ -358,8 +358,36 @@ def gfpr_cube(hyperplanes: Sequence[Hyperplane], pieces: Sequence[PieceResult]) 
     Kp, Km = sign_regions(hyperplanes)
     dp = separating_directions(Kp, L2) if Kp.nonempty else []
     dm = separating_directions(Km, L2) if Km.nonempty else []
+    pairs, lps = _bounded_pairs(box, L2, dp, dm)
+    floor = best.cube.half_width if best is not None else Radical(0)
+    top, first = floor, None
+    for k, kk, bound in pairs:
+        if bound is not None and bound <= top:
+            break  # no pair left can beat the best cube found (the best piece's at first)
+        rows = _pair_rows(box, dp, dm, k, kk)
+        _, w = _solve(rows, L2, False)
+        lps += 1
+        if w > top:
+            top, first = w, rows
+    found = (tuple(dp), tuple(dm), lps, len(pairs))
+    if first is None:
+        # no cube larger than the best piece's: that cube is the answer (it lies in its piece)
+        return _piece_answer(L2, pieces, best, found)
+    s, w = _solve(first, L2, True)
+    if w != top:
+        raise AssertionError("the pair's LP lost its optimum")
+    cube = _cube(L2, s, w, "gfpr")
+    holder = next((p.piece.key for p in pieces if p.cube is not None
+                   and cube_in_piece(p.piece, s, w)), None)
+    return GFPRCube(cube, holder, floor, _certifier(dp, s, w), _certifier(dm, s, w),
+                    tuple(dp), tuple(dm), lps + 1, len(pairs))
+
+
+def _bounded_pairs(box, L2, dp, dm) -> tuple[list, int]:
+    """The pairs (k, k', bound) of directions for C+ and C-, best bound first, and the LPs
+    solved for the bounds. A pair's bound is the smaller of its two single-direction LPs (the
+    box and one row), each of which bounds every pair that contains it."""
     lps = 0
-    # single-direction bounds: the LP with the box and one row bounds every pair containing it
     sides = []
     for ds in (dp, dm):
         vals = []
@@ -379,37 +407,23 @@ def gfpr_cube(hyperplanes: Sequence[Hyperplane], pieces: Sequence[PieceResult]) 
         pairs = [(None, None, None)]
     # best bound first (exact comparisons; sorted() is stable, so ties keep direction order)
     pairs.sort(key=functools.cmp_to_key(lambda x, y: 0 if x[2] is None else _cmp(y[2], x[2])))
-    floor = best.cube.half_width if best is not None else Radical(0)
-    top, first = floor, None
-    for k, kk, bound in pairs:
-        if bound is not None and bound <= top:
-            break  # no pair left can beat the best cube found (the best piece's at first)
-        rows = _pair_rows(box, dp, dm, k, kk)
-        _, w = _solve(rows, L2, False)
-        lps += 1
-        if w > top:
-            top, first = w, rows
-    if first is None:
-        # no cube larger than the best piece's: that cube is the answer (it lies in its piece)
-        if best is None:  # no full-dimensional piece: the GFPR has no interior
-            p = next(p.piece for p in pieces if not p.piece.empty)
-            cube = _cube(L2, p.vertices_s[0], Radical(0), "gfpr")
-            return GFPRCube(cube, p.key, Radical(0), None, None, tuple(dp), tuple(dm), lps,
-                            len(pairs))
-        cube = Cube(best.cube.half_width, best.cube.center_s, best.cube.center_l, "gfpr")
-        return GFPRCube(cube, best.piece.key, best.cube.half_width,
-                        _certifier(dp, cube.center_s, cube.half_width),
-                        _certifier(dm, cube.center_s, cube.half_width),
-                        tuple(dp), tuple(dm), lps, len(pairs))
-    s, w = _solve(first, L2, True)
-    lps += 1
-    if w != top:
-        raise AssertionError("the pair's LP lost its optimum")
-    cube = _cube(L2, s, w, "gfpr")
-    holder = next((p.piece.key for p in pieces if p.cube is not None
-                   and cube_in_piece(p.piece, s, w)), None)
-    return GFPRCube(cube, holder, floor, _certifier(dp, s, w), _certifier(dm, s, w),
-                    tuple(dp), tuple(dm), lps, len(pairs))
+    return pairs, lps
+
+
+def _piece_answer(L2, pieces: Sequence[PieceResult], best: PieceResult | None,
+                  found: tuple) -> GFPRCube:
+    """The GFPR cube when no pair beats the best piece's cube: that cube (certified by the
+    directions ``found`` = (dp, dm, lps, pairs)), or a point cube when no piece is
+    full-dimensional (the GFPR has no interior)."""
+    dp, dm, lps, npairs = found
+    if best is None:
+        p = next(p.piece for p in pieces if not p.piece.empty)
+        cube = _cube(L2, p.vertices_s[0], Radical(0), "gfpr")
+        return GFPRCube(cube, p.key, Radical(0), None, None, dp, dm, lps, npairs)
+    cube = Cube(best.cube.half_width, best.cube.center_s, best.cube.center_l, "gfpr")
+    return GFPRCube(cube, best.piece.key, best.cube.half_width,
+                    _certifier(dp, cube.center_s, cube.half_width),
+                    _certifier(dm, cube.center_s, cube.half_width), dp, dm, lps, npairs)
 
 
 def _certifier(directions: Sequence[Direction], s, w) -> int | None:

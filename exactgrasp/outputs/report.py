@@ -588,10 +588,27 @@ def stable_rows(c: Candidate) -> list[list[str]]:
 
 
 def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
-    out = []
+    """One candidate's block of the table: span vectors, hyperplanes and, with ``pieces``, the
+    pieces, the GFPR's volume, the Stable GFPR, epsilon, the ICR and the true ball."""
     if not c.graspable:
         return [f"Candidate {_labels(c)}: not graspable (no nonzero k >= 0 with E1 k = 0)"]
-    out.append(f"Candidate {_labels(c)}: graspable, {_plural(len(c.rays), 'span vector')}")
+    out = _span_and_hyperplane_lines(c)
+    if not pieces:
+        return out
+    if not c.pieces:
+        return out + _no_pieces_lines(c)
+    out += _piece_lines(c)
+    gv = c.gfpr_volume  # analysed with gfpr_volume=True (the analyze command's table asks)
+    if gv is not None:
+        out.append(_line(f"  GFPR (the union of the pieces, eq. 31): volume ~ {dec(gv)} = ",
+                         str(gv)))
+    out += _stable_lines(c) + _best_epsilon_lines(c) + _icr_table(c) + _true_ball_lines(c)
+    return out
+
+
+def _span_and_hyperplane_lines(c: Candidate) -> list[str]:
+    """The span vectors h_1j (eq. 56) and the hyperplanes P_j in unit form (eqs. 58-61)."""
+    out = [f"Candidate {_labels(c)}: graspable, {_plural(len(c.rays), 'span vector')}"]
     out.append("  span vectors h_1j (unit length in the basis "
                + " ".join(col.name for col in c.columns) + ")")
     out.append(format_table(
@@ -603,22 +620,26 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
                "P_j^+ is >= 0")
     out.append(format_table(["P", "normal ~", "offset ~", "normal", "offset"],
                             hyperplane_rows(c), indent="    ", exact=2))
-    if not pieces:
-        return out
-    if not c.pieces:
-        h = c.hyperplanes[0].label if c.hyperplanes else 1
-        out.append("  no pieces: with one span vector there is no pair q < r, so eq. (31) gives "
-                   "no piece V^s_qr and the GFPR is empty;")
-        out.append(f"    the positions on P{h} balance the object, with h{h} as the only "
-                   f"internal force")
-        out.append("  Stable GFPR: none (no pieces)")
-        return out
+    return out
+
+
+def _no_pieces_lines(c: Candidate) -> list[str]:
+    h = c.hyperplanes[0].label if c.hyperplanes else 1
+    return ["  no pieces: with one span vector there is no pair q < r, so eq. (31) gives "
+            "no piece V^s_qr and the GFPR is empty;",
+            f"    the positions on P{h} balance the object, with h{h} as the only "
+            f"internal force",
+            "  Stable GFPR: none (no pieces)"]
+
+
+def _piece_lines(c: Candidate) -> list[str]:
+    """The pieces, most stable first, with the paper's enumeration counts when it ran."""
     ranked = tie_ranked(c.pieces)
     empty = [p.piece.name for p in c.pieces if p.piece.empty]
     flat = [f"{p.piece.name} (dim {p.piece.dimension})" for p in c.pieces
             if not p.piece.empty and p.ball is None]
     counted = any(p.counts is not None for p in ranked)
-    out.append("  pieces, most stable first (radius, then volume)")
+    out = ["  pieces, most stable first (radius, then volume)"]
     if counted:
         out.append("    the paper's enumeration (eqs. 39-52): tried = sets of n+1 constraints "
                    "tried, solvable = with a unique solution, inscribed = giving a ball in the piece")
@@ -637,44 +658,52 @@ def _candidate_table(c: Candidate, pieces: bool) -> list[str]:
         out += _wrap("    lower-dimensional (radius 0):", flat, "      ")
     if empty:
         out += _wrap("    empty:", empty, "      ")
-    gv = c.gfpr_volume  # analysed with gfpr_volume=True (the analyze command's table asks)
-    if gv is not None:
-        out.append(_line(f"  GFPR (the union of the pieces, eq. 31): volume ~ {dec(gv)} = ",
-                         str(gv)))
+    return out
+
+
+def _stable_lines(c: Candidate) -> list[str]:
     s = c.stable
     if s is None:
-        out.append("  Stable GFPR: none (no full-dimensional piece)")
-    else:
-        out.append(f"  Stable GFPR: {s.piece.name}")
-        out.append(format_table(["", "~", "exact"], stable_rows(c), indent="    ", exact=1))
-        if c.epsilon is not None:
-            out.append(_epsilon_note(c.epsilon))
-    b = c.epsilon_best
-    if b is not None:
-        Ls = [e.length for e in c.edges]
-        where = b.piece.name
-        out.append(f"  best epsilon found over the GFPR ({b.evaluations} float evaluations, the "
-                   f"{b.proposals} best exact): {_epsilon_text(b.epsilon)} in {where}")
-        out += _wrap("    at l ~", [dec(L * x) for L, x in zip(Ls, b.s)], "      ")
-        out.append(_line("    exact: ", b.epsilon.exact_text))
-        if c.epsilon is not None:
-            if b.epsilon.epsilon2 > c.epsilon.epsilon2:
-                lo_b, hi_b = b.epsilon.bounds()
-                lo_s, hi_s = c.epsilon.bounds()
-                out.append(f"    the stable centre is not the best by epsilon: gap in "
-                           f"[{dec_directed(lo_b - hi_s, 9, up=False)}, "
-                           f"{dec_directed(hi_b - lo_s, 9, up=True)}]")
-            else:
-                out.append("    no proposal beats the stable centre's epsilon")
-    out += _icr_table(c)
-    tb = c.gfpr_ball  # analyze --true-ball (trueball.py)
-    if tb is not None:
-        where = "in one piece" if tb.in_single_piece else "in no single piece"
-        out.append(f"  largest GFPR ball ({where}): radius in [{_bound(tb.radius_lower, False)}, "
-                   f"{_bound(tb.radius_upper, True)}] (certified bounds, rounded outwards)")
-        out.append(_line("    exact bounds: ", f"[{tb.radius_lower}, {tb.radius_upper}]"))
-        out.append(f"    centre l ~ {_dtuple(tb.center_l)}")
+        return ["  Stable GFPR: none (no full-dimensional piece)"]
+    out = [f"  Stable GFPR: {s.piece.name}",
+           format_table(["", "~", "exact"], stable_rows(c), indent="    ", exact=1)]
+    if c.epsilon is not None:
+        out.append(_epsilon_note(c.epsilon))
     return out
+
+
+def _best_epsilon_lines(c: Candidate) -> list[str]:
+    """analyze --epsilon-search: the best epsilon found, and its gap to the stable centre's."""
+    b = c.epsilon_best
+    if b is None:
+        return []
+    Ls = [e.length for e in c.edges]
+    out = [f"  best epsilon found over the GFPR ({b.evaluations} float evaluations, the "
+           f"{b.proposals} best exact): {_epsilon_text(b.epsilon)} in {b.piece.name}"]
+    out += _wrap("    at l ~", [dec(L * x) for L, x in zip(Ls, b.s)], "      ")
+    out.append(_line("    exact: ", b.epsilon.exact_text))
+    if c.epsilon is not None:
+        if b.epsilon.epsilon2 > c.epsilon.epsilon2:
+            lo_b, hi_b = b.epsilon.bounds()
+            lo_s, hi_s = c.epsilon.bounds()
+            out.append(f"    the stable centre is not the best by epsilon: gap in "
+                       f"[{dec_directed(lo_b - hi_s, 9, up=False)}, "
+                       f"{dec_directed(hi_b - lo_s, 9, up=True)}]")
+        else:
+            out.append("    no proposal beats the stable centre's epsilon")
+    return out
+
+
+def _true_ball_lines(c: Candidate) -> list[str]:
+    """analyze --true-ball (trueball.py): the certified bounds of the largest GFPR ball."""
+    tb = c.gfpr_ball
+    if tb is None:
+        return []
+    where = "in one piece" if tb.in_single_piece else "in no single piece"
+    return [f"  largest GFPR ball ({where}): radius in [{_bound(tb.radius_lower, False)}, "
+            f"{_bound(tb.radius_upper, True)}] (certified bounds, rounded outwards)",
+            _line("    exact bounds: ", f"[{tb.radius_lower}, {tb.radius_upper}]"),
+            f"    centre l ~ {_dtuple(tb.center_l)}"]
 
 
 def _epsilon_text(e) -> str:
