@@ -134,7 +134,10 @@ def test_lp_centre_equals_enumeration_random_polygons(fingers, convex, examples)
         H = cand.hyperplanes
         pieces = make_pieces(H)
         keys = list(range(len(pieces)))
-        pick = data.draw(st.lists(st.sampled_from(keys), min_size=1, max_size=4, unique=True))
+        # at least three pieces an example (when it has them), so that the count below does
+        # not depend on the draw
+        pick = data.draw(st.lists(st.sampled_from(keys), min_size=min(3, len(keys)),
+                                  max_size=4, unique=True))
         for k in pick:
             p = pieces[k]
             assert p == make_piece_cdd(H[p.q - 1], H[p.r - 1], p.side)
