@@ -428,8 +428,6 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
     c = centroid(polygon)
     rho = torque_scale(polygon, scale)
     fpoints = _float_wrench_fn(edges, cols, c, float(rho))
-    rng = random.Random(seed)
-    per = max(4, budget // len(full))
     evals = 0
 
     def score(s):
@@ -437,57 +435,81 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
         evals += 1
         return float_epsilon(fpoints([float(x) for x in s]))
 
-    seeds: list[tuple[float, int, tuple, object]] = []  # (float eps, order, s, piece)
-    for piece in full:
-        V = piece.vertices_s
-        for k in range(per):
-            w = [1] * len(V) if k == 0 else [rng.randint(1, 12) for _ in V]
-            if k > 1 and k % 3 == 0:  # near a vertex too: epsilon often peaks on the boundary
-                w[rng.randrange(len(V))] += 60
-            s = _combo(V, w)
-            seeds.append((score(s), len(seeds), s, piece))
-    seeds.sort(key=lambda t: (-t[0], t[1]))
-    dirs = _directions(len(edges))
-    fcons = [(p, [([float(x) for x in con.c], float(con.c0)) for con in p.constraints])
-             for p in full]
+    seeds = _seeds(full, max(4, budget // len(full)), random.Random(seed), score)
+    walk = _Compass(full, _directions(len(edges)), score, min_step)
+    refined = [(*walk.climb(f, s, home), o) for f, o, s, home in seeds[:keep]]
+    tried = [(s, o) for f, s, o in sorted(refined, key=lambda t: (-t[0], t[2]))]
+    tried += [(s, o) for f, o, s, _ in seeds[:keep]]
 
-    def near(t):
-        tf = [float(x) for x in t]
-        return [p for p, cs in fcons
-                if all(sum(a * x for a, x in zip(cv, tf)) + c0 > -_PIECE_SLACK for cv, c0 in cs)]
+    def exact(s):
+        return hull_epsilon(grasp_wrenches(edges, cols, s, c, rho), rho)
 
-    refined = []
-    for f, o, s, home in seeds[:keep]:
-        step = Fraction(1, 8)
-        while step >= min_step:
-            moved = False
-            for d in dirs:
-                t = tuple(x + step * k for x, k in zip(s, d))
-                # the current piece first: a step mostly stays in it
-                # (another piece: floats propose which, exact arithmetic decides)
-                where = home if _inside(home, t) else next(
-                    (p for p in near(t) if p is not home and _inside(p, t)), None)
-                if where is None:
-                    continue
-                g = score(t)
-                if g > f:
-                    f, s, home, moved = g, t, where, True
-                    break
-            if not moved:
-                step /= 2
-        refined.append((f, o, s))
-    best = None
-    if start is not None:
-        start = tuple(start)
-        best = (hull_epsilon(grasp_wrenches(edges, cols, start, c, rho), rho), start)
+    best = None if start is None else (exact(tuple(start)), tuple(start))
     seen = set()
-    for f, o, s in sorted(refined, key=lambda t: (-t[0], t[1])) + [t[:3] for t in seeds[:keep]]:
+    for s, _ in tried:
         if s in seen:
             continue
         seen.add(s)
-        eps = hull_epsilon(grasp_wrenches(edges, cols, s, c, rho), rho)
+        eps = exact(s)
         if best is None or eps.epsilon2 > best[0].epsilon2:
             best = (eps, s)
     eps, s = best
     piece = next(p for p in full if _inside(p, s))  # every point tried lies in some piece
     return BestEpsilon(eps, piece, s, len(seen), evals)
+
+
+def _seeds(full, per: int, rng: random.Random, score) -> list[tuple[float, int, tuple, object]]:
+    """(float epsilon, order, s, piece) of ``per`` points in each piece, best first: positive
+    integer combinations of its exact vertices (so they lie in it exactly), every third one
+    near a vertex (epsilon often peaks on the boundary)."""
+    seeds: list[tuple[float, int, tuple, object]] = []
+    for piece in full:
+        V = piece.vertices_s
+        for k in range(per):
+            w = [1] * len(V) if k == 0 else [rng.randint(1, 12) for _ in V]
+            if k > 1 and k % 3 == 0:
+                w[rng.randrange(len(V))] += 60
+            s = _combo(V, w)
+            seeds.append((score(s), len(seeds), s, piece))
+    seeds.sort(key=lambda t: (-t[0], t[1]))
+    return seeds
+
+
+class _Compass:
+    """The compass search of best_epsilon: steps +-e_i, +-e_i +- e_j of dyadic length to
+    rational points in some piece (floats propose which piece, exact arithmetic decides) that
+    score higher in floats, the step halved down to ``min_step``."""
+
+    def __init__(self, full, dirs, score, min_step: Fraction):
+        self.full, self.dirs, self.score, self.min_step = full, dirs, score, min_step
+        self.fcons = [(p, [([float(x) for x in con.c], float(con.c0)) for con in p.constraints])
+                      for p in full]
+
+    def _near(self, t) -> list:
+        tf = [float(x) for x in t]
+        return [p for p, cs in self.fcons
+                if all(sum(a * x for a, x in zip(cv, tf)) + c0 > -_PIECE_SLACK for cv, c0 in cs)]
+
+    def _where(self, home, t):
+        # the current piece first: a step mostly stays in it
+        if _inside(home, t):
+            return home
+        return next((p for p in self._near(t) if p is not home and _inside(p, t)), None)
+
+    def climb(self, f: float, s: tuple, home) -> tuple[float, tuple]:
+        """(float score, point) where the search from s (in piece ``home``) stops."""
+        step = Fraction(1, 8)
+        while step >= self.min_step:
+            moved = False
+            for d in self.dirs:
+                t = tuple(x + step * k for x, k in zip(s, d))
+                where = self._where(home, t)
+                if where is None:
+                    continue
+                g = self.score(t)
+                if g > f:
+                    f, s, home, moved = g, t, where, True
+                    break
+            if not moved:
+                step /= 2
+        return f, s
