@@ -26,7 +26,7 @@ import pytest
 import paper_data
 from exactgrasp import analyze
 from exactgrasp.core.analysis import (MAX_COMBINATIONS, MAX_ESTIMATED_SECONDS, MAX_FINGERS,
-                                      RANK_BY, check_work, estimated_seconds)
+                                      RANK_BY, Analysis, check_work, estimated_seconds)
 from exactgrasp.core.limits import Limits
 from exactgrasp.errors import InputError, LimitError
 from exactgrasp.outputs.inputs import load_problem
@@ -187,6 +187,10 @@ def test_exact_ties_fall_to_the_labels():
     assert len(radii) == 1 and len(volumes) == 1
     assert [c.labels for c in a.ranking] == [(1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)]
     assert a.best.labels == (1, 2, 3)
+    # the labels decide, not the order the candidates come in (a stable sort on radius and
+    # volume alone would keep the reversed order)
+    backwards = Analysis(a.polygon, a.mus, a.fingers, tuple(reversed(a.candidates)))
+    assert [c.labels for c in backwards.ranking] == [c.labels for c in a.ranking]
 
 
 def test_ranking_leaves_out_candidates_without_a_stable_gfpr():

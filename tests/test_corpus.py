@@ -119,8 +119,9 @@ def _check_kind(c: corpus.CorpusInput, fingers=(2, 3)):
     turns = _turns(pts)
     if c.kind in ("convex", "frictionless", "coords-1e9", "coords-1e-9", "many-fingers",
                   "parallel"):
-        assert all(t > 0 for t in turns) or all(t < 0 for t in turns) or (
-            c.kind == "parallel" and 0 in turns), c
+        # convex: every turn of one sign (a zonogon may have straight angles: turns of 0)
+        bent = [t for t in turns if t != 0] if c.kind == "parallel" else turns
+        assert bent and (all(t > 0 for t in bent) or all(t < 0 for t in bent)), c
     if c.kind == "star":
         assert any(t > 0 for t in turns) and any(t < 0 for t in turns)  # not convex
         assert len({(_cross(p, q) > 0) for p, q in zip(pts, pts[1:] + pts[:1])}) == 1
@@ -133,8 +134,10 @@ def _check_kind(c: corpus.CorpusInput, fingers=(2, 3)):
         near = [(a, b) for i, a in enumerate(edges) for b in edges[i + 1:]
                 if 0 < _cross(a.d, b.d) ** 2 < F(1, 10 ** 14) * a.length2 * b.length2]
         assert near, c  # sin of the angle below 1e-7, not 0
-    if c.kind in ("frictionless", "many-fingers") and c.kind == "frictionless":
+    if c.kind == "frictionless":
         assert 0 in prob.mus
+    if c.kind == "many-fingers":  # 4 to 6 fingers, friction 0, 1/4 or 1/2 on each edge
+        assert c.fingers >= 4 and set(prob.mus) <= {0, F(1, 4), F(1, 2)}
     if c.kind == "coords-1e9":
         assert all(10 ** 9 <= x <= 10 ** 9 + 12 for p in pts for x in p)
         assert all(isinstance(x, str) for v in doc["vertices"] for x in v)

@@ -30,6 +30,8 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+import paper_data
+
 from exactgrasp import cli
 from exactgrasp.outputs import inputs
 from exactgrasp.core import numbers
@@ -515,11 +517,10 @@ def test_limits_refuse_a_limit_that_is_not_positive():
 def test_torque_scale_is_read_within_the_given_limits():
     """--torque-scale is parsed with the command's limits (once, in analyze), not the
     defaults: the workers receive the exact value."""
-    from exactgrasp import Limits, analyze, friction_coefficients, make_polygon
+    from exactgrasp import Limits, analyze
     from exactgrasp.errors import InputError
 
-    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
-    mus = friction_coefficients("1/2", 4)
+    poly, mus = paper_data.polygon(), paper_data.mus()
     rho = "1" + "0" * 210 + "/" + "3" + "0" * 210  # 1/3 with 211-digit terms
     with pytest.raises(InputError, match="torque scale: .* more than 200 digits"):
         analyze(poly, mus, 3, (1, 2, 4), torque_scale=rho)

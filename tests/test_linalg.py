@@ -200,7 +200,14 @@ def test_integer_entries_give_fractions():
 
 
 def test_radicals_that_cancel_are_exact_zeros():
-    """A column that is zero only after cancellation (sqrt(2)*sqrt(2) - 2): rank sees it."""
+    """Zeros that appear only during elimination: row 2 of [[sqrt 2, 1], [2, sqrt 2]] is
+    sqrt(2) times row 1, so rank 1 and det = 2 - sqrt(2)*sqrt(2) = 0 only after the products
+    (a float elimination leaves about 4e-16); the null vector (1, -sqrt 2) / sqrt 2 up to
+    scale. A column zero only after cancellation (sqrt(2)*sqrt(2) - 2) is seen too."""
+    M = [[sqrt(2), 1], [2, sqrt(2)]]
+    assert rank(M) == 1 and det(M) == 0
+    (v,) = nullspace(M)
+    assert sqrt(2) * v[0] + v[1] == 0 and 2 * v[0] + sqrt(2) * v[1] == 0 and any(v)
     z = sqrt(2) * sqrt(2) - 2
     M = [[z, sqrt(3)], [z, 2 * sqrt(3)]]
     assert rank(M) == 1 and det(M) == 0

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+import paper_data
+
 from exactgrasp.outputs import report
 from exactgrasp.cli import main
 from exactgrasp.core.numbers import Radical, sqrt
@@ -272,10 +274,9 @@ def test_paper_report_keeps_exact_values_whole(paper_analysis_table):
 
 @pytest.fixture(scope="module")
 def paper_frozen():
-    from exactgrasp import analyze, friction_coefficients, make_polygon
+    from exactgrasp import analyze
 
-    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
-    mus = friction_coefficients("1/2", 4)
+    poly, mus = paper_data.polygon(), paper_data.mus()
     return mus, analyze(poly, mus, 3, gfpr_volume=True, true_ball=True, true_icr=True)
 
 
@@ -323,10 +324,9 @@ def test_outputs_only_format(paper_frozen, monkeypatch):
 def test_gfpr_volume_is_asked_for_and_changes_no_json():
     """analyze(gfpr_volume=True) is what the table asks for; JSON has no field for it, so the
     JSON path does not pay for it and its bytes are the same either way."""
-    from exactgrasp import analyze, friction_coefficients, make_polygon
+    from exactgrasp import analyze
 
-    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
-    mus = friction_coefficients("1/2", 4)
+    poly, mus = paper_data.polygon(), paper_data.mus()
     plain, full = analyze(poly, mus, 3), analyze(poly, mus, 3, gfpr_volume=True)
     assert all(c.gfpr_volume is None for c in plain.candidates)
     assert report.analysis_json(plain) == report.analysis_json(full)
@@ -338,11 +338,10 @@ def test_keep_pieces_false_replaces_not_mutates():
     (dataclasses.replace), their number kept in piece_count, the stable piece kept."""
     import functools
 
-    from exactgrasp import analyze, friction_coefficients, make_polygon
+    from exactgrasp import analyze
     from exactgrasp.core.numbers import printing_is_canonical
 
-    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
-    mus = friction_coefficients("1/2", 4)
+    poly, mus = paper_data.polygon(), paper_data.mus()
     full = analyze(poly, mus, 3)
     texts = {}
     lean = analyze(poly, mus, 3, render=functools.partial(report.candidate_json),

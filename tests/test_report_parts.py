@@ -57,6 +57,8 @@ def test_stable_rows_radius_volume_and_contact_points(c124):
     assert parse_exact(rows["radius"][1]) == 5 * sqrt(2) / 4 and rows["radius"][0] == "1.768"
     assert parse_exact(rows["volume"][1]) == F(1075, 8) and rows["volume"][0] == "134.375"
     l = c124.stable.ball.center_l
+    # the paper's stable centre of V^2_12, (5/2, 3, 3) (section 5, by hand in test_stable)
+    assert list(l) == [F(5, 2), 3, 3]
     assert _exact_list(rows["finger positions l"][1]) == list(l)
     V = paper_data.VERTICES
     for k, label in enumerate((1, 2, 4)):
@@ -76,8 +78,10 @@ def test_piece_rows_of_the_stable_piece(c124):
     assert (r_dec, v_dec) == ("1.768", "134.375")  # eq. 66
     r, w = parse_exact(r_exact), float(w_dec)
     assert r == 5 * sqrt(2) / 4 and parse_exact(v_exact) == F(1075, 8)
-    # the largest cube lies in the piece, so within its ball; the ball's own cube is smaller
-    assert float(r) / math.sqrt(3) - 5e-4 <= w <= float(r) + 5e-4
+    # the largest cube of V^2_12: w = 5/4, the slab 7/2 <= l_2 + l_4 <= 17/2 (by hand in
+    # test_icr); it lies in the piece, so within its ball, and beats the ball's own cube r/sqrt 3
+    assert w_dec == "1.250"
+    assert float(r) / math.sqrt(3) < w <= float(r)
     assert centre_dec == "(" + ", ".join(f"{float(x):.3f}" for x in
                                          c124.stable.ball.center_l) + ")"
 
@@ -142,6 +146,8 @@ def test_analysis_dict_top_level_and_details():
     lean = report.analysis_dict(a, detail="pieces")
     assert lean["detail"] == "pieces"
     assert all("vertices" not in p for c in lean["candidates"] for p in c.get("pieces", []))
+    assert sum(len(c.get("pieces", [])) for c in lean["candidates"]) == sum(
+        len(c.pieces) for c in a.candidates) > 0  # the pieces are there, without vertices
     summary = report.analysis_dict(a, detail="summary")
     assert all("pieces" not in c for c in summary["candidates"])
     assert "best" not in report.analysis_dict(a, pieces=False)

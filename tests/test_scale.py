@@ -195,9 +195,10 @@ def test_jobs_with_another_thread_running_use_a_forkserver_and_give_the_same_out
     import threading
 
     prob = parse_problem((ROOT / "examples" / "paper.json").read_text())
-    # fork while this process has one thread (earlier tests may have left dask's running)
-    expect = "fork" if threading.active_count() == 1 else "forkserver"
-    assert analysis._pool_context().get_start_method() == expect
+    # fork while this process has one thread (earlier tests may have left dask's running,
+    # then only the forkserver half below is tested)
+    if threading.active_count() == 1:
+        assert analysis._pool_context().get_start_method() == "fork"
     one = report.analysis_json(analysis.analyze(prob.polygon, prob.mus, 3, jobs=1))
     stop = threading.Event()
     t = threading.Thread(target=stop.wait, daemon=True)
