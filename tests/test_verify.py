@@ -539,3 +539,47 @@ def test_icr_half_widths_are_compared_when_given_and_optional_otherwise():
         for p in x.get("pieces", []):
             p.pop("icr", None)
     assert check(doc).passed
+
+
+def _malformed(kind: str) -> dict:
+    doc = floats_only(raw("paper-3f.json"))
+    if kind == "number with other keys":
+        doc["input"]["vertices"][0][0] = {"float": 2.0, "x": 1}
+    elif kind == "best not an object":
+        doc["best"] = 5
+    elif kind == "edges of lists":
+        doc["candidates"][0]["edges"] = [[1], 2, 3]
+    elif kind == "normal of words":
+        doc["candidates"][0]["hyperplanes"][0]["normal"] = ["abc", 1, 2]
+    elif kind == "short normal":
+        doc["candidates"][0]["hyperplanes"][0]["normal"] = [1, 2]
+    return doc
+
+
+@pytest.mark.parametrize("kind", ["number with other keys", "best not an object",
+                                  "edges of lists", "normal of words", "short normal"])
+def test_malformed_theirs_is_one_line_exit_2(tmp_path, kind):
+    """Parts that are not what the schema says (found by a review: each was a traceback)."""
+    bad = tmp_path / "paper-3f.json"
+    bad.write_text(json.dumps(_malformed(kind)))
+    rc, out, err = run_cli("verify", GOLDEN / "paper-3f.json", bad)
+    assert rc == 2 and out == "", err
+    assert err.startswith(f"exactgrasp: {bad}") and err.count("\n") == 1, err
+    assert "malformed" in err
+
+
+def test_an_unreadable_file_of_theirs_in_a_directory_fails_alone(planted):
+    """README's recipe: a planner that fails on one input leaves an empty file; verify over the
+    directory reports that file as failed and still verifies the others (exit 1, not 2)."""
+    gold, theirs = planted
+    (theirs / "paper-2f.json").write_text("")
+    rc, out, err = run_cli("verify", gold, theirs, "--format", "json")
+    assert rc == 1 and err == ""
+    files = {Path(f["golden"]).name: f for f in json.loads(out)["files"]}
+    # the other file is still compared: the fixture's planted radius error is found in it
+    assert [f["what"] for f in files["paper-3f.json"]["failures"]] == ["inscribed radius"]
+    (fail,) = files["paper-2f.json"]["failures"]
+    assert fail["what"] == "unreadable file" and "paper-2f.json" in fail["got"]
+    # one file given: its error is the answer
+    rc, out, err = run_cli("verify", gold / "paper-2f.json", theirs / "paper-2f.json")
+    assert rc == 2 and out == "" and err.count("\n") == 1

@@ -242,7 +242,11 @@ def read_golden(path, limit: int | None = None) -> dict:
     if inexact is not None:
         raise InputError(f"{name}: not a golden file: the number at {inexact or '/'} has no "
                          f"exact value (golden files are exactgrasp analyses)")
-    return upgrade(doc)
+    try:
+        return upgrade(doc)
+    except (KeyError, TypeError, AttributeError, IndexError, ValueError) as e:
+        raise InputError(f"{name}: not a golden file: malformed analysis "
+                         f"({type(e).__name__}: {e})") from None
 
 
 def _first_inexact(o, where: str = "") -> str | None:
@@ -702,7 +706,18 @@ def _input(res, tol, gdoc, tdoc) -> bool:
 
 def verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, *, golden: str = "golden",
                      theirs: str = "theirs") -> FileResult:
-    """One golden document (exact, upgraded) against one of THEIRS (read exactly, upgraded)."""
+    """One golden document (exact, upgraded) against one of THEIRS (read exactly, upgraded).
+    A document whose parts are not what the schema says (a number object with other keys, a
+    list where a label belongs, a vector of words) is an InputError naming THEIRS, never a
+    traceback: only the golden side has been validated as an analysis before."""
+    try:
+        return _verify_documents(gdoc, tdoc, tol, golden, theirs)
+    except (KeyError, TypeError, AttributeError, IndexError, ValueError) as e:
+        raise InputError(f"{theirs}: malformed analysis ({type(e).__name__}: {e})") from None
+
+
+def _verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, golden: str,
+                      theirs: str) -> FileResult:
     res = FileResult(golden, theirs)
     if not _input(res, tol, gdoc, tdoc):
         return res  # another problem: nothing else is comparable
@@ -723,7 +738,7 @@ def verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, *, golden: str = "g
             continue
         try:
             _candidate(res, tol, gc, tc, gdoc, tdoc)
-        except (KeyError, TypeError, AttributeError, IndexError) as e:
+        except (KeyError, TypeError, AttributeError, IndexError, ValueError) as e:
             raise InputError(f"{theirs}: candidate {_text(key)}: malformed ({type(e).__name__}: "
                              f"{e})") from None
     for key in sorted(set(tcs) - gkeys):
@@ -772,14 +787,23 @@ def verify_paths(golden, theirs, tol: Tolerance, *, limit: int | None = None,
     """Every golden file (a file, or the .json files of a directory) against THEIR file of the
     same name; a missing file of THEIRS is a failure of that golden file."""
     results = []
+    many = Path(golden).is_dir()
     for g, t in _pairs(golden, theirs):
         if t is None:
             res = FileResult(str(g), str(Path(theirs) / g.name))
             res.fail(None, "missing file", g.name, "none")
         else:
-            gdoc = read_golden(g, limit)
-            tdoc = read_theirs(t, limit)
-            res = verify_documents(gdoc, tdoc, tol, golden=str(g), theirs=source_name(t))
+            gdoc = read_golden(g, limit)  # a bad golden file stops the run (exit 2)
+            try:
+                tdoc = read_theirs(t, limit)
+                res = verify_documents(gdoc, tdoc, tol, golden=str(g), theirs=source_name(t))
+            except InputError as e:
+                if not many:
+                    raise  # one file: its error is the answer (exit 2, one line)
+                # in a directory a file of THEIRS that cannot be read fails alone, as a missing
+                # one does, and the others are still verified
+                res = FileResult(str(g), source_name(t))
+                res.fail(None, "unreadable file", "an analysis", str(e))
         results.append(res)
         if progress is not None:
             progress(res)
