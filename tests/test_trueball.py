@@ -247,3 +247,18 @@ def test_search_tolerances_are_named_in_one_place():
     assert not _float_literals(core / "trueball.py", module_level=True)
     named = {v for _, v in _float_literals(core / "ballsearch.py", module_level=True)}
     assert named == {1e-9, 1e-12, 1e-14, 1e-15}
+
+
+def test_a_true_ball_no_larger_than_the_pieces_is_the_stable_ball():
+    """Where the search finds nothing larger, the true ball starts from the Stable GFPR's ball,
+    chosen by the paper's rule (radius, then volume: eq. 53), not the first largest radius:
+    on the paper's 1-2-3, V^2_25, V^2_26, V^2_35 and V^2_36 tie at radius 5/2 and V^2_26 has
+    the largest volume (a review found V^2_25 reported)."""
+    for labels in [(1, 2, 3), (1, 2, 4)]:
+        c = analyze_candidate(paper_data.polygon(), paper_data.mus(), labels)
+        tb = candidate_true_ball(c)
+        assert tb.source == "piece" and tb.radius_lower == c.stable.radius
+        assert tb.piece == c.stable.piece.key and tb.center_s == c.stable.ball.center_s
+    assert c.stable.piece.name == "V^2_12"
+    c = analyze_candidate(paper_data.polygon(), paper_data.mus(), (1, 2, 3))
+    assert c.stable.piece.name == "V^2_26"

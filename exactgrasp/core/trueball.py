@@ -39,6 +39,7 @@ from exactgrasp.core.ballsearch import (ABOVE_ABS, ABOVE_REL, BETTER_REL, REL_TO
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.regions import sign_regions
+from exactgrasp.core.stable import choose_stable
 
 __all__ = ["TrueBall", "true_ball", "candidate_true_ball", "MAX_CELLS", "BOUND_DENOMINATOR"]
 
@@ -251,10 +252,7 @@ def true_ball(hyperplanes: Sequence[Hyperplane], pieces: Sequence, *, rel_tol=RE
     full = [p for p in pieces if p.ball is not None]
     if not full:
         return _flat_ball(nonempty, Ls)
-    best = full[0]
-    for p in full[1:]:
-        if p.radius > best.radius:
-            best = p
+    best = choose_stable(full)  # the Stable GFPR (radius, then volume, then key), eq. 53
     obst = sign_regions(hyperplanes)
     fm = FloatModel(hyperplanes, obst)
     fr, found = _searched_ball(hyperplanes, obst, fm, full, best.radius) if search else (0.0, None)
