@@ -478,3 +478,29 @@ def test_epsilon_search_same_with_worker_processes():
     assert sum(c.epsilon_best is not None for c in one.candidates) >= 2
     assert [c.epsilon_best for c in one.candidates] == [c.epsilon_best for c in two.candidates]
     assert [c.epsilon for c in one.candidates] == [c.epsilon for c in two.candidates]
+
+
+def test_best_epsilon_breaks_exact_ties_exactly(monkeypatch):
+    """Where points tie exactly, the choice is exact too: the start wins, else the
+    lexicographically smaller point, whatever order the float scores tried them in. Forced
+    here: every exact epsilon made equal, the climb switched off (min_step above the first
+    step), every seed tried (keep), and the float scores once as they are and once negated."""
+    from exactgrasp.core import epsilon as E
+
+    c = paper_data.candidate((1, 2, 4))
+    poly, mus = paper_data.polygon(), paper_data.mus()
+    real = E.hull_epsilon(E.grasp_wrenches(c.edges, c.columns, c.stable.ball.center_s,
+                                           E.centroid(poly), E.torque_scale(poly)),
+                          E.torque_scale(poly))
+    monkeypatch.setattr(E, "hull_epsilon", lambda W, rho: real)
+    picks = []
+    for sign in (1, -1):
+        score = E.float_epsilon
+        monkeypatch.setattr(E, "float_epsilon", lambda w, score=score, sign=sign: sign * score(w))
+        b = best_epsilon(poly, mus, (1, 2, 4), c.pieces, budget=40, keep=10 ** 6, min_step=1)
+        monkeypatch.setattr(E, "float_epsilon", score)
+        picks.append(b.s)
+    assert picks[0] == picks[1] and all(isinstance(x, F) for x in picks[0])
+    b = best_epsilon(poly, mus, (1, 2, 4), c.pieces, budget=40, keep=10 ** 6, min_step=1,
+                     start=c.stable.ball.center_s)
+    assert b.s == tuple(c.stable.ball.center_s)

@@ -414,8 +414,8 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
     ``keep`` best, a compass search (steps +-e_i, +-e_i +- e_j of dyadic length, halved down to
     ``min_step``) moves to rational points that are in some piece (decided exactly) and score
     higher in floats. The refined points and the best seeds are evaluated exactly and the
-    exactly largest epsilon is returned (ties: the first). A lower bound on the supremum over
-    the GFPR, not a certified maximum. Deterministic for a given ``seed``. ``start`` (e.g. the
+    exactly largest epsilon is returned (an exact tie: the lexicographically smaller point).
+    A lower bound on the supremum over the GFPR, not a certified maximum. Deterministic for a given ``seed``. ``start`` (e.g. the
     stable centre, fractions s, possibly irrational) is evaluated exactly too and wins ties, so
     the result is never below it.
     """
@@ -444,14 +444,18 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
     def exact(s):
         return hull_epsilon(grasp_wrenches(edges, cols, s, c, rho), rho)
 
-    best = None if start is None else (exact(tuple(start)), tuple(start))
+    start = None if start is None else tuple(start)
+    best = None if start is None else (exact(start), start)
     seen = set()
     for s, _ in tried:
         if s in seen:
             continue
         seen.add(s)
         eps = exact(s)
-        if best is None or eps.epsilon2 > best[0].epsilon2:
+        # the larger epsilon exactly; an exact tie goes to ``start``, else to the smaller point
+        # in lexicographic order (exact too: the float scores only ordered the tries)
+        if best is None or eps.epsilon2 > best[0].epsilon2 or (
+                eps.epsilon2 == best[0].epsilon2 and best[1] != start and s < best[1]):
             best = (eps, s)
     eps, s = best
     piece = next(p for p in full if _inside(p, s))  # every point tried lies in some piece
