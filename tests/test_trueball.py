@@ -262,3 +262,19 @@ def test_a_true_ball_no_larger_than_the_pieces_is_the_stable_ball():
     assert c.stable.piece.name == "V^2_12"
     c = analyze_candidate(paper_data.polygon(), paper_data.mus(), (1, 2, 3))
     assert c.stable.piece.name == "V^2_26"
+
+
+def test_round_up_is_the_smallest_multiple_above_at_any_size():
+    """trueball._round_up (the readable upper bound): the smallest k/D >= x, exactly, also
+    where a float's guess is far off (10^9) or impossible (beyond the double range)."""
+    from exactgrasp.core.numbers import Radical
+    from exactgrasp.core.trueball import _round_up
+
+    D = 10 ** 12
+    for x in [Fraction(1, 3), sqrt(2), Fraction(5, 2), sqrt(2) * 10 ** 9,
+              sqrt(2) * Radical(10) ** 320, Fraction(0), Fraction(-7, 3)]:
+        q = _round_up(x, D)
+        assert q.denominator in (1,) or D % q.denominator == 0
+        assert q >= x and q - Fraction(1, D) < x, x
+    assert _round_up(Fraction(5, 2), D) == Fraction(5, 2)
+    assert _round_up(sqrt(2), D) == Fraction(1414213562374, D)  # sqrt 2 = 1.41421356237309...

@@ -37,7 +37,7 @@ from exactgrasp.core.ballcert import (BallCertificate, ball_in_piece, certify_ba
 from exactgrasp.core.ballsearch import (ABOVE_ABS, ABOVE_REL, BETTER_REL, REL_TOL, STOP_ABS,
                                         FloatModel)
 from exactgrasp.core.hyperplanes import Hyperplane
-from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.numbers import Radical, largest_integer, sqrt
 from exactgrasp.core.regions import sign_regions
 from exactgrasp.core.stable import choose_stable
 
@@ -60,13 +60,14 @@ def _rational_above(x) -> Fraction:
 
 
 def _round_up(x, D: int = BOUND_DENOMINATOR) -> Fraction:
-    """The smallest multiple of 1/D that is >= x (exact), for a readable upper bound."""
-    q = Fraction(math.floor(float(x) * D), D)
-    while q < x:
-        q += Fraction(1, D)
-    while q - Fraction(1, D) >= x:
-        q -= Fraction(1, D)
-    return q
+    """The smallest multiple of 1/D that is >= x (exact), for a readable upper bound: one more
+    than the largest k with k/D < x, found by exact comparisons from a float's guess (which
+    only starts the search: its error grows with x, and beyond the double range it is 0)."""
+    try:
+        guess = math.floor(float(x) * D)
+    except (OverflowError, ValueError):
+        guess = 0
+    return Fraction(largest_integer(lambda k: Fraction(k, D) < x, guess) + 1, D)
 
 
 # --------------------------------------------------------------------------- upper bound
