@@ -521,7 +521,8 @@ def _float_engine(args, req) -> str:
     for bad, given in (("--true-ball", args.true_ball), ("--method paper", args.method != "lp"),
                        ("--true-icr", args.true_icr), (f"--rank-by {args.rank_by}",
                                                         args.rank_by != "ball"),
-                       ("--epsilon-search", getattr(args, "epsilon_search", False))):
+                       ("--epsilon-search", getattr(args, "epsilon_search", False)),
+                       (f"--torque-scale {args.torque_scale}", args.torque_scale != "radius")):
         if given:
             raise InputError(f"--engine float: {bad} is for the exact engine only")
     from exactgrasp.outputs import inputs

@@ -115,6 +115,7 @@ def test_engine_float_cli_output(tmp_path):
     (["--engine", "float", "--format", "json", "--rank-by", "icr"], "--rank-by icr"),
     (["--engine", "float", "--format", "json", "--rank-by", "epsilon"], "--rank-by epsilon"),
     (["--engine", "float", "--format", "json", "--epsilon-search"], "--epsilon-search"),
+    (["--engine", "float", "--format", "json", "--torque-scale", "2"], "--torque-scale 2"),
     (["--engine", "float", "--format", "json", "--tol", "-1"], "--tol"),
     (["--tol", "1e-9"], "only with --engine float"),
 ])

@@ -345,8 +345,8 @@ def gfpr_cube(hyperplanes: Sequence[Hyperplane], pieces: Sequence[PieceResult]) 
     stops when no remaining bound exceeds the best value: the result is the exact maximum.
 
     The centre: the best piece's cube when it is as large as the maximum (then the cube lies in
-    that piece); otherwise the lexicographic max-min centre of the first pair (in order of the
-    directions) whose LP attains the maximum.
+    that piece); otherwise the lexicographic max-min centre of the first pair (in the order of
+    the bounds, ties in the order of the directions) whose LP attains the maximum.
     """
     if len(hyperplanes) < 2:
         return None

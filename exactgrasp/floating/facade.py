@@ -16,7 +16,8 @@ explicit tolerance ``tol``. ``tol`` is *absolute*: in arc-length units for dista
 and coordinates, dimensionless for the unit-vector quantities (cone edges, span vectors,
 singular values of E1 and of unit normals, LP duals) and in volume units for the volume
 tie-break. No other tolerance is written in this module (scipy's own solvers keep their
-internal defaults). That is deliberate: the float answers depend on ``tol``, and
+internal defaults), but one floor: a vertex is tight on a row within max(tol, 64 machine
+epsilons), never closer than the rounding of the vertices themselves (``_facet_rows``). That is deliberate: the float answers depend on ``tol``, and
 ``exactgrasp compare`` shows where.
 
 The public shape mirrors the exact API (analysis.py): :func:`float_analyze` returns a
