@@ -583,3 +583,36 @@ def test_an_unreadable_file_of_theirs_in_a_directory_fails_alone(planted):
     # one file given: its error is the answer
     rc, out, err = run_cli("verify", gold / "paper-2f.json", theirs / "paper-2f.json")
     assert rc == 2 and out == "" and err.count("\n") == 1
+
+
+def test_every_double_of_theirs_is_readable(tmp_path):
+    """THEIRS are another program's floats, not input files: mu = 1e-150 gives an epsilon^2
+    near 1e-301 (its exact value has a 317-digit denominator), beyond the input limits of 200
+    digits and exponents; it is read and verified (a review found exit 2 here). The extremes
+    of the double range read exactly too."""
+    from exactgrasp.core.numbers import exact
+
+    gold = tmp_path / "g.json"
+    rc, out, err = run_cli("analyze", EXAMPLES / "mu-1e-150.json", "--fingers", "2",
+                           "--format", "json")
+    assert rc == 0
+    gold.write_text(out)
+    theirs = tmp_path / "t.json"
+    text = json.dumps(floats_only(json.loads(out)))
+    assert "e-301" in text
+    theirs.write_text(text)
+    rc, out, err = run_cli("verify", gold, theirs)
+    assert rc == 0 and "all passed" in out, err
+    for s in ("5e-324", "1.7976931348623157e+308", "2.2250738585072014e-308"):
+        assert verify._number(verify._Decimal(s), "t", "/") == exact(s, limits=verify.THEIR_NUMBERS)
+    assert verify._number(verify._Decimal("5e-324"), "t", "/") == Fraction(5, 10 ** 324)
+
+
+def test_a_long_integer_of_theirs_is_refused_before_it_is_converted(tmp_path):
+    bad = tmp_path / "paper-3f.json"
+    doc = floats_only(raw("paper-3f.json"))
+    text = json.dumps(doc).replace('"fingers": 3', '"fingers": ' + "9" * 250, 1)
+    bad.write_text(text)
+    rc, out, err = run_cli("verify", GOLDEN / "paper-3f.json", bad)
+    assert rc == 2 and out == "" and err.count("\n") == 1
+    assert "an integer of more than 200 digits" in err

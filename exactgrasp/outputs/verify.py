@@ -46,6 +46,7 @@ from exactgrasp.outputs.compare import ErrorStat
 from exactgrasp.errors import InputError
 from exactgrasp.outputs.expression import parse_exact
 from exactgrasp.outputs.inputs import read_source, source_name
+from exactgrasp.core.limits import Limits
 from exactgrasp.core.numbers import MAX_DIGITS, Radical, exact, sqrt
 from exactgrasp.outputs.report import NEAR_TIE, SCHEMAS
 from exactgrasp.outputs.schema import parse_analysis, upgrade
@@ -150,6 +151,13 @@ class _Decimal(str):
     """A JSON number's text, kept until it is read exactly."""
 
 
+#: The numbers of THEIRS are another program's output, not input files: every double must be
+#: readable (exponents down to 5e-324 and up to 1.8e308, e.g. an epsilon^2 of 1e-301 for
+#: mu = 1e-150, whose exact value has a denominator of 317 digits), so the exponent and digit
+#: limits are a double's, beyond the input files' 200.
+THEIR_NUMBERS = Limits(max_digits=400, max_exponent=400)
+
+
 def _loads(raw: bytes, name: str):
     try:
         text = raw.decode("utf-8-sig")
@@ -159,8 +167,15 @@ def _loads(raw: bytes, name: str):
     def bad_constant(c):
         raise InputError(f"{name}: {c} is not a number")
 
+    def integer(digits: str) -> int:
+        # checked before int(): the command line lifts Python's int <-> str guard
+        if len(digits.lstrip("-")) > MAX_DIGITS:
+            raise InputError(f"{name}: an integer of more than {MAX_DIGITS} digits")
+        return int(digits)
+
     try:
-        return json.loads(text, parse_float=_Decimal, parse_constant=bad_constant)
+        return json.loads(text, parse_float=_Decimal, parse_int=integer,
+                          parse_constant=bad_constant)
     except InputError:
         raise
     except RecursionError:
@@ -181,10 +196,8 @@ def _number(o, name: str, where: str):
     if isinstance(o, bool) or not isinstance(o, (int, _Decimal)):
         raise InputError(f"{name}: {where}: {str(o)[:40]!r} is not a number")
     if isinstance(o, int):
-        if len(str(abs(o))) > MAX_DIGITS:
-            raise InputError(f"{name}: {where}: an integer of more than {MAX_DIGITS} digits")
-        return o
-    return exact(str(o), f"{name}: {where}")
+        return o  # at most MAX_DIGITS digits (_loads)
+    return exact(str(o), f"{name}: {where}", limits=THEIR_NUMBERS)
 
 
 def _is_number(o) -> bool:
