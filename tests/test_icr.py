@@ -420,6 +420,8 @@ def test_without_monotone_moments_the_gfpr_cube_beats_every_piece():
 
     hs, prs, g = nongrasp()
     assert g.cube.half_width == 1 and g.best_piece_half_width == Fraction(205, 222)
+    # the best piece's 205/222 by scipy's LP over every full-dimensional piece (independent)
+    assert abs(max(_float_cube(p.piece) for p in prs if p.cube is not None) - 205 / 222) < 1e-9
     assert g.exceeds_pieces and not g.in_single_piece and g.piece is None
     assert g.certify(hs)
     assert not any(cube_in_piece(p.piece, g.cube.center_s, g.cube.half_width)
@@ -441,7 +443,7 @@ def test_without_monotone_moments_the_gfpr_cube_beats_every_piece():
 
 @pytest.mark.parametrize("stem, fingers", [("float-tiny", 2), ("float-tiny", 3),
                                            ("mu-1e-150", 3)])
-def test_gfpr_cube_where_the_lp_certificate_fails(stem, fingers):
+def test_gfpr_cube_where_the_lp_certificate_fails(stem, fingers, monkeypatch):
     """Inputs whose cddlib float LP gives no certificate, so every separation LP falls back to
     the enumeration of bases; some of those LPs have a negative optimum (no cube of half-width
     >= 0 meets their rows), which the enumeration once left out and then took the max of
@@ -450,8 +452,19 @@ def test_gfpr_cube_where_the_lp_certificate_fails(stem, fingers):
     from exactgrasp import analyze
     from exactgrasp.outputs.inputs import load_problem
 
+    from exactgrasp.core import icr
+
+    fallbacks = []
+    enumerate_ = icr.enumeration_centre
+
+    def counted(region, col, **kw):  # the separation LPs' fallback: these inputs must take it
+        fallbacks.append(kw.get("negative"))
+        return enumerate_(region, col, **kw)
+
+    monkeypatch.setattr(icr, "enumeration_centre", counted)
     prob = load_problem(str(Path(__file__).parents[1] / "examples" / f"{stem}.json"))
     res = analyze(prob.polygon, prob.mus, fingers, true_icr=True)
+    assert True in fallbacks
     checked = 0
     for c in res.candidates:
         if c.gfpr_icr is None or c.icr is None:
