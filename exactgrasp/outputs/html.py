@@ -47,7 +47,7 @@ from exactgrasp.errors import GraspError, InputError
 from exactgrasp.core.icr import finger_intervals
 from exactgrasp.outputs.inputs import output_dir
 from exactgrasp.outputs.plot.geometry import faces, section, sort_planar, vertices_l
-from exactgrasp.outputs.plot.style import BALL_COLOUR, GFPR_COLOUR, piece_colours
+from exactgrasp.outputs.plot.style import BALL_COLOUR, FINGER_COLOURS, GFPR_COLOUR, piece_colours
 from exactgrasp.core.polygon import Polygon
 from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
                                piece_rows, stable_rows)
@@ -61,7 +61,6 @@ GRID = 61
 #: the pairs of consecutive fingers).
 SECTION_PAIRS = 6
 _POINT = "#111111"
-_FINGER_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02")
 
 
 def _plotly():
@@ -198,7 +197,7 @@ def _add_edge_labels(fig, polygon: Polygon, size: float) -> None:
 def _add_icr_bars(fig, data: dict) -> None:
     """Each finger's ICR interval [c_i - w, c_i + w] as a thick bar on its edge."""
     for k, f in enumerate(data["fingers"]):
-        colour = _FINGER_COLOURS[k % len(_FINGER_COLOURS)]
+        colour = FINGER_COLOURS[k % len(FINGER_COLOURS)]
         (a, b), (sx, sy), (tx, ty) = data["icr"]["intervals"][k], f["start"], f["t"]
         fig.add_scatter(x=[sx + a * tx, sx + b * tx], y=[sy + a * ty, sy + b * ty],
                         mode="lines", line=dict(color=colour, width=9), opacity=0.7,

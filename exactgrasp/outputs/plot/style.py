@@ -54,8 +54,8 @@ DISC_COLOUR = "#c51b7d"
 BALL_COLOUR = "#d62728"
 #: Colour of the independent-contact-region cubes and squares (no piece has it).
 CUBE_COLOUR = "#2166ac"
-#: Colours of the fingers in the object figure, in edge order.
-FINGER_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e")
+#: Colours of the fingers (the object figure and the page), in edge order: six, one a finger.
+FINGER_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02")
 
 
 def mpl():
