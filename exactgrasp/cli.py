@@ -212,7 +212,9 @@ def _parser() -> argparse.ArgumentParser:
                 "Write one analysis file (exactgrasp.analysis/2, every combination of n edges) "
                 "per input and finger count n, OUT/<input stem>-<n>f.json; the input's own "
                 "'fingers' and 'edges' are ignored. Every input is read and checked before "
-                "anything is written.", _FILE_HELP + "\n" + _EXIT_HELP)
+                "anything is written. A file or a finger count given twice is written once; "
+                "two different files with the same stem (a/obj.json, b/obj.json) are "
+                "refused.", _FILE_HELP + "\n" + _EXIT_HELP)
     g.add_argument("inputs", nargs="+", metavar="INPUT", help="input files ('-': standard input)")
     g.add_argument("--out", required=True, help="directory for the files (created if needed)")
     g.add_argument("--fingers", type=str, default=None,

@@ -148,6 +148,53 @@ def test_golden_command_errors(tmp_path):
         assert rc == 2 and needle in err and err.count("\n") == 1, (argv, err)
 
 
+def test_golden_command_writes_a_repeated_request_once(tmp_path, monkeypatch):
+    """The same file twice (by the same or another path, or a link to it) or the same finger
+    count twice asks for the same files: each is computed and written once."""
+    src = tmp_path / "a" / "obj.json"
+    src.parent.mkdir()
+    src.write_bytes((EXAMPLES / "triangle.json").read_bytes())
+    (tmp_path / "link.json").symlink_to(src)
+    monkeypatch.chdir(tmp_path)
+    expected = (GOLDEN / "triangle-2f.json").read_bytes()
+    for i, argv in enumerate([["a/obj.json", "a/obj.json", "--fingers", "2"],
+                              ["a/obj.json", "--fingers", "2,2"],
+                              ["a/obj.json", "./a/obj.json", "--fingers", "2,2"]]):
+        out_dir = tmp_path / f"g{i}"
+        rc, out, err = run_cli("golden", *argv, "--out", out_dir)
+        assert (rc, err) == (0, ""), (argv, err)
+        assert out.count("\n") == 1 and out.startswith(f"wrote {out_dir / 'obj-2f.json'} (")
+        assert [p.name for p in out_dir.iterdir()] == ["obj-2f.json"]
+        assert (out_dir / "obj-2f.json").read_bytes() == expected
+    # a link and its target are one file, whatever their names: its stem is the first name's
+    rc, out, err = run_cli("golden", "a/obj.json", "link.json", "--fingers", "2,3",
+                           "--out", tmp_path / "g9")
+    assert (rc, err) == (0, "") and out.count("wrote") == 2 and "link" not in out
+    assert sorted(p.name for p in (tmp_path / "g9").iterdir()) == ["obj-2f.json", "obj-3f.json"]
+    # golden --scheduler plans its tasks the same way
+    from exactgrasp.outputs import cluster
+
+    sq = str(EXAMPLES / "square.json")
+    tasks, skipped = cluster.golden_tasks(["a/obj.json", sq, "./a/obj.json"], [4, 2, 4])
+    assert [(t.output, t.fingers) for t in tasks] == [
+        ("obj-2f.json", 2), ("square-4f.json", 4), ("square-2f.json", 2)]
+    assert skipped == [("a/obj.json", 4, "4 fingers > 3 edges")]
+
+
+def test_golden_command_refuses_two_files_of_one_name_before_writing(tmp_path, monkeypatch):
+    for d, example in (("a", "triangle"), ("b", "square")):
+        (tmp_path / d).mkdir()
+        (tmp_path / d / "obj.json").write_bytes((EXAMPLES / f"{example}.json").read_bytes())
+    monkeypatch.chdir(tmp_path)
+    rc, out, err = run_cli("golden", "a/obj.json", "b/obj.json", "--fingers", "2",
+                           "--out", tmp_path / "g")
+    assert (rc, out) == (2, "")
+    assert err == ("exactgrasp: b/obj.json and a/obj.json are different files with the same "
+                   "name stem: both would write obj-<n>f.json (rename one, or write them to "
+                   "different --out directories)\n")
+    assert not (tmp_path / "g").exists()
+
+
 # ------------------------------------------------------------------------------ the schema
 
 def test_schema_is_valid_draft_2020_12():

@@ -340,7 +340,7 @@ def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
     tasks = [Task(golden.golden_name(p, n), str(p), texts[p], n, tuple(options))
              for p, _, n in plan]
     planned = {(p, n) for p, _, n in plan}
-    counts = golden.DEFAULT_FINGERS if fingers is None else fingers
+    counts = golden.finger_counts(fingers)
     skipped = [(str(p), n, f"{n} fingers > {len(prob.polygon.edges)} edges")
                for p, prob in problems for n in counts if (p, n) not in planned]
     return tasks, skipped

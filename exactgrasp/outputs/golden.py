@@ -9,6 +9,7 @@ by :func:`exactgrasp.outputs.schema.load_analysis`.
 
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,8 +18,8 @@ from typing import Iterable, Sequence
 from exactgrasp.errors import InputError
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 
-__all__ = ["golden_name", "golden_text", "write_golden", "plan_golden", "write_atomic",
-           "GoldenResult", "DEFAULT_FINGERS", "CORPUS"]
+__all__ = ["golden_name", "golden_text", "write_golden", "plan_golden", "finger_counts",
+           "write_atomic", "GoldenResult", "DEFAULT_FINGERS", "CORPUS"]
 
 #: Finger counts written when none are given.
 DEFAULT_FINGERS = (2, 3, 4)
@@ -80,31 +81,66 @@ class GoldenResult:
     skipped: str | None = None
 
 
+def finger_counts(fingers: Sequence[int] | None) -> tuple[int, ...]:
+    """The finger counts to write: ``fingers`` in their order with repeats dropped (``2,2``
+    asks for one file), DEFAULT_FINGERS when None."""
+    return tuple(dict.fromkeys(DEFAULT_FINGERS if fingers is None else fingers))
+
+
+def _file_key(path: str):
+    """What makes two inputs one file: its device and inode (``a/obj.json`` and
+    ``./a/obj.json``, a link and its target), or the path when it cannot be read (reading it
+    reports why)."""
+    from exactgrasp.outputs.inputs import STDIN
+
+    if path == STDIN:
+        return STDIN
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError):
+        return os.path.abspath(path)
+    return st.st_dev, st.st_ino
+
+
+def _distinct_inputs(inputs: Iterable[str | Path]) -> list[str]:
+    """The inputs in order, a file given twice kept once (its golden files are the same); two
+    different files whose golden files would have the same names are an InputError."""
+    from exactgrasp.outputs import inputs as _inputs
+
+    seen: dict[object, str] = {}
+    stems: dict[str, str] = {}
+    for p in map(str, inputs):
+        key = _file_key(p)
+        if key in seen:
+            continue
+        stem = _inputs.source_stem(p)
+        if stem in stems:
+            raise InputError(f"{_inputs.source_name(p)} and {_inputs.source_name(stems[stem])} "
+                             f"are different files with the same name stem: both would write "
+                             f"{stem}-<n>f.json (rename one, or write them to different --out "
+                             f"directories)")
+        seen[key], stems[stem] = p, p
+    return list(seen.values())
+
+
 def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = None, *,
                 limits: Limits = DEFAULT_LIMITS):
     """Read and check every input, and list the (input, problem, finger count) to compute.
 
     Returns ``(problems, plan, limits)``: ``problems`` the ``(input, Problem)`` pairs in order,
     ``plan`` the ``(input, Problem, n)`` triples with ``n`` at most the input's number of
-    edges, and ``limits`` (the limits.Limits used). Raises InputError (naming the input) for a bad input,
-    two inputs with the same stem, a finger count above every input's edges, or a work limit
-    exceeded: all before anything is computed.
+    edges, and ``limits`` (the limits.Limits used). A file or a finger count given twice is
+    planned once (:func:`finger_counts`). Raises InputError (naming the input) for a bad
+    input, two different inputs with the same stem, a finger count above every input's
+    edges, or a work limit exceeded: all before anything is computed.
     """
     from exactgrasp.core import analysis
     from exactgrasp.outputs import inputs as _inputs
 
-    inputs = [str(p) for p in inputs]
-    stems: dict[str, str] = {}
-    for p in inputs:
-        stem = _inputs.source_stem(p)
-        if stem in stems and stems[stem] != p:
-            raise InputError(f"{_inputs.source_name(p)}: same file name stem as "
-                             f"{_inputs.source_name(stems[stem])}; the golden files would "
-                             f"overwrite each other")
-        stems[stem] = p
+    inputs = _distinct_inputs(inputs)
     problems = [(p, _inputs.load_problem(p, limits=limits)) for p in inputs]
     most = max(len(prob.polygon.edges) for _, prob in problems)
-    given, fingers = fingers is not None, DEFAULT_FINGERS if fingers is None else fingers
+    given, fingers = fingers is not None, finger_counts(fingers)
     for n in fingers:
         if given and n > most:
             raise InputError(f"--fingers: {n} is more than the edges of every input "
@@ -127,8 +163,9 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
 
     A finger count above the number of edges of an input is skipped for that input (reported in
     the result, no file); a count given in ``fingers`` that is above the number of edges of
-    every input is an InputError (the default 2, 3, 4 is only skipped on triangles). Any
-    other problem (bad input, a work limit exceeded) raises, naming the input. Every input is
+    every input is an InputError (the default 2, 3, 4 is only skipped on triangles). A file or
+    a finger count given twice is written once; two different inputs with the same stem are
+    an InputError (their files would have the same names). Any other problem (bad input, a work limit exceeded) raises, naming the input. Every input is
     read and checked before anything is computed, and every file is computed (under a
     temporary name in ``out_dir``) before the first one takes its name: an error or an
     interruption leaves no partial output.
@@ -136,7 +173,7 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     from exactgrasp.outputs import inputs as _inputs
 
     problems, plan, limits = plan_golden(inputs, fingers, limits=limits)
-    fingers = DEFAULT_FINGERS if fingers is None else fingers
+    fingers = finger_counts(fingers)
     out = _inputs.output_dir(out_dir)  # before the long part: a bad --out fails at once
     staged: dict[tuple[str, int], tuple[Path, float]] = {}
     try:
