@@ -247,9 +247,12 @@ def _parser() -> argparse.ArgumentParser:
                    help="finger counts drawn from, comma-separated, each with an optional "
                         "weight N:W (default 2,3,4, i.e. 2:16,3:4,4:1: 4 times rarer per "
                         "finger); many-fingers takes those of 4 to 6, the other kinds those "
-                        "of 2 and 3")
+                        "of 2 and 3 (all of them when there are none); every file's count is "
+                        "one of these")
     c.add_argument("--kinds", type=str, default=None,
-                   help="kinds of input, comma-separated, taking turns (default: all)")
+                   help="kinds of input, comma-separated, taking turns (default: all; "
+                        "many-fingers only when --fingers has a count of 4 to 6, and with "
+                        "none of them many-fingers is refused)")
     c.add_argument("--max-pieces", type=int, default=None, metavar="P",
                    help="draw again a polygon with a candidate of more than P pieces (keeps "
                         "the files small; default: no limit)")
@@ -292,7 +295,7 @@ kinds: convex, star (star-shaped non-convex), near-tie (a symmetric polygon
   parallel (opposite edges parallel),
   frictionless (mu = 0 on some edges), coords-1e9, coords-1e-9 (exact decimal
   and fraction strings), nearly-parallel (edges parallel up to 10^-k),
-  many-fingers (4 to 6 fingers on small polygons).
+  many-fingers (4 to 6 fingers on small polygons, one per edge).
 on a cluster: start 'dask scheduler' on one machine and 'dask worker
   tcp://HOST:8786' (in an environment with exactgrasp installed) on others, then
   exactgrasp corpus --count 1000 --seed 1 --out corpus --scheduler tcp://HOST:8786
@@ -460,7 +463,7 @@ def _corpus(args, limits) -> tuple[str, int]:
     header = {"command": "corpus",
               "parameters": {"count": args.count, "seed": args.seed,
                              "fingers": [list(p) for p in weights],
-                             "kinds": kinds or list(corpus.KINDS),
+                             "kinds": list(corpus.corpus_kinds(kinds, weights)),
                              "max_pieces": args.max_pieces, "options": _task_options(args)}}
     return _run_cluster(args, tasks, header)
 

@@ -183,13 +183,35 @@ def test_every_kind_has_its_property():
 def test_generated_inputs_are_valid_and_within_the_limits(seed, kind, fingers):
     # with friction on every edge, 4 fingers give at least 130 pieces: no cap there
     cap = 60 if min(fingers) <= 3 or kind in ("many-fingers", "frictionless") else None
+    if kind == "many-fingers" and max(fingers) < 4:  # it has 4 to 6 fingers
+        with pytest.raises(InputError, match="many-fingers has 4 to 6 fingers"):
+            corpus.generate(2, seed, fingers, [kind], max_pieces=cap)
+        return
     for c in corpus.generate(2, seed, fingers, [kind], max_pieces=cap):
         _check_kind(c, fingers)
         prob = parse_problem(c.text, c.stem)
         res = analysis.analyze(prob.polygon, prob.mus, c.fingers, pieces=False)
         assert cap is None or all(len(k.rays) * (len(k.rays) - 1) <= cap
                                   for k in res.candidates)
-        assert c.fingers in fingers or (kind == "many-fingers" and c.fingers == 4)
+        assert c.fingers in fingers
+
+
+def test_every_finger_count_is_one_asked_for(tmp_path):
+    """many-fingers has 4 to 6 fingers: asked for with --fingers 2 it is refused (it wrote a
+    4-finger file); by default it takes part only when --fingers has a count of 4 to 6."""
+    out = tmp_path / "c"
+    rc, text, err = run_cli("corpus", "--count", "1", "--seed", "1", "--kinds", "many-fingers",
+                            "--fingers", "2", "--jobs", "1", "--out", out)
+    assert (rc, text) == (2, "") and err == (
+        "exactgrasp: --kinds: many-fingers has 4 to 6 fingers and --fingers (2) has none of "
+        "them; add one to --fingers or leave many-fingers out of --kinds\n")
+    assert not out.exists()
+    got = corpus.generate(18, 1, [2, 3])
+    assert {c.fingers for c in got} == {2, 3}
+    assert [c.kind for c in got[:8]] == [k for k in corpus.KINDS if k != "many-fingers"]
+    assert corpus.corpus_kinds(None, corpus.finger_weights([2, 5], 6)) == corpus.KINDS
+    got = corpus.generate(2, 1, [2, 5], ["convex", "many-fingers"])
+    assert [(c.kind, c.fingers) for c in got] == [("convex", 2), ("many-fingers", 5)]
 
 
 def test_generator_respects_the_work_limits(monkeypatch):

@@ -4,8 +4,10 @@ Input ``i`` of a corpus with seed ``S`` is drawn from its own random stream,
 ``random.Random("exactgrasp-corpus/S/i")`` (seeded through SHA-512 of that text, the same on
 every platform and Python version), and only integer draws are made from it (``randrange``,
 ``choice``): no float is ever computed, so the same seed gives the same bytes everywhere. Its
-kind is ``kinds[i % len(kinds)]``; its finger count is drawn from ``fingers`` (2 and 3 fingers
-for every kind but many-fingers, 4 to 6 for many-fingers, see :func:`_fingers`) with the
+kind is ``kinds[i % len(kinds)]`` (by default every kind, many-fingers only when ``fingers``
+has a count of 4 to 6: :func:`corpus_kinds`); its finger count is drawn from ``fingers`` (2
+and 3 fingers for every kind but many-fingers, all of them when there is none, 4 to 6 for
+many-fingers, see :func:`_fingers`) with the
 weights given, by default falling by 4 per finger (cost and file size grow about tenfold per
 finger: section "Scale" of the README). Every coordinate and friction coefficient is exact: a JSON integer or a string
 ("2000000007/2", "3e-9", "1/10000000000"), read exactly by :mod:`exactgrasp.outputs.inputs`.
@@ -40,7 +42,7 @@ from typing import Sequence
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.errors import GraspError, InputError
 
-__all__ = ["KINDS", "CorpusInput", "generate", "finger_weights", "write_inputs", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
+__all__ = ["KINDS", "CorpusInput", "generate", "corpus_kinds", "finger_weights", "write_inputs", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
 
 #: The kinds of input, in the order they take turns.
 KINDS = ("convex", "star", "near-tie", "parallel", "frictionless", "coords-1e9",
@@ -104,20 +106,37 @@ def generate(count: int, seed: int, fingers=None, kinds: Sequence[str] | None = 
     """
     weights = finger_weights(DEFAULT_FINGERS if fingers is None else fingers,
                              limits.max_fingers)
-    kinds = tuple(KINDS if kinds is None else kinds)
     if isinstance(count, bool) or not isinstance(count, int) or count < 1:
         raise InputError(f"--count: {count!r} is not a positive number of inputs")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise InputError(f"--seed: {seed!r} is not a whole number >= 0")
+    kinds = corpus_kinds(kinds, weights)
+    width = max(4, len(str(count - 1)))
+    return [_input(seed, i, kinds[i % len(kinds)], weights, width, max_pieces=max_pieces,
+                   limits=limits)
+            for i in range(count)]
+
+
+def corpus_kinds(kinds: Sequence[str] | None, fingers: tuple[tuple[int, int], ...]
+                 ) -> tuple[str, ...]:
+    """The kinds that take turns: ``kinds``, or when None every kind, many-fingers only when
+    ``fingers`` (:func:`finger_weights` pairs) has a count of 4 or more. many-fingers given in
+    ``kinds`` without such a count is an InputError: it has 4 to 6 fingers, one per edge."""
+    many = any(n >= 4 for n, _ in fingers)
+    if kinds is None:
+        return tuple(k for k in KINDS if many or k != "many-fingers")
+    kinds = tuple(kinds)
     if not kinds:
         raise InputError("--kinds: no kind given")
     for k in kinds:
         if k not in KINDS:
             raise InputError(f"--kinds: unknown kind {k!r} (known: {', '.join(KINDS)})")
-    width = max(4, len(str(count - 1)))
-    return [_input(seed, i, kinds[i % len(kinds)], weights, width, max_pieces=max_pieces,
-                   limits=limits)
-            for i in range(count)]
+    if "many-fingers" in kinds and not many:
+        given = ",".join(str(n) for n, _ in fingers)
+        raise InputError(f"--kinds: many-fingers has 4 to 6 fingers and --fingers ({given}) "
+                         f"has none of them; add one to --fingers or leave many-fingers out "
+                         f"of --kinds")
+    return kinds
 
 
 def finger_weights(fingers, top: int) -> tuple[tuple[int, int], ...]:
@@ -195,12 +214,13 @@ def _has_near_tie(prob, n: int, limits: Limits) -> bool:
 
 
 def _fingers(rng: random.Random, kind: str, fingers: tuple[tuple[int, int], ...]) -> int:
-    """many-fingers takes the counts of 4 to 6 (4 when there is none); every other kind the
+    """many-fingers takes the counts of 4 to 6 (corpus_kinds makes sure there is one); every
+    other kind the
     counts of 2 and 3 (all of them when there is none): with friction on every edge a candidate
     has 130 to 400 pieces at 4 fingers and 550 to 1600 at 5 (12 to 20 and 24 to 40 span
     vectors), megabytes each, while many-fingers' frictionless edges keep them few."""
     if kind == "many-fingers":
-        return _weighted(rng, tuple((n, w) for n, w in fingers if n >= 4) or ((4, 1),))
+        return _weighted(rng, tuple((n, w) for n, w in fingers if n >= 4))
     return _weighted(rng, tuple((n, w) for n, w in fingers if n <= 3) or fingers)
 
 
