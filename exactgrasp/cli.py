@@ -30,7 +30,8 @@ as in 1e-200), --max-file-bytes (1000000; at most that many bytes plus one are r
 source).
 
 Only this module prints or exits. Exit status: 0 done; 1 (corpus, golden --scheduler) some
-task failed or timed out (recorded in the manifest); 2 bad input, bad usage or output that
+task failed or timed out (recorded in the manifest), (verify) something failed, (compare)
+exact and float disagree; 2 bad input, bad usage or output that
 cannot be written (one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
 the output went away (a closed pipe; no message, as for a tool stopped by SIGPIPE).
 """
@@ -81,6 +82,12 @@ fingers and edges (the command line overrides the file):
 _EXIT_HELP = """\
 exit status: 0 done; 2 bad input, bad usage or output that cannot be written
 (one line on stderr); 130 interrupted; 141 the reader of the output went away.
+"""
+
+_COMPARE_EXIT_HELP = """\
+exit status: 0 exact and float agree; 1 they disagree (the report lists every
+disagreement); 2 bad input, bad usage or output that cannot be written (one
+line on stderr); 130 interrupted; 141 the reader of the output went away.
 """
 
 #: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
@@ -172,13 +179,15 @@ def _parser() -> argparse.ArgumentParser:
                  "Run the float pipeline (numpy/scipy, one tolerance) beside the exact one on "
                  "the same input and report the largest errors per kind of quantity and every "
                  "decision the floats get wrong; a float pipeline that fails on a valid input "
-                 "is reported as a disagreement.",
-                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
+                 "is reported as a disagreement. Exit 0 when exact and float agree, 1 when "
+                 "they disagree.",
+                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _COMPARE_EXIT_HELP)
     _input_options(cp)
     cp.add_argument("--tol", type=str, default=None,
                     help="the float facade's tolerance (default: 1e-9)")
     cp.add_argument("--format", choices=["table", "json"], default="table",
-                    help="(default: table)")
+                    help="a table or JSON (exactgrasp.compare/1, schemas/compare-1.json; "
+                         "default: table)")
     _jobs_option(cp)
     _limit_options(cp)
     pl = command("plot", "draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)",
@@ -720,16 +729,18 @@ def _html(args, limits) -> str:
             f"wrote {path}: the interactive page (open it in a browser; it needs no network)\n")
 
 
-def _compare(args, limits) -> str:
+def _compare(args, limits) -> tuple[str, int]:
+    """exactgrasp compare: the report, and 0 when exact and float agree, else 1 (as verify)."""
     from exactgrasp.outputs import compare
 
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
                              tol=_tol(args), limits=limits, jobs=_jobs(args))
+    rc = 0 if c.agree else 1
     if args.format == "json":
-        return compare.comparison_json(c)
+        return compare.comparison_json(c), rc
     from exactgrasp.outputs import inputs
 
-    return compare.comparison_table(c, inputs.source_name(args.file))
+    return compare.comparison_table(c, inputs.source_name(args.file)), rc
 
 
 def _verify(args) -> tuple[str, int]:
@@ -791,9 +802,11 @@ def _command(args, limits) -> tuple[object, int]:
         return _golden(args, limits), 0
     if args.command == "verify":
         return _verify(args)
+    if args.command == "compare":
+        return _compare(args, limits)
     if args.command == "paper":
         return _paper(args), 0
-    run = {"analyze": _analyze, "compare": _compare, "plot": _plot, "html": _html}
+    run = {"analyze": _analyze, "plot": _plot, "html": _html}
     return run[args.command](args, limits), 0
 
 

@@ -162,11 +162,12 @@ def test_resolve_unit():
 def test_compare_float_failure_is_a_disagreement(capsys):
     f = str(EX / "coords-1e9.json")
     rc, out, err = main(capsys, "compare", f, "--fingers", "2")
-    assert (rc, err) == (0, "")
+    assert (rc, err) == (1, "")  # a disagreement: exit 1, as verify
     assert "float pipeline failed" in out and "polygon: zero area" in out
     best = next(line for line in out.splitlines() if line.startswith("Best: exact"))
     assert "radius" in best  # the exact side is still there
     rc, out, err = main(capsys, "compare", f, "--fingers", "2", "--format", "json")
+    assert (rc, err) == (1, "")
     doc = json.loads(out)
     assert doc["disagreements"] == [{"candidate": None, "what": "float pipeline failed",
                                      "exact": "analysed", "float": "polygon: zero area"}]

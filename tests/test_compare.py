@@ -39,7 +39,7 @@ def found(c, what, candidate="any", piece=None):
 
 def test_paper_agrees_with_errors_below_1e_9(runs):
     out = json.loads(comparison_json(runs("paper")))
-    assert set(out) == {"errors", "disagreements"}
+    assert set(out) == {"schema", "errors", "disagreements"}
     assert out["disagreements"] == []
     assert set(out["errors"]) == set(KINDS)
     for kind, e in out["errors"].items():
@@ -52,7 +52,7 @@ def test_cli_json(capsys):
     assert main(["compare", EX + "paper.json", "--edges", "1,2,4", "--format", "json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["disagreements"] == [] and list(out["errors"]) == list(KINDS)
-    assert main(["compare", EX + "float-near-tie.json", "--format", "json", "--tol", "1e-12"]) == 0
+    assert main(["compare", EX + "float-near-tie.json", "--format", "json", "--tol", "1e-12"]) == 1
     out = json.loads(capsys.readouterr().out)
     assert out["disagreements"] == [{"candidate": [1, 2, 3], "what": "tie", "exact": False,
                                      "float": True}]
@@ -168,7 +168,7 @@ def test_every_float_example_disagrees():
 
 
 def test_cli_table_and_errors(capsys):
-    assert main(["compare", EX + "float-near-tie.json"]) == 0
+    assert main(["compare", EX + "float-near-tie.json"]) == 1  # they disagree
     out = capsys.readouterr().out
     assert "Disagreements: 2" in out and "V^1_23" in out and "V^2_14" in out
     assert main(["compare", EX + "paper.json", "--tol", "nan"]) == 2
@@ -208,3 +208,40 @@ def test_regression_cdd_float_lp_cycling_falls_back():
     assert ball.method == "lp-fallback"
     assert (ball.radius, ball.center_s) == (ref.radius, ref.center_s)
     assert str(ball.radius) == "1210*sqrt(217141)/217141"
+
+
+# ------------------------------------------------------------------ the JSON schema, the exit status
+
+def compare_validator():
+    import jsonschema
+    from pathlib import Path
+
+    schema = json.loads((Path(__file__).resolve().parent.parent / "schemas" / "compare-1.json")
+                        .read_text())
+    jsonschema.Draft202012Validator.check_schema(schema)
+    return jsonschema.Draft202012Validator(schema)
+
+
+def test_compare_json_validates_and_the_exit_status_says_whether_they_agree(capsys):
+    """compare's JSON is exactgrasp.compare/1 (schemas/compare-1.json); like verify, it exits 1
+    when something disagrees: here the exact tie the floats miss on float-near-tie, and the
+    float pipeline that fails on coords-1e9 (rounding makes the polygon degenerate)."""
+    validator = compare_validator()
+    for argv, rc in [(["paper.json", "--edges", "1,2,4"], 0),
+                     (["float-near-tie.json", "--tol", "1e-12"], 1),
+                     (["coords-1e9.json", "--fingers", "2"], 1)]:
+        assert main(["compare", EX + argv[0], *argv[1:], "--format", "json"]) == rc, argv
+        doc = json.loads(capsys.readouterr().out)
+        assert doc["schema"] == "exactgrasp.compare/1"
+        assert [e.message for e in validator.iter_errors(doc)] == [], argv
+        assert bool(doc["disagreements"]) == (rc == 1)
+        assert main(["compare", EX + argv[0], *argv[1:]]) == rc  # the table: the same status
+        out = capsys.readouterr().out
+        assert ("Disagreements: " in out) == (rc == 1)
+    # the schema refuses what is not a comparison
+    for bad in ({"errors": doc["errors"], "disagreements": []},
+                {**doc, "schema": "exactgrasp.compare/2"},
+                {**doc, "errors": {**doc["errors"], "radii": {"max_abs": -1.0, "max_rel": None}}},
+                {**doc, "disagreements": [{"candidate": [1, 2], "what": "colour",
+                                           "exact": 1, "float": 2}]}):
+        assert list(validator.iter_errors(bad))

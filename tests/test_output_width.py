@@ -22,7 +22,9 @@ def _run(*args, env=None):
 @pytest.mark.parametrize("name", ["mu-1e-150", "paper-float-dump"])
 def test_compare_lines_fit(name):
     r = _run("compare", f"examples/{name}.json")
-    assert r.returncode == 0, r.stderr
+    # 1: exact and float disagree (which decisions the floats get wrong depends on rounding)
+    agree = "Combinatorics: exact and float agree" in r.stdout
+    assert r.returncode == (0 if agree else 1) and r.stderr == "", r.stderr
     widths = [len(line) for line in r.stdout.splitlines()]
     assert max(widths) <= 160
     best = next(line for line in r.stdout.splitlines() if line.startswith("Best: exact"))

@@ -53,10 +53,12 @@ from exactgrasp.core.polygon import Polygon
 from exactgrasp.outputs.facade_json import float_analyze_exact
 
 __all__ = ["KINDS", "ErrorStat", "Comparison", "compare", "compare_file", "comparison_dict",
-           "comparison_json", "comparison_table", "DEFAULT_TOL"]
+           "comparison_json", "comparison_table", "DEFAULT_TOL", "SCHEMA"]
 
 #: Kinds of quantity, in report order.
 KINDS = ("span_vectors", "hyperplanes", "vertices", "radii", "volumes", "centres", "epsilon")
+#: The schema of comparison_json (JSON Schema schemas/compare-1.json).
+SCHEMA = "exactgrasp.compare/1"
 #: The facade's tolerance when none is given (the facade's own default).
 DEFAULT_TOL = 1e-9
 
@@ -250,15 +252,18 @@ def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = D
 
 
 def comparison_dict(c: Comparison) -> dict:
-    """``{"errors": {kind: {"max_abs", "max_rel"}}, "disagreements": [...]}``."""
-    return {"errors": {k: {"max_abs": c.errors[k].max_abs, "max_rel": c.errors[k].max_rel}
+    """``{"schema": "exactgrasp.compare/1", "errors": {kind: {"max_abs", "max_rel"}},
+    "disagreements": [...]}`` (JSON Schema ``schemas/compare-1.json``)."""
+    return {"schema": SCHEMA,
+            "errors": {k: {"max_abs": c.errors[k].max_abs, "max_rel": c.errors[k].max_rel}
                        for k in KINDS},
             "disagreements": list(c.disagreements)}
 
 
 def comparison_json(c: Comparison) -> str:
+    """:func:`comparison_dict` as JSON text: one line per kind and per disagreement."""
     d = comparison_dict(c)
-    lines = ["{", ' "errors": {']
+    lines = ["{", f' "schema": {json.dumps(d["schema"])},', ' "errors": {']
     lines.append(",\n".join(f"  {json.dumps(k)}: {json.dumps(v, allow_nan=False)}"
                             for k, v in d["errors"].items()))
     lines.append(" },")
