@@ -248,7 +248,9 @@ def _parser() -> argparse.ArgumentParser:
                 "OUT/manifest.json records each input and output with its sha256, the "
                 "versions and each task's status. A task that fails or passes --task-timeout "
                 "is recorded and the run goes on; the same command again computes only what "
-                "is missing.", _CORPUS_HELP + "\n" + _CORPUS_EXIT_HELP)
+                "is missing. Into the OUT of an earlier run with other parameters, the files "
+                "that run's manifest lists and this run does not draw are removed (and "
+                "counted); other files in OUT are left alone.", _CORPUS_HELP + "\n" + _CORPUS_EXIT_HELP)
     c.add_argument("--count", type=int, required=True, metavar="N",
                    help="number of inputs (one golden file each)")
     c.add_argument("--seed", type=int, required=True, metavar="S", help="the seed (>= 0)")
@@ -425,14 +427,23 @@ def _task_options(args) -> list[str]:
     return opts
 
 
+def _check_cluster_options(args) -> int:
+    """--jobs, --scheduler and --task-timeout checked (before anything is written or
+    removed); the number of local workers."""
+    from exactgrasp.outputs import cluster
+
+    if args.scheduler is not None and args.jobs is not None:
+        raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
+    cluster.check_timeout(args.task_timeout)
+    return _jobs(args)
+
+
 def _run_cluster(args, tasks, header) -> tuple[str, int]:
     """Run the tasks (cluster.run_tasks) with a progress bar on a terminal; the summary text
     and the exit status (1 when a task did not finish)."""
     from exactgrasp.outputs import cluster
 
-    if args.scheduler is not None and args.jobs is not None:
-        raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
-    jobs = _jobs(args)
+    jobs = _check_cluster_options(args)
     with _progress("files", "file") as tick:
         if tick is not None:
             tick.total = len(tasks)
@@ -468,13 +479,19 @@ def _corpus(args, limits) -> tuple[str, int]:
     inputs = corpus.generate(args.count, args.seed, fingers, kinds, max_pieces=args.max_pieces,
                              limits=limits)
     weights = corpus.finger_weights(fingers or corpus.DEFAULT_FINGERS, limits.max_fingers)
+    _check_cluster_options(args)
+    removed = corpus.remove_stale(inputs, args.out)  # before the new manifest replaces the old
     tasks = corpus.write_inputs(inputs, args.out, _task_options(args))
     header = {"command": "corpus",
               "parameters": {"count": args.count, "seed": args.seed,
                              "fingers": [list(p) for p in weights],
                              "kinds": list(corpus.corpus_kinds(kinds, weights)),
                              "max_pieces": args.max_pieces, "options": _task_options(args)}}
-    return _run_cluster(args, tasks, header)
+    text, rc = _run_cluster(args, tasks, header)
+    if removed:
+        text = (f"removed {removed} file{'s' if removed != 1 else ''} of an earlier run that "
+                f"this run does not draw\n") + text
+    return text, rc
 
 
 def _golden_cluster(args, limits) -> tuple[str, int]:

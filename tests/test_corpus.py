@@ -43,6 +43,7 @@ from exactgrasp.outputs.inputs import parse_problem
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests" / "corpus"
+INPUTS_DIR = corpus.INPUTS
 
 @functools.cache
 def analysis_validator(schema: str):
@@ -316,7 +317,54 @@ def test_rerun_computes_only_what_is_missing(reference, tmp_path):
     (tmp_path / names[3]).write_bytes(b"{}")  # damaged: its sha256 is not the recorded one
     rc, out, err = run_cli("corpus", *SMALL, "--jobs", "1", "--out", tmp_path)
     assert rc == 0 and "5 done (3 by an earlier run)" in out, out
+    assert "removed" not in out  # the same command: nothing of it is stale
     assert files(tmp_path) == files(reference)
+
+
+def test_a_run_with_other_parameters_removes_the_files_it_does_not_draw(reference, tmp_path):
+    """Into the OUT of a run of 5 inputs, a run of 3 (the same first 3: input i depends on i
+    only) removes the 2 golden files and 2 inputs it does not draw, says so, and leaves what
+    no manifest lists; a bad option removes nothing."""
+    shutil.copytree(reference, tmp_path, dirs_exist_ok=True)
+    (tmp_path / "notes.json").write_text("{}")
+    (tmp_path / INPUTS_DIR / "mine.json").write_text("{}")
+    fewer = ["--count", "3", *SMALL[2:]]
+    before = files(tmp_path)
+    rc, out, err = run_cli("corpus", *fewer, "--jobs", "1", "--task-timeout", "0",
+                           "--out", tmp_path)
+    assert rc == 2 and "--task-timeout" in err and files(tmp_path) == before
+    rc, out, err = run_cli("corpus", *fewer, "--jobs", "1", "--out", tmp_path)
+    assert (rc, err) == (0, "")
+    assert out.startswith("removed 4 files of an earlier run that this run does not draw\n")
+    assert "3 files: 3 done (3 by an earlier run)" in out
+    kept = [e for e in manifest(reference)["tasks"][:3]]
+    expected = {name: data for name, data in files(reference).items()
+                if name in {e["output"] for e in kept} | {e["input"] for e in kept}}
+    assert files(tmp_path) == {**expected, "notes.json": b"{}",
+                               f"{INPUTS_DIR}/mine.json": b"{}"}
+    assert [e["output"] for e in manifest(tmp_path)["tasks"]] == [e["output"] for e in kept]
+    # the same command again: nothing more is removed
+    rc, out, err = run_cli("corpus", *fewer, "--jobs", "1", "--out", tmp_path)
+    assert rc == 0 and "removed" not in out and "3 done (3 by an earlier run)" in out
+
+
+def test_stale_files_are_only_those_a_corpus_manifest_lists_in_out(tmp_path):
+    """remove_stale removes no file outside OUT and OUT/inputs, and nothing of a manifest that
+    is not a corpus run's (golden --scheduler records the user's own input paths)."""
+    out, outside = tmp_path / "out", tmp_path / "outside.json"
+    (out / INPUTS_DIR).mkdir(parents=True)
+    for f in (outside, out / "a-2f.json", out / INPUTS_DIR / "a.json", out / "b.json"):
+        f.write_text("{}")
+    tasks = [{"output": "../outside.json", "input": "inputs/../../outside.json"},
+             {"output": str(outside), "input": str(outside)},
+             {"output": "a-2f.json", "input": "inputs/a.json"}, {"output": "b.json"}]
+    doc = {"schema": cluster.MANIFEST_SCHEMA, "command": "golden", "tasks": tasks}
+    (out / cluster.MANIFEST).write_text(json.dumps(doc))
+    assert corpus.remove_stale([], out) == 0 and (out / "a-2f.json").exists()
+    (out / cluster.MANIFEST).write_text(json.dumps({**doc, "command": "corpus"}))
+    assert corpus.remove_stale([], out) == 3
+    assert outside.exists() and sorted(p.name for p in out.rglob("*.json")) == [
+        cluster.MANIFEST]
 
 
 def _raise_for_the_second(task, timeout):

@@ -43,7 +43,7 @@ from typing import Callable, Sequence
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.errors import InputError
 
-__all__ = ["Task", "RunSummary", "run_tasks", "golden_task", "golden_tasks", "versions", "MANIFEST",
+__all__ = ["Task", "RunSummary", "run_tasks", "check_timeout", "golden_task", "golden_tasks", "versions", "MANIFEST",
            "MANIFEST_SCHEMA", "STATUSES"]
 
 MANIFEST = "manifest.json"
@@ -218,6 +218,12 @@ class _Manifest:
 
 # ------------------------------------------------------------------------------ the run
 
+def check_timeout(timeout: float | None) -> None:
+    """Refuse a ``--task-timeout`` that is not a positive finite number of seconds."""
+    if timeout is not None and not 0 < timeout < math.inf:
+        raise InputError(f"--task-timeout: {timeout} is not a positive number of seconds")
+
+
 def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | None = None,
               jobs: int = 1, timeout: float | None = None, header: dict | None = None,
               progress: Callable[[dict], None] | None = None,
@@ -233,8 +239,7 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
     from exactgrasp.outputs.golden import write_atomic
     from exactgrasp.outputs.inputs import output_dir
 
-    if timeout is not None and not 0 < timeout < math.inf:
-        raise InputError(f"--task-timeout: {timeout} is not a positive number of seconds")
+    check_timeout(timeout)
     names = [t.output for t in tasks]
     if len(set(names)) != len(names):
         raise InputError("two tasks would write the same file")

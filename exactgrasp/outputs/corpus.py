@@ -42,7 +42,8 @@ from typing import Sequence
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.errors import GraspError, InputError
 
-__all__ = ["KINDS", "CorpusInput", "generate", "corpus_kinds", "finger_weights", "write_inputs", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
+__all__ = ["KINDS", "CorpusInput", "generate", "corpus_kinds", "finger_weights", "write_inputs",
+           "remove_stale", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
 
 #: The kinds of input, in the order they take turns.
 KINDS = ("convex", "star", "near-tie", "parallel", "frictionless", "coords-1e9",
@@ -433,3 +434,63 @@ def write_inputs(inputs: Sequence[CorpusInput], out_dir, options: Sequence[str] 
         tasks.append(Task(c.golden_name, f"{INPUTS}/{c.stem}.json", c.text, c.fingers,
                           tuple(options)))
     return tasks
+
+
+def _written_by(manifest: dict) -> list[str]:
+    """The files in the output directory that an earlier ``exactgrasp corpus`` run listed in
+    its manifest (golden files and ``inputs/<stem>.json``); names that are not such a file
+    (another folder, ``..``) are not the run's and are left out."""
+    from pathlib import PurePosixPath
+
+    from exactgrasp.outputs.cluster import MANIFEST
+
+    def plain(name) -> bool:
+        return (isinstance(name, str) and name.endswith(".json") and name != MANIFEST
+                and "\\" not in name and PurePosixPath(name).name == name
+                and not name.startswith("."))
+
+    out = []
+    for e in manifest.get("tasks", []):
+        if not isinstance(e, dict):
+            continue
+        if plain(e.get("output")):
+            out.append(e["output"])
+        folder, _, name = str(e.get("input")).partition("/")
+        if folder == INPUTS and plain(name):
+            out.append(f"{INPUTS}/{name}")
+    return out
+
+
+def remove_stale(inputs: Sequence[CorpusInput], out_dir) -> int:
+    """Remove from ``out_dir`` the files an earlier corpus run there listed in its manifest
+    (inputs and golden files) that ``inputs`` does not list: a run with other parameters (a
+    smaller count, other kinds or seed) leaves only its own files beside its manifest. Files
+    the old manifest does not list are not touched; a run with the same parameters removes
+    nothing (it completes what is missing). Returns the number of files removed."""
+    from pathlib import Path
+
+    from exactgrasp.outputs.cluster import MANIFEST, MANIFEST_SCHEMA
+
+    out = Path(out_dir)
+    try:
+        old = json.loads((out / MANIFEST).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return 0  # none, or not one: nothing is known to be ours
+    if not isinstance(old, dict) or old.get("schema") != MANIFEST_SCHEMA or \
+            old.get("command") != "corpus":
+        return 0
+    keep = {c.golden_name for c in inputs} | {f"{INPUTS}/{c.stem}.json" for c in inputs}
+    removed = 0
+    for name in dict.fromkeys(_written_by(old)):
+        if name in keep:
+            continue
+        try:
+            (out / name).unlink()
+        except FileNotFoundError:
+            continue
+        except OSError as e:
+            raise InputError(f"--out: cannot remove {out / name}, a file of an earlier run "
+                             f"({e.strerror or e})") from None
+        removed += 1
+    return removed
+
