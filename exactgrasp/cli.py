@@ -30,7 +30,8 @@ as in 1e-200), --max-file-bytes (1000000; at most that many bytes plus one are r
 source).
 
 Only this module prints or exits. Exit status: 0 done; 1 (corpus, golden --scheduler) some
-task failed or timed out (recorded in the manifest); 2 bad input, bad usage or output that
+task failed or timed out (recorded in the manifest), (verify) something failed, (compare)
+exact and float disagree; 2 bad input, bad usage or output that
 cannot be written (one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
 the output went away (a closed pipe; no message, as for a tool stopped by SIGPIPE).
 """
@@ -81,6 +82,12 @@ fingers and edges (the command line overrides the file):
 _EXIT_HELP = """\
 exit status: 0 done; 2 bad input, bad usage or output that cannot be written
 (one line on stderr); 130 interrupted; 141 the reader of the output went away.
+"""
+
+_COMPARE_EXIT_HELP = """\
+exit status: 0 exact and float agree; 1 they disagree (the report lists every
+disagreement); 2 bad input, bad usage or output that cannot be written (one
+line on stderr); 130 interrupted; 141 the reader of the output went away.
 """
 
 #: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
@@ -172,13 +179,15 @@ def _parser() -> argparse.ArgumentParser:
                  "Run the float pipeline (numpy/scipy, one tolerance) beside the exact one on "
                  "the same input and report the largest errors per kind of quantity and every "
                  "decision the floats get wrong; a float pipeline that fails on a valid input "
-                 "is reported as a disagreement.",
-                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
+                 "is reported as a disagreement. Exit 0 when exact and float agree, 1 when "
+                 "they disagree.",
+                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _COMPARE_EXIT_HELP)
     _input_options(cp)
     cp.add_argument("--tol", type=str, default=None,
                     help="the float facade's tolerance (default: 1e-9)")
     cp.add_argument("--format", choices=["table", "json"], default="table",
-                    help="(default: table)")
+                    help="a table or JSON (exactgrasp.compare/1, schemas/compare-1.json; "
+                         "default: table)")
     _jobs_option(cp)
     _limit_options(cp)
     pl = command("plot", "draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)",
@@ -212,7 +221,9 @@ def _parser() -> argparse.ArgumentParser:
                 "Write one analysis file (exactgrasp.analysis/2, every combination of n edges) "
                 "per input and finger count n, OUT/<input stem>-<n>f.json; the input's own "
                 "'fingers' and 'edges' are ignored. Every input is read and checked before "
-                "anything is written.", _FILE_HELP + "\n" + _EXIT_HELP)
+                "anything is written. A file or a finger count given twice is written once; "
+                "two different files with the same stem (a/obj.json, b/obj.json) are "
+                "refused.", _FILE_HELP + "\n" + _EXIT_HELP)
     g.add_argument("inputs", nargs="+", metavar="INPUT", help="input files ('-': standard input)")
     g.add_argument("--out", required=True, help="directory for the files (created if needed)")
     g.add_argument("--fingers", type=str, default=None,
@@ -237,7 +248,9 @@ def _parser() -> argparse.ArgumentParser:
                 "OUT/manifest.json records each input and output with its sha256, the "
                 "versions and each task's status. A task that fails or passes --task-timeout "
                 "is recorded and the run goes on; the same command again computes only what "
-                "is missing.", _CORPUS_HELP + "\n" + _CORPUS_EXIT_HELP)
+                "is missing. Into the OUT of an earlier run with other parameters, the files "
+                "that run's manifest lists and this run does not draw are removed (and "
+                "counted); other files in OUT are left alone.", _CORPUS_HELP + "\n" + _CORPUS_EXIT_HELP)
     c.add_argument("--count", type=int, required=True, metavar="N",
                    help="number of inputs (one golden file each)")
     c.add_argument("--seed", type=int, required=True, metavar="S", help="the seed (>= 0)")
@@ -245,9 +258,12 @@ def _parser() -> argparse.ArgumentParser:
                    help="finger counts drawn from, comma-separated, each with an optional "
                         "weight N:W (default 2,3,4, i.e. 2:16,3:4,4:1: 4 times rarer per "
                         "finger); many-fingers takes those of 4 to 6, the other kinds those "
-                        "of 2 and 3")
+                        "of 2 and 3 (all of them when there are none); every file's count is "
+                        "one of these")
     c.add_argument("--kinds", type=str, default=None,
-                   help="kinds of input, comma-separated, taking turns (default: all)")
+                   help="kinds of input, comma-separated, taking turns (default: all; "
+                        "many-fingers only when --fingers has a count of 4 to 6, and with "
+                        "none of them many-fingers is refused)")
     c.add_argument("--max-pieces", type=int, default=None, metavar="P",
                    help="draw again a polygon with a candidate of more than P pieces (keeps "
                         "the files small; default: no limit)")
@@ -290,7 +306,7 @@ kinds: convex, star (star-shaped non-convex), near-tie (a symmetric polygon
   parallel (opposite edges parallel),
   frictionless (mu = 0 on some edges), coords-1e9, coords-1e-9 (exact decimal
   and fraction strings), nearly-parallel (edges parallel up to 10^-k),
-  many-fingers (4 to 6 fingers on small polygons).
+  many-fingers (4 to 6 fingers on small polygons, one per edge).
 on a cluster: start 'dask scheduler' on one machine and 'dask worker
   tcp://HOST:8786' (in an environment with exactgrasp installed) on others, then
   exactgrasp corpus --count 1000 --seed 1 --out corpus --scheduler tcp://HOST:8786
@@ -411,14 +427,23 @@ def _task_options(args) -> list[str]:
     return opts
 
 
+def _check_cluster_options(args) -> int:
+    """--jobs, --scheduler and --task-timeout checked (before anything is written or
+    removed); the number of local workers."""
+    from exactgrasp.outputs import cluster
+
+    if args.scheduler is not None and args.jobs is not None:
+        raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
+    cluster.check_timeout(args.task_timeout)
+    return _jobs(args)
+
+
 def _run_cluster(args, tasks, header) -> tuple[str, int]:
     """Run the tasks (cluster.run_tasks) with a progress bar on a terminal; the summary text
     and the exit status (1 when a task did not finish)."""
     from exactgrasp.outputs import cluster
 
-    if args.scheduler is not None and args.jobs is not None:
-        raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
-    jobs = _jobs(args)
+    jobs = _check_cluster_options(args)
     with _progress("files", "file") as tick:
         if tick is not None:
             tick.total = len(tasks)
@@ -454,13 +479,19 @@ def _corpus(args, limits) -> tuple[str, int]:
     inputs = corpus.generate(args.count, args.seed, fingers, kinds, max_pieces=args.max_pieces,
                              limits=limits)
     weights = corpus.finger_weights(fingers or corpus.DEFAULT_FINGERS, limits.max_fingers)
+    _check_cluster_options(args)
+    removed = corpus.remove_stale(inputs, args.out)  # before the new manifest replaces the old
     tasks = corpus.write_inputs(inputs, args.out, _task_options(args))
     header = {"command": "corpus",
               "parameters": {"count": args.count, "seed": args.seed,
                              "fingers": [list(p) for p in weights],
-                             "kinds": kinds or list(corpus.KINDS),
+                             "kinds": list(corpus.corpus_kinds(kinds, weights)),
                              "max_pieces": args.max_pieces, "options": _task_options(args)}}
-    return _run_cluster(args, tasks, header)
+    text, rc = _run_cluster(args, tasks, header)
+    if removed:
+        text = (f"removed {removed} file{'s' if removed != 1 else ''} of an earlier run that "
+                f"this run does not draw\n") + text
+    return text, rc
 
 
 def _golden_cluster(args, limits) -> tuple[str, int]:
@@ -715,16 +746,18 @@ def _html(args, limits) -> str:
             f"wrote {path}: the interactive page (open it in a browser; it needs no network)\n")
 
 
-def _compare(args, limits) -> str:
+def _compare(args, limits) -> tuple[str, int]:
+    """exactgrasp compare: the report, and 0 when exact and float agree, else 1 (as verify)."""
     from exactgrasp.outputs import compare
 
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
                              tol=_tol(args), limits=limits, jobs=_jobs(args))
+    rc = 0 if c.agree else 1
     if args.format == "json":
-        return compare.comparison_json(c)
+        return compare.comparison_json(c), rc
     from exactgrasp.outputs import inputs
 
-    return compare.comparison_table(c, inputs.source_name(args.file))
+    return compare.comparison_table(c, inputs.source_name(args.file)), rc
 
 
 def _verify(args) -> tuple[str, int]:
@@ -786,9 +819,11 @@ def _command(args, limits) -> tuple[object, int]:
         return _golden(args, limits), 0
     if args.command == "verify":
         return _verify(args)
+    if args.command == "compare":
+        return _compare(args, limits)
     if args.command == "paper":
         return _paper(args), 0
-    run = {"analyze": _analyze, "compare": _compare, "plot": _plot, "html": _html}
+    run = {"analyze": _analyze, "plot": _plot, "html": _html}
     return run[args.command](args, limits), 0
 
 
