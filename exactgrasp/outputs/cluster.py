@@ -3,7 +3,7 @@
 A task is one golden file (one input at one finger count). It runs on a Dask worker as a child
 process, ``python -m exactgrasp golden - --fingers n --jobs 1``, which writes the file with
 :func:`exactgrasp.outputs.golden.write_golden`; the worker sends the file's bytes back and this process
-writes them under ``out`` with :func:`exactgrasp.outputs.golden.write_atomic` (a temporary name, then a
+writes them under ``out`` with :func:`exactgrasp.outputs.files.write_atomic` (a temporary name, then a
 rename). A child process per task, because
 
 * its printed numbers cannot depend on what the worker computed before (a Radical's text can,
@@ -204,7 +204,7 @@ class _Manifest:
         now = time.monotonic()
         if not force and now - self.last < MANIFEST_EVERY:
             return
-        from exactgrasp.outputs.golden import write_atomic
+        from exactgrasp.outputs.files import write_atomic
 
         doc = {"schema": MANIFEST_SCHEMA, **self.header, "versions": versions(),
                "counts": self.counts()}
@@ -230,7 +230,7 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
     recorded and the run goes on. ``progress`` is called with each finished entry.
     ``compute(task, timeout)`` computes one task (default :func:`golden_task`).
     """
-    from exactgrasp.outputs.golden import write_atomic
+    from exactgrasp.outputs.files import write_atomic
     from exactgrasp.outputs.inputs import output_dir
 
     if timeout is not None and not 0 < timeout < math.inf:

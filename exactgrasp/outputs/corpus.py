@@ -397,7 +397,7 @@ def write_inputs(inputs: Sequence[CorpusInput], out_dir, options: Sequence[str] 
     """Write each input to ``out_dir/inputs/<stem>.json`` (atomically) and return the tasks
     (:class:`exactgrasp.outputs.cluster.Task`) of their golden files ``out_dir/<stem>-<n>f.json``."""
     from exactgrasp.outputs.cluster import Task
-    from exactgrasp.outputs.golden import write_atomic
+    from exactgrasp.outputs.files import write_atomic
     from exactgrasp.outputs.inputs import output_dir
 
     folder = output_dir(output_dir(out_dir) / INPUTS)  # --out itself named in its error

@@ -16,6 +16,7 @@ from typing import Iterable, Sequence
 
 from exactgrasp.errors import InputError
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
+from exactgrasp.outputs.files import commit, stage, write_atomic
 
 __all__ = ["golden_name", "golden_text", "write_golden", "plan_golden", "write_atomic",
            "GoldenResult", "DEFAULT_FINGERS", "CORPUS"]
@@ -144,9 +145,7 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
             t0 = time.perf_counter()
             with _inputs.naming(_inputs.source_name(p)):
                 text = golden_text(prob, n, method=method, jobs=jobs, limits=limits)
-            part = out / f".{golden_name(p, n)}.partial"
-            _write(part, text, out / golden_name(p, n))
-            staged[p, n] = part, time.perf_counter() - t0
+            staged[p, n] = stage(out / golden_name(p, n), text), time.perf_counter() - t0
         results = []
         for p, prob in problems:
             for n in fingers:
@@ -156,39 +155,10 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
                                                 f"edges"))
                     continue
                 part, seconds = staged[p, n]
-                target = out / golden_name(p, n)
-                try:
-                    part.replace(target)
-                except OSError as e:
-                    raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
-                results.append(GoldenResult(p, n, target, seconds))
+                results.append(GoldenResult(p, n, commit(part, out / golden_name(p, n)),
+                                            seconds))
     finally:  # an error or Ctrl-C on the way leaves no partial output
         for part, _ in staged.values():
             part.unlink(missing_ok=True)
     return results
 
-
-def _write(path: Path, text: str | bytes, target: Path) -> None:
-    try:
-        if isinstance(text, bytes):
-            path.write_bytes(text)
-        else:
-            path.write_text(text, encoding="utf-8", newline="\n")
-    except OSError as e:
-        path.unlink(missing_ok=True)
-        raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
-
-
-def write_atomic(target: str | Path, data: str | bytes) -> Path:
-    """Write ``data`` to ``target`` under a temporary name in the same directory, then rename
-    it: a reader (or a run interrupted at any point) sees the old file or the whole new one,
-    never a part. Text is written as UTF-8 with ``\\n`` line ends."""
-    target = Path(target)
-    part = target.with_name(f".{target.name}.partial")
-    _write(part, data, target)
-    try:
-        part.replace(target)
-    except OSError as e:
-        part.unlink(missing_ok=True)
-        raise InputError(f"--out: cannot write {target} ({e.strerror or e})") from None
-    return target

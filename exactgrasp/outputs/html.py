@@ -45,6 +45,7 @@ from exactgrasp import __version__
 from exactgrasp.core.analysis import Candidate
 from exactgrasp.errors import GraspError, InputError
 from exactgrasp.core.icr import finger_intervals
+from exactgrasp.outputs.files import write_atomic
 from exactgrasp.outputs.inputs import output_dir
 from exactgrasp.outputs.plot.geometry import faces, section, sort_planar, vertices_l
 from exactgrasp.outputs.plot.style import BALL_COLOUR, FINGER_COLOURS, GFPR_COLOUR, piece_colours
@@ -639,12 +640,19 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
         raise InputError(f"candidate {'-'.join(map(str, c.labels))} is not graspable: it has no "
                          f"GFPR to show")
     go, pio, get_plotlyjs = _plotly()
+    name = _encodable(name)
     data = page_data(polygon, c, name)
     figs = _page_figures(go, pio, polygon, c, data)
     data["grid"] = GRID
     data["start"] = (data["stable"]["centre"] if c.stable is not None
                      else [f["length"] / 2 for f in data["fingers"]])
     return _document(c, name, data, figs, get_plotlyjs())
+
+
+def _encodable(name: str | None) -> str | None:
+    """The name with each lone surrogate (valid in JSON, ``"\\ud800"``, but not in UTF-8)
+    spelt as its escape ``\\ud800``, as analyze's JSON spells it: the page stays UTF-8."""
+    return None if name is None else name.encode("utf-8", "backslashreplace").decode("utf-8")
 
 
 def _page_figures(go, pio, polygon: Polygon, c: Candidate, data: dict) -> dict:
@@ -752,9 +760,4 @@ def write_page(polygon: Polygon, c: Candidate, out_dir: str | Path, stem: str,
                name: str | None = None) -> Path:
     """Write :func:`page` as ``out_dir/<stem>.html`` (``out_dir`` created if needed)."""
     text = page(polygon, c, name)
-    path = output_dir(out_dir) / f"{stem}.html"
-    try:
-        path.write_text(text, encoding="utf-8")
-    except OSError as e:
-        raise InputError(f"--out: cannot write {path} ({e.strerror or e})") from None
-    return path
+    return write_atomic(output_dir(out_dir) / f"{stem}.html", text)

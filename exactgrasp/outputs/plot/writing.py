@@ -7,6 +7,7 @@ from pathlib import Path
 from exactgrasp.core.analysis import Candidate
 from exactgrasp.core.polygon import Polygon
 from exactgrasp.errors import InputError
+from exactgrasp.outputs.files import write_atomic
 from exactgrasp.outputs.inputs import output_dir
 from exactgrasp.outputs.plot.box_views import balls_figure, hyperplanes_figure, pieces_figure
 from exactgrasp.outputs.plot.cube_view import cube_figure
@@ -61,10 +62,8 @@ def write_figures(polygon: Polygon, candidate: Candidate, out_dir: str | Path, s
     written = []
     with matplotlib.rc_context(RC):
         for what, fig in figures(polygon, candidate, name):
-            path = out / f"{stem}_{what}.{fmt}"
-            try:
-                fig.savefig(path, format=fmt, dpi=DPI, metadata=meta)
-            except OSError as e:
-                raise InputError(f"--out: cannot write {path} ({e.strerror or e})") from None
+            path = write_atomic(out / f"{stem}_{what}.{fmt}",
+                                lambda f, fig=fig: fig.savefig(f, format=fmt, dpi=DPI,
+                                                               metadata=meta))
             written.append((path, DESCRIPTIONS[what]))
     return written
