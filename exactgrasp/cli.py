@@ -641,10 +641,13 @@ def _progress(desc: str = "candidates", unit: str = "cand"):
     """A progress bar on stderr (tqdm) when stderr is a terminal; nothing otherwise, so that
     scripts, pipes and golden files see no difference. Yields the callback of each finished
     candidate (analyze) or task entry (corpus, golden --scheduler)."""
-    if not sys.stderr.isatty():
+    try:
+        terminal = sys.stderr is not None and sys.stderr.isatty()
+    except (AttributeError, OSError, ValueError):  # closed, or not a file
+        terminal = False
+    if not terminal:
         yield None
         return
-    import os
 
     from tqdm import tqdm
 
@@ -746,6 +749,7 @@ def _paper(args) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
+    closed = _fill_closed_streams()
     for stream in (sys.stdout, sys.stderr):
         # a terminal or pipe that cannot show a character (the tables' "…", "≈" under
         # PYTHONIOENCODING=ascii) gets an escape, not a UnicodeEncodeError traceback
@@ -758,6 +762,10 @@ def main(argv: list[str] | None = None) -> int:
         args = _parser().parse_args(_join_negative_values(argv))
         if args.command is None:
             _parser().print_help()
+            return 2
+        if "stdout" in closed and args.command in TO_STDOUT:
+            print(f"exactgrasp: {args.command}: standard output is closed: the result has "
+                  f"nowhere to go", file=sys.stderr)
             return 2
         limits = _limits(args)
         with _no_int_str_limit():
@@ -774,6 +782,75 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("exactgrasp: interrupted", file=sys.stderr)
         return 130
+    except MemoryError:
+        pass  # the message below, once the exception and the work it holds are freed
+    print(f"exactgrasp: {_out_of_memory(argv)}", file=sys.stderr)
+    return 2
+
+
+#: The commands whose result is their standard output (the others write files and report).
+TO_STDOUT = ("analyze", "compare", "verify", "paper")
+
+
+def _fill_closed_streams() -> set[str]:
+    """Standard input, output or error closed when the command started (``2>&-``): the names
+    of those. Each one's file descriptor now reads or writes /dev/null, so no file opened later
+    takes its number (a C library's notes on descriptor 2 would land in that file), and
+    ``sys.stdout`` and ``sys.stderr`` write there too: what goes to a closed stream is dropped
+    without an error, and the stream still open gets its output."""
+    closed = set()
+    for fd, name in ((0, "stdin"), (1, "stdout"), (2, "stderr")):
+        if getattr(sys, name) is not None:
+            continue
+        closed.add(name)
+        try:
+            os.fstat(fd)
+        except OSError:  # the descriptor is free: /dev/null takes it
+            null = os.open(os.devnull, os.O_RDWR)
+            if null != fd:
+                os.dup2(null, fd)
+                os.close(null)
+        if name != "stdin":  # standard input stays None: reading '-' says it is closed
+            setattr(sys, name, open(fd, "w", encoding="utf-8", errors="backslashreplace",
+                                    closefd=False))
+    return closed
+
+
+def _out_of_memory(argv: list[str]) -> str:
+    """The one line of a MemoryError: what ran out of memory (the input files named on the
+    command line), the process's peak resident memory, and the options that bound the work."""
+    try:
+        args = _parser().parse_args(_join_negative_values(argv))
+    except (SystemExit, Exception):  # the error came before the command line was read
+        args = argparse.Namespace(command=None)
+    files = ([args.file] if getattr(args, "file", None) else getattr(args, "inputs", None)
+             or ([args.golden] if getattr(args, "golden", None) else []))
+    files = ["standard input" if f == "-" else f for f in files]
+    if len(files) > 3:
+        files = files[:3] + [f"{len(files) - 3} more"]
+    if args.command == "corpus":
+        what = "making the corpus"
+    elif files:
+        what = f"{'verifying' if args.command == 'verify' else 'analysing'} {', '.join(files)}"
+    else:
+        what = " ".join(["in exactgrasp"] + ([args.command] if args.command else []))
+    hint = ("; limit the work with --edges, --fingers or --max-memory"
+            if hasattr(args, "fingers") else "")
+    return _one_line(f"out of memory {what}{_peak_memory()}{hint}")
+
+
+def _peak_memory() -> str:
+    """' (peak resident memory 1.4 GB)', or '' where the system does not say (KiB on Linux)."""
+    try:
+        import resource
+
+        kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    except (ImportError, OSError):
+        return ""
+    if not sys.platform.startswith("linux") or kib <= 0:
+        return ""
+    return f" (peak resident memory {kib / (1 << 20):.1f} GB)" if kib >= 1 << 20 else \
+        f" (peak resident memory {kib >> 10} MB)"
 
 
 def _command(args, limits) -> tuple[object, int]:

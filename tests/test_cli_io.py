@@ -169,3 +169,88 @@ def test_closed_pipe_is_quiet():
     err = p.stderr.read()
     p.wait(timeout=60)
     assert (p.returncode, err) == (141, b"")
+
+
+# ------------------------------------------------------------------ closed streams
+
+def _closing(*fds):
+    """preexec_fn: the memory limit, and the descriptors closed as by the shell's ``2>&-``."""
+    def pre():
+        _limited()
+        for fd in fds:
+            os.close(fd)
+    return pre
+
+
+def _expected_table() -> bytes:
+    r = run("analyze", PAPER, "--edges", "1,2,4")
+    assert r.returncode == 0 and r.stderr == b""
+    return r.stdout
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_closed_stderr_still_gives_the_result(jobs):
+    r = subprocess.run(CMD + ["analyze", str(PAPER), "--fingers", "3", "--jobs", jobs],
+                       stdout=subprocess.PIPE, preexec_fn=_closing(2), cwd=ROOT, timeout=120)
+    assert r.returncode == 0
+    assert r.stdout == run("analyze", PAPER, "--fingers", "3").stdout
+    assert r.stdout.startswith(b"exactgrasp analysis: 4 vertices")
+
+
+def test_closed_stderr_error_is_not_written_to_stdout():
+    r = subprocess.run(CMD + ["analyze", str(PAPER), "--edges", "1,9"],
+                       stdout=subprocess.PIPE, preexec_fn=_closing(2), cwd=ROOT, timeout=60)
+    assert (r.returncode, r.stdout) == (2, b"")
+
+
+@pytest.mark.parametrize("command", [["analyze", str(PAPER), "--edges", "1,2,4"],
+                                     ["compare", str(PAPER), "--edges", "1,2,4"],
+                                     ["paper"]])
+def test_closed_stdout_is_one_line_when_the_result_has_nowhere_to_go(command):
+    r = subprocess.run(CMD + command, stderr=subprocess.PIPE, preexec_fn=_closing(1), cwd=ROOT,
+                       timeout=60)
+    assert one_line(r) == (f"exactgrasp: {command[0]}: standard output is closed: the result "
+                           f"has nowhere to go")
+    both = subprocess.run(CMD + command, preexec_fn=_closing(1, 2), cwd=ROOT, timeout=60)
+    assert both.returncode == 2
+
+
+def test_closed_stdout_files_are_still_written(tmp_path):
+    r = subprocess.run(CMD + ["golden", str(PAPER), "--fingers", "3", "--out", str(tmp_path)],
+                       stderr=subprocess.PIPE, preexec_fn=_closing(1), cwd=ROOT, timeout=120)
+    assert (r.returncode, r.stderr) == (0, b"")
+    written = json.loads((tmp_path / "paper-3f.json").read_text())
+    assert [c["edges"] for c in written["candidates"]] == [[1, 2, 3], [1, 2, 4], [1, 3, 4],
+                                                           [2, 3, 4]]
+
+
+def test_closed_stderr_and_stdout_page_is_written(tmp_path):
+    pytest.importorskip("plotly")
+    r = subprocess.run(CMD + ["html", str(PAPER), "--edges", "1,2,4", "--out", str(tmp_path)],
+                       preexec_fn=_closing(1, 2), cwd=ROOT, timeout=120)
+    assert r.returncode == 0
+    page = (tmp_path / "paper_1-2-4.html").read_text(encoding="utf-8")
+    assert page.startswith("<!DOCTYPE html>") and page.rstrip().endswith("</html>")
+
+
+def test_shell_closed_stderr_redirect(tmp_path):
+    """The shell's own spelling, ``2>&- > out.txt``."""
+    out = tmp_path / "out.txt"
+    cmd = " ".join(f"'{c}'" for c in CMD)
+    r = subprocess.run(["sh", "-c", f"{cmd} analyze '{PAPER}' --edges 1,2,4 2>&- > '{out}'"],
+                       cwd=ROOT, timeout=60, capture_output=True)
+    assert (r.returncode, r.stdout, r.stderr) == (0, b"", b"")
+    assert out.read_bytes() == _expected_table()
+
+
+def test_reader_leaving_mid_output_is_quiet():
+    """``exactgrasp analyze ... | head -1``: the reader takes a line and goes away."""
+    p = subprocess.Popen(CMD + ["analyze", "examples/hexagon.json", "--fingers", "3",
+                                "--format", "json"], cwd=ROOT, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, preexec_fn=_limited)
+    first = p.stdout.readline()
+    p.stdout.close()
+    err = p.stderr.read()
+    p.wait(timeout=120)
+    assert first == b"{\n"
+    assert (p.returncode, err) == (141, b"")
