@@ -3,12 +3,16 @@ with Multifingered Hand" -- graspable edge candidates, the Graspable Finger Posi
 (GFPR) and the Stable GFPR of a 2D polygon held by n frictional point fingers, in exact
 arithmetic (rationals and square roots).
 
-Typical use::
+Typical use (the paper's object, section 5)::
 
-    from exactgrasp import make_polygon, friction_coefficients, analyze
-    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
-    result = analyze(poly, friction_coefficients("1/2", 4), fingers=3)
-    result.best.stable.radius        # 5*sqrt(2)/4, exact
+    >>> from exactgrasp import make_polygon, friction_coefficients, analyze
+    >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+    >>> result = analyze(poly, friction_coefficients("1/2", 4), fingers=3)
+    >>> result.best.labels                  # the best candidate: edges 2-3-4
+    (2, 3, 4)
+    >>> c124 = next(c for c in result.candidates if c.labels == (1, 2, 4))
+    >>> print(c124.stable.radius)           # the paper's V^2_12 of 1-2-4, exact
+    5*sqrt(2)/4
 """
 
 from exactgrasp.core.analysis import Analysis, Candidate, analyze, analyze_candidate
