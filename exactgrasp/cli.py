@@ -83,6 +83,19 @@ exit status: 0 done; 2 bad input, bad usage or output that cannot be written
 (one line on stderr); 130 interrupted; 141 the reader of the output went away.
 """
 
+_TOP_EXIT_HELP = """\
+exit status: 0 done; 1 a check found a failure (verify, compare) or tasks did not
+finish (corpus, golden --scheduler); 2 bad input, bad usage or output that cannot
+be written (one line on stderr); 130 interrupted; 141 the reader of the output
+went away.
+"""
+
+_GOLDEN_EXIT_HELP = """\
+exit status: 0 done; 1 with --scheduler, some tasks failed or timed out (see the
+manifest); 2 bad input, bad usage or output that cannot be written (one line on
+stderr); 130 interrupted; 141 the reader of the output went away.
+"""
+
 #: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
 _VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol", "--rtol", "--atol")
 
@@ -108,7 +121,7 @@ def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="exactgrasp", description=_wrap(
                 "Exact analytical grasp planning on polygons: the method of 'An Analytical "
                 "Grasp Planning on Given Object with Multifingered Hand' in exact arithmetic."),
-                epilog=_EXIT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+                epilog=_TOP_EXIT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"exactgrasp {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
@@ -212,7 +225,7 @@ def _parser() -> argparse.ArgumentParser:
                 "Write one analysis file (exactgrasp.analysis/2, every combination of n edges) "
                 "per input and finger count n, OUT/<input stem>-<n>f.json; the input's own "
                 "'fingers' and 'edges' are ignored. Every input is read and checked before "
-                "anything is written.", _FILE_HELP + "\n" + _EXIT_HELP)
+                "anything is written.", _FILE_HELP + "\n" + _GOLDEN_EXIT_HELP)
     g.add_argument("inputs", nargs="+", metavar="INPUT", help="input files ('-': standard input)")
     g.add_argument("--out", required=True, help="directory for the files (created if needed)")
     g.add_argument("--fingers", type=str, default=None,
