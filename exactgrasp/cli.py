@@ -90,6 +90,19 @@ disagreement); 2 bad input, bad usage or output that cannot be written (one
 line on stderr); 130 interrupted; 141 the reader of the output went away.
 """
 
+_TOP_EXIT_HELP = """\
+exit status: 0 done; 1 a check found a failure (verify, compare) or tasks did not
+finish (corpus, golden --scheduler); 2 bad input, bad usage or output that cannot
+be written (one line on stderr); 130 interrupted; 141 the reader of the output
+went away.
+"""
+
+_GOLDEN_EXIT_HELP = """\
+exit status: 0 done; 1 with --scheduler, some tasks failed or timed out (see the
+manifest); 2 bad input, bad usage or output that cannot be written (one line on
+stderr); 130 interrupted; 141 the reader of the output went away.
+"""
+
 #: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
 _VALUE_OPTIONS = ("--edges", "--fingers", "--mu", "--tol", "--rtol", "--atol")
 
@@ -115,7 +128,7 @@ def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="exactgrasp", description=_wrap(
                 "Exact analytical grasp planning on polygons: the method of 'An Analytical "
                 "Grasp Planning on Given Object with Multifingered Hand' in exact arithmetic."),
-                epilog=_EXIT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+                epilog=_TOP_EXIT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"exactgrasp {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
@@ -223,7 +236,7 @@ def _parser() -> argparse.ArgumentParser:
                 "'fingers' and 'edges' are ignored. Every input is read and checked before "
                 "anything is written. A file or a finger count given twice is written once; "
                 "two different files with the same stem (a/obj.json, b/obj.json) are "
-                "refused.", _FILE_HELP + "\n" + _EXIT_HELP)
+                "refused.", _FILE_HELP + "\n" + _GOLDEN_EXIT_HELP)
     g.add_argument("inputs", nargs="+", metavar="INPUT", help="input files ('-': standard input)")
     g.add_argument("--out", required=True, help="directory for the files (created if needed)")
     g.add_argument("--fingers", type=str, default=None,
