@@ -54,6 +54,23 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, status 2, no usage dump
         raise InputError(f"usage: {message} (see 'exactgrasp --help')")
 
+    def add_argument(self, *args, **kwargs):
+        if kwargs.get("type") is int:  # every integer option: ASCII digits only
+            kwargs["type"] = _int_option
+        return super().add_argument(*args, **kwargs)
+
+
+def _int_option(text: str) -> int:
+    """An integer option's value as the input files read one: the digits 0-9 only (int()
+    would also take "1_0" as 10, and Arabic-Indic or full-width digits); a ValueError makes
+    argparse's own message ("invalid int value")."""
+    from exactgrasp.outputs.inputs import parse_whole
+
+    return parse_whole(text)
+
+
+_int_option.__name__ = "int"  # argparse names the type in its message
+
 
 _FILE_HELP = """\
 input file (JSON; FILE '-' reads standard input):
@@ -74,8 +91,10 @@ fingers and edges (the command line overrides the file):
   also given, must agree); --fingers N alone analyses N fingers and drops the
   file's 'edges' unless they name N edges; with neither option the file's
   'fingers' and 'edges' decide (when both are given they must agree); with none
-  of them, the default: 3 fingers on every combination of edges. --mu overrides
-  the file's 'mu' on every edge.
+  of them, the default: 3 fingers on every combination of edges. --edges all
+  analyses every combination again (of --fingers N, else of the file's count),
+  whatever the file's 'edges'. Edges are taken in label order: --edges 4,2,1 is
+  the candidate 1-2-4. --mu overrides the file's 'mu' on every edge.
 """
 
 _EXIT_HELP = """\
@@ -323,7 +342,8 @@ def _input_options(a, edges_help="only this combination, e.g. 1,2,4 (sets the nu
                                                 "input)")
     a.add_argument("--fingers", type=str, default=None, metavar="N",
                    help="number of fingers, one per edge (default: from the file, else 3)")
-    a.add_argument("--edges", type=str, default=None, metavar="LABELS", help=edges_help)
+    a.add_argument("--edges", type=str, default=None, metavar="LABELS",
+                   help=edges_help + "; 'all': every combination, whatever the file's 'edges'")
     a.add_argument("--mu", type=str, default=None, metavar="M",
                    help="friction coefficient for every edge (overrides the file's 'mu')")
 
@@ -391,7 +411,7 @@ def _finger_list(args) -> list[int] | None:
     if args.fingers is None:
         return None
     try:
-        fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
+        fingers = [_int_option(x) for x in args.fingers.split(",") if x.strip()]
     except ValueError:
         raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
                          f"finger counts") from None
@@ -444,7 +464,8 @@ def _corpus(args, limits) -> tuple[str, int]:
     fingers = None
     if args.fingers is not None:  # "2,3,4" or with weights "2:8,3:1"
         try:
-            fingers = [tuple(int(y) for y in x.split(":")) if ":" in x else int(x)
+            fingers = [tuple(_int_option(y) for y in x.split(":")) if ":" in x
+                       else _int_option(x)
                        for x in args.fingers.split(",") if x.strip()]
         except ValueError:
             raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "

@@ -4,7 +4,7 @@ Every error a user can cause is an :class:`InputError` whose message names the o
 vertex, edge or value; the CLI prints it as one line and exits with status 2.
 """
 
-__all__ = ["GraspError", "InputError", "DegenerateError", "LimitError"]
+__all__ = ["GraspError", "InputError", "InputTypeError", "DegenerateError", "LimitError", "shown"]
 
 
 class GraspError(Exception):
@@ -15,9 +15,29 @@ class InputError(GraspError, ValueError):
     """Bad input: polygon, friction, fingers, edges, a value or a file."""
 
 
+class InputTypeError(InputError, TypeError):
+    """An argument of a type that cannot be taken (a float or None where an exact number is
+    needed): an InputError that is also the TypeError Python's own functions raise."""
+
+
 class DegenerateError(InputError):
     """The input is well formed but geometrically degenerate (zero area, zero-length edge...)."""
 
 
 class LimitError(InputError):
     """The input is valid but exceeds a documented work limit (raise it with an option)."""
+
+
+def shown(value: object, width: int = 60) -> str:
+    """``repr(value)`` for a message, at most ``width`` characters; an integer beyond Python's
+    int-to-str limit (which would raise ValueError) by its size, a structure nested too deeply
+    to print by its type."""
+    try:
+        text = repr(value)
+    except ValueError:
+        if isinstance(value, int):
+            return f"an integer of about {int(value.bit_length() * 0.30103) + 1} digits"
+        return f"a {type(value).__name__} too large to print"
+    except RecursionError:
+        return f"a {type(value).__name__} nested too deeply"
+    return text if len(text) <= width else text[:width - 3] + "..."

@@ -10,36 +10,57 @@ from __future__ import annotations
 import itertools
 from typing import Sequence
 
-from exactgrasp.errors import InputError
+from exactgrasp.errors import InputError, shown
 
-__all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name", "PieceLabel",
-           "CandidateStructure"]
+__all__ = ["check_fingers", "check_edges", "label_order", "edge_combinations", "piece_name",
+           "PieceLabel", "CandidateStructure"]
 
 
 def check_fingers(fingers: object, n_edges: int) -> int:
     """``fingers`` as a count from 2 (force closure needs two) to the number of edges (one
     finger per edge), else InputError naming the value."""
     if isinstance(fingers, bool) or not isinstance(fingers, int):
-        raise InputError(f"fingers: {fingers!r} is not a whole number")
+        raise InputError(f"fingers: {shown(fingers)} is not a whole number")
     if fingers < 2:
-        raise InputError(f"fingers: {fingers} is too few; force closure needs at least 2")
+        raise InputError(f"fingers: {shown(fingers)} is too few; force closure needs at least 2")
     if fingers > n_edges:
-        raise InputError(f"fingers: {fingers} is more than the {n_edges} edges "
+        raise InputError(f"fingers: {shown(fingers)} is more than the {n_edges} edges "
                          f"(one finger per edge)")
     return fingers
 
 
 def check_edges(edges: Sequence[object], fingers: int, n_edges: int) -> tuple[int, ...]:
-    """``edges`` as ``fingers`` distinct 1-based edge labels, else InputError."""
+    """``edges`` as ``fingers`` distinct 1-based edge labels in label order, else InputError.
+
+    Label order (sorted) whatever order they were given in: a candidate is a set of edges, and
+    its name, the order of its fingers and so the choice between exactly tied pieces
+    (stable.py's tie-break) must not depend on how the user typed it."""
+    if isinstance(edges, (str, bytes, dict)) or not hasattr(edges, "__iter__"):
+        raise InputError(f"edges: {shown(edges)} is not a list of edge labels")
     labels = list(edges)
     if len(labels) != fingers:
         raise InputError(f"edges: {len(labels)} edges given for {fingers} fingers")
     for e in labels:
         if isinstance(e, bool) or not isinstance(e, int) or not 1 <= e <= n_edges:
-            raise InputError(f"edges: {e!r} is not an edge label (1..{n_edges})")
-    if len(set(labels)) != len(labels):
-        raise InputError(f"edges: {labels} names an edge twice (one finger per edge)")
-    return tuple(labels)
+            raise InputError(f"edges: {shown(e)} is not an edge label (1..{n_edges})")
+    seen = set()
+    for e in labels:
+        if e in seen:
+            raise InputError(f"edges: {','.join(map(str, labels))} names edge {e} twice "
+                             f"(one finger per edge)")
+        seen.add(e)
+    return tuple(sorted(labels))
+
+
+def label_order(edges: Sequence[object]) -> tuple:
+    """Edge labels sorted, when they are all whole numbers (anything else is left as given,
+    for :func:`check_edges` to refuse with its message)."""
+    if isinstance(edges, (str, bytes, dict)) or not hasattr(edges, "__iter__"):
+        return edges
+    labels = tuple(edges)
+    if all(isinstance(e, int) and not isinstance(e, bool) for e in labels):
+        return tuple(sorted(labels))
+    return labels
 
 
 def edge_combinations(n_edges: int, fingers: int,

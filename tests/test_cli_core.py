@@ -210,7 +210,7 @@ FILE_CASES = [
     ("fingers-not-integer", '{%s, "mu": 1, "fingers": 2.5}' % TRI, [], ["bad.json", "fingers", "whole number"]),
     ("fingers-edges-disagree", '{%s, "mu": 1, "fingers": 2, "edges": [1, 2, 3]}' % TRI, [], ["bad.json", "'edges' names 3 edges but 'fingers' is 2"]),
     ("edges-bad-label", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--edges", "1,7"], ["edges", "7 is not an edge label (1..3)"]),
-    ("edges-duplicate", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--edges", "2,2"], ["edges", "names an edge twice"]),
+    ("edges-duplicate", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--edges", "2,2"], ["edges", "names edge 2 twice"]),
     ("edges-not-numbers", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--edges", "1,x"], ["--edges", "'1,x'"]),
     ("mu-option-junk", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--mu", "abc"], ["--mu", "'abc'"]),
     ("mu-option-negative", '{%s, "mu": 1, "fingers": 2}' % TRI, ["--mu=-1"], ["--mu", "negative"]),

@@ -121,7 +121,7 @@ def test_file_edges_empty_is_refused(tmp_path):
     (["--edges=-1,2,3"], "edges: -1 is not an edge label (1..4)"),
     (["--edges", "0,2"], "edges: 0 is not an edge label (1..4)"),
     (["--edges", "1,5"], "edges: 5 is not an edge label (1..4)"),
-    (["--edges", "2,2"], "edges: [2, 2] names an edge twice (one finger per edge)"),
+    (["--edges", "2,2"], "edges: 2,2 names edge 2 twice (one finger per edge)"),
     (["--edges", "1"], "fingers: 1 is too few; force closure needs at least 2"),
     (["--fingers", "7"], "fingers: 7 is more than the 4 edges (one finger per edge)"),
     (["--fingers", "-2"], "fingers: -2 is too few; force closure needs at least 2"),
@@ -153,8 +153,12 @@ def test_resolve_unit():
     r = inputs.resolve(prob, NEAR_TIE, fingers="2")
     assert (r.fingers, r.edges) == (2, None)
     r = inputs.resolve(prob, NEAR_TIE, edges="4,1", mu="1/3")
-    assert (r.fingers, r.edges) == (2, (4, 1))
+    assert (r.fingers, r.edges) == (2, (1, 4))  # label order, whatever the typed order
     assert r.mus == (inputs.exact("1/3"),) * 4
+    r = inputs.resolve(prob, NEAR_TIE, edges="all")  # the file's 3 edges: every combination
+    assert (r.fingers, r.edges) == (3, None)
+    r = inputs.resolve(prob, NEAR_TIE, edges=" all ", fingers="2")
+    assert (r.fingers, r.edges) == (2, None)
 
 
 # ------------------------------------------------------------------ compare: a failing float side

@@ -329,7 +329,8 @@ def test_valid_random_polygons_exit_0(work, problem):
     assert err == ""
     doc = json.loads(out)
     assert VALIDATOR.is_valid(doc)
-    assert [c["edges"] for c in doc["candidates"]] == [problem["edges"]]
+    # the file's edges in label order (a candidate is a set of edges)
+    assert [c["edges"] for c in doc["candidates"]] == [sorted(problem["edges"])]
 
 
 # ------------------------------------------------------------------------------ real processes
@@ -465,9 +466,9 @@ def test_regression_raised_digit_limit_beyond_python_int_str_limit(tmp_path):
     rc, out, err = run_main(tmp_path / "x.json",
                             f'{{"vertices": [[0, 0], [4, 0], [0, 3]], "mu": 1, "fingers": {big}}}'
                             .encode(), "--max-digits", "5000")
-    assert_refused(rc, out, err)  # read as an integer, then refused; the line is cut short
-    assert err.startswith(f"exactgrasp: {tmp_path / 'x.json'}: fingers: 7777")
-    assert err.endswith("...\n")
+    assert_refused(rc, out, err)  # read as an integer, then refused; the count is cut short
+    assert err == (f"exactgrasp: {tmp_path / 'x.json'}: fingers: {'7' * 57}... is more than "
+                   f"the 3 edges (one finger per edge)\n")
     assert sys.get_int_max_str_digits() == INT_STR_LIMIT  # restored
 
 

@@ -71,7 +71,7 @@ from numbers import Rational
 import flint
 
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_DIGITS, MAX_EXPONENT, Limits
-from exactgrasp.errors import InputError
+from exactgrasp.errors import InputError, InputTypeError, shown
 
 __all__ = ["printing_is_canonical", "exact", "Radical", "sqrt", "to_exact", "is_exact",
            "parse_radical", "MAX_DIGITS", "MAX_EXPONENT", "TRIAL_BOUND", "largest_integer"]
@@ -89,10 +89,26 @@ _FRACTION = re.compile(r"^([+-]?\d+)\s*/\s*([+-]?\d+)$", re.ASCII)
 
 
 def _check_size(q: Fraction, what: str, text: object, max_digits: int) -> Fraction:
+    # compared with 10^max_digits, not len(str()): str() of an integer beyond Python's
+    # int-str limit (4300 digits) raises ValueError, and costs quadratic time before it
+    bound = _digit_bound(max_digits)
     for part in (q.numerator, q.denominator):
-        if part and len(str(abs(part))) > max_digits:
-            raise InputError(f"{what}: {text!s:.60} has more than {max_digits} digits")
+        if abs(part) >= bound:
+            raise InputError(f"{what}: {_quoted(text)} has more than {max_digits} digits")
     return q
+
+
+@functools.lru_cache(maxsize=8)
+def _digit_bound(max_digits: int) -> int:
+    return 10 ** max_digits
+
+
+def _quoted(text: object) -> str:
+    # the input as written, at most 60 characters (an integer too long to print by its size)
+    try:
+        return f"{text!s:.60}"
+    except (ValueError, RecursionError):
+        return shown(text)
 
 
 def exact(value: object, what: str = "value", *, limits: Limits = DEFAULT_LIMITS) -> Fraction:
@@ -102,8 +118,13 @@ def exact(value: object, what: str = "value", *, limits: Limits = DEFAULT_LIMITS
     decimals (``"0.1"`` is 1/10, ``"2.5e-3"`` is 1/400). A Python float is refused: it is a binary
     fraction, and taking 0.1 as 3602879701896397/36028797018963968 silently would be a bug.
     ``what`` names the value in error messages (e.g. ``"vertex 3, x"``). An input number is held
-    to ``limits.max_digits`` digits (numerator and denominator) and ``limits.max_exponent``.
+    to ``limits.max_digits`` digits and ``limits.max_exponent``: the digits as written (an
+    integer's, p's and q's of ``"p/q"``, a decimal's mantissa; leading zeros are no digits of
+    its size), so ``"1e200"`` is read at the defaults although 10^200 has 201 digits. A
+    decimal's value has at most max_digits + max_exponent digits.
     """
+    if not isinstance(limits, Limits):
+        raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
     if isinstance(value, bool):
         raise InputError(f"{what}: {value!r} is a boolean, not a number")
     if isinstance(value, float):
@@ -121,7 +142,8 @@ def exact(value: object, what: str = "value", *, limits: Limits = DEFAULT_LIMITS
         raise InputError(f"{what}: {value} is irrational; a rational value is needed here")
     if isinstance(value, str):
         return _parse_string(value, what, limits)
-    raise InputError(f"{what}: {value!r} is not a number (expected an integer, 'p/q' or a decimal)")
+    raise InputError(f"{what}: {shown(value)} is not a number (expected an integer, 'p/q' or a "
+                     f"decimal)")
 
 
 def _parse_string(text: str, what: str, limits: Limits) -> Fraction:
@@ -129,26 +151,28 @@ def _parse_string(text: str, what: str, limits: Limits) -> Fraction:
     s = text.strip()
     m = _FRACTION.match(s)
     if m:
-        num, den = m.group(1), m.group(2)
-        if len(num.lstrip("+-")) > digits or len(den.lstrip("+-")) > digits:
+        num, den = (g.lstrip("+-").lstrip("0") for g in m.groups())
+        if len(num) > digits or len(den) > digits:
             raise InputError(f"{what}: {text:.60} has more than {digits} digits")
-        if int(den) == 0:
+        if not den:
             raise InputError(f"{what}: {text!r} divides by zero")
-        return Fraction(int(num), int(den))
+        sign = -1 if (m.group(1).startswith("-")) != (m.group(2).startswith("-")) else 1
+        return Fraction(sign * int(num or "0"), int(den))
     m = _DECIMAL.match(s)
     if m and (m.group(2) or m.group(3)):
         sign, whole, frac, expo = m.group(1), m.group(2) or "", m.group(3) or "", m.group(4)
+        whole = whole.lstrip("0")
         if len(whole) + len(frac) > digits:
             raise InputError(f"{what}: {text:.60} has more than {digits} digits")
         e = 0
         if expo is not None:
-            if len(expo.lstrip("+-")) > 6 or abs(int(expo)) > exponent:
+            size = expo.lstrip("+-").lstrip("0") or "0"  # "e0001" is e1
+            if len(size) > 6 or int(size) > exponent:
                 raise InputError(
                     f"{what}: {text:.60} has an exponent beyond +-{exponent}")
-            e = int(expo)
+            e = -int(size) if expo.startswith("-") else int(size)
         q = Fraction(int(whole + frac or "0"), 10 ** len(frac)) * Fraction(10) ** e
-        q = -q if sign == "-" else q
-        return _check_size(q, what, text, digits)
+        return -q if sign == "-" else q
     raise InputError(f"{what}: {text!r} is not a number (expected an integer, 'p/q' or a decimal)")
 
 
@@ -482,6 +506,20 @@ def _sqrt_terms(q: Fraction) -> dict[int, "flint.fmpq"]:
     return {(k // g) * (k2 // g): _Q(a * b * g, d)}
 
 
+def _string_terms(text: str) -> dict:
+    """The terms of Radical(text): the form Radical prints (``"5*sqrt(2)/4"``; parse_radical,
+    the printer's inverse, so without the input limits), else an exact input number
+    (``"0.5"``, ``"1e-3"``; numbers.exact within the default limits)."""
+    try:
+        printed = _printed_terms(text) is not None
+    except ValueError:  # an integer too long for int(): parse_radical says so
+        printed = True
+    if printed:
+        return dict(_coerce_terms(parse_radical(text)))
+    q = exact(text, "Radical")
+    return {1: _Q(q.numerator, q.denominator)} if q else {}
+
+
 def _rebuild(items: tuple[tuple[int, int, int], ...]) -> "Radical":
     """Unpickling: the sum of p/q * sqrt(m), each sqrt taken in this process's base (a later
     sqrt may refine the base; the sum then rewrites the earlier terms)."""
@@ -506,13 +544,16 @@ class Radical:
     __slots__ = ("_t", "_v", "_hash")
 
     def __init__(self, value: object = 0):
-        terms = _coerce_terms(value)
+        try:
+            terms = _coerce_terms(value)
+        except TypeError:  # a float
+            terms = None
         if terms is None:
             if isinstance(value, str):
-                q = exact(value)
-                terms = {1: _Q(q.numerator, q.denominator)} if q else {}
+                terms = _string_terms(value)
             else:
-                raise TypeError(f"cannot make a Radical from {value!r}")
+                raise InputTypeError(f"Radical: cannot make a Radical from {shown(value)} "
+                                     f"(an int, a Fraction or a string is needed)")
         self._t = dict(terms)
         self._v = _VERSION
         self._hash = None
@@ -543,15 +584,15 @@ class Radical:
         """The exact square root of a nonnegative rational (or of a rational Radical)."""
         if isinstance(value, Radical):
             if not value.is_rational():
-                raise ValueError(f"sqrt({value}) is not in the square-root extension")
+                raise InputError(f"sqrt: sqrt({value}) is not in the square-root extension")
             q = value.as_fraction()
         elif isinstance(value, Rational) and not isinstance(value, bool):
             # an intermediate (e.g. L^2 of a valid input) is not held to the input size limits
             q = Fraction(value.numerator, value.denominator)
         else:
-            q = exact(value)
+            q = exact(value, "sqrt")
         if q < 0:
-            raise ValueError(f"sqrt of a negative number ({q})")
+            raise InputError(f"sqrt: sqrt of a negative number ({_quoted(q)})")
         if q == 0:
             return cls._make({})
         return cls._make(_sqrt_terms(q))
@@ -779,6 +820,7 @@ class Radical:
         return out
 
     def __repr__(self):
+        # Radical(text) reads the printed form: eval(repr(x)) == x
         return f"Radical('{self}')"
 
     def to_sympy(self):
@@ -803,12 +845,16 @@ def parse_radical(text: str) -> Fraction | Radical:
 
     The printer's inverse, so ``parse_radical(str(x)) == x`` for every Radical ``x``. A
     radicand that is not square-free (``"sqrt(8)"``) is normalised, like terms are added.
-    Raises ValueError for any other spelling (see :func:`exactgrasp.outputs.expression.parse_exact`
+    Raises InputError (a ValueError) for any other spelling (see :func:`exactgrasp.outputs.expression.parse_exact`
     for arithmetic expressions).
     """
-    terms = _printed_terms(text) if isinstance(text, str) else None
+    try:
+        terms = _printed_terms(text) if isinstance(text, str) else None
+    except ValueError:  # int() beyond Python's int-str limit (4300 digits unless lifted)
+        raise InputError(f"parse_radical: {shown(text)} holds an integer too long to read "
+                         f"(sys.set_int_max_str_digits)") from None
     if terms is None:
-        raise ValueError(f"{text!r:.60} is not in the form Radical prints")
+        raise InputError(f"parse_radical: {shown(text)} is not in the form Radical prints")
     terms = {r: c for r, c in terms.items() if c}
     if all(r == 1 for r in terms):
         return terms.get(1, Fraction(0))

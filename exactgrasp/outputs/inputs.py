@@ -15,20 +15,23 @@ import contextlib
 import functools
 import json
 import os
+import re
 import stat
 import sys
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
 
-from exactgrasp.errors import InputError
+from exactgrasp.errors import InputError, shown
 from exactgrasp.core.friction import friction_coefficients
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_FILE_BYTES, Limits
 from exactgrasp.core.numbers import exact
 from exactgrasp.core.polygon import Polygon, make_polygon
+from exactgrasp.structure import label_order
 
 __all__ = ["Problem", "Request", "load_problem", "load_request", "parse_problem", "read_source",
-           "resolve", "naming", "parse_edges", "source_name", "source_stem", "output_dir",
+           "resolve", "naming", "parse_edges", "parse_whole", "ALL_EDGES", "source_name",
+           "source_stem", "output_dir",
            "MAX_FILE_BYTES", "DEFAULT_FINGERS", "STDIN"]
 
 # MAX_FILE_BYTES (limits.py) is the default of Limits.max_file_bytes.
@@ -37,6 +40,8 @@ __all__ = ["Problem", "Request", "load_problem", "load_request", "parse_problem"
 DEFAULT_FINGERS = 3
 #: The file name that means standard input.
 STDIN = "-"
+#: ``--edges all``: every combination, whatever the file's ``edges`` say.
+ALL_EDGES = "all"
 
 _FIELDS = {"vertices", "mu", "fingers", "edges", "name"}
 
@@ -112,7 +117,7 @@ def parse_problem(text: str, source: str = "input", *,
         if not edges:
             raise InputError(f"{source}: edges: the list names no edge (leave 'edges' out to "
                              f"analyse every combination)")
-        edges = tuple(_whole(e, f"{source}: edges", limits) for e in edges)
+        edges = label_order(_whole(e, f"{source}: edges", limits) for e in edges)
     name = data.get("name")
     if name is not None and not isinstance(name, str):
         raise InputError(f"{source}: 'name' must be a string")
@@ -198,16 +203,32 @@ class Request:
     edges: tuple[int, ...] | None
 
 
+# re.ASCII: the digits 0-9 only, as in the input files (int() also reads "1_0" as 10 and
+# Arabic-Indic or full-width digits)
+_WHOLE = re.compile(r"[+-]?[0-9]+", re.ASCII)
+
+
+def parse_whole(text: str, what: str = "value") -> int:
+    """The whole number written in ``text`` (an option's value): an optional sign and the
+    ASCII digits 0-9, blanks around it allowed; else InputError (a ValueError) naming ``what``.
+    At most 4000 digits, below Python's own int-str limit."""
+    s = text.strip() if isinstance(text, str) else None
+    if s is None or not _WHOLE.fullmatch(s) or len(s.lstrip("+-").lstrip("0")) > 4000:
+        raise InputError(f"{what}: {shown(text)} is not a whole number (digits 0-9)")
+    return int(s)
+
+
 def parse_edges(text: str) -> tuple[int, ...]:
-    """The labels of ``--edges 1,2,4`` (range and repetition are checked by the analysis)."""
+    """The labels of ``--edges 1,2,4`` as typed (resolve puts them in label order; range and
+    repetition are checked by the analysis)."""
     parts = [p.strip() for p in text.split(",")]
     if not any(parts):
         raise InputError(f"--edges: {text!r} names no edge (e.g. --edges 1,2,4)")
     try:
-        return tuple(int(p) for p in parts)
-    except ValueError:
+        return tuple(parse_whole(p) for p in parts)
+    except InputError:
         raise InputError(f"--edges: {text!r} is not a comma-separated list of edge labels "
-                         f"(e.g. --edges 1,2,4)") from None
+                         f"(e.g. --edges 1,2,4, or --edges {ALL_EDGES})") from None
 
 
 def resolve(problem: Problem, source: str, *, fingers=None, edges=None, mu=None,
@@ -225,7 +246,13 @@ def resolve(problem: Problem, source: str, *, fingers=None, edges=None, mu=None,
       ``edges`` alone (their number is the number of fingers), or ``fingers`` alone (every
       combination); with none of them, DEFAULT_FINGERS (3) fingers on every combination.
 
-    ``edges`` is text (``"1,2,4"``) or a sequence of labels; ``fingers`` and ``mu`` are exact
+    * ``--edges all`` analyses every combination again: of ``--fingers`` N if given, else of
+      the file's ``fingers`` or of as many edges as the file's ``edges`` name.
+
+    Edge labels are taken in label order (``4,2,1`` is the combination 1-2-4), so the answer
+    does not depend on the order they were typed in.
+    ``edges`` is text (``"1,2,4"``, ``"all"``) or a sequence of labels; ``fingers`` and ``mu``
+    are exact
     numbers or their text (within ``limits``). Labels and finger counts are range-checked by
     the analysis; run it inside :func:`naming` so that its errors name the file.
     """
@@ -249,16 +276,25 @@ def _resolve(problem: Problem, source: str, fingers, edges, mu, limits: Limits) 
         mus = friction_coefficients(mu, len(problem.polygon.edges), source="--mu",
                                     limits=limits)
     n = None if fingers is None else _whole(fingers, "--fingers", limits)
+    file_edges = problem.edges
+    if isinstance(edges, str) and edges.strip() == ALL_EDGES:
+        # every combination: of --fingers, else of the file's count (its 'fingers' or edges)
+        if n is None:
+            n = problem.fingers if problem.fingers is not None else (
+                len(file_edges) if file_edges is not None else DEFAULT_FINGERS)
+        return Request(problem, source, mus, n, None)
     if edges is not None:
-        labels = parse_edges(edges) if isinstance(edges, str) else tuple(edges)
+        labels = parse_edges(edges) if isinstance(edges, str) else label_order(edges)
+        if not isinstance(labels, tuple):
+            raise InputError(f"--edges: {shown(edges)} is not a list of edge labels")
         if n is not None and n != len(labels):
-            shown = ",".join(str(e) for e in labels)
-            raise InputError(f"--edges {shown} names {len(labels)} edges but --fingers is {n}")
-        return Request(problem, source, mus, len(labels), labels)
+            typed = ",".join(str(e) for e in labels)
+            raise InputError(f"--edges {typed} names {len(labels)} edges but --fingers is {n}")
+        return Request(problem, source, mus, len(labels), label_order(labels))
     if n is not None:
-        keep = problem.edges is not None and len(problem.edges) == n
-        return Request(problem, source, mus, n, problem.edges if keep else None)
-    n, labels = problem.fingers, problem.edges
+        keep = file_edges is not None and len(file_edges) == n
+        return Request(problem, source, mus, n, file_edges if keep else None)
+    n, labels = problem.fingers, file_edges
     if labels is not None and n is not None and n != len(labels):
         raise InputError(f"'edges' names {len(labels)} edges but 'fingers' is {n}")
     if n is None:
