@@ -22,9 +22,10 @@ from exactgrasp.core.cone import extreme_rays_cdd
 from exactgrasp.core.epsilon import TORQUE_SCALES, BestEpsilon, Epsilon, best_epsilon, \
     grasp_epsilon
 from exactgrasp.core.epsilon import torque_scale as rho_of
-from exactgrasp.errors import InputError, LimitError
-from exactgrasp.structure import CandidateStructure, check_fingers, edge_combinations
-from exactgrasp.core.friction import ConeEdge, cone_columns
+from exactgrasp.errors import InputError, InputTypeError, LimitError, shown
+from exactgrasp.structure import CandidateStructure, check_edges, check_fingers, \
+    edge_combinations
+from exactgrasp.core.friction import ConeEdge, cone_columns, friction_coefficients
 from exactgrasp.core.hyperplanes import Hyperplane, boundary_hyperplane
 from exactgrasp.core.icr import GFPRCube, ball_cube, best_piece, gfpr_cube, piece_cube
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_COMBINATIONS, MAX_FINGERS, Limits
@@ -35,7 +36,7 @@ from exactgrasp.core.stable import PieceResult, choose_stable, contact_points, r
 from exactgrasp.core.volume import gfpr_volume as union_volume, volume_l
 
 __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
-           "piece_result", "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
+           "piece_result", "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY", "METHODS"]
 
 # MAX_COMBINATIONS and MAX_FINGERS (limits.py) are the defaults of Limits.
 #: With the default combination limit, a job whose estimated CPU time (below) exceeds this
@@ -192,6 +193,31 @@ def _by_epsilon(a: Candidate, b: Candidate) -> int:
 
 _RANK_COMPARE = {"ball": _by_ball, "icr": _by_icr, "epsilon": _by_epsilon}
 
+#: How the inscribed balls are found (``method=``): the certified LP or the paper's enumeration.
+METHODS = ("lp", "paper")
+
+
+def _check_arguments(polygon: object, mus: object, limits: object, flags: dict,
+                     method: object = "lp") -> tuple[Fraction, ...]:
+    """Refuse what analyze and analyze_candidate cannot take, each argument named: a polygon
+    not made by make_polygon, ``limits`` not a Limits, a flag that is not True or False, a
+    ``method`` not in METHODS; return ``mus`` checked (friction.friction_coefficients: one
+    nonnegative exact value per edge)."""
+    if not isinstance(polygon, Polygon):
+        raise InputTypeError(f"polygon: {shown(polygon)} is not a Polygon (make one with "
+                             f"make_polygon)")
+    if not isinstance(limits, Limits):
+        raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
+    for name, v in flags.items():
+        if not isinstance(v, bool):
+            raise InputTypeError(f"{name}: {shown(v)} is not True or False")
+    if not (isinstance(method, str) and method in METHODS):
+        raise InputError(f"method: {shown(method)} is not one of {', '.join(METHODS)}")
+    if not isinstance(mus, (list, tuple)):
+        raise InputTypeError(f"mus: {shown(mus)} is not a list of one friction coefficient per "
+                             f"edge (friction_coefficients(mu, n) makes one)")
+    return friction_coefficients(list(mus), len(polygon.edges), "mus", limits=limits)
+
 
 @dataclass(frozen=True)
 class _Options:
@@ -210,7 +236,8 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
                       pieces: bool = True, method: str = "lp",
                       true_icr: bool = False, true_ball: bool = False,
                       gfpr_volume: bool = False, torque_scale: object = "radius",
-                      epsilon_search: bool = False) -> Candidate:
+                      epsilon_search: bool = False,
+                      limits: Limits = DEFAULT_LIMITS) -> Candidate:
     """Everything for one combination of edge labels (1-based), built once.
 
     The cone columns and span vectors (eqs. 4-8), the boundary hyperplanes P_j (eqs. 13-21)
@@ -219,9 +246,27 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
     cube centre (``torque_scale`` rho, see epsilon.torque_scale) and, on request, the best
     epsilon found over the GFPR (``epsilon_search``), the largest cube (``true_icr``) and the
     largest ball (``true_ball``) of the whole GFPR and its volume (``gfpr_volume``).
+    ``labels`` are taken in label order; ``mus`` (one per edge of the polygon) and the torque
+    scale are read within ``limits``.
     """
+    mus = _check_arguments(polygon, mus, limits, dict(
+        pieces=pieces, true_icr=true_icr, true_ball=true_ball, gfpr_volume=gfpr_volume,
+        epsilon_search=epsilon_search), method)
+    labels = _check_labels(labels, len(polygon.edges))
+    if not (isinstance(torque_scale, str) and torque_scale in TORQUE_SCALES):
+        torque_scale = Radical(exact(torque_scale, "torque scale", limits=limits))
+    rho_of(polygon, torque_scale)
     return _build_candidate(polygon, mus, labels, _Options(
         pieces, method, true_icr, true_ball, gfpr_volume, torque_scale, epsilon_search))
+
+
+def _check_labels(labels: object, n_edges: int) -> tuple[int, ...]:
+    """analyze_candidate's ``labels``: two or more distinct edge labels, in label order."""
+    if isinstance(labels, (list, tuple)) and len(labels) < 2:
+        raise InputError(f"labels: {shown(labels)} names {len(labels)} edge; force closure "
+                         f"needs at least 2 fingers")
+    n = len(labels) if isinstance(labels, (list, tuple)) else 0
+    return check_edges(labels, n, n_edges)
 
 
 def _build_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int],
@@ -288,7 +333,7 @@ def _check_request(polygon: Polygon, fingers: int, edges: Sequence[int] | None,
     ``limits.max_fingers``), the amount of work (check_work), edges, the torque scale."""
     N = len(polygon.edges)
     if rank_by not in RANK_BY:
-        raise InputError(f"rank-by: {rank_by!r} is not one of {', '.join(RANK_BY)}")
+        raise InputError(f"rank-by: {shown(rank_by)} is not one of {', '.join(RANK_BY)}")
     check_fingers(fingers, N)
     if fingers > limits.max_fingers:
         raise LimitError(f"fingers: {fingers} exceeds the limit of {limits.max_fingers} "
@@ -328,6 +373,10 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     (volume.gfpr_volume; what the tables print); ``rank_by`` is one of RANK_BY.
     ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
     """
+    mus = _check_arguments(polygon, mus, limits, dict(
+        pieces=pieces, keep_pieces=keep_pieces, true_icr=true_icr, true_ball=true_ball,
+        gfpr_volume=gfpr_volume, epsilon_search=epsilon_search), method)
+    _check_workers(jobs, progress=progress, render=render, sink=sink)
     combos, scale = _check_request(polygon, fingers, edges, limits, pieces, rank_by,
                                    torque_scale)
     opts = _Options(pieces, method, true_icr, true_ball, gfpr_volume, scale, epsilon_search)
@@ -348,6 +397,15 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
         for i, job in enumerate(work):
             take(i, _candidate_job(job))
     return Analysis(polygon, tuple(mus), fingers, tuple(cands), rank_by)
+
+
+def _check_workers(jobs: object, **callbacks: object) -> None:
+    """``jobs`` a positive count of worker processes; each callback None or callable."""
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise InputError(f"jobs: {shown(jobs)} is not a positive number of worker processes")
+    for name, f in callbacks.items():
+        if f is not None and not callable(f):
+            raise InputTypeError(f"{name}: {shown(f)} is not a function")
 
 
 def _run_pool(work: list, processes: int, take) -> None:

@@ -16,12 +16,16 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.errors import InputError
+from exactgrasp.errors import InputError, InputTypeError, shown
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.core.numbers import Radical, exact, sqrt
 from exactgrasp.core.polygon import Edge
 
-__all__ = ["ConeEdge", "friction_coefficients", "cone_edges", "cone_columns"]
+__all__ = ["ConeEdge", "friction_coefficients", "cone_edges", "cone_columns", "MAX_EDGES"]
+
+#: The most edges friction_coefficients takes: far beyond any polygon the vertex limit lets
+#: through, but a bound, so that a junk count is an InputError rather than a tuple of its size.
+MAX_EDGES = 1 << 20
 
 
 @dataclass(frozen=True)
@@ -52,7 +56,16 @@ class ConeEdge:
 def friction_coefficients(mu: object, n_edges: int, source: str = "mu", *,
                           limits: Limits = DEFAULT_LIMITS) -> tuple[Fraction, ...]:
     """Per-edge exact friction coefficients from one value or a list of one value per edge
-    (each within the number limits, numbers.exact)."""
+    (each within the number limits, numbers.exact), none negative; ``source`` names them in
+    errors."""
+    if not isinstance(source, str):
+        raise InputTypeError(f"source: {shown(source)} is not a string")
+    if not isinstance(limits, Limits):
+        raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
+    if isinstance(n_edges, bool) or not isinstance(n_edges, int) or not (
+            1 <= n_edges <= MAX_EDGES):
+        raise InputError(f"n_edges: {shown(n_edges)} is not a number of edges (1 to "
+                         f"{MAX_EDGES})")
     if isinstance(mu, (list, tuple)):
         if len(mu) != n_edges:
             raise InputError(f"{source}: a list of friction coefficients needs one value per "
@@ -70,8 +83,19 @@ def friction_coefficients(mu: object, n_edges: int, source: str = "mu", *,
     return vals
 
 
-def cone_edges(edge: Edge, mu: Fraction) -> tuple[ConeEdge, ...]:
-    """The rational cone edges ê_i1, ê_i2 of ``edge`` (one edge, the normal, when mu = 0)."""
+def cone_edges(edge: Edge, mu: object) -> tuple[ConeEdge, ...]:
+    """The rational cone edges ê_i1, ê_i2 of ``edge`` (one edge, the normal, when mu = 0);
+    ``mu`` an exact nonnegative number (numbers.exact)."""
+    if not isinstance(edge, Edge):
+        raise InputTypeError(f"edge: {shown(edge)} is not an Edge (take one from "
+                             f"Polygon.edges)")
+    mu = exact(mu, "mu")
+    if mu < 0:
+        raise InputError(f"mu: the friction coefficient {mu} is negative")
+    return _cone_edges(edge, mu)
+
+
+def _cone_edges(edge: Edge, mu: Fraction) -> tuple[ConeEdge, ...]:
     nx, ny = edge.inward
     dx, dy = edge.d
     l2 = edge.length2 * (1 + mu * mu)
@@ -85,5 +109,5 @@ def cone_columns(edges: Sequence[Edge], mus: Sequence[Fraction]) -> list[ConeEdg
     """The columns of E1 (eq. 5) for a candidate: e_11, e_12, e_21, ... in finger order."""
     cols: list[ConeEdge] = []
     for e in edges:
-        cols.extend(cone_edges(e, mus[e.label - 1]))
+        cols.extend(_cone_edges(e, mus[e.label - 1]))
     return cols

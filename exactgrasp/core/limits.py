@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields
 
-from exactgrasp.errors import InputError
+from exactgrasp.errors import InputError, shown
 
 __all__ = ["Limits", "DEFAULT_LIMITS", "MAX_DIGITS", "MAX_EXPONENT", "MAX_FILE_BYTES",
            "MAX_VERTICES", "MAX_FINGERS", "MAX_COMBINATIONS"]
@@ -55,7 +55,8 @@ class Limits:
             if v is None and f.name == "max_combinations":
                 continue
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise InputError(f"--{f.name.replace('_', '-')}: {v} is not a positive limit")
+                raise InputError(f"--{f.name.replace('_', '-')}: {shown(v)} is not a positive "
+                                 f"limit")
 
 
 #: The library's defaults.

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.errors import DegenerateError, InputError
+from exactgrasp.errors import DegenerateError, InputError, InputTypeError, shown
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_VERTICES, Limits
 from exactgrasp.core.linalg import cross
 from exactgrasp.core.numbers import Radical, exact, sqrt
@@ -102,6 +102,10 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
     Collinear consecutive edges pointing the same way are allowed. At most
     ``limits.max_vertices`` vertices, each coordinate within the number limits (numbers.exact).
     """
+    if not isinstance(limits, Limits):
+        raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
+    if not isinstance(source, str):
+        raise InputTypeError(f"source: {shown(source)} is not a string")
     if not isinstance(vertices, (list, tuple)):
         raise InputError(f"{source}: 'vertices' must be a list of [x, y] pairs")
     N = len(vertices)
@@ -113,7 +117,7 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
     pts: list[Vec] = []
     for i, v in enumerate(vertices, 1):
         if not isinstance(v, (list, tuple)) or len(v) != 2:
-            raise InputError(f"{source}: vertex {i} must be a pair [x, y], got {v!r:.60}")
+            raise InputError(f"{source}: vertex {i} must be a pair [x, y], got {shown(v)}")
         pts.append((exact(v[0], f"{source}: vertex {i}, x", limits=limits),
                     exact(v[1], f"{source}: vertex {i}, y", limits=limits)))
     for i in range(N):

@@ -25,6 +25,7 @@ import itertools
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
+from numbers import Rational
 from functools import cached_property
 from typing import Sequence
 
@@ -34,6 +35,7 @@ from exactgrasp.core.cddlib import canonical_hrep, cdd_lp_feasible, matrix_verti
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.linalg import rank
 from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.errors import InputError, InputTypeError, shown
 from exactgrasp.structure import PieceLabel
 
 __all__ = ["Constraint", "Polytope", "Piece", "SignRegion", "BoxCuts", "make_piece",
@@ -487,7 +489,9 @@ def _maximal(masks: Sequence[int]) -> tuple[int, ...] | None:
 
 
 def in_gfpr(hyperplanes: Sequence[Hyperplane], l: Sequence) -> bool:
-    """Exact GFPR membership of arc-length point l (see the module docstring for the proof)."""
+    """Exact GFPR membership of arc-length point l (see the module docstring for the proof):
+    ``hyperplanes`` a candidate's (Candidate.hyperplanes), ``l`` one exact number per finger."""
+    _check_point(hyperplanes, l)
     if len(hyperplanes) < 2:
         return False
     L2s = hyperplanes[0].lengths2
@@ -497,3 +501,21 @@ def in_gfpr(hyperplanes: Sequence[Hyperplane], l: Sequence) -> bool:
             return False
     vals = [h.g_l(l) for h in hyperplanes]
     return min(vals) <= 0 <= max(vals)
+
+
+def _check_point(hyperplanes: object, l: object) -> None:
+    """in_gfpr's arguments: Hyperplanes of one candidate and an exact point of its dimension."""
+    if not isinstance(hyperplanes, (list, tuple)) or not all(
+            isinstance(h, Hyperplane) for h in hyperplanes):
+        raise InputTypeError(f"hyperplanes: {shown(hyperplanes)} is not a list of Hyperplanes "
+                             f"(Candidate.hyperplanes)")
+    if not isinstance(l, (list, tuple)):
+        raise InputTypeError(f"l: {shown(l)} is not a list of one arc length per finger")
+    if hyperplanes and len(l) != len(hyperplanes[0].lengths2):
+        raise InputError(f"l: {len(l)} arc lengths given for {len(hyperplanes[0].lengths2)} "
+                         f"fingers")
+    for i, x in enumerate(l, 1):
+        if isinstance(x, str):
+            Radical(x)  # the printed form or an exact number, else InputError
+        elif isinstance(x, bool) or not isinstance(x, (Radical, Rational)):
+            raise InputTypeError(f"l, finger {i}: {shown(x)} is not an exact number")

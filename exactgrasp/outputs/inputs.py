@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
 
-from exactgrasp.errors import InputError, shown
+from exactgrasp.errors import InputError, InputTypeError, shown
 from exactgrasp.core.friction import friction_coefficients
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_FILE_BYTES, Limits
 from exactgrasp.core.numbers import exact
@@ -83,6 +83,12 @@ def parse_problem(text: str, source: str = "input", *,
                   limits: Limits = DEFAULT_LIMITS) -> Problem:
     """Parse the JSON text of an input file (``source`` names it in errors), every number and
     the polygon's size within ``limits``."""
+    if not isinstance(source, str):
+        raise InputTypeError(f"source: {shown(source)} is not a string")
+    if not isinstance(text, (str, bytes, bytearray)):
+        raise InputTypeError(f"{source}: the text {shown(text)} is not a string")
+    if not isinstance(limits, Limits):
+        raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
     try:
         data = json.loads(text, parse_float=_Decimal,
                           parse_int=functools.partial(_int_text, max_digits=limits.max_digits),
@@ -179,6 +185,10 @@ def read_source(path, limit: int | None = None) -> bytes:
 
 def load_problem(path: str, *, limits: Limits = DEFAULT_LIMITS) -> Problem:
     """Read and validate an input file (``-``: standard input) within ``limits``."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise InputTypeError(f"path: {shown(path)} is not a file name")
+    if not isinstance(limits, Limits):
+        raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
     name = source_name(path)
     raw = read_source(path, limits.max_file_bytes)
     try:

@@ -17,7 +17,7 @@ import math
 import re
 from pathlib import Path
 
-from exactgrasp.errors import InputError
+from exactgrasp.errors import InputError, InputTypeError, shown
 from exactgrasp.outputs.expression import parse_exact
 
 __all__ = ["load_analysis", "parse_analysis", "upgrade"]
@@ -118,6 +118,8 @@ def load_analysis(path: str | Path, *, check_floats: bool = False) -> dict:
         c["stable"]["radius"]            # Radical('5*sqrt(2)/4'), the paper's V^2_12
         c["stable"]["volume"]            # Fraction(1075, 8)
     """
+    if not isinstance(path, (str, Path)):
+        raise InputTypeError(f"path: {shown(path)} is not a file name")
     try:
         text = Path(path).read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as e:
