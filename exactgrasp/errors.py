@@ -28,12 +28,12 @@ class LimitError(InputError):
     """The input is valid but exceeds a documented work limit (raise it with an option)."""
 
 
-def shown(value: object, width: int = 60) -> str:
-    """``repr(value)`` for a message, at most ``width`` characters; an integer beyond Python's
-    int-to-str limit (which would raise ValueError) by its size, a structure nested too deeply
-    to print by its type."""
+def shown(value: object, width: int = 60, *, as_str: bool = False) -> str:
+    """``repr(value)`` (``str`` with ``as_str``) for a message, at most ``width`` characters;
+    an integer beyond Python's int-to-str limit (which would raise ValueError) by its size, a
+    structure nested too deeply to print by its type."""
     try:
-        text = repr(value)
+        text = str(value) if as_str else repr(value)
     except ValueError:
         if isinstance(value, int):
             return f"an integer of about {int(value.bit_length() * 0.30103) + 1} digits"

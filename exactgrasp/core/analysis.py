@@ -14,6 +14,7 @@ import math
 import os
 from dataclasses import dataclass
 from fractions import Fraction
+from numbers import Rational
 from typing import Sequence
 
 from exactgrasp.core import numbers, trueball
@@ -25,7 +26,7 @@ from exactgrasp.core.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, InputTypeError, LimitError, shown
 from exactgrasp.structure import CandidateStructure, check_edges, check_fingers, \
     edge_combinations
-from exactgrasp.core.friction import ConeEdge, cone_columns, friction_coefficients
+from exactgrasp.core.friction import ConeEdge, cone_columns
 from exactgrasp.core.hyperplanes import Hyperplane, boundary_hyperplane
 from exactgrasp.core.icr import GFPRCube, ball_cube, best_piece, gfpr_cube, piece_cube
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_COMBINATIONS, MAX_FINGERS, Limits
@@ -201,8 +202,7 @@ def _check_arguments(polygon: object, mus: object, limits: object, flags: dict,
                      method: object = "lp") -> tuple[Fraction, ...]:
     """Refuse what analyze and analyze_candidate cannot take, each argument named: a polygon
     not made by make_polygon, ``limits`` not a Limits, a flag that is not True or False, a
-    ``method`` not in METHODS; return ``mus`` checked (friction.friction_coefficients: one
-    nonnegative exact value per edge)."""
+    ``method`` not in METHODS; return ``mus`` checked (:func:`_check_mus`)."""
     if not isinstance(polygon, Polygon):
         raise InputTypeError(f"polygon: {shown(polygon)} is not a Polygon (make one with "
                              f"make_polygon)")
@@ -213,10 +213,28 @@ def _check_arguments(polygon: object, mus: object, limits: object, flags: dict,
             raise InputTypeError(f"{name}: {shown(v)} is not True or False")
     if not (isinstance(method, str) and method in METHODS):
         raise InputError(f"method: {shown(method)} is not one of {', '.join(METHODS)}")
+    return _check_mus(mus, len(polygon.edges), limits)
+
+
+def _check_mus(mus: object, n_edges: int, limits: Limits) -> tuple[Fraction, ...]:
+    """One nonnegative exact friction coefficient per edge. Rationals are the caller's values,
+    taken as they are (the input limits bound what is read from text: a string here)."""
     if not isinstance(mus, (list, tuple)):
         raise InputTypeError(f"mus: {shown(mus)} is not a list of one friction coefficient per "
                              f"edge (friction_coefficients(mu, n) makes one)")
-    return friction_coefficients(list(mus), len(polygon.edges), "mus", limits=limits)
+    if len(mus) != n_edges:
+        raise InputError(f"mus: {len(mus)} friction coefficients given for {n_edges} edges")
+    out = []
+    for i, m in enumerate(mus, 1):
+        if isinstance(m, Rational) and not isinstance(m, bool):
+            q = Fraction(m.numerator, m.denominator)
+        else:
+            q = exact(m, f"mus, edge {i}", limits=limits)
+        if q < 0:
+            raise InputError(f"mus, edge {i}: the friction coefficient {shown(q, as_str=True)} "
+                             f"is negative")
+        out.append(q)
+    return tuple(out)
 
 
 @dataclass(frozen=True)

@@ -105,10 +105,7 @@ def _digit_bound(max_digits: int) -> int:
 
 def _quoted(text: object) -> str:
     # the input as written, at most 60 characters (an integer too long to print by its size)
-    try:
-        return f"{text!s:.60}"
-    except (ValueError, RecursionError):
-        return shown(text)
+    return shown(text, as_str=True)
 
 
 def exact(value: object, what: str = "value", *, limits: Limits = DEFAULT_LIMITS) -> Fraction:

@@ -132,10 +132,10 @@ def parse_problem(text: str, source: str = "input", *,
 
 def _whole(v, what: str, limits: Limits) -> int:
     if isinstance(v, bool) or not isinstance(v, (int, str)):
-        raise InputError(f"{what}: {v!r} is not a whole number")
+        raise InputError(f"{what}: {shown(v)} is not a whole number")
     q = exact(v, what, limits=limits)
     if q.denominator != 1:
-        raise InputError(f"{what}: {v} is not a whole number")
+        raise InputError(f"{what}: {shown(v, as_str=True)} is not a whole number")
     return int(q)
 
 
