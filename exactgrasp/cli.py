@@ -361,7 +361,8 @@ _LIMIT_HELP = (
     ("max_combinations", "MAX_COMBINATIONS",
      "largest number of edge combinations analysed (default {})"),
     ("max_digits", "MAX_DIGITS",
-     "largest number of digits in one input number, numerator or denominator (default {})"),
+     "largest number of digits written in one input number: an integer, p or q of p/q, a "
+     "decimal's mantissa (default {})"),
     ("max_exponent", "MAX_EXPONENT",
      "largest decimal exponent in an input number such as 1e-9 (default {})"),
     ("max_file_bytes", "MAX_FILE_BYTES", "largest input file, in bytes (default {}); no more "

@@ -39,6 +39,12 @@ class Limits:
 
     ``max_combinations`` None is the default: MAX_COMBINATIONS and, beside it, the analysis's
     CPU-time estimate (analysis.check_work); a number given lifts the estimate.
+
+    ``max_digits`` counts the digits of a number as written: an integer's, p's and q's of
+    "p/q", a decimal's mantissa (leading zeros are no digits of its size); ``max_exponent``
+    bounds a decimal's exponent on its own. So each limit is reachable at the defaults
+    ("1e200" is read: one digit, exponent 200, although 10^200 has 201 digits), and the value
+    of a decimal has at most max_digits + max_exponent digits (numbers.exact).
     """
 
     max_digits: int = MAX_DIGITS
