@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields
 
-from exactgrasp.errors import InputError
+from exactgrasp.errors import InputError, shown
 
 __all__ = ["Limits", "DEFAULT_LIMITS", "MAX_DIGITS", "MAX_EXPONENT", "MAX_FILE_BYTES",
            "MAX_VERTICES", "MAX_FINGERS", "MAX_COMBINATIONS"]
@@ -39,6 +39,12 @@ class Limits:
 
     ``max_combinations`` None is the default: MAX_COMBINATIONS and, beside it, the analysis's
     CPU-time estimate (analysis.check_work); a number given lifts the estimate.
+
+    ``max_digits`` counts the digits of a number as written: an integer's, p's and q's of
+    "p/q", a decimal's mantissa (leading zeros are no digits of its size); ``max_exponent``
+    bounds a decimal's exponent on its own. So each limit is reachable at the defaults
+    ("1e200" is read: one digit, exponent 200, although 10^200 has 201 digits), and the value
+    of a decimal has at most max_digits + max_exponent digits (numbers.exact).
     """
 
     max_digits: int = MAX_DIGITS
@@ -55,7 +61,8 @@ class Limits:
             if v is None and f.name == "max_combinations":
                 continue
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise InputError(f"--{f.name.replace('_', '-')}: {v} is not a positive limit")
+                raise InputError(f"--{f.name.replace('_', '-')}: {shown(v)} is not a positive "
+                                 f"limit")
 
 
 #: The library's defaults.
