@@ -216,13 +216,20 @@ def _render(c):
 
 
 def test_keep_pieces_false_drops_the_piece_list_after_rendering():
+    from exactgrasp.core.numbers import printing_is_canonical
+
     got = {}
     full = paper_data.analysis()
     a = analyze(paper_data.polygon(), paper_data.mus(), 3, render=_render, keep_pieces=False,
                 sink=got.__setitem__)
-    assert got == {i: str(c.labels) for i, c in enumerate(full.candidates)}
+    # once this process met an unsplit radicand (a test of numbers may feed one), a text could
+    # depend on the process's history: then none is made and the candidates keep their pieces
+    canonical = printing_is_canonical()
+    assert got == {i: str(c.labels) if canonical else None
+                   for i, c in enumerate(full.candidates)}
     for lean, c in zip(a.candidates, full.candidates):
-        assert lean.pieces == () and lean.piece_count == len(c.pieces) > 0
+        assert lean.pieces == (() if canonical else c.pieces)
+        assert lean.piece_count == len(c.pieces) > 0
         assert lean.stable == c.stable and lean.labels == c.labels
     assert a.best.labels == full.best.labels
     kept = analyze(paper_data.polygon(), paper_data.mus(), 3, (1, 2, 4), render=_render,
