@@ -3,6 +3,8 @@
 #   make deps     system packages (libcdd-dev, libgmp-dev, lrslib, chromium); apt-get only when missing
 #   make .venv    virtualenv with `pip install -e '.[test]'` (redone only when pyproject.toml changes)
 #   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options)
+#   make test-cpus  the float-sensitive tests (-m float_rounding) once per OpenBLAS kernel this
+#                 CPU can run (Prescott, Sandybridge, Haswell, Zen, SkylakeX; tests/cpus.sh)
 #   make demo     the paper's example through the CLI; its Figs. 7-10 and its html page into out/
 #   make screenshot  the browser test retakes docs/img/html_paper_1-2-4.png (look at it, commit)
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
@@ -26,7 +28,7 @@ CHROMIUM    ?= /usr/bin/chromium
 
 SHELL := /bin/bash
 
-.PHONY: all deps venv .venv setup demo test screenshot proofs bench corpus clean
+.PHONY: all deps venv .venv setup demo test test-cpus screenshot proofs bench corpus clean
 
 all: setup
 
@@ -80,6 +82,10 @@ demo: setup
 
 test: setup
 	$(VPY) -m pytest -q $(PYTEST_ARGS)
+
+# Not part of `make test` or CI: those leave the machine's own OPENBLAS_* settings alone.
+test-cpus: setup
+	tests/cpus.sh $(VPY) $(PYTEST_ARGS)
 
 screenshot: setup
 	EXACTGRASP_UPDATE_SCREENSHOT=1 $(VPY) -m pytest -q tests/test_html_browser.py -k screenshot

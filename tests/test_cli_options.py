@@ -159,6 +159,7 @@ def test_resolve_unit():
 
 # ------------------------------------------------------------------ compare: a failing float side
 
+@pytest.mark.float_rounding
 def test_compare_float_failure_is_a_disagreement(capsys):
     f = str(EX / "coords-1e9.json")
     rc, out, err = main(capsys, "compare", f, "--fingers", "2")

@@ -1,7 +1,11 @@
-"""`exactgrasp compare`: the paper's object agrees; the float-failure examples disagree as pinned.
+"""`exactgrasp compare`: the paper's object agrees; the float-failure examples disagree.
 
-The exact side of every pinned disagreement is asserted with its value; the float side is what
-the facade gets with its default tol = 1e-9 (numpy/scipy versions pinned in pyproject.toml).
+The exact side of every disagreement is asserted with its value. The float side is asserted
+only as far as it does not depend on the rounding of the machine's BLAS kernel: where a
+decision compares a rounding error with tol (the flat pieces of float-huge and float-far, every
+decision at tol <= 1e-16), the tests assert that the float side is wrong and that each
+disagreement is of a kind rounding can cause there (:data:`ROUNDING_KINDS`), never which wrong
+answer it gives. `make test-cpus` runs them under every OpenBLAS kernel the CPU can run.
 """
 
 import json
@@ -17,6 +21,15 @@ from exactgrasp.outputs.compare import (KINDS, compare, compare_file, comparison
 from exactgrasp.core.stable import tie_ranked
 
 EX = "examples/"
+
+pytestmark = pytest.mark.float_rounding
+
+#: Decisions that compare a rounding error with tol: which supports have a one-dimensional null
+#: space with entries of one sign (span vectors), and whether a piece of zero thickness is
+#: empty, flat or full-dimensional (its dimension, its vertices). Where rounding decides them,
+#: any of them can come out wrong, differently on another BLAS kernel.
+ROUNDING_KINDS = {"span vectors", "span vector supports", "piece empty", "piece dimension",
+                  "piece vertices"}
 
 
 @pytest.fixture(scope="module")
@@ -35,6 +48,44 @@ def found(c, what, candidate="any", piece=None):
     return [d for d in c.disagreements if d["what"] == what
             and (candidate == "any" or d["candidate"] == candidate)
             and (piece is None or d.get("piece") == piece)]
+
+
+def piece_class(c, candidate, piece):
+    """The disagreement on the emptiness or the dimension of one piece (whichever the float
+    side gets wrong first), or None."""
+    ds = [d for d in c.disagreements if d["what"] in ("piece empty", "piece dimension")
+          and d["candidate"] == candidate and d.get("piece") == piece]
+    return ds[0] if ds else None
+
+
+def exact_piece(c, candidate, piece):
+    cand = next(x for x in c.exact.candidates if list(x.labels) == candidate)
+    return next(p for p in cand.pieces if p.piece.name == piece)
+
+
+def exact_tie(c, candidate) -> set:
+    """Names of the pieces of ``candidate`` whose exact radius is the stable radius."""
+    cand = next(x for x in c.exact.candidates if list(x.labels) == candidate)
+    return {p.piece.name for p in cand.pieces
+            if p.ball is not None and p.radius == cand.stable.radius}
+
+
+def assert_rounding_decided(c):
+    """Every disagreement is one rounding can cause where tol is below the rounding: a piece
+    class or span vectors wrong, or a stable piece / best candidate that follows from one (the
+    exact answer was misjudged, or the float chose another member of an exact tie)."""
+    class_wrong = {(tuple(d["candidate"]), d["piece"]) for d in c.disagreements
+                   if d["what"] in ("piece empty", "piece dimension")}
+    for d in c.disagreements:
+        if d["what"] in ROUNDING_KINDS:
+            continue
+        assert d["what"] in ("tie", "stable piece", "best candidate"), d
+        if d["what"] == "stable piece":
+            assert ((tuple(d["candidate"]), d["exact"]) in class_wrong
+                    or d["float"] in exact_tie(c, d["candidate"])), d
+        if d["what"] == "best candidate":
+            best = c.exact.best
+            assert (tuple(best.labels), best.stable.piece.name) in class_wrong, d
 
 
 def test_paper_agrees_with_errors_below_1e_9(runs):
@@ -90,11 +141,23 @@ TOLS = [0.0] + [10.0 ** -k for k in range(16, 5, -1)]
 
 
 def test_near_tie_no_tolerance_is_right(runs):
-    """Small tol: flat pieces come out empty or full-dimensional; large tol: a false tie."""
-    res = sweep("float-near-tie", runs("float-near-tie"), TOLS)
-    assert all(res[t] for t in TOLS)
+    """Small tol: rounding decides span vectors and flat pieces, and some come out wrong; tol
+    above the exact gap of ~1e-13 between V^1_23 and V^2_14: a false tie. The bounds: the float
+    radii are within 1e-14 of the exact ones, so |float gap - gap| <= 2e-14."""
+    c = runs("float-near-tie")
+    assert c.errors["radii"].max_abs < 1e-14
+    a, b = tie_ranked(c.exact.candidates[0].pieces)[:2]
+    gap = float(a.radius - b.radius)
+    res = sweep("float-near-tie", c, TOLS)
+    for t in TOLS:
+        kinds = {d["what"] for d in res[t]}
+        if t >= gap + 2e-14:  # the float gap is within tol: a tie, and nothing else
+            assert "tie" in kinds and kinds <= {"tie", "stable piece"}, (t, kinds)
+        elif t <= gap - 2e-14:  # no false tie; only what rounding decides
+            assert kinds <= ROUNDING_KINDS, (t, kinds)
+        if t <= 1e-16:  # below the spacing of floats near these coordinates
+            assert kinds, t
     assert {d["what"] for d in res[1e-12]} == {"tie"}
-    assert {d["what"] for d in res[1e-16]} <= {"piece empty", "piece dimension"}
 
 
 def test_nearly_parallel_no_tolerance_is_right(runs):
@@ -105,11 +168,21 @@ def test_nearly_parallel_no_tolerance_is_right(runs):
     assert "span vectors" not in {d["what"] for d in res[1e-12]}
 
 
-def test_paper_tie_missed_with_tol_zero():
+def test_paper_tie_at_tol_zero_is_decided_by_rounding():
+    """tol = 0: a float tie is bitwise equality of rounded radii, so which of the four pieces
+    at exact radius 5/2 the float side reports, and whether it sees the tie, is rounding's
+    choice; it is always one of the four, within 1e-14 of 5/2."""
     c = compare_file(EX + "paper.json", edges=[1, 2, 3], tol=0.0)
-    d = found(c, "stable piece", [1, 2, 3])[0]
-    assert d["exact"] == "V^2_26"
-    assert d["float"] != "V^2_26"
+    assert exact_tie(c, [1, 2, 3]) == {"V^2_25", "V^2_26", "V^2_35", "V^2_36"}
+    fc = c.float.candidates[0]
+    full = [p for p in fc.pieces if p.full_dimensional]
+    top = [p for p in full if p.radius == max(q.radius for q in full)]
+    assert fc.stable.name in exact_tie(c, [1, 2, 3]) and fc.stable in top
+    assert fc.tied == len(top)
+    assert all(abs(p.radius - 2.5) < 1e-14 for p in full if p.name in exact_tie(c, [1, 2, 3]))
+    assert (found(c, "stable piece", [1, 2, 3]) != []) == (fc.stable.name != "V^2_26")
+    assert (found(c, "tie", [1, 2, 3]) != []) == (len(top) == 1)
+    assert_rounding_decided(c)
 
 
 def test_nearly_parallel_edges_change_the_span_vectors(runs):
@@ -124,13 +197,21 @@ def test_nearly_parallel_edges_change_the_span_vectors(runs):
     assert c.errors["hyperplanes"].max_abs < 1e-12
 
 
+#: Flat pieces of the paper's object (exact dimension 0, 1, 0): with coordinates near 10^9
+#: their zero thickness is measured as rounding noise of ~1e-7, far above tol = 1e-9, so the
+#: float side judges them empty or of another dimension (which, depends on the BLAS kernel).
+FLAT = [([1, 2, 3], "V^1_16", 0), ([1, 2, 3], "V^1_78", 1), ([1, 2, 4], "V^1_14", 0)]
+
+
 def test_huge_coordinates(runs):
     c = runs("float-huge")
-    d = found(c, "stable piece", [1, 2, 3])[0]
-    assert d["exact"] == "V^2_26" and d["float"] != "V^2_26"
-    assert found(c, "piece empty", [1, 2, 3], "V^1_16")[0]["exact"] is False
-    assert found(c, "piece dimension", [1, 2, 3], "V^1_78")[0]["exact"] == 1
-    assert found(c, "piece dimension", [1, 2, 4], "V^1_14")[0]["exact"] == 0
+    for cand, name, dim in FLAT:
+        p = exact_piece(c, cand, name)
+        assert (p.piece.empty, p.piece.dimension) == (False, dim)
+        assert piece_class(c, cand, name) is not None, name
+    # the exact four-way tie of 1-2-3: the float side picks one of the four
+    assert c.float.candidates[0].stable.name in exact_tie(c, [1, 2, 3])
+    assert_rounding_decided(c)
     # exact combinatorics are those of the paper's object, radii scaled by 10^9
     e = c.exact.candidates[0]
     assert e.stable.radius == Fraction(5, 2) * 10 ** 9
@@ -149,9 +230,10 @@ def test_tiny_coordinates(runs):
 
 def test_far_coordinates(runs):
     c = runs("float-far")
-    assert found(c, "piece empty", [1, 2, 3], "V^1_16")[0]["exact"] is False
-    assert found(c, "piece dimension", [1, 2, 3], "V^1_78")[0]["exact"] == 1
-    assert found(c, "piece vertices")
+    for cand, name, dim in FLAT[:2]:
+        assert exact_piece(c, cand, name).piece.dimension == dim
+        assert piece_class(c, cand, name) is not None, name
+    assert_rounding_decided(c)
     # translation changes nothing exactly: the same stable pieces and best as the paper
     p = runs("paper")
     assert [x.stable.piece.name for x in c.exact.candidates] == \

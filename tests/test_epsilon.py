@@ -179,6 +179,7 @@ def _random_grasps(count: int, seed: int):
     return out
 
 
+@pytest.mark.float_rounding
 def test_exact_agrees_with_qhull_on_200_random_grasps():
     """Where qhull's answer is well-conditioned (its smallest facet offset at least 1e-6 away
     from 0) it agrees with the exact one on force closure and on epsilon to 1e-9."""
@@ -250,6 +251,7 @@ def _boundary_grasps():
             yield [[0, 0], [w, 0], [w, h], [0, h]], mu, (x1, w - x2)
 
 
+@pytest.mark.float_rounding
 def test_float_hull_misjudges_force_closure_on_the_boundary():
     """GraspIt! calls a grasp force closure when qhull's smallest facet offset is positive;
     on these exact boundary grasps the rounding makes it positive for some, while the exact
@@ -267,6 +269,7 @@ def test_float_hull_misjudges_force_closure_on_the_boundary():
     assert misjudged >= 1
 
 
+@pytest.mark.float_rounding
 def test_exact_sees_a_tiny_epsilon_qhull_does_not():
     """Moving one finger of a boundary grasp by 10^-15 (inwards) makes it force closure with
     epsilon of order 1e-16: exact says so (certified, epsilon^2 > 0); qhull's offsets are
@@ -284,6 +287,7 @@ def test_exact_sees_a_tiny_epsilon_qhull_does_not():
     assert facade.float_epsilon(W, tol=1e-3) == ("boundary", 0.0)
 
 
+@pytest.mark.float_rounding
 def test_contact_at_a_vertex_and_flat_hulls():
     """Two fingers at the shared vertex (2, 0) of the square (edges 1 and 2) give wrenches of
     one contact point: with the third finger at the middle of edge 4 the hull is still exact.

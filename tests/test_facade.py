@@ -15,6 +15,8 @@ from exactgrasp.floating.facade import float_analyze, float_span_vectors
 PAPER = paper_data.VERTICES  # the paper's trapezoid, from examples/paper.json
 R2 = math.sqrt(2)
 
+pytestmark = pytest.mark.float_rounding
+
 
 @pytest.fixture(scope="module")
 def paper():
@@ -78,11 +80,17 @@ def test_stable_best_and_canonical_centre(paper):
 
 
 def test_tolerance_decides_the_paper_tie():
-    # tol = 0: comparisons of float radii are exact comparisons of rounded numbers; one of the
-    # four radii 5/2 comes out below 2.5 and the float no longer sees a four-way tie
-    a = float_analyze(PAPER, "1/2", 3, edges=(1, 2, 3), tol=0.0)
-    c = a.candidates[0]
-    assert c.tied < 4
+    # tol = 0: comparisons of float radii are exact comparisons of rounded numbers, so the
+    # four radii 5/2 tie only as far as they round to the same float (which of them do
+    # depends on the BLAS kernel); tol = 1e-9, far above their rounding, sees all four
+    four = {"V^2_25", "V^2_26", "V^2_35", "V^2_36"}
+    c = float_analyze(PAPER, "1/2", 3, edges=(1, 2, 3), tol=0.0).candidates[0]
+    radii = {p.name: p.radius for p in c.pieces if p.full_dimensional}
+    assert all(abs(radii[n] - 2.5) < 1e-14 for n in four)
+    top = max(radii.values())
+    assert c.tied == sum(r == top for r in radii.values()) and c.stable.name in four
+    c = float_analyze(PAPER, "1/2", 3, edges=(1, 2, 3), tol=1e-9).candidates[0]
+    assert c.tied == 4 and c.stable.name == "V^2_26"
 
 
 def test_frictionless_edge_has_one_column():

@@ -37,6 +37,8 @@ from exactgrasp.outputs.inputs import load_problem
 from exactgrasp.structure import piece_name
 
 ROOT = Path(__file__).resolve().parent.parent
+
+pytestmark = pytest.mark.float_rounding
 GOLDEN = ROOT / "tests" / "golden"
 CORPUS = ROOT / "tests" / "corpus"
 

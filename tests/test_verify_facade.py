@@ -8,6 +8,10 @@ writes its results in the analysis schema, and `verify` checks them against gold
   failures are the ones `exactgrasp compare` (an independent comparison, on the objects rather
   than the files) finds; float-near-tie passes as a tie at the default tolerance and fails on
   the stable piece below its gap of 1e-13.
+
+Where rounding decides (the flat pieces of float-huge, coordinates near 10^9), the tests assert
+that those pieces fail and that every failure follows from a piece misjudged or an exact tie,
+not which wrong class the facade gives: that depends on the BLAS kernel (`make test-cpus`).
 """
 
 from __future__ import annotations
@@ -32,6 +36,8 @@ TOL = verify.parse_tolerance(None, None)
 FILES = [(stem, n) for stem, fs in golden.CORPUS for n in fs]
 #: Corpus inputs where the facade must fail, and how.
 HARD = {"coords-1e9": "float engine failed (polygon: zero area)", "coords-1e-9": None}
+
+pytestmark = pytest.mark.float_rounding
 
 
 def theirs_doc(stem: str, n: int) -> dict:
@@ -172,13 +178,22 @@ def test_near_tie_is_a_tie_within_the_tolerance_and_fails_below_its_gap(float_ex
 
 
 def test_huge_fails_on_pieces_and_keeps_the_exact_tie(float_examples):
+    """Near 10^9 the flat pieces' zero thickness is rounding noise of ~1e-7 >> tol: they fail
+    on their class or dimension (which of the two depends on the BLAS kernel)."""
     res = run(float_examples, "float-huge")
     w = whats(res)
-    assert {((1, 2, 3), "V^1_16", "piece"), ((1, 2, 3), "V^1_78", "piece"),
-            ((1, 2, 4), "V^1_14", "piece")} <= w
+    misjudged = _piece_class_failures(res)
+    assert {((1, 2, 3), "V^1_16"), ((1, 2, 3), "V^1_78"), ((1, 2, 4), "V^1_14")} <= misjudged
     # compare's "stable piece" disagreement of 1-2-3 is the exact four-way tie: it passes
     assert ((1, 2, 3), None, "stable piece") not in w
     assert any(t["candidate"] == [1, 2, 3] and t["golden"] == "V^2_26" for t in res.ties)
+    # a stable piece fails only where the golden stable piece was itself misjudged
+    _, _, gdoc, _ = float_examples["float-huge"]
+    gold = {tuple(c["edges"]): f"V^{c['stable']['side']}_{c['stable']['q']}{c['stable']['r']}"
+            for c in gdoc["candidates"] if c.get("stable")}
+    for d in res.failures:
+        if d["what"] == "stable piece":
+            assert (tuple(d["candidate"]), gold[tuple(d["candidate"])]) in misjudged, d
 
 
 def test_tiny_fails_on_the_best_candidate_and_the_stable_pieces(float_examples):
