@@ -90,6 +90,7 @@ def test_dash_is_standard_input_for_analyze():
     assert by_stdin.stdout == by_file.stdout
 
 
+@pytest.mark.float_rounding
 def test_dash_is_standard_input_for_compare_plot_and_golden(tmp_path):
     text = PAPER.read_bytes()
     r = run("compare", "-", "--edges", "1,2,4", "--format", "json", input=text)

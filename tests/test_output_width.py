@@ -19,6 +19,7 @@ def _run(*args, env=None):
                           text=True, cwd=ROOT, env=env)
 
 
+@pytest.mark.float_rounding
 @pytest.mark.parametrize("name", ["mu-1e-150", "paper-float-dump"])
 def test_compare_lines_fit(name):
     r = _run("compare", f"examples/{name}.json")
