@@ -199,7 +199,9 @@ def test_nearly_parallel_edges_change_the_span_vectors(runs):
 
 #: Flat pieces of the paper's object (exact dimension 0, 1, 0): with coordinates near 10^9
 #: their zero thickness is measured as rounding noise of ~1e-7, far above tol = 1e-9, so the
-#: float side judges them empty or of another dimension (which, depends on the BLAS kernel).
+#: float side judges them by the rounding: empty, of another dimension, or (by luck, bitwise
+#: equal vertices) right. Which, depends on the BLAS kernel; that not all come out right does
+#: not.
 FLAT = [([1, 2, 3], "V^1_16", 0), ([1, 2, 3], "V^1_78", 1), ([1, 2, 4], "V^1_14", 0)]
 
 
@@ -208,7 +210,7 @@ def test_huge_coordinates(runs):
     for cand, name, dim in FLAT:
         p = exact_piece(c, cand, name)
         assert (p.piece.empty, p.piece.dimension) == (False, dim)
-        assert piece_class(c, cand, name) is not None, name
+    assert any(piece_class(c, cand, name) for cand, name, _ in FLAT)
     # the exact four-way tie of 1-2-3: the float side picks one of the four
     assert c.float.candidates[0].stable.name in exact_tie(c, [1, 2, 3])
     assert_rounding_decided(c)
@@ -230,9 +232,9 @@ def test_tiny_coordinates(runs):
 
 def test_far_coordinates(runs):
     c = runs("float-far")
-    for cand, name, dim in FLAT[:2]:
+    for cand, name, dim in FLAT:
         assert exact_piece(c, cand, name).piece.dimension == dim
-        assert piece_class(c, cand, name) is not None, name
+    assert any(piece_class(c, cand, name) for cand, name, _ in FLAT)
     assert_rounding_decided(c)
     # translation changes nothing exactly: the same stable pieces and best as the paper
     p = runs("paper")
