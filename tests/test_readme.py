@@ -221,7 +221,15 @@ def test_every_command_block_is_run_or_declared():
     assert len(_console_blocks()) >= 4
 
 
-@pytest.mark.parametrize("block", _console_blocks(), ids=lambda b: f"README.md:{b.line}")
+def _params() -> list:
+    """The console blocks; one that runs the float facade (``--engine float``) shows what its
+    rounding gives, so ``make test-cpus`` runs it under every BLAS kernel too."""
+    return [pytest.param(b, id=f"README.md:{b.line}",
+                         marks=[pytest.mark.float_rounding] if "--engine float" in b.body else [])
+            for b in _console_blocks()]
+
+
+@pytest.mark.parametrize("block", _params())
 def test_readme_console_block(block, tmp_path):
     problems = run_block(block, tmp_path)
     assert not problems, "\n".join(problems)
