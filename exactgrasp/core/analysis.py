@@ -300,6 +300,7 @@ def _check_request(polygon: Polygon, fingers: int, edges: Sequence[int] | None,
         # parsed here, within the number limits; the workers get the exact value
         torque_scale = Radical(exact(torque_scale, "torque scale", limits=limits))
     rho_of(polygon, torque_scale)  # a bad torque scale is an InputError before any work
+    polygon.centroid  # computed once here, and sent to the workers with the polygon
     return combos, torque_scale
 
 
@@ -331,7 +332,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     combos, scale = _check_request(polygon, fingers, edges, limits, pieces, rank_by,
                                    torque_scale)
     opts = _Options(pieces, method, true_icr, true_ball, gfpr_volume, scale, epsilon_search)
-    work = [(polygon, tuple(mus), c, opts, render, keep_pieces) for c in combos]
+    shared = (polygon, tuple(mus), opts, render, keep_pieces)
     cands: list[Candidate] = []
 
     def take(i, done):
@@ -343,21 +344,24 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             progress(cand)
 
     if jobs > 1 and len(combos) > 1:
-        _run_pool(work, min(jobs, len(combos)), take)
+        _run_pool(shared, combos, min(jobs, len(combos)), take)
     else:
-        for i, job in enumerate(work):
-            take(i, _candidate_job(job))
+        for i, labels in enumerate(combos):
+            take(i, _candidate_job(labels, shared))
     return Analysis(polygon, tuple(mus), fingers, tuple(cands), rank_by)
 
 
-def _run_pool(work: list, processes: int, take) -> None:
-    """_candidate_job on every job in worker processes, ``take(i, result)`` in job order."""
+def _run_pool(shared: tuple, combos: list, processes: int, take) -> None:
+    """_candidate_job on every combination in worker processes, ``take(i, result)`` in
+    order. What the candidates share (the polygon above all) goes to each worker once, with
+    its initializer: sent with every combination, its cost per candidate grew with the
+    polygon."""
     import sys
 
     pool = _pool_context().Pool(processes, initializer=_worker_init,
-                                initargs=(sys.get_int_max_str_digits(),))
+                                initargs=(sys.get_int_max_str_digits(), shared))
     try:
-        for i, done in enumerate(pool.imap(_candidate_job, work, chunksize=1)):
+        for i, done in enumerate(pool.imap(_worker_job, combos, chunksize=1)):
             take(i, done)
     except BaseException:
         # an error or Ctrl-C: stop the workers now, not after the queued candidates
@@ -385,19 +389,30 @@ def _pool_context():
     return ctx
 
 
-def _worker_init(int_max_str_digits: int) -> None:
+#: In a worker process: what every candidate of the analysis shares (_run_pool).
+_SHARED: tuple | None = None
+
+
+def _worker_init(int_max_str_digits: int, shared: tuple) -> None:
     """Each worker: the parent's limit on int <-> str conversions (the CLI lifts it; a forked
-    worker inherits it, a forkserver's does not), and Ctrl-C ignored: it reaches the whole
-    process group, the parent stops the pool and the workers stay quiet."""
+    worker inherits it, a forkserver's does not), the shared part of the jobs, and Ctrl-C
+    ignored: it reaches the whole process group, the parent stops the pool and the workers
+    stay quiet."""
     import signal
     import sys
 
+    global _SHARED
     sys.set_int_max_str_digits(int_max_str_digits)
+    _SHARED = shared
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def _candidate_job(job) -> tuple[Candidate, object]:
-    polygon, mus, labels, opts, render, keep_pieces = job
+def _worker_job(labels) -> tuple[Candidate, object]:
+    return _candidate_job(labels, _SHARED)
+
+
+def _candidate_job(labels, shared: tuple) -> tuple[Candidate, object]:
+    polygon, mus, opts, render, keep_pieces = shared
     cand = _build_candidate(polygon, mus, labels, opts)
     out = None if render is None else render(cand)
     if out is not None and not numbers.printing_is_canonical():

@@ -158,24 +158,17 @@ def sqrt_bounds(x: Radical, places: int = PLACES) -> tuple[Fraction, Fraction]:
 
 
 def centroid(polygon: Polygon) -> tuple[Fraction, Fraction]:
-    """The area centroid of the polygon (shoelace formula), exact: the torque reference c."""
-    vs = polygon.vertices
-    a6 = Fraction(0)
-    cx = cy = Fraction(0)
-    for (x0, y0), (x1, y1) in zip(vs, vs[1:] + vs[:1]):
-        k = x0 * y1 - x1 * y0
-        a6 += 3 * k
-        cx += (x0 + x1) * k
-        cy += (y0 + y1) * k
-    return cx / a6, cy / a6
+    """The area centroid of the polygon (shoelace formula), exact: the torque reference c
+    (Polygon.centroid, computed once per polygon)."""
+    return polygon.centroid
 
 
 def torque_scale(polygon: Polygon, scale: object = "radius") -> Radical:
-    """rho: "radius" (GraspIt!'s maxRadius: the largest distance from the centroid to a vertex)
-    or a positive exact rational (rho = 1 is Dex-Net's default torque_scaling = 1/rho = 1)."""
+    """rho: "radius" (GraspIt!'s maxRadius: the largest distance from the centroid to a vertex,
+    Polygon.radius) or a positive exact rational (rho = 1 is Dex-Net's default
+    torque_scaling = 1/rho = 1)."""
     if scale in TORQUE_SCALES:  # "radius"
-        cx, cy = centroid(polygon)
-        return sqrt(max((x - cx) ** 2 + (y - cy) ** 2 for x, y in polygon.vertices))
+        return polygon.radius
     v = exact(scale, "torque scale")
     if v <= 0:
         raise InputError(f"torque scale: {v} is not positive (give 'radius' or a number > 0)")

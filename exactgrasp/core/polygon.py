@@ -9,6 +9,7 @@ order is never changed, so edge labels always match the user's input.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
@@ -72,6 +73,34 @@ class Polygon:
 
     def edge(self, label: int) -> Edge:
         return self.edges[label - 1]
+
+    # Polygon-wide quantities, computed once per polygon (cached in the instance, so a worker
+    # process gets them with the polygon): every candidate's epsilon uses them, and computing
+    # them per candidate made its cost grow with the number of vertices.
+    @functools.cached_property
+    def centroid(self) -> Vec:
+        """The area centroid (shoelace formula), exact: epsilon's torque reference c."""
+        return area_centroid(self.vertices)
+
+    @functools.cached_property
+    def radius(self) -> Radical:
+        """The largest distance from the centroid to a vertex, exact (GraspIt!'s maxRadius,
+        epsilon's default torque scale)."""
+        cx, cy = self.centroid
+        return sqrt(max((x - cx) ** 2 + (y - cy) ** 2 for x, y in self.vertices))
+
+
+def area_centroid(vs: Sequence[Vec]) -> Vec:
+    """The area centroid of the closed polygon through ``vs`` (shoelace formula), exact."""
+    vs = tuple(vs)
+    a6 = Fraction(0)
+    cx = cy = Fraction(0)
+    for (x0, y0), (x1, y1) in zip(vs, vs[1:] + vs[:1]):
+        k = x0 * y1 - x1 * y0
+        a6 += 3 * k
+        cx += (x0 + x1) * k
+        cy += (y0 + y1) * k
+    return cx / a6, cy / a6
 
 
 def _orient(a: Vec, b: Vec, c: Vec) -> int:
