@@ -25,9 +25,9 @@ the combination and so the number of fingers; --fingers N drops the file's edges
 N edges; with neither in the file nor on the command line, 3 fingers).
 
 Limits (each can be raised by its option; limits.Limits): --max-vertices (64), --max-fingers (6),
---max-combinations (500), --max-digits (200 digits in one input number), --max-exponent (200,
-as in 1e-200), --max-file-bytes (1000000; at most that many bytes plus one are read from any
-source).
+--max-combinations (500), --max-memory (2000 megabytes of estimated peak memory), --max-digits
+(200 digits in one input number), --max-exponent (200, as in 1e-200), --max-file-bytes (1000000;
+at most that many bytes plus one are read from any source).
 
 Only this module prints or exits. Exit status: 0 done; 1 (corpus, golden --scheduler) some
 task failed or timed out (recorded in the manifest); 2 bad input, bad usage or output that
@@ -340,6 +340,8 @@ _LIMIT_HELP = (
     ("max_fingers", "MAX_FINGERS", "largest number of fingers (default {})"),
     ("max_combinations", "MAX_COMBINATIONS",
      "largest number of edge combinations analysed (default {})"),
+    ("max_memory", "MAX_MEMORY",
+     "largest estimated peak memory of an analysis, in megabytes (default {})"),
     ("max_digits", "MAX_DIGITS",
      "largest number of digits in one input number, numerator or denominator (default {})"),
     ("max_exponent", "MAX_EXPONENT",
@@ -358,7 +360,7 @@ def _limit_options(a) -> None:
 
 #: The limit options, in the order Limits checks them.
 _LIMIT_NAMES = ("max_digits", "max_exponent", "max_file_bytes", "max_vertices", "max_fingers",
-                "max_combinations")
+                "max_combinations", "max_memory")
 
 
 def _limits(args):
@@ -403,7 +405,7 @@ def _finger_list(args) -> list[int] | None:
 def _task_options(args) -> list[str]:
     """The options of each task's ``exactgrasp golden``: method and the limits given."""
     opts = ["--method", args.method]
-    for name in ("max_vertices", "max_fingers", "max_combinations", "max_digits",
+    for name in ("max_vertices", "max_fingers", "max_combinations", "max_memory", "max_digits",
                  "max_exponent", "max_file_bytes"):
         v = getattr(args, name, None)
         if v is not None:

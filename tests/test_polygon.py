@@ -249,3 +249,62 @@ def test_large_coordinates_regression():
     assert poly.edge(2).length2 == 2 * B * B          # 301 digits
     assert poly.edge(2).length == B * sqrt(2)
     assert poly.edge(2).t == (-R2 / 2, R2 / 2)
+
+
+# ------------------------------------------------------------------------------ the sweep
+
+from hypothesis import strategies as st  # noqa: E402
+
+from exactgrasp.core import polygon as P  # noqa: E402
+
+#: Small integer grids make collinear edges, vertices on other edges and overlaps common.
+_grid_polylines = st.integers(2, 5).flatmap(lambda g: st.lists(
+    st.tuples(st.integers(0, g).map(F), st.integers(0, g).map(F)),
+    min_size=3, max_size=9, unique=True))
+
+
+def _segs(pts):
+    return [(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
+
+
+@settings(max_examples=600, deadline=None)
+@given(_grid_polylines)
+def test_sweep_agrees_with_every_pair_compared(pts):
+    segs = _segs(pts)
+    oracle = P.first_conflict_quadratic(segs)
+    swept = P._sweep(segs)
+    assert (swept is None) == (oracle is None)
+    if swept is not None:
+        assert P._conflict(segs, *swept) is not None  # the sweep's pair really conflicts
+        assert P.first_conflict(segs) == oracle  # and the name is the first pair, as before
+
+
+@settings(max_examples=200, deadline=None)
+@given(_grid_polylines, st.integers(0, 3))
+def test_sweep_agrees_on_rotated_and_sheared_copies(pts, turn):
+    # vertical edges and equal x-coordinates, turned into general directions and back
+    maps = [lambda x, y: (x, y), lambda x, y: (y, x), lambda x, y: (x + y / 3, y),
+            lambda x, y: (-y, x - y / 7)]
+    segs = _segs([maps[turn](x, y) for x, y in pts])
+    assert (P._sweep(segs) is None) == (P.first_conflict_quadratic(segs) is None)
+
+
+
+
+def test_large_polygons_validated_by_the_sweep():
+    import math
+    n = 3000
+    circle = []
+    for k in range(n):
+        t = F(math.tan(math.pi * k / n - math.pi / 2 + 1e-9)).limit_denominator(10 ** 6)
+        circle.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
+    circle = sorted(set(circle), key=lambda p: math.atan2(p[1], p[0]))
+    poly = make_polygon(circle, limits=Limits(max_vertices=n))
+    assert len(poly.edges) == len(circle) > 2900
+    # two far vertices swapped: edges cross, named by the sweep (beyond NAME_BUDGET)
+    bad = list(circle)
+    bad[1000], bad[2000] = bad[2000], bad[1000]
+    with pytest.raises(DegenerateError, match="intersect") as e:
+        make_polygon(bad, limits=Limits(max_vertices=n))
+    i, j = (int(w) for w in str(e.value).split("edges ")[1].split(" intersect")[0].split(" and "))
+    assert P._conflict(_segs(bad), i - 1, j - 1) is not None

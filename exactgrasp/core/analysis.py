@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.core import numbers, trueball
+from exactgrasp.core import numbers, trueball, workload
 from exactgrasp.core.balls import inscribed_ball, paper_ball
 from exactgrasp.core.cone import extreme_rays_cdd
 from exactgrasp.core.epsilon import TORQUE_SCALES, BestEpsilon, Epsilon, best_epsilon, \
@@ -34,7 +34,7 @@ from exactgrasp.core.regions import Piece, make_pieces
 from exactgrasp.core.stable import PieceResult, choose_stable, contact_points, rank_key_compare
 from exactgrasp.core.volume import gfpr_volume as union_volume, volume_l
 
-__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
+__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work", "check_memory",
            "piece_result", "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
 
 # MAX_COMBINATIONS and MAX_FINGERS (limits.py) are the defaults of Limits.
@@ -43,34 +43,49 @@ __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work"
 #: explicit ``max_combinations`` lifts it.
 MAX_ESTIMATED_SECONDS = 1800
 
-#: Measured by ``make bench`` on a 2-core machine (December 2026): typical pieces per graspable
-#: candidate and CPU seconds per piece at n fingers. Used only to estimate refused jobs.
-PIECES_PER_CANDIDATE = {2: 6, 3: 25, 4: 180, 5: 750, 6: 2100}
-SECONDS_PER_PIECE = {2: 0.0003, 3: 0.0009, 4: 0.0016, 5: 0.004, 6: 0.015}
-
-
 def estimated_seconds(fingers: int, combinations: int) -> float:
-    """A rough CPU-time estimate of analysing ``combinations`` candidates of ``fingers`` edges
-    (the bench's typical pieces per candidate times its cost per piece)."""
-    k = min(max(fingers, 2), 6)
-    return combinations * PIECES_PER_CANDIDATE[k] * SECONDS_PER_PIECE[k] * (
-        4 ** max(0, fingers - 6))
+    """A rough CPU-time estimate of analysing ``combinations`` typical candidates of
+    ``fingers`` edges with small numbers (workload.estimate without a polygon); check_work
+    estimates from the polygon itself when it has one (workload.estimate_work)."""
+    return workload.estimate(fingers, combinations).seconds
 
 
 def check_work(edges: int, fingers: int, limits: Limits = DEFAULT_LIMITS, *,
-               pieces: bool = True) -> None:
+               pieces: bool = True, polygon: Polygon | None = None,
+               mus: Sequence[Fraction] | None = None) -> None:
     """Raise LimitError when every combination of ``fingers`` of ``edges`` edges is more than
     ``limits.max_combinations`` (None: MAX_COMBINATIONS) or, at that default and with
-    ``pieces``, estimated (:func:`estimated_seconds`) beyond MAX_ESTIMATED_SECONDS of CPU."""
+    ``pieces``, estimated beyond MAX_ESTIMATED_SECONDS of CPU, or (with ``pieces``, whatever
+    the combination limit) beyond ``limits.max_memory`` megabytes. With ``polygon`` and
+    ``mus`` the estimate is the polygon's (workload.estimate_work: its span vectors, the size
+    of its numbers), else that of typical candidates (workload.estimate)."""
     count = math.comb(edges, fingers)
     max_combinations = limits.max_combinations
     limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
-    est = estimated_seconds(fingers, count) if pieces else 0.0
+    if count > limit or not pieces:
+        work = workload.estimate(fingers, count)
+    elif polygon is not None:
+        work = workload.estimate_work(polygon, mus, fingers)
+    else:
+        work = workload.estimate(fingers, count)
+    est = work.seconds if pieces else 0.0
     if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
         raise LimitError(f"fingers: {count} combinations of {fingers} of {edges} edges would "
                          f"take about {_duration(est)} of CPU (the limit is {limit} "
                          f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
                          f"with --max-combinations, or choose --edges)")
+    if pieces:
+        check_memory(work, limits, f"{count} combinations of {fingers} of {edges} edges")
+
+
+def check_memory(work: "workload.WorkEstimate", limits: Limits, what: str) -> None:
+    """Raise LimitError when the estimated peak memory ``work.megabytes`` exceeds
+    ``limits.max_memory``; ``what`` names the work in the message."""
+    if work.megabytes > limits.max_memory:
+        raise LimitError(f"fingers: {what} would need about {work.megabytes:,.0f} MB of memory "
+                         f"for their {work.pieces:,.0f} pieces (the limit is "
+                         f"{limits.max_memory:,} MB; raise it with --max-memory, or choose "
+                         f"fewer fingers)")
 
 
 def _duration(seconds: float) -> str:
@@ -281,8 +296,9 @@ def piece_result(piece: Piece, method: str) -> PieceResult:
     return PieceResult(lean, volume, inscribed_ball(piece, "lp"), None, cube)
 
 
-def _check_request(polygon: Polygon, fingers: int, edges: Sequence[int] | None,
-                   limits: Limits, pieces: bool, rank_by: str, torque_scale: object):
+def _check_request(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
+                   edges: Sequence[int] | None, limits: Limits, pieces: bool, rank_by: str,
+                   torque_scale: object):
     """The combinations to analyse and the torque scale to use, after every check that can
     refuse the request before any work: rank_by, fingers (structure.check_fingers and
     ``limits.max_fingers``), the amount of work (check_work), edges, the torque scale."""
@@ -294,8 +310,11 @@ def _check_request(polygon: Polygon, fingers: int, edges: Sequence[int] | None,
         raise LimitError(f"fingers: {fingers} exceeds the limit of {limits.max_fingers} "
                          f"(raise it with --max-fingers)")
     if edges is None:
-        check_work(N, fingers, limits, pieces=pieces)
+        check_work(N, fingers, limits, pieces=pieces, polygon=polygon, mus=mus)
     combos = edge_combinations(N, fingers, edges)
+    if edges is not None and pieces:
+        check_memory(workload.estimate_work(polygon, mus, fingers, combos[0]), limits,
+                     f"edges {'-'.join(map(str, combos[0]))}")
     if not (isinstance(torque_scale, str) and torque_scale in TORQUE_SCALES):
         # parsed here, within the number limits; the workers get the exact value
         torque_scale = Radical(exact(torque_scale, "torque scale", limits=limits))
@@ -329,7 +348,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     (volume.gfpr_volume; what the tables print); ``rank_by`` is one of RANK_BY.
     ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
     """
-    combos, scale = _check_request(polygon, fingers, edges, limits, pieces, rank_by,
+    combos, scale = _check_request(polygon, mus, fingers, edges, limits, pieces, rank_by,
                                    torque_scale)
     opts = _Options(pieces, method, true_icr, true_ball, gfpr_volume, scale, epsilon_search)
     shared = (polygon, tuple(mus), opts, render, keep_pieces)

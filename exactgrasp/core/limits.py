@@ -16,7 +16,7 @@ from dataclasses import dataclass, fields
 from exactgrasp.errors import InputError
 
 __all__ = ["Limits", "DEFAULT_LIMITS", "MAX_DIGITS", "MAX_EXPONENT", "MAX_FILE_BYTES",
-           "MAX_VERTICES", "MAX_FINGERS", "MAX_COMBINATIONS"]
+           "MAX_VERTICES", "MAX_FINGERS", "MAX_COMBINATIONS", "MAX_MEMORY"]
 
 #: Largest number of digits accepted in one input number (numerator or denominator).
 MAX_DIGITS = 200
@@ -30,15 +30,21 @@ MAX_VERTICES = 64
 MAX_FINGERS = 6
 #: Largest number of edge combinations analysed when no limit is given (see Limits).
 MAX_COMBINATIONS = 500
+#: Largest estimated peak memory of one analysis, in megabytes (analysis.check_work): well
+#: within the project's 2-core, 24 GiB machines, and within a laptop's free memory.
+MAX_MEMORY = 2000
 
 
 @dataclass(frozen=True)
 class Limits:
-    """The six size limits (``--max-digits``, ``--max-exponent``, ``--max-file-bytes``,
-    ``--max-vertices``, ``--max-fingers``, ``--max-combinations``), each a positive integer.
+    """The seven size limits (``--max-digits``, ``--max-exponent``, ``--max-file-bytes``,
+    ``--max-vertices``, ``--max-fingers``, ``--max-combinations``, ``--max-memory``), each a
+    positive integer.
 
     ``max_combinations`` None is the default: MAX_COMBINATIONS and, beside it, the analysis's
     CPU-time estimate (analysis.check_work); a number given lifts the estimate.
+    ``max_memory`` (megabytes) bounds the analysis's estimated peak memory, whatever the
+    combination limit (workload.estimate_work).
     """
 
     max_digits: int = MAX_DIGITS
@@ -47,6 +53,7 @@ class Limits:
     max_vertices: int = MAX_VERTICES
     max_fingers: int = MAX_FINGERS
     max_combinations: int | None = None
+    max_memory: int = MAX_MEMORY
 
     def __post_init__(self) -> None:
         # in field order, so the first bad option named is the first of the list above

@@ -19,7 +19,8 @@ from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_VERTICES, Limits
 from exactgrasp.core.linalg import cross
 from exactgrasp.core.numbers import Radical, exact, sqrt
 
-__all__ = ["Edge", "Polygon", "make_polygon", "MAX_VERTICES"]
+__all__ = ["Edge", "Polygon", "make_polygon", "area_centroid", "first_conflict",
+           "first_conflict_quadratic", "MAX_VERTICES"]
 
 # MAX_VERTICES (limits.py) is the default of Limits.max_vertices.
 
@@ -163,21 +164,9 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
                               f"one line)")
     twice_area = sum((cross(pts[i], pts[(i + 1) % N]) for i in range(N)), Fraction(0))
     segs = [(pts[i], pts[(i + 1) % N]) for i in range(N)]
-    for i in range(N):
-        a, b = segs[i]
-        for j in range(i + 1, N):
-            c, d = segs[j]
-            if j == i + 1 or (i == 0 and j == N - 1):
-                # neighbours share one vertex; they may not overlap beyond it
-                shared, other_i, other_j = (b, a, d) if j == i + 1 else (a, b, c)
-                if (_orient(other_i, shared, other_j) == 0
-                        and _dot_sub(other_i, shared, other_j) > 0):
-                    raise DegenerateError(f"{source}: edges {i + 1} and {j + 1} fold back on "
-                                          f"each other at vertex {_fmt(shared)}")
-                continue
-            if _segments_meet(a, b, c, d):
-                raise DegenerateError(f"{source}: edges {i + 1} and {j + 1} intersect; "
-                                      f"the polygon must be simple")
+    found = first_conflict(segs)
+    if found is not None:
+        raise DegenerateError(f"{source}: {_conflict(segs, *found)}")
     if twice_area == 0:
         raise DegenerateError(f"{source}: the polygon has zero area")
     orientation = 1 if twice_area > 0 else -1
@@ -193,6 +182,118 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
 def _dot_sub(p: Vec, o: Vec, q: Vec) -> Fraction:
     # (p - o) . (q - o): positive when p and q lie on the same side of o
     return (p[0] - o[0]) * (q[0] - o[0]) + (p[1] - o[1]) * (q[1] - o[1])
+
+
+def _conflict(segs: Sequence[tuple[Vec, Vec]], i: int, j: int) -> str | None:
+    """Why edges i < j (0-based) make the closed polyline not simple, or None: neighbours
+    (which share one vertex) may not overlap beyond it; other edges may not meet at all.
+    The vertices are distinct (checked before)."""
+    N = len(segs)
+    a, b = segs[i]
+    c, d = segs[j]
+    if j == i + 1 or (i == 0 and j == N - 1):
+        shared, other_i, other_j = (b, a, d) if j == i + 1 else (a, b, c)
+        if _orient(other_i, shared, other_j) == 0 and _dot_sub(other_i, shared, other_j) > 0:
+            return (f"edges {i + 1} and {j + 1} fold back on each other at vertex "
+                    f"{_fmt(shared)}")
+        return None
+    if _segments_meet(a, b, c, d):
+        return f"edges {i + 1} and {j + 1} intersect; the polygon must be simple"
+    return None
+
+
+def first_conflict_quadratic(segs: Sequence[tuple[Vec, Vec]],
+                             rows: int | None = None) -> tuple[int, int] | None:
+    """The first pair of edges (i < j, 0-based, in that order) in conflict (_conflict), every
+    pair compared: O(n^2). Only the first ``rows`` values of i when given."""
+    N = len(segs)
+    for i in range(N if rows is None else min(rows, N)):
+        for j in range(i + 1, N):
+            if _conflict(segs, i, j) is not None:
+                return i, j
+    return None
+
+
+#: Pairs of edges compared one by one to name the first conflicting pair in label order once
+#: the sweep has found one (so small polygons get the same message as by comparing every
+#: pair); beyond it the sweep's own pair is named.
+NAME_BUDGET = 50_000
+
+
+def first_conflict(segs: Sequence[tuple[Vec, Vec]]) -> tuple[int, int] | None:
+    """A pair of edges (i < j, 0-based) in conflict (_conflict), or None when the closed
+    polyline is simple: a Shamos-Hoey sweep, O(n log n) exact predicates. The pair is the
+    first in label order (as :func:`first_conflict_quadratic` finds) when that takes at most
+    NAME_BUDGET comparisons, else the first pair the sweep meets."""
+    found = _sweep(segs)
+    if found is None:
+        return None
+    i = min(found)
+    if i * len(segs) <= NAME_BUDGET:
+        return first_conflict_quadratic(segs, i + 1)
+    return found
+
+
+def _sweep(segs: Sequence[tuple[Vec, Vec]]) -> tuple[int, int] | None:
+    """Shamos-Hoey: sweep the points in (x, y) order, keep the edges that cross the sweep
+    line ordered from below; a conflicting pair is adjacent in that order at some event
+    before (or at) the leftmost conflict point, so checking each pair that becomes adjacent
+    finds one. At one point, edges ending there leave before edges starting there enter (a
+    vertex's two edges touch legitimately). Exact rationals throughout."""
+    ends = [(min(a, b), max(a, b)) for a, b in segs]
+    events = sorted([(lo, 1, k) for k, (lo, _) in enumerate(ends)]
+                    + [(hi, 0, k) for k, (_, hi) in enumerate(ends)])
+    status: list[int] = []
+
+    def check(k: int, m: int):
+        pair = (min(k, m), max(k, m))
+        return pair if _conflict(segs, *pair) is not None else None
+
+    for p, enter, k in events:
+        if enter:
+            pos = _position(ends, status, k, p)
+            status.insert(pos, k)
+            for m in status[max(0, pos - 1):pos] + status[pos + 1:pos + 2]:
+                if (hit := check(k, m)) is not None:
+                    return hit
+        else:
+            pos = status.index(k)
+            del status[pos]
+            if 0 < pos < len(status) and (hit := check(status[pos - 1], status[pos])):
+                return hit
+    return None
+
+
+def _position(ends, status: list[int], k: int, p: Vec) -> int:
+    """Where edge k (entering at its left end p) goes in the sweep order: after every edge
+    below p, or through p with a smaller slope (binary search)."""
+    lo, hi = 0, len(status)
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if _below(ends[status[mid]], ends[k], p):
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
+def _below(t: tuple[Vec, Vec], s: tuple[Vec, Vec], p: Vec) -> bool:
+    """Whether edge t lies below edge s (which starts at p) on the sweep line through p: t's
+    height at x = p_x (a vertical t: p_y clamped to it) below p_y, or equal and t's slope
+    smaller (vertical: the largest)."""
+    (tx0, ty0), (tx1, ty1) = t
+    if tx0 == tx1:
+        y = min(max(p[1], ty0), ty1)
+    else:
+        y = ty0 + (p[0] - tx0) * (ty1 - ty0) / (tx1 - tx0)
+    if y != p[1]:
+        return y < p[1]
+    (sx0, sy0), (sx1, sy1) = s
+    # slopes compared without division: dy_t / dx_t < dy_s / dx_s, dx >= 0 (0: vertical)
+    dxt, dyt, dxs, dys = tx1 - tx0, ty1 - ty0, sx1 - sx0, sy1 - sy0
+    if dxt == 0 or dxs == 0:
+        return dxt != 0 and dxs == 0
+    return dyt * dxs < dys * dxt
 
 
 def _fmt(p: Vec) -> str:

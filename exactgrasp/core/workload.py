@@ -33,7 +33,7 @@ from exactgrasp.core.cone import extreme_rays_cdd
 from exactgrasp.core.friction import cone_columns
 from exactgrasp.core.polygon import Polygon
 
-__all__ = ["WorkEstimate", "estimate_work", "number_bits", "size_factor", "per_combination",
+__all__ = ["WorkEstimate", "estimate_work", "number_bits", "size_factor", "estimate",
            "SAMPLE"]
 
 #: Combinations whose span vectors are computed to estimate the rest.
@@ -85,38 +85,62 @@ def size_factor(bits: int) -> float:
     return max(1.0, bits / SMALL_BITS) ** SIZE_EXPONENT
 
 
-def per_combination(fingers: int, graspable: float, pieces: float) -> float:
-    """CPU seconds of one combination with small numbers, given the expected graspable share
-    and pieces per combination."""
-    return (_table(CONE_SECONDS, fingers) + graspable * _table(CANDIDATE_SECONDS, fingers)
-            + pieces * _table(PIECE_SECONDS, fingers))
+def _unrank(index: int, N: int, k: int) -> tuple[int, ...]:
+    """The combination of k of the labels 1..N at ``index`` in lexicographic order."""
+    out, x = [], 1
+    while k:
+        c = math.comb(N - x, k - 1)  # combinations that start with x
+        if index < c:
+            out.append(x)
+            k -= 1
+        else:
+            index -= c
+        x += 1
+    return tuple(out)
 
 
-def _sample(count: int, combos) -> list:
+def _sample(N: int, fingers: int, count: int) -> list[tuple[int, ...]]:
     if count <= SAMPLE:
-        return list(combos)
-    want = {int(i * count / SAMPLE) for i in range(SAMPLE)}
-    return [c for i, c in enumerate(combos) if i in want]
+        return list(itertools.combinations(range(1, N + 1), fingers))
+    return [_unrank(i * count // SAMPLE, N, fingers) for i in range(SAMPLE)]
+
+
+#: Typical span vectors of a graspable candidate at n fingers (bench inputs), for estimate()
+#: without a polygon.
+TYPICAL_SPAN_VECTORS = {2: 2, 3: 4, 4: 11, 5: 21, 6: 40}
+
+
+def estimate(fingers: int, combinations: int, graspable: float | None = None,
+             pieces: float | None = None, bits: int = 0) -> WorkEstimate:
+    """The estimate from counts: ``graspable`` candidates and ``pieces`` in all (default: every
+    combination graspable with the typical span vectors), input numbers of ``bits`` bits."""
+    if graspable is None:
+        graspable = float(combinations)
+    if pieces is None:
+        j = TYPICAL_SPAN_VECTORS[min(max(fingers, 2), 6)] + max(0, fingers - 6) * 10
+        pieces = graspable * j * (j - 1)
+    factor = size_factor(bits)
+    seconds = (combinations * _table(CONE_SECONDS, fingers)
+               + graspable * _table(CANDIDATE_SECONDS, fingers)
+               + pieces * _table(PIECE_SECONDS, fingers)) * factor
+    megabytes = BASE_MEGABYTES + pieces * _table(PIECE_BYTES, fingers) * factor / 1e6
+    return WorkEstimate(combinations, graspable, pieces, bits, seconds, megabytes)
 
 
 def estimate_work(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
                   edges: Sequence[int] | None = None) -> WorkEstimate:
-    """The estimate for every combination of ``fingers`` edges (or only ``edges``)."""
+    """The estimate for every combination of ``fingers`` edges of the polygon (or only
+    ``edges``), from the span vectors of a sample of them."""
     N = len(polygon.edges)
     if edges is not None:
-        count, combos = 1, [tuple(edges)]
+        count, sample = 1, [tuple(edges)]
     else:
         count = math.comb(N, fingers)
-        combos = itertools.combinations(range(1, N + 1), fingers)
-    sample = _sample(count, combos)
+        sample = _sample(N, fingers, count)
     js = [len(extreme_rays_cdd(_e1(polygon, mus, c))) for c in sample]
     graspable = count * sum(j > 0 for j in js) / len(js)
     pieces = count * sum(j * (j - 1) for j in js) / len(js)
-    bits = number_bits(polygon, mus)
-    factor = size_factor(bits)
-    seconds = count * per_combination(fingers, graspable / count, pieces / count) * factor
-    megabytes = BASE_MEGABYTES + pieces * _table(PIECE_BYTES, fingers) * factor / 1e6
-    return WorkEstimate(count, graspable, pieces, bits, seconds, megabytes)
+    return estimate(fingers, count, graspable, pieces, number_bits(polygon, mus))
 
 
 def _e1(polygon: Polygon, mus: Sequence[Fraction], labels) -> list[list[Fraction]]:

@@ -115,7 +115,8 @@ def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = No
         with _inputs.naming(_inputs.source_name(p)):
             analysis.analyze(prob.polygon, prob.mus, n, None, pieces=False, limits=limits)
             # the CPU-time estimate too, which analyze without pieces does not apply
-            analysis.check_work(len(prob.polygon.edges), n, limits)
+            analysis.check_work(len(prob.polygon.edges), n, limits, polygon=prob.polygon,
+                                mus=prob.mus)
     return problems, plan, limits
 
 
