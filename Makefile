@@ -7,7 +7,8 @@
 #   make screenshot  the browser test retakes docs/img/html_paper_1-2-4.png (look at it, commit)
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
 #   make corpus   regenerate the shipped corpus tests/corpus (inputs, golden files, manifest)
-#   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers)
+#   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers),
+#                 bench/estimate.py (the work estimate beside the measured CPU and memory)
 #   make clean    remove .venv and stamp files
 
 PYTHON      ?= python3
@@ -104,6 +105,7 @@ bench: setup
 	$(VPY) bench/run.py
 	$(VPY) bench/facade.py
 	$(VPY) bench/scale.py
+	$(VPY) bench/estimate.py
 
 clean:
 	rm -rf $(VENV) *.egg-info build .pytest_cache

@@ -4,8 +4,8 @@
 
 For each workload, a fresh process parses the input, takes the estimate the analysis refuses
 jobs by (analysis.estimate_work: CPU seconds and peak memory) and runs the exact analysis with
-one process, measuring its CPU seconds (time.process_time) and the growth of the process's
-peak resident memory. The table prints estimate, measurement and their ratio; the estimate
+one process, measuring its CPU seconds (time.process_time) and the process's peak resident
+memory (ru_maxrss). The table prints estimate, measurement and their ratio; the estimate
 is meant to stay within 0.5x-2x of the measured CPU on every row.
 
 Workloads: examples/hexagon.json at 3 to 6 fingers, examples/octagon-rational.json at 3 and 4,
@@ -106,11 +106,11 @@ def _child(name: str) -> dict:
     from exactgrasp.outputs.inputs import parse_problem
 
     source, fingers, sample, _ = WORKLOADS[name]
-    limits = Limits(max_vertices=100_000, max_fingers=8, max_combinations=10**9)
+    limits = Limits(max_vertices=100_000, max_fingers=8, max_combinations=10**9,
+                    max_memory=10**9)
     prob = parse_problem(_text(source), limits=limits)
     N = len(prob.polygon.edges)
     est = workload.estimate_work(prob.polygon, prob.mus, fingers)
-    base = _peak_mb()
     combos = list(itertools.combinations(range(1, N + 1), fingers))
     if sample is not None and sample < len(combos):
         step = len(combos) / sample
@@ -126,14 +126,14 @@ def _child(name: str) -> dict:
     else:
         pieces = graspable = 0
         for c in chosen:
-            res = analysis.analyze(prob.polygon, prob.mus, fingers, list(c), limits=limits)
-            pieces += res.candidates[0].piece_count
-            graspable += bool(res.candidates[0].rays)
+            cand = analysis.analyze_candidate(prob.polygon, prob.mus, c)
+            pieces += cand.piece_count
+            graspable += bool(cand.rays)
         scale = len(combos) / len(chosen)
     cpu = (time.process_time() - c0) * scale
     return dict(combinations=len(combos), measured=len(chosen or combos), vertices=N,
                 bits=workload.number_bits(prob.polygon, prob.mus), est_cpu=est.seconds,
-                est_mb=est.megabytes, cpu=cpu, mb=_peak_mb() - base, pieces=pieces * scale,
+                est_mb=est.megabytes, cpu=cpu, mb=_peak_mb(), pieces=pieces * scale,
                 est_pieces=est.pieces, graspable=graspable * scale,
                 est_graspable=est.graspable)
 
@@ -164,9 +164,11 @@ def main(argv=None) -> int:
         worst.append(ratio)
         note = "" if r["measured"] == r["combinations"] else \
             f"  (CPU and pieces: {r['measured']} combinations measured, scaled)"
+        # a sample analysed one by one keeps no pieces: its memory is not the job's
+        mb = f"{r['mb']:.0f}" if r["measured"] == r["combinations"] else "-"
         print(f"{name:16} {r['combinations']:>7} {r['bits']:>5} {r['pieces']:>9.0f} "
               f"{r['est_pieces']:>9.0f} {r['est_cpu']:>8.1f}s {r['cpu']:>8.1f}s {ratio:>6.2f} "
-              f"{r['est_mb']:>8.0f} {r['mb']:>7.0f}{note}", flush=True)
+              f"{r['est_mb']:>8.0f} {mb:>7}{note}", flush=True)
     if worst:
         print(f"estimate / measured CPU: {min(worst):.2f} to {max(worst):.2f} "
               f"(the aim: 0.5 to 2)")

@@ -46,8 +46,10 @@ def test_estimate_is_linear_in_combinations_and_grows_with_fingers():
         one = estimated_seconds(n, 1)
         assert one > 0 and estimated_seconds(n, 7) == pytest.approx(7 * one)
         assert estimated_seconds(n + 1, 1) > one
-    # above 6 fingers each finger multiplies the work by 4 (no table beyond 6)
-    assert estimated_seconds(8, 1) == pytest.approx(16 * estimated_seconds(6, 1))
+    # above 6 fingers each finger multiplies the work per piece by FINGER_GROWTH (no table
+    # beyond 6), and the typical pieces grow too
+    from exactgrasp.core.workload import FINGER_GROWTH
+    assert estimated_seconds(8, 1) > FINGER_GROWTH ** 2 * estimated_seconds(6, 1)
 
 
 def _first_refused_by_time(fingers):
@@ -75,9 +77,12 @@ def test_check_work_limits():
     assert N6 is not None
     with pytest.raises(LimitError, match="CPU"):
         check_work(N6, 6)  # within the combination limit, beyond the time estimate
-    check_work(N6 - 1, 6)
+    check_work(N6 - 1, 6, Limits(max_memory=10**6))  # (the typical pieces need GBs)
     check_work(N6, 6, pieces=False)  # no pieces: no estimate
-    check_work(N6, 6, Limits(max_combinations=MAX_COMBINATIONS))  # an explicit limit lifts it
+    # an explicit limit lifts the time estimate, not the memory estimate
+    with pytest.raises(LimitError, match="--max-memory"):
+        check_work(N6, 6, Limits(max_combinations=MAX_COMBINATIONS))
+    check_work(N6, 6, Limits(max_combinations=MAX_COMBINATIONS, max_memory=10**6))
 
 
 def test_analyze_applies_the_limits_before_any_work():

@@ -94,14 +94,24 @@ class Polygon:
 def area_centroid(vs: Sequence[Vec]) -> Vec:
     """The area centroid of the closed polygon through ``vs`` (shoelace formula), exact."""
     vs = tuple(vs)
-    a6 = Fraction(0)
-    cx = cy = Fraction(0)
-    for (x0, y0), (x1, y1) in zip(vs, vs[1:] + vs[:1]):
-        k = x0 * y1 - x1 * y0
-        a6 += 3 * k
-        cx += (x0 + x1) * k
-        cy += (y0 + y1) * k
-    return cx / a6, cy / a6
+    ks = [(x0 * y1 - x1 * y0, x0 + x1, y0 + y1)
+          for (x0, y0), (x1, y1) in zip(vs, vs[1:] + vs[:1])]
+    a6 = 3 * _tree_sum([k for k, _, _ in ks])
+    return (_tree_sum([k * sx for k, sx, _ in ks]) / a6,
+            _tree_sum([k * sy for k, _, sy in ks]) / a6)
+
+
+def _tree_sum(values: list[Fraction]) -> Fraction:
+    """The exact sum, added in pairs (a balanced tree): adding n fractions one by one to a
+    running total whose denominator keeps growing costs about n times the final size; in
+    pairs, about log n times (a polygon of thousands of vertices with distinct denominators).
+    """
+    if not values:
+        return Fraction(0)
+    while len(values) > 1:
+        values = [values[i] + values[i + 1] if i + 1 < len(values) else values[i]
+                  for i in range(0, len(values), 2)]
+    return Fraction(values[0])
 
 
 def _orient(a: Vec, b: Vec, c: Vec) -> int:
@@ -162,7 +172,7 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
     if all(_orient(pts[0], pts[1], p) == 0 for p in pts[2:]):
         raise DegenerateError(f"{source}: the polygon has zero area (all {N} vertices lie on "
                               f"one line)")
-    twice_area = sum((cross(pts[i], pts[(i + 1) % N]) for i in range(N)), Fraction(0))
+    twice_area = _tree_sum([cross(pts[i], pts[(i + 1) % N]) for i in range(N)])
     segs = [(pts[i], pts[(i + 1) % N]) for i in range(N)]
     found = first_conflict(segs)
     if found is not None:
