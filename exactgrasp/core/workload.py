@@ -64,7 +64,7 @@ CENTROID_EXPONENT = 1.4
 #: V-representations, up to 2^n vertices); beyond 6 fingers doubled per finger.
 PIECE_BYTES = {2: 15_000, 3: 12_000, 4: 15_000, 5: 25_000, 6: 85_000}
 #: Peak resident megabytes of the process before any candidate (Python, flint, cddlib).
-BASE_MEGABYTES = 110
+BASE_MEGABYTES = 50
 #: The size of the numbers: the bit length r of the largest irrational squared edge length
 #: L_i^2 (a radicand of the square roots every piece computes with). Below SIZE_FLOOR bits it
 #: does not matter; beyond, the pieces cost 1 + ((r - SIZE_FLOOR) / SIZE_BITS) ** SIZE_EXPONENT
