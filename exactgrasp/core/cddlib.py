@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
+import threading
 from fractions import Fraction
 from typing import Iterable, Sequence
 
@@ -20,6 +21,42 @@ __all__ = ["matrix_vertices", "canonical_hrep", "cdd_lp_feasible", "lp_basis_flo
            "implicit_equalities"]
 
 
+_DEVNULL: list[int] = []
+_QUIET_LOCK = threading.RLock()
+
+
+@contextlib.contextmanager
+def _quiet_stderr():
+    """File descriptor 2 to /dev/null for the duration of a cddlib call.
+
+    cddlib's C code writes its notes with ``fprintf(stderr, ...)`` (unbuffered; outside its
+    debug switches it writes nothing on stdout), which no ``sys.stderr`` redirect catches. Its
+    exact LP solver first runs cddlib's float solver and re-solves in GMP when that fails or its
+    basis does not check exactly, so the float pass's "max number 5000 of pivots performed by
+    the criss-cross method" is noise about a guess that was discarded, never about the answer.
+    The file descriptor is the process's: a lock keeps two threads from interleaving their
+    saves and restores (worker processes each have their own).
+    """
+    with _QUIET_LOCK:
+        with contextlib.suppress(AttributeError, OSError, ValueError):  # None or closed
+            sys.stderr.flush()  # what Python still holds goes out before fd 2 is swapped
+        try:
+            saved = os.dup(2)
+        except OSError:  # fd 2 closed: cddlib's writes fail harmlessly
+            saved = None
+        if saved is None:
+            yield
+            return
+        try:
+            if not _DEVNULL:
+                _DEVNULL.append(os.open(os.devnull, os.O_WRONLY))
+            os.dup2(_DEVNULL[0], 2)
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+
+
 def matrix_vertices(ineq: Sequence[Sequence[Fraction]], eq_rows: Iterable[int] = ()):
     """V-representation of {x : b + A x >= 0} (rows [b, A]); equality rows in ``eq_rows``.
 
@@ -27,7 +64,8 @@ def matrix_vertices(ineq: Sequence[Sequence[Fraction]], eq_rows: Iterable[int] =
     """
     mat = cddg.matrix_from_array([list(r) for r in ineq], lin_set=set(eq_rows),
                                  rep_type=cddg.RepType.INEQUALITY)
-    gens = cddg.copy_generators(cddg.polyhedron_from_matrix(mat))
+    with _quiet_stderr():
+        gens = cddg.copy_generators(cddg.polyhedron_from_matrix(mat))
     verts, rays, lines = [], [], []
     for i, g in enumerate(gens.array):
         if i in gens.lin_set:
@@ -42,7 +80,8 @@ def matrix_vertices(ineq: Sequence[Sequence[Fraction]], eq_rows: Iterable[int] =
 def canonical_hrep(ineq: Sequence[Sequence[Fraction]]):
     """Irredundant H-representation: (rows, implicit equality row indices, kept row indices)."""
     mat = cddg.matrix_from_array([list(r) for r in ineq], rep_type=cddg.RepType.INEQUALITY)
-    lin, removed, newpos = cddg.matrix_canonicalize(mat)
+    with _quiet_stderr():  # the float pre-pass of cddlib's exact LPs may print, see there
+        lin, removed, newpos = cddg.matrix_canonicalize(mat)
     rows = [tuple(Fraction(x) for x in r) for r in mat.array]
     kept = [i for i, p in enumerate(newpos) if p is not None]
     kept.sort(key=lambda i: newpos[i])
@@ -57,30 +96,9 @@ def cdd_lp_feasible(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] =
                                  obj_type=cddg.LPObjType.MAX,
                                  obj_func=[0] * ncols)
     lp = cddg.linprog_from_matrix(mat)
-    cddg.linprog_solve(lp)
+    with _quiet_stderr():
+        cddg.linprog_solve(lp)
     return lp.status == cddg.LPStatusType.OPTIMAL
-
-
-_DEVNULL: list[int] = []
-
-
-@contextlib.contextmanager
-def _quiet_stderr():
-    """File descriptor 2 to /dev/null for the duration (C libraries write there directly)."""
-    try:
-        sys.stderr.flush()
-        saved = os.dup(2)
-    except (OSError, ValueError):  # no stderr to protect
-        yield
-        return
-    if not _DEVNULL:
-        _DEVNULL.append(os.open(os.devnull, os.O_WRONLY))
-    try:
-        os.dup2(_DEVNULL[0], 2)
-        yield
-    finally:
-        os.dup2(saved, 2)
-        os.close(saved)
 
 
 def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
@@ -114,4 +132,6 @@ def implicit_equalities(rows: Sequence[Sequence[Fraction]], lin: set[int] = froz
     mat = cddg.matrix_from_array([[0] + list(rows[j]) for j in keep],
                                  lin_set={k for k, j in enumerate(keep) if j in lin},
                                  rep_type=cddg.RepType.INEQUALITY)
-    return zero | {keep[k] for k in cddg.implicit_linearity_rows(mat)}
+    with _quiet_stderr():
+        implicit = cddg.implicit_linearity_rows(mat)
+    return zero | {keep[k] for k in implicit}

@@ -1,0 +1,91 @@
+"""What the command says besides its result: no library chatter on stderr, refusals of options
+that would be ignored, worker counts, plural forms, and figures that say why they are empty.
+
+The command runs in a subprocess where what reaches the file descriptors matters (a C library
+writes on fd 2 directly), in-process elsewhere.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from exactgrasp import analyze, cli, load_problem
+from exactgrasp.core import cddlib, regions
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
+MU_TINY = EXAMPLES / "mu-1e-150.json"
+BIN = Path(sys.executable).parent / "exactgrasp"
+CMD = [str(BIN)] if BIN.exists() else [sys.executable, "-m", "exactgrasp"]
+
+
+def run(*args, timeout=300):
+    return subprocess.run(CMD + [str(a) for a in args], capture_output=True, timeout=timeout,
+                          cwd=ROOT)
+
+
+def run_in_process(*argv) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = cli.main([str(a) for a in argv])
+    return rc, out.getvalue(), err.getvalue()
+
+
+# ------------------------------------------------------------------ cddlib's notes on fd 2
+
+def test_analyze_mu_tiny_writes_nothing_on_stderr():
+    # cddlib's float pre-pass cycles on the nearly parallel rows of mu = 1e-150 and said so
+    r = run("analyze", MU_TINY)
+    assert r.returncode == 0, r.stderr[-500:]
+    assert r.stderr == b""
+    rc, out, err = run_in_process("analyze", MU_TINY)
+    assert (rc, err) == (0, "")
+    assert r.stdout.decode() == out  # the quiet stderr takes nothing from stdout
+    assert out.startswith("exactgrasp analysis: 4 vertices")
+
+
+def _facets_from_vertices(rows, verts):
+    """Independent of cddlib, for a full-dimensional polytope: each facet is a set of vertices
+    of affine dimension dim - 1 on which a row vanishes; ``tight``: each row's zero set."""
+    dim = regions.affine_dimension(verts)
+    value = [[r[0] + sum(a * x for a, x in zip(r[1:], v)) for v in verts] for r in rows]
+    assert all(x >= 0 for vals in value for x in vals)
+    tight = {i: frozenset(k for k, x in enumerate(vals) if x == 0)
+             for i, vals in enumerate(value)}
+    facets = {t for t in tight.values()
+              if regions.affine_dimension([verts[k] for k in t]) == dim - 1}
+    return facets, tight
+
+
+def test_canonical_hrep_is_silent_and_exact_where_cddlib_float_pass_cycles(monkeypatch, capfd):
+    # candidate 2-3-4's GFPR (its volume, as the table prints it): cddlib's float pre-pass of
+    # the exact LPs reaches its pivot limit on two of these systems; the GMP pass decides
+    seen = []
+
+    def recording(rows):
+        out = cddlib.canonical_hrep(rows)
+        seen.append((rows, out))
+        return out
+
+    monkeypatch.setattr(regions, "canonical_hrep", recording)
+    problem = load_problem(str(MU_TINY))
+    analyze(problem.polygon, problem.mus, 3, edges=[2, 3, 4], gfpr_volume=True)
+    assert capfd.readouterr().err == ""
+    full = []
+    for rows, (_, lin, kept) in seen:
+        verts, _, _ = cddlib.matrix_vertices(rows)
+        if regions.affine_dimension(verts) == len(rows[0]) - 1:
+            full.append((rows, lin, kept, verts))
+    assert len(full) == 2
+    for rows, lin, kept, verts in full:
+        assert lin == set()
+        facets, tight = _facets_from_vertices(rows, verts)
+        # one kept row per facet, and every facet represented
+        assert {tight[i] for i in kept} == facets
+        assert len(kept) == len(facets)
