@@ -89,3 +89,72 @@ def test_canonical_hrep_is_silent_and_exact_where_cddlib_float_pass_cycles(monke
         # one kept row per facet, and every facet represented
         assert {tight[i] for i in kept} == facets
         assert len(kept) == len(facets)
+
+
+# ------------------------------------------------------------------ figures at extreme scales
+
+EXTREME = ["mu-1e-150", "float-huge", "float-tiny", "coords-1e9", "coords-1e-9", "paper"]
+
+
+def _best(stem: str, fingers: int | None = None):
+    problem = load_problem(str(EXAMPLES / f"{stem}.json"))
+    res = analyze(problem.polygon, problem.mus, fingers or problem.fingers or 3)
+    return problem, res.best
+
+
+@pytest.mark.parametrize("fingers", [3, 2])
+@pytest.mark.parametrize("stem", EXTREME)
+def test_figures_draw_without_warnings_and_keep_the_legend_in(stem, fingers):
+    import warnings
+
+    from exactgrasp.outputs.plot.style import DPI, RC, mpl
+    from exactgrasp.outputs.plot.writing import figures
+
+    problem, cand = _best(stem, fingers)
+    matplotlib, _, _ = mpl()
+    with warnings.catch_warnings(), matplotlib.rc_context(RC):
+        warnings.simplefilter("error")  # numpy's overflow, matplotlib's collapsed layout
+        for what, fig in figures(problem.polygon, cand, problem.name):
+            fig.savefig(io.BytesIO(), format="png", dpi=DPI)
+            box = fig.bbox
+            for legend in fig.legends:
+                ext = legend.get_window_extent()
+                assert ext.x0 >= box.x0 - 1 and ext.x1 <= box.x1 + 1, (what, ext, box)
+            if what == "object":  # the axes keep a readable share of the figure
+                assert fig.axes[0].get_position().width > 0.2, what
+
+
+def test_html_of_mu_tiny_writes_nothing_on_stderr(tmp_path):
+    r = run("html", MU_TINY, "--out", tmp_path)
+    assert r.returncode == 0, r.stderr[-500:]
+    assert r.stderr == b""
+
+
+def test_plot_of_mu_tiny_writes_nothing_on_stderr(tmp_path):
+    r = run("plot", MU_TINY, "--out", tmp_path)
+    assert r.returncode == 0, r.stderr[-500:]
+    assert r.stderr == b""
+    assert len(list(tmp_path.glob("*.png"))) == 5
+
+
+def test_tiny_box_puts_the_power_of_ten_in_the_axis_labels():
+    from exactgrasp.outputs.plot.box_views import balls_figure
+
+    _, cand = _best("coords-1e-9")
+    ax = balls_figure(cand).axes[0]
+    # the box is about 3e-9 long: ticks 0 ... 3 and the power in the label, not an offset
+    # text drawn over it
+    assert ax.get_xlabel().endswith("(arc length, ×$10^{-9}$)")
+    ax.figure.canvas.draw()
+    assert ax.xaxis.get_offset_text().get_text() == ""
+    ticks = [t.get_text() for t in ax.get_xticklabels() if t.get_text()]
+    assert "3" in ticks and all(len(t) <= 4 for t in ticks)
+
+
+def test_long_mu_is_a_decimal_in_the_object_legend():
+    from exactgrasp.outputs.plot.object_view import object_figure
+
+    problem, cand = _best("mu-1e-150")
+    texts = [t.get_text() for t in object_figure(problem.polygon, cand).legends[0].get_texts()]
+    assert "friction cone (mu = ≈1.000e-150)" in texts
+    assert max(map(len, texts)) < 120

@@ -46,7 +46,7 @@ from exactgrasp.core.analysis import Candidate
 from exactgrasp.errors import GraspError, InputError
 from exactgrasp.core.icr import finger_intervals
 from exactgrasp.outputs.inputs import output_dir
-from exactgrasp.outputs.plot.geometry import faces, section, sort_planar, vertices_l
+from exactgrasp.outputs.plot.geometry import faces, scaled_floats, section, sort_planar, vertices_l
 from exactgrasp.outputs.plot.style import BALL_COLOUR, FINGER_COLOURS, GFPR_COLOUR, piece_colours
 from exactgrasp.core.polygon import Polygon
 from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
@@ -300,7 +300,7 @@ def _add_planes(go, fig, c: Candidate) -> None:
     for h in c.hyperplanes:
         sec = section(h)
         if len(sec) >= 3:
-            nrm = [float(a) for a in h.normal_l]
+            nrm = scaled_floats(h.normal_l)
             fig.add_trace(_mesh(go, [sort_planar(sec, nrm)], name=f"P{h.label}", opacity=0.35,
                                 color="#999999", visible="legendonly", showlegend=True,
                                 hoverinfo="name"))
@@ -344,7 +344,7 @@ def _add_ball_and_cubes(go, fig, c: Candidate, data: dict) -> None:
                                         "#ff7f00", "legendonly")):
         lo, hi = zip(*cube["intervals"])
         fig.add_trace(_mesh(go, _box_faces(lo, hi),
-                            name=f"{label} (w ~ {cube['half_width']:.3f})", color=colour,
+                            name=f"{label} (w ~ {dec(cube['half_width'])})", color=colour,
                             opacity=0.3, showlegend=True, hoverinfo="name", visible=shown))
     fig.add_scatter3d(x=[ctr[0]], y=[ctr[1]], z=[ctr[2]], mode="markers",
                       marker=dict(size=4, color="white", line=dict(color="black", width=1)),
@@ -385,7 +385,7 @@ def _region2_figure(go, c: Candidate, data: dict):
             (a0, b0), (a1, b1) = cube["intervals"]
             fig.add_scatter(x=[a0, b0, b0, a0, a0], y=[a1, a1, b1, b1, a1], mode="lines",
                             line=dict(color=colour, width=2),
-                            name=f"{label} (w ~ {cube['half_width']:.3f})")
+                            name=f"{label} (w ~ {dec(cube['half_width'])})")
     traces = {"point": len(fig.data)}
     fig.add_scatter(x=[], y=[], mode="markers", marker=dict(size=11, color=_POINT),
                     name="current finger positions l")

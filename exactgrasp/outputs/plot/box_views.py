@@ -9,7 +9,8 @@ from exactgrasp.core.analysis import Candidate
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.stable import PieceResult, tie_ranked
 from exactgrasp.errors import InputError
-from exactgrasp.outputs.plot.geometry import lengths, section, sort_planar, vertices_l
+from exactgrasp.outputs.plot.geometry import (lengths, scaled_floats, section, sort_planar,
+                                              vertices_l)
 from exactgrasp.outputs.plot.solids import box3d, draw_piece3d, sphere
 from exactgrasp.outputs.plot.style import (BALL_COLOUR, GFPR_COLOUR, MAX_PANELS, PANEL_EXACT,
                                            PLANE_COLOURS, new_figure, pieces_grid,
@@ -36,8 +37,11 @@ def hyperplanes_figure(candidate: Candidate):
     L = lengths(candidate)
     for k, h in enumerate(candidate.hyperplanes):
         handles.append(_draw_plane(ax, h, PLANE_COLOURS[k % len(PLANE_COLOURS)], L, placed))
-    box = ", ".join(f"$0 \\leq {lname(e.label)[1:-1]} \\leq$ {show(e.length, 24)}"
-                    for e in candidate.edges)
+    shown = [show(e.length, 24) for e in candidate.edges]
+    # one line while it fits the figure (about 80 characters shown), else a bound a line
+    sep = ", " if sum(len(v) + 12 for v in shown) <= 80 else ",\n"
+    box = sep.join(f"$0 \\leq {lname(e.label)[1:-1]} \\leq$ {v}"
+                   for e, v in zip(candidate.edges, shown))
     handles.append(Patch(facecolor="none", edgecolor="0.55", label=f"edge bounds: {box}"))
     ax.set_title(f"Boundary hyperplanes of candidate {candidate_label(candidate)} in the box of "
                  f"finger positions\n(unit normal form; $P_j^+$ is the side where normal·l + "
@@ -57,7 +61,7 @@ def _draw_plane(ax, h: Hyperplane, col, L, placed: list):
     if len(sec) < 3:
         return Patch(facecolor="none", edgecolor=col,
                      label=f"$P_{{{h.label}}}$: {eq} (does not cut the box)")
-    poly = sort_planar(sec, [float(x) for x in h.normal_l])
+    poly = sort_planar(sec, scaled_floats(h.normal_l))
     ax.add_collection3d(Poly3DCollection([poly], facecolor=col, edgecolor=col,
                                          linewidths=1.2, alpha=0.35))
     spot = _label_spot(poly, L, placed)
@@ -199,7 +203,7 @@ def balls_figure(candidate: Candidate, count: int = 3):
         sphere(ax, centre, float(pr.radius), BALL_COLOUR)
         ax.scatter(*[[c] for c in centre], color="black", s=8, depthshade=False)
         role = "Stable GFPR" if i == 0 else f"rank {i + 1}"
-        cs = ", ".join(f"{x:.3f}" for x in centre)
+        cs = ", ".join(dec(x) for x in centre)
         ax.set_title(f"{piece_tex(pr.piece)} ({role})\n{equals('r', pr.radius, 46, '')}\n"
                      f"volume {show(pr.volume, 46, '')}\ncentre ≈ ({cs})", fontsize=9.5)
     fig.suptitle(f"Largest inscribed balls of the {len(ranked)} pieces with the largest radii, "

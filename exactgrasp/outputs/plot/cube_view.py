@@ -8,6 +8,7 @@ from exactgrasp.errors import InputError
 from exactgrasp.outputs.plot.solids import box3d, draw_cube3d, draw_piece3d, sphere
 from exactgrasp.outputs.plot.style import BALL_COLOUR, CUBE_COLOUR, new_figure, piece_colours, require
 from exactgrasp.outputs.plot.text import candidate_label, equals, piece_tex
+from exactgrasp.outputs.report import dec
 
 __all__ = ["cube_figure"]
 
@@ -39,7 +40,7 @@ def cube_figure(candidate: Candidate):
             sphere(ax, centre, float(ball.radius), BALL_COLOUR)
             ax.collections[-1].set_alpha(0.25)
         draw_cube3d(ax, centre, float(cube.half_width), CUBE_COLOUR)
-        cs = ", ".join(f"{x:.3f}" for x in centre)
+        cs = ", ".join(dec(x) for x in centre)
         extra = (f"\n(w = r/√3, {equals('r', ball.radius, 30, '')})" if ball is not None else "")
         ax.set_title(f"{what}\n{equals('w', cube.half_width, 46, '')}{extra}\n"
                      f"centre ≈ ({cs})", fontsize=9.5)

@@ -8,14 +8,16 @@ angle (and place labels).
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 from typing import Sequence
 
 from exactgrasp.core import regions
 from exactgrasp.core.analysis import Candidate
 from exactgrasp.core.hyperplanes import Hyperplane
+from exactgrasp.core.numbers import Radical
 from exactgrasp.core.regions import Piece
 
-__all__ = ["lengths", "section", "sort_planar", "vertices_l", "faces", "inside"]
+__all__ = ["lengths", "section", "sort_planar", "vertices_l", "faces", "inside", "scaled_floats"]
 
 
 def lengths(c: Candidate) -> list[float]:
@@ -66,9 +68,27 @@ def faces(p: Piece) -> list[list[tuple[float, ...]]]:
         con = p.constraints[f]
         on = [vl[i] for i in ids]
         if len(on) >= 3:
-            normal = [float(ci) / L for ci, L in zip(con.c, Ls)]
+            normal = [x / L for x, L in zip(scaled_floats(con.c), Ls)]
             faces.append(sort_planar(on, normal))
     return faces
+
+
+def scaled_floats(values: Sequence) -> list[float]:
+    """The floats of exact ``values`` (Fractions or Radicals) times one power of two that brings
+    the largest near 1: a direction, safe from overflow (the normals reach 1e301 for
+    mu = 1e-150, and a float norm squares them). A power of two keeps the floats' digits:
+    where nothing overflows, the direction's bits are those of the unscaled floats."""
+    k = max((_log2(v) for v in values if v), default=0)
+    scale = Fraction(2) ** k
+    return [float(v / scale) for v in values]
+
+
+def _log2(v) -> int:
+    """About log2 |v| (within a few units: enough to scale by)."""
+    if isinstance(v, Radical):
+        return max(_log2(c) + m.bit_length() // 2 for m, c in v.terms())
+    v = Fraction(v)
+    return abs(v.numerator).bit_length() - v.denominator.bit_length()
 
 
 def inside(p: Piece, l: Sequence[float]) -> bool:

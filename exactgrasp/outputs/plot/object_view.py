@@ -10,6 +10,7 @@ from exactgrasp.core.polygon import Polygon
 from exactgrasp.outputs.plot.style import FINGER_COLOURS, new_figure
 from exactgrasp.outputs.plot.text import (align, candidate_label, equals, lname, piece_tex, short,
                                           title_name)
+from exactgrasp.outputs.report import dec
 
 __all__ = ["object_figure"]
 
@@ -154,7 +155,7 @@ def _draw_finger(ax, e, lc, cc: float, pt, widths, units, cone_len: float, colou
     return Line2D([], [], color=colour, lw=7, alpha=0.75, label=(
         f"finger on edge {e.label}: {equals(lname(e.label), lc, 34)}\n"
         f"  contact ({short(pt[0])}, {short(pt[1])})\n"
-        f"  lands anywhere in [{a:.3f}, {b:.3f}]"))
+        f"  lands anywhere in [{dec(a)}, {dec(b)}]"))
 
 
 def _draw_cone(ax, px: float, py: float, units, cone_len: float) -> None:
@@ -178,7 +179,8 @@ def _finger_legend(candidate: Candidate, cube, wb: float) -> list:
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    mus = sorted({str(col.mu) for col in candidate.columns})
+    # a long mu (1e-150 has 151 digits) as its decimal: the legend would push the axes out
+    mus = sorted({short(col.mu, 24) for col in candidate.columns})
     return [Patch(facecolor=_CONE_FILL, alpha=0.6, edgecolor=_CONE_EDGE,
                   label=f"friction cone (mu = {', '.join(mus)})"),
             Line2D([], [], color="black", marker="o", mec="white", ms=7, lw=0,
@@ -188,4 +190,4 @@ def _finger_legend(candidate: Candidate, cube, wb: float) -> list:
                 f"(cube {equals('w', cube.half_width, 24, '')})")),
             Line2D([], [], color="black", lw=1.6, label=(
                 f"thin line: what the stable ball alone\n  guarantees each finger "
-                f"(w = r/√{len(candidate.edges)} ≈ {wb:.3f})"))]
+                f"(w = r/√{len(candidate.edges)} ≈ {dec(wb)})"))]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 from typing import Sequence
 
 from exactgrasp.core.analysis import Candidate
@@ -25,20 +26,34 @@ def box3d(ax, c: Candidate, *, full_labels: bool = True, zoom: float = 0.95) -> 
     ax.set_zlim(0, L[2])
     ax.set_box_aspect(L, zoom=zoom)
     if full_labels:
-        _full_labels(ax, c.labels)
+        _full_labels(ax, c.labels, L)
     else:
         _end_labels(ax, c.labels, L)
     ax.view_init(elev=22, azim=-58)
 
 
-def _full_labels(ax, labs: Sequence[int]) -> None:
-    from matplotlib.ticker import MaxNLocator
+def _full_labels(ax, labs: Sequence[int], L: Sequence[float]) -> None:
+    from matplotlib.ticker import FuncFormatter, MaxNLocator
 
-    ax.set_xlabel(f"{lname(labs[0])} (arc length)")
-    ax.set_ylabel(f"{lname(labs[1])} (arc length)")
-    ax.set_zlabel(f"{lname(labs[2])} (arc length)")
+    # at extreme scales the power of ten joins the axis label: matplotlib's offset text of a
+    # 3-D axis is drawn over the label
+    k = _power_of_ten(max(L))
+    unit = "arc length" if k == 0 else f"arc length, ×$10^{{{k}}}$"
+    ax.set_xlabel(f"{lname(labs[0])} ({unit})")
+    ax.set_ylabel(f"{lname(labs[1])} ({unit})")
+    ax.set_zlabel(f"{lname(labs[2])} ({unit})")
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # few ticks: labels of 3D axes collide
         axis.set_major_locator(MaxNLocator(nbins=7, steps=[1, 2, 5, 10]))
+        if k:
+            axis.set_major_formatter(FuncFormatter(lambda x, _pos, k=k: f"{x / 10 ** k:g}"))
+
+
+def _power_of_ten(top: float) -> int:
+    """0 for a box whose longest edge is between 0.01 and 10^4 (ticks print as they are), else
+    the power of ten of the longest edge."""
+    if 1e-2 <= top < 1e4:
+        return 0
+    return math.floor(math.log10(top))
 
 
 def _end_labels(ax, labs: Sequence[int], L: Sequence[float]) -> None:
@@ -58,8 +73,8 @@ def draw_piece3d(ax, pr: PieceResult, colour, *, alpha: float, edge="0.15", lw=0
 
     p = pr.piece
     if p.full_dimensional:
-        ax.add_collection3d(Poly3DCollection(faces(p), facecolor=colour, edgecolor=edge,
-                                             linewidths=lw, alpha=alpha))
+        ax.add_collection3d(Poly3DCollection(_padded(faces(p)), facecolor=colour,
+                                             edgecolor=edge, linewidths=lw, alpha=alpha))
         return
     vl = vertices_l(p)
     if p.dimension == 0:
@@ -71,17 +86,59 @@ def draw_piece3d(ax, pr: PieceResult, colour, *, alpha: float, edge="0.15", lw=0
                                              edgecolor=edge, linewidths=lw, alpha=alpha))
 
 
-def sphere(ax, centre: Sequence[float], r: float, colour) -> None:
-    """The ball of radius r at ``centre``, as a shaded surface."""
+def _padded(polygons):
+    """Polygons of different lengths as one masked array, padded with each one's first vertex.
+
+    Given a ragged list, mplot3d pads it with uninitialised memory (masked, but projected all
+    the same): a garbage value of 1e300 made numpy warn of an overflow now and then."""
     import numpy as np
 
+    n = max(len(f) for f in polygons)
+    data = np.array([list(f) + [f[0]] * (n - len(f)) for f in polygons], dtype=float)
+    mask = np.zeros(data.shape, dtype=bool)
+    for i, f in enumerate(polygons):
+        mask[i, len(f):] = True
+    return np.ma.MaskedArray(data, mask=mask)
+
+
+def sphere(ax, centre: Sequence[float], r: float, colour) -> None:
+    """The ball of radius r at ``centre``, as a shaded surface; a dot when it is too small to
+    be seen at the axes' scale (mu = 1e-150 makes balls of radius 1e-150 in a box of 10)."""
+    import numpy as np
+
+    span = min(hi - lo for lo, hi in (ax.get_xlim(), ax.get_ylim(), ax.get_zlim()))
+    if not r >= span * 1e-4:  # far below a pixel
+        ax.scatter(*[[c] for c in centre], color=colour, s=40, edgecolor="black", lw=0.5,
+                   depthshade=False)
+        return
     u = np.linspace(0.0, 2.0 * np.pi, 41)
     v = np.linspace(0.0, np.pi, 21)
     x = centre[0] + r * np.outer(np.cos(u), np.sin(v))
     y = centre[1] + r * np.outer(np.sin(u), np.sin(v))
     z = centre[2] + r * np.outer(np.ones_like(u), np.cos(v))
-    ax.plot_surface(x, y, z, color=colour, alpha=0.85, linewidth=0, antialiased=True,
-                    shade=True)
+    if r >= 1e-100:
+        ax.plot_surface(x, y, z, color=colour, alpha=0.85, linewidth=0, antialiased=True,
+                        shade=True)
+        return
+    # matplotlib shades by the normals of the drawn quads, whose squares underflow here: the
+    # same shading from the unit sphere's normals at the quads' corners
+    ax.plot_surface(x, y, z, facecolors=_shaded(colour, (x - centre[0]) / r,
+                                                (y - centre[1]) / r, (z - centre[2]) / r),
+                    alpha=0.85, linewidth=0, antialiased=True, shade=False)
+
+
+def _shaded(colour, nx, ny, nz):
+    """RGBA per grid point: ``colour`` lit as mplot3d lights a surface (light from azimuth
+    225 degrees, altitude 19.4712; the shade n . light maps [-1, 1] to [0.3, 1])."""
+    import numpy as np
+    from matplotlib.colors import LightSource, to_rgba
+
+    light = LightSource(azdeg=225, altdeg=19.4712).direction
+    shade = 0.3 + 0.7 * (nx * light[0] + ny * light[1] + nz * light[2] + 1) / 2
+    rgba = np.empty(nx.shape + (4,))
+    rgba[..., :3] = shade[..., None] * np.asarray(to_rgba(colour)[:3])
+    rgba[..., 3] = to_rgba(colour)[3]
+    return rgba
 
 
 def draw_cube3d(ax, centre: Sequence[float], w: float, colour, alpha: float = 0.8) -> None:
