@@ -415,6 +415,7 @@ def _run_cluster(args, tasks, header) -> tuple[str, int]:
     """Run the tasks (cluster.run_tasks) with a progress bar on a terminal; the summary text
     and the exit status (1 when a task did not finish)."""
     from exactgrasp.outputs import cluster
+    from exactgrasp.structure import plural
 
     if args.scheduler is not None and args.jobs is not None:
         raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
@@ -427,7 +428,8 @@ def _run_cluster(args, tasks, header) -> tuple[str, int]:
     lines = [f"{e['status']} {e['output']}: {e['error']}" for e in res.entries
              if e["status"] != "done"]
     c = res.counts
-    lines.append(f"{len(tasks)} files: {c['done']} done ({res.skipped} by an earlier run), "
+    lines.append(f"{plural(len(tasks), 'file')}: {c['done']} done ({res.skipped} by an earlier "
+                 f"run), "
                  f"{c['failed']} failed, {c['timeout']} timed out, {c['pending']} pending; "
                  f"manifest {res.manifest}")
     return "\n".join(lines) + "\n", 0 if res.ok else 1

@@ -13,7 +13,14 @@ from typing import Sequence
 from exactgrasp.errors import InputError
 
 __all__ = ["check_fingers", "check_edges", "edge_combinations", "piece_name", "PieceLabel",
-           "CandidateStructure"]
+           "CandidateStructure", "plural"]
+
+
+
+def plural(n: int, word: str, many: str | None = None) -> str:
+    """'1 file', '2 files': the count and the word in its number (``many``: the plural where
+    it is not the word and an s). For every message that counts something."""
+    return f"{n} {word if n == 1 else (many or word + 's')}"
 
 
 def check_fingers(fingers: object, n_edges: int) -> int:
@@ -33,7 +40,7 @@ def check_edges(edges: Sequence[object], fingers: int, n_edges: int) -> tuple[in
     """``edges`` as ``fingers`` distinct 1-based edge labels, else InputError."""
     labels = list(edges)
     if len(labels) != fingers:
-        raise InputError(f"edges: {len(labels)} edges given for {fingers} fingers")
+        raise InputError(f"edges: {plural(len(labels), 'edge')} given for {fingers} fingers")
     for e in labels:
         if isinstance(e, bool) or not isinstance(e, int) or not 1 <= e <= n_edges:
             raise InputError(f"edges: {e!r} is not an edge label (1..{n_edges})")

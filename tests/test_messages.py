@@ -158,3 +158,35 @@ def test_long_mu_is_a_decimal_in_the_object_legend():
     texts = [t.get_text() for t in object_figure(problem.polygon, cand).legends[0].get_texts()]
     assert "friction cone (mu = ≈1.000e-150)" in texts
     assert max(map(len, texts)) < 120
+
+
+# ------------------------------------------------------------------ plural forms
+
+@pytest.mark.parametrize("count, head", [(1, "1 file: 1 done"), (2, "2 files: 2 done")])
+def test_corpus_counts_its_files_in_the_right_number(tmp_path, count, head):
+    rc, out, err = run_in_process("corpus", "--count", count, "--seed", 3, "--fingers", "2",
+                                  "--kinds", "convex", "--jobs", 1, "--out", tmp_path / "c")
+    assert (rc, err) == (0, "")
+    assert out.splitlines()[-1].startswith(f"{head} (0 by an earlier run), 0 failed")
+
+
+@pytest.mark.parametrize("edges, word", [("1", "1 edge"), ("1,2", "2 edges")])
+def test_edges_and_fingers_disagree_counts_edges_in_the_right_number(edges, word):
+    rc, out, err = run_in_process("analyze", EXAMPLES / "square.json", "--edges", edges,
+                                  "--fingers", "3")
+    assert (rc, out) == (2, "")
+    assert err.endswith(f"square.json: --edges {edges} names {word} but --fingers is 3\n")
+
+
+def test_limit_of_one_digit_is_singular():
+    rc, out, err = run_in_process("analyze", EXAMPLES / "paper.json", "--max-digits", "1")
+    assert rc == 2
+    assert "more than 1 digit" in err and "digits" not in err, err
+
+
+def test_plural_helper():
+    from exactgrasp.structure import plural
+
+    assert [plural(n, "file") for n in (0, 1, 2)] == ["0 files", "1 file", "2 files"]
+    assert plural(1, "vertex", "vertices") == "1 vertex"
+    assert plural(3, "vertex", "vertices") == "3 vertices"

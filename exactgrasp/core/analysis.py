@@ -23,7 +23,7 @@ from exactgrasp.core.epsilon import TORQUE_SCALES, BestEpsilon, Epsilon, best_ep
     grasp_epsilon
 from exactgrasp.core.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, LimitError
-from exactgrasp.structure import CandidateStructure, check_fingers, edge_combinations
+from exactgrasp.structure import CandidateStructure, check_fingers, edge_combinations, plural
 from exactgrasp.core.friction import ConeEdge, cone_columns
 from exactgrasp.core.hyperplanes import Hyperplane, boundary_hyperplane
 from exactgrasp.core.icr import GFPRCube, ball_cube, best_piece, gfpr_cube, piece_cube
@@ -67,9 +67,10 @@ def check_work(edges: int, fingers: int, limits: Limits = DEFAULT_LIMITS, *,
     limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
     est = estimated_seconds(fingers, count) if pieces else 0.0
     if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
-        raise LimitError(f"fingers: {count} combinations of {fingers} of {edges} edges would "
-                         f"take about {_duration(est)} of CPU (the limit is {limit} "
-                         f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
+        raise LimitError(f"fingers: {plural(count, 'combination')} of {fingers} of {edges} "
+                         f"edges would take about {_duration(est)} of CPU (the limit is "
+                         f"{plural(limit, 'combination')} and "
+                         f"{_duration(MAX_ESTIMATED_SECONDS)}; raise it "
                          f"with --max-combinations, or choose --edges)")
 
 

@@ -72,6 +72,7 @@ import flint
 
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_DIGITS, MAX_EXPONENT, Limits
 from exactgrasp.errors import InputError
+from exactgrasp.structure import plural
 
 __all__ = ["printing_is_canonical", "exact", "Radical", "sqrt", "to_exact", "is_exact",
            "parse_radical", "MAX_DIGITS", "MAX_EXPONENT", "TRIAL_BOUND", "largest_integer"]
@@ -91,7 +92,7 @@ _FRACTION = re.compile(r"^([+-]?\d+)\s*/\s*([+-]?\d+)$", re.ASCII)
 def _check_size(q: Fraction, what: str, text: object, max_digits: int) -> Fraction:
     for part in (q.numerator, q.denominator):
         if part and len(str(abs(part))) > max_digits:
-            raise InputError(f"{what}: {text!s:.60} has more than {max_digits} digits")
+            raise InputError(f"{what}: {text!s:.60} has more than {plural(max_digits, 'digit')}")
     return q
 
 
@@ -131,7 +132,7 @@ def _parse_string(text: str, what: str, limits: Limits) -> Fraction:
     if m:
         num, den = m.group(1), m.group(2)
         if len(num.lstrip("+-")) > digits or len(den.lstrip("+-")) > digits:
-            raise InputError(f"{what}: {text:.60} has more than {digits} digits")
+            raise InputError(f"{what}: {text:.60} has more than {plural(digits, 'digit')}")
         if int(den) == 0:
             raise InputError(f"{what}: {text!r} divides by zero")
         return Fraction(int(num), int(den))
@@ -139,7 +140,7 @@ def _parse_string(text: str, what: str, limits: Limits) -> Fraction:
     if m and (m.group(2) or m.group(3)):
         sign, whole, frac, expo = m.group(1), m.group(2) or "", m.group(3) or "", m.group(4)
         if len(whole) + len(frac) > digits:
-            raise InputError(f"{what}: {text:.60} has more than {digits} digits")
+            raise InputError(f"{what}: {text:.60} has more than {plural(digits, 'digit')}")
         e = 0
         if expo is not None:
             if len(expo.lstrip("+-")) > 6 or abs(int(expo)) > exponent:

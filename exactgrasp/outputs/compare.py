@@ -51,6 +51,7 @@ from exactgrasp.core.hyperplanes import paper_k
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.core.polygon import Polygon
 from exactgrasp.outputs.facade_json import float_analyze_exact
+from exactgrasp.structure import plural
 
 __all__ = ["KINDS", "ErrorStat", "Comparison", "compare", "compare_file", "comparison_dict",
            "comparison_json", "comparison_table", "DEFAULT_TOL"]
@@ -291,7 +292,7 @@ def comparison_table(c: Comparison, source: str = "") -> str:
     fl = c.float
     head = "exactgrasp compare" + (f": {source}" if source else "")
     nc = len(c.exact.candidates)
-    out = [f"{head}, {c.exact.fingers} fingers, {nc} candidate{'s' if nc != 1 else ''}, "
+    out = [f"{head}, {c.exact.fingers} fingers, {plural(nc, 'candidate')}, "
            f"float tol = {c.tol:g}",
            "", "Float facade minus exact (exact values converted to float)"]
     out.append(format_table(

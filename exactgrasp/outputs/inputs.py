@@ -26,6 +26,7 @@ from exactgrasp.core.friction import friction_coefficients
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_FILE_BYTES, Limits
 from exactgrasp.core.numbers import exact
 from exactgrasp.core.polygon import Polygon, make_polygon
+from exactgrasp.structure import plural
 
 __all__ = ["Problem", "Request", "load_problem", "load_request", "parse_problem", "read_source",
            "resolve", "naming", "parse_edges", "source_name", "source_stem", "output_dir",
@@ -70,7 +71,7 @@ def _pairs(pairs):
 def _int_text(s: str, max_digits: int):
     # checked before int(): Python's own int-str limit would raise ValueError at 4300 digits
     if len(s.lstrip("-")) > max_digits:
-        raise InputError(f"the integer {s[:30]}... has more than {max_digits} digits")
+        raise InputError(f"the integer {s[:30]}... has more than {plural(max_digits, 'digit')}")
     return int(s)
 
 
@@ -156,8 +157,8 @@ def read_source(path, limit: int | None = None) -> bytes:
             with open(path, "rb") as f:
                 st = os.fstat(f.fileno())
                 if stat.S_ISREG(st.st_mode) and st.st_size > limit:
-                    raise InputError(f"{name}: the file has {st.st_size} bytes, more than "
-                                     f"{limit} {raise_it}")
+                    raise InputError(f"{name}: the file has {plural(st.st_size, 'byte')}, more "
+                                     f"than {limit} {raise_it}")
                 raw = f.read(limit + 1)
     except FileNotFoundError:
         raise InputError(f"{name}: no such file") from None
@@ -168,7 +169,7 @@ def read_source(path, limit: int | None = None) -> bytes:
     except OSError as e:
         raise InputError(f"{name}: cannot read ({e.strerror or e})") from None
     if len(raw) > limit:
-        raise InputError(f"{name}: more than {limit} bytes {raise_it}")
+        raise InputError(f"{name}: more than {plural(limit, 'byte')} {raise_it}")
     return raw
 
 
@@ -253,14 +254,15 @@ def _resolve(problem: Problem, source: str, fingers, edges, mu, limits: Limits) 
         labels = parse_edges(edges) if isinstance(edges, str) else tuple(edges)
         if n is not None and n != len(labels):
             shown = ",".join(str(e) for e in labels)
-            raise InputError(f"--edges {shown} names {len(labels)} edges but --fingers is {n}")
+            raise InputError(f"--edges {shown} names {plural(len(labels), 'edge')} but --fingers "
+                             f"is {n}")
         return Request(problem, source, mus, len(labels), labels)
     if n is not None:
         keep = problem.edges is not None and len(problem.edges) == n
         return Request(problem, source, mus, n, problem.edges if keep else None)
     n, labels = problem.fingers, problem.edges
     if labels is not None and n is not None and n != len(labels):
-        raise InputError(f"'edges' names {len(labels)} edges but 'fingers' is {n}")
+        raise InputError(f"'edges' names {plural(len(labels), 'edge')} but 'fingers' is {n}")
     if n is None:
         n = len(labels) if labels is not None else DEFAULT_FINGERS
     return Request(problem, source, mus, n, labels)

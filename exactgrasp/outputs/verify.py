@@ -50,7 +50,7 @@ from exactgrasp.core.limits import Limits
 from exactgrasp.core.numbers import MAX_DIGITS, Radical, exact, sqrt
 from exactgrasp.outputs.report import NEAR_TIE, SCHEMAS
 from exactgrasp.outputs.schema import parse_analysis, upgrade
-from exactgrasp.structure import piece_name
+from exactgrasp.structure import piece_name, plural
 
 __all__ = ["Tolerance", "KindError", "FileResult", "Verification", "verify_paths",
            "verify_documents", "read_theirs", "read_golden", "KINDS", "DEFAULT_RTOL",
@@ -422,8 +422,8 @@ def _label_map(res, tol, lab, gh: list, th: list, where: str) -> dict | None:
     propose the pairing, and each pair is then checked exactly (a pair outside the tolerance is
     a failure, but the pairing still names the pieces). None when the numbers differ."""
     if not isinstance(th, list) or len(th) != len(gh):
-        res.fail(lab, "hyperplanes", f"{len(gh)} hyperplanes",
-                 f"{len(th) if isinstance(th, list) else 'no'} hyperplanes")
+        res.fail(lab, "hyperplanes", plural(len(gh), "hyperplane"),
+                 plural(len(th), "hyperplane") if isinstance(th, list) else "no hyperplanes")
         return None
     G = np.array([[float(v) for v in h["normal"]] + [float(h["offset"])] for h in gh])
     T = np.array([[float(v) for v in h["normal"]] + [float(h["offset"])] for h in th])
@@ -508,7 +508,8 @@ def _piece(res, tol, lab, gp, tp, n, theirs_doc, where) -> None:
         if "vertices" in tp:
             _vertices(res, tol, lab, gp, tp, where)
         elif not _leaves_out(theirs_doc, "full"):
-            res.fail(lab, "vertices", f"{len(gp['vertices'])} vertices", "none given", piece=name)
+            res.fail(lab, "vertices", plural(len(gp["vertices"]), "vertex", "vertices"),
+                     "none given", piece=name)
     _fields(res, tol, lab, PIECE_CHECKS, gp, tp, where, piece=name)
     if "inscribed_ball" in gp:
         x = _get(tp, ("inscribed_ball", "center"))
@@ -537,7 +538,7 @@ def _pieces(res, tol, lab, gc, tc, m, n, theirs_doc, where) -> dict:
         return gps
     if "pieces" not in tc:
         if not _leaves_out(theirs_doc, "pieces"):
-            res.fail(lab, "pieces", f"{len(gps)} pieces", "none given")
+            res.fail(lab, "pieces", plural(len(gps), "piece"), "none given")
         return gps
     tps = {}
     for p in tc["pieces"] or []:

@@ -9,6 +9,7 @@ import xml.etree.ElementTree as ET
 
 from exactgrasp.outputs.report import dumps, format_table, shorten
 from exactgrasp.outputs.verify import KINDS, REFERENCE, FileResult, Verification
+from exactgrasp.structure import plural
 
 __all__ = ["verification_dict", "verification_json", "verification_table",
            "verification_junit", "VERIFY_SCHEMA"]
@@ -75,7 +76,7 @@ def _cand(c) -> str:
 def verification_table(v: Verification) -> str:
     tol = v.tolerance
     nf = sum(1 for f in v.files if not f.passed)
-    out = [f"exactgrasp verify: {len(v.files)} file{'s' if len(v.files) != 1 else ''}, "
+    out = [f"exactgrasp verify: {plural(len(v.files), 'file')}, "
            f"|theirs - golden| <= atol + rtol * |golden| with rtol = {float(tol.rtol):g}, "
            f"atol = {float(tol.atol):g}: "
            + ("all passed" if not nf else f"{len(v.files) - nf} passed, {nf} failed"), ""]
