@@ -130,8 +130,8 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP or the paper's enumeration "
                         "(default: lp)")
-    a.add_argument("--detail", choices=["summary", "pieces", "full"], default="full",
-                   help="JSON output: 'full' (default) every piece with its vertices and "
+    a.add_argument("--detail", choices=["summary", "pieces", "full"], default=None,
+                   help="with --format json only: 'full' (default) every piece with its vertices and "
                         "H-representation; 'pieces' each piece's radius, centre and volume; "
                         "'summary' candidates, stable pieces, balls and the ranking only")
     _jobs_option(a)
@@ -256,8 +256,10 @@ def _parser() -> argparse.ArgumentParser:
                    help="inscribed balls by the certified LP or the paper's enumeration "
                         "(default: lp)")
     c.add_argument("--jobs", type=int, default=None, metavar="N",
-                   help="worker processes of the local cluster (default: the number of "
-                        "cores); the files are the same for every N")
+                   help="worker processes of the local cluster (default and at most: the "
+                        "number of cores, unless --oversubscribe); the files are the same "
+                        "for every N")
+    _oversubscribe_option(c)
     _cluster_options(c, "the files are the same as with a local cluster")
     _limit_options(c)
     v = command("verify", "check another implementation's results against golden files",
@@ -330,8 +332,15 @@ def _input_options(a, edges_help="only this combination, e.g. 1,2,4 (sets the nu
 
 def _jobs_option(a) -> None:
     a.add_argument("--jobs", type=int, default=None, metavar="N",
-                   help="worker processes for the candidates (default: the number of cores); "
-                        "the output is the same for every N")
+                   help="worker processes for the candidates (default and at most: the "
+                        "number of cores, unless --oversubscribe); the output is the same "
+                        "for every N")
+    _oversubscribe_option(a)
+
+
+def _oversubscribe_option(a) -> None:
+    a.add_argument("--oversubscribe", action="store_true",
+                   help="let --jobs start more worker processes than there are cores")
 
 
 #: The limit options in the order of --help, each with its help text ({} is its default).
@@ -553,6 +562,10 @@ def _tol(args) -> float:
 def _analyze(args, limits) -> str:
     from exactgrasp.outputs import report
 
+    if args.detail is None:
+        args.detail = "full"
+    elif args.format != "json":  # the table has one level of detail
+        raise InputError("--detail applies to --format json")
     req = _problem(args, limits)
     if args.engine == "float":
         return _float_engine(args, req)
@@ -631,11 +644,10 @@ def _plot_candidate(req, res):
 def _jobs(args) -> int:
     from exactgrasp.core import analysis
 
-    if getattr(args, "jobs", None) is None:
-        return analysis.default_jobs()
-    if args.jobs < 1:
+    jobs = getattr(args, "jobs", None)
+    if jobs is not None and jobs < 1:
         raise InputError(f"--jobs: {args.jobs} is not a positive number of processes")
-    return args.jobs
+    return analysis.worker_count(jobs, oversubscribe=getattr(args, "oversubscribe", False))
 
 
 @contextlib.contextmanager

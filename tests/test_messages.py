@@ -190,3 +190,67 @@ def test_plural_helper():
     assert [plural(n, "file") for n in (0, 1, 2)] == ["0 files", "1 file", "2 files"]
     assert plural(1, "vertex", "vertices") == "1 vertex"
     assert plural(3, "vertex", "vertices") == "3 vertices"
+
+
+# ------------------------------------------------------------------ --detail with a table
+
+def test_detail_with_the_table_is_refused():
+    rc, out, err = run_in_process("analyze", EXAMPLES / "paper.json", "--detail", "summary")
+    assert (rc, out) == (2, "")
+    assert err == "exactgrasp: --detail applies to --format json\n"
+
+
+def test_detail_with_json_is_honoured():
+    rc, full, _ = run_in_process("analyze", EXAMPLES / "square.json", "--format", "json",
+                                 "--jobs", 1)
+    rc2, default, _ = run_in_process("analyze", EXAMPLES / "square.json", "--format", "json",
+                                     "--jobs", 1, "--detail", "full")
+    rc3, summary, _ = run_in_process("analyze", EXAMPLES / "square.json", "--format", "json",
+                                     "--jobs", 1, "--detail", "summary")
+    assert (rc, rc2, rc3) == (0, 0, 0)
+    assert full == default and len(summary) < len(full)
+
+
+def test_table_without_detail_is_unchanged():
+    rc, out, err = run_in_process("analyze", EXAMPLES / "square.json", "--jobs", 1)
+    assert (rc, err) == (0, "")
+    assert out.startswith("exactgrasp analysis: 4 vertices")
+
+
+# ------------------------------------------------------------------ worker processes
+
+@pytest.mark.parametrize("jobs, tasks, over, expected", [
+    (None, None, False, 2), (None, 100, False, 2), (1, 100, False, 1), (1000, 56, False, 2),
+    (1000, 56, True, 56), (3, None, True, 3), (1000, 1, False, 1), (None, 1, False, 1)])
+def test_worker_count_is_capped_at_the_cores(monkeypatch, jobs, tasks, over, expected):
+    from exactgrasp.core import analysis
+
+    monkeypatch.setattr(analysis, "default_jobs", lambda: 2)
+    assert analysis.worker_count(jobs, tasks, oversubscribe=over) == expected
+
+
+@pytest.mark.parametrize("extra, expected", [((), 2), (("--oversubscribe",), 20)])
+def test_jobs_1000_starts_no_more_workers_than_cores(monkeypatch, extra, expected):
+    from exactgrasp.core import analysis
+
+    started = []
+
+    def serial_pool(work, processes, take):
+        started.append(processes)
+        for i, job in enumerate(work):
+            take(i, analysis._candidate_job(job))
+
+    monkeypatch.setattr(analysis, "default_jobs", lambda: 2)
+    monkeypatch.setattr(analysis, "_run_pool", serial_pool)
+    # the hexagon's 20 combinations of 3 fingers
+    rc, out, err = run_in_process("analyze", EXAMPLES / "hexagon.json", "--jobs", 1000, *extra)
+    assert (rc, err) == (0, "")
+    assert started == [expected]
+
+
+@pytest.mark.parametrize("command", ["analyze", "golden", "corpus", "compare"])
+def test_help_says_jobs_are_capped(command):
+    r = run(command, "--help")
+    text = " ".join(r.stdout.decode().split())
+    assert "(default and at most: the number of cores, unless --oversubscribe)" in text
+    assert "--oversubscribe let --jobs start more worker processes than there are cores" in text

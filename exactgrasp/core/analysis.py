@@ -90,6 +90,20 @@ def default_jobs() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+def worker_count(jobs: int | None, tasks: int | None = None, *,
+                 oversubscribe: bool = False) -> int:
+    """How many worker processes to start when ``jobs`` are asked for (None: one a core): at
+    most the cores (:func:`default_jobs`; more would only share them, each process holding its
+    own copy of the pipeline), unless ``oversubscribe``, and at most ``tasks``; at least 1."""
+    cores = default_jobs()
+    n = cores if jobs is None else jobs
+    if not oversubscribe:
+        n = min(n, cores)
+    if tasks is not None:
+        n = min(n, tasks)
+    return max(1, n)
+
+
 @dataclass(frozen=True)
 class Candidate(CandidateStructure):
     """One combination of edges and everything computed for it, built once by
