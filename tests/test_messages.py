@@ -254,3 +254,29 @@ def test_help_says_jobs_are_capped(command):
     text = " ".join(r.stdout.decode().split())
     assert "(default and at most: the number of cores, unless --oversubscribe)" in text
     assert "--oversubscribe let --jobs start more worker processes than there are cores" in text
+
+
+# ------------------------------------------------------------------ Fig. 9 without a piece
+
+def _figure_texts(fig) -> list[str]:
+    found = [t.get_text() for t in fig.texts]
+    for sub in getattr(fig, "subfigs", []):
+        found += _figure_texts(sub)
+    return found
+
+
+def test_pieces_figure_says_when_no_piece_is_full_dimensional():
+    from exactgrasp.outputs.plot.box_views import pieces_figure
+
+    problem = load_problem(str(EXAMPLES / "frictionless.json"))
+    cand = analyze(problem.polygon, problem.mus, 3, edges=[2, 3, 4]).candidates[0]
+    assert cand.graspable and not any(pr.piece.full_dimensional for pr in cand.pieces)
+    texts = _figure_texts(pieces_figure(cand))
+    assert "no full-dimensional piece:\nthe GFPR has no interior" in texts
+
+
+def test_pieces_figure_with_pieces_has_no_such_text():
+    from exactgrasp.outputs.plot.box_views import pieces_figure
+
+    _, cand = _best("paper")
+    assert not any("no full-dimensional" in t for t in _figure_texts(pieces_figure(cand)))

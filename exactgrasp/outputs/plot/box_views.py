@@ -85,6 +85,10 @@ def _label_spot(poly, L, placed) -> tuple[float, ...]:
 
 # ---------------------------------------------------------------------------- pieces
 
+#: What the pieces figure says where no piece is full-dimensional.
+NO_INTERIOR = "no full-dimensional piece:\nthe GFPR has no interior"
+
+
 def pieces_figure(candidate: Candidate):
     """Every full-dimensional piece in its own panel, and all of them together: the GFPR (Fig. 9).
 
@@ -106,6 +110,9 @@ def pieces_figure(candidate: Candidate):
     for i, pr in enumerate(panels):
         _piece_panel(right.add_subplot(nrows, ncols, i + 1, projection="3d"), candidate, pr,
                      colours[pr.piece.key])
+    if not full:  # the right side would be blank: say why
+        right.text(0.5, 0.5, NO_INTERIOR, ha="center", va="center", fontsize=13,
+                   color="0.25", wrap=True)
     handles = [Patch(facecolor=GFPR_COLOUR, alpha=0.35, edgecolor="#1b7837",
                      label="left: every piece drawn translucent, so overlaps look darker; "
                            "right: each full-dimensional piece with its volume (exact where it fits)")]
