@@ -280,7 +280,7 @@ def test_reference_run_and_its_manifest(reference):
 
 
 def test_local_cluster_of_two_workers_writes_the_same_bytes(reference, tmp_path):
-    rc, out, err = run_cli("corpus", *SMALL, "--jobs", "2", "--out", tmp_path)
+    rc, out, err = run_cli("corpus", *SMALL, "--jobs", "2", "--oversubscribe", "--out", tmp_path)
     assert rc == 0, err
     assert files(tmp_path) == files(reference)
     workers = {e["worker"] for e in manifest(tmp_path)["tasks"]}

@@ -372,7 +372,8 @@ def test_cli_json_icr_fields_validate_and_load_exactly(tmp_path):
 
 def test_cli_jobs_2_gives_the_same_icr_bytes():
     one = _cli("analyze", "examples/paper.json", "--true-icr", "--format", "json", "--jobs", "1")
-    two = _cli("analyze", "examples/paper.json", "--true-icr", "--format", "json", "--jobs", "2")
+    two = _cli("analyze", "examples/paper.json", "--true-icr", "--format", "json", "--jobs", "2",
+               "--oversubscribe")
     assert one.returncode == two.returncode == 0
     assert one.stdout == two.stdout and '"gfpr"' in one.stdout
 

@@ -325,7 +325,7 @@ def test_inputs_as_people_write_them_are_analysed_exactly(stem):
     print(f"{stem}: {time.perf_counter() - t:.1f} s")
     # worker processes build their own bases and send Radicals back pickled: same bytes
     par = run_cli("analyze", f"examples/{stem}.json", "--fingers", "3", "--format", "json",
-                  "--jobs", "2")
+                  "--jobs", "2", "--oversubscribe")
     assert par.returncode == 0 and par.stdout == out.stdout
     doc = json.loads(out.stdout)
     VALIDATOR.validate(doc)

@@ -178,7 +178,8 @@ def test_jobs_give_byte_identical_output(capsys):
         outs = []
         for jobs in ("1", "2"):
             assert main(["analyze", str(ROOT / "examples" / "hexagon.json"), "--fingers", "3",
-                         "--format", "json", "--jobs", jobs, "--detail", detail]) == 0
+                         "--format", "json", "--jobs", jobs, "--oversubscribe", "--detail",
+                         detail]) == 0
             outs.append(capsys.readouterr().out)
         assert outs[0] == outs[1] and len(outs[0]) > 10_000
     assert len(outs[0]) > 100_000
@@ -207,7 +208,7 @@ def test_jobs_with_another_thread_running_use_a_forkserver_and_give_the_same_out
         assert analysis._pool_context().get_start_method() == "forkserver"
         two = report.analysis_json(analysis.analyze(prob.polygon, prob.mus, 3, jobs=2))
         assert main(["analyze", str(ROOT / "examples" / "paper.json"), "--format", "json",
-                     "--jobs", "2"]) == 0
+                     "--jobs", "2", "--oversubscribe"]) == 0
         cli_two = capsys.readouterr().out
     finally:
         stop.set()
