@@ -3,11 +3,14 @@
 #   make deps     system packages (libcdd-dev, libgmp-dev, lrslib, chromium); apt-get only when missing
 #   make .venv    virtualenv with `pip install -e '.[test]'` (redone only when pyproject.toml changes)
 #   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options)
+#   make test-cpus  the float-sensitive tests (-m float_rounding) once per OpenBLAS kernel this
+#                 CPU can run (Prescott, Sandybridge, Haswell, Zen, SkylakeX; tests/cpus.sh)
 #   make demo     the paper's example through the CLI; its Figs. 7-10 and its html page into out/
 #   make screenshot  the browser test retakes docs/img/html_paper_1-2-4.png (look at it, commit)
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
 #   make corpus   regenerate the shipped corpus tests/corpus (inputs, golden files, manifest)
-#   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers)
+#   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers),
+#                 bench/estimate.py (the work estimate beside the measured CPU and memory)
 #   make clean    remove .venv and stamp files
 
 PYTHON      ?= python3
@@ -26,7 +29,7 @@ CHROMIUM    ?= /usr/bin/chromium
 
 SHELL := /bin/bash
 
-.PHONY: all deps venv .venv setup demo test screenshot proofs bench corpus clean
+.PHONY: all deps venv .venv setup demo test test-cpus screenshot proofs bench corpus clean
 
 all: setup
 
@@ -81,6 +84,10 @@ demo: setup
 test: setup
 	$(VPY) -m pytest -q $(PYTEST_ARGS)
 
+# Not part of `make test` or CI: those leave the machine's own OPENBLAS_* settings alone.
+test-cpus: setup
+	tests/cpus.sh $(VPY) $(PYTEST_ARGS)
+
 screenshot: setup
 	EXACTGRASP_UPDATE_SCREENSHOT=1 $(VPY) -m pytest -q tests/test_html_browser.py -k screenshot
 
@@ -104,6 +111,7 @@ bench: setup
 	$(VPY) bench/run.py
 	$(VPY) bench/facade.py
 	$(VPY) bench/scale.py
+	$(VPY) bench/estimate.py
 
 clean:
 	rm -rf $(VENV) *.egg-info build .pytest_cache

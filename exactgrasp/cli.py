@@ -25,12 +25,13 @@ the combination and so the number of fingers; --fingers N drops the file's edges
 N edges; with neither in the file nor on the command line, 3 fingers).
 
 Limits (each can be raised by its option; limits.Limits): --max-vertices (64), --max-fingers (6),
---max-combinations (500), --max-digits (200 digits in one input number), --max-exponent (200,
-as in 1e-200), --max-file-bytes (1000000; at most that many bytes plus one are read from any
-source).
+--max-combinations (500), --max-memory (2000 megabytes of estimated peak memory), --max-digits
+(200 digits in one input number), --max-exponent (200, as in 1e-200), --max-file-bytes (1000000;
+at most that many bytes plus one are read from any source).
 
 Only this module prints or exits. Exit status: 0 done; 1 (corpus, golden --scheduler) some
-task failed or timed out (recorded in the manifest); 2 bad input, bad usage or output that
+task failed or timed out (recorded in the manifest), (verify) something failed, (compare)
+exact and float disagree; 2 bad input, bad usage or output that
 cannot be written (one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
 the output went away (a closed pipe; no message, as for a tool stopped by SIGPIPE).
 """
@@ -54,6 +55,23 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, status 2, no usage dump
         raise InputError(f"usage: {message} (see 'exactgrasp --help')")
 
+    def add_argument(self, *args, **kwargs):
+        if kwargs.get("type") is int:  # every integer option: ASCII digits only
+            kwargs["type"] = _int_option
+        return super().add_argument(*args, **kwargs)
+
+
+def _int_option(text: str) -> int:
+    """An integer option's value as the input files read one: the digits 0-9 only (int()
+    would also take "1_0" as 10, and Arabic-Indic or full-width digits); a ValueError makes
+    argparse's own message ("invalid int value")."""
+    from exactgrasp.outputs.inputs import parse_whole
+
+    return parse_whole(text)
+
+
+_int_option.__name__ = "int"  # argparse names the type in its message
+
 
 _FILE_HELP = """\
 input file (JSON; FILE '-' reads standard input):
@@ -74,13 +92,34 @@ fingers and edges (the command line overrides the file):
   also given, must agree); --fingers N alone analyses N fingers and drops the
   file's 'edges' unless they name N edges; with neither option the file's
   'fingers' and 'edges' decide (when both are given they must agree); with none
-  of them, the default: 3 fingers on every combination of edges. --mu overrides
-  the file's 'mu' on every edge.
+  of them, the default: 3 fingers on every combination of edges. --edges all
+  analyses every combination again (of --fingers N, else of the file's count),
+  whatever the file's 'edges'. Edges are taken in label order: --edges 4,2,1 is
+  the candidate 1-2-4. --mu overrides the file's 'mu' on every edge.
 """
 
 _EXIT_HELP = """\
 exit status: 0 done; 2 bad input, bad usage or output that cannot be written
 (one line on stderr); 130 interrupted; 141 the reader of the output went away.
+"""
+
+_COMPARE_EXIT_HELP = """\
+exit status: 0 exact and float agree; 1 they disagree (the report lists every
+disagreement); 2 bad input, bad usage or output that cannot be written (one
+line on stderr); 130 interrupted; 141 the reader of the output went away.
+"""
+
+_TOP_EXIT_HELP = """\
+exit status: 0 done; 1 a check found a failure (verify, compare) or tasks did not
+finish (corpus, golden --scheduler); 2 bad input, bad usage or output that cannot
+be written (one line on stderr); 130 interrupted; 141 the reader of the output
+went away.
+"""
+
+_GOLDEN_EXIT_HELP = """\
+exit status: 0 done; 1 with --scheduler, some tasks failed or timed out (see the
+manifest); 2 bad input, bad usage or output that cannot be written (one line on
+stderr); 130 interrupted; 141 the reader of the output went away.
 """
 
 #: Options whose value may start with '-' (argparse would take "-1,2,3" for an option).
@@ -108,7 +147,7 @@ def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="exactgrasp", description=_wrap(
                 "Exact analytical grasp planning on polygons: the method of 'An Analytical "
                 "Grasp Planning on Given Object with Multifingered Hand' in exact arithmetic."),
-                epilog=_EXIT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+                epilog=_TOP_EXIT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"exactgrasp {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
@@ -172,13 +211,15 @@ def _parser() -> argparse.ArgumentParser:
                  "Run the float pipeline (numpy/scipy, one tolerance) beside the exact one on "
                  "the same input and report the largest errors per kind of quantity and every "
                  "decision the floats get wrong; a float pipeline that fails on a valid input "
-                 "is reported as a disagreement.",
-                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
+                 "is reported as a disagreement. Exit 0 when exact and float agree, 1 when "
+                 "they disagree.",
+                 _FILE_HELP + "\n" + _RULE_HELP + "\n" + _COMPARE_EXIT_HELP)
     _input_options(cp)
     cp.add_argument("--tol", type=str, default=None,
                     help="the float facade's tolerance (default: 1e-9)")
     cp.add_argument("--format", choices=["table", "json"], default="table",
-                    help="(default: table)")
+                    help="a table or JSON (exactgrasp.compare/1, schemas/compare-1.json; "
+                         "default: table)")
     _jobs_option(cp)
     _limit_options(cp)
     pl = command("plot", "draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)",
@@ -212,7 +253,9 @@ def _parser() -> argparse.ArgumentParser:
                 "Write one analysis file (exactgrasp.analysis/2, every combination of n edges) "
                 "per input and finger count n, OUT/<input stem>-<n>f.json; the input's own "
                 "'fingers' and 'edges' are ignored. Every input is read and checked before "
-                "anything is written.", _FILE_HELP + "\n" + _EXIT_HELP)
+                "anything is written. A file or a finger count given twice is written once; "
+                "two different files with the same stem (a/obj.json, b/obj.json) are "
+                "refused.", _FILE_HELP + "\n" + _GOLDEN_EXIT_HELP)
     g.add_argument("inputs", nargs="+", metavar="INPUT", help="input files ('-': standard input)")
     g.add_argument("--out", required=True, help="directory for the files (created if needed)")
     g.add_argument("--fingers", type=str, default=None,
@@ -237,7 +280,9 @@ def _parser() -> argparse.ArgumentParser:
                 "OUT/manifest.json records each input and output with its sha256, the "
                 "versions and each task's status. A task that fails or passes --task-timeout "
                 "is recorded and the run goes on; the same command again computes only what "
-                "is missing.", _CORPUS_HELP + "\n" + _CORPUS_EXIT_HELP)
+                "is missing. Into the OUT of an earlier run with other parameters, the files "
+                "that run's manifest lists and this run does not draw are removed (and "
+                "counted); other files in OUT are left alone.", _CORPUS_HELP + "\n" + _CORPUS_EXIT_HELP)
     c.add_argument("--count", type=int, required=True, metavar="N",
                    help="number of inputs (one golden file each)")
     c.add_argument("--seed", type=int, required=True, metavar="S", help="the seed (>= 0)")
@@ -245,9 +290,12 @@ def _parser() -> argparse.ArgumentParser:
                    help="finger counts drawn from, comma-separated, each with an optional "
                         "weight N:W (default 2,3,4, i.e. 2:16,3:4,4:1: 4 times rarer per "
                         "finger); many-fingers takes those of 4 to 6, the other kinds those "
-                        "of 2 and 3")
+                        "of 2 and 3 (all of them when there are none); every file's count is "
+                        "one of these")
     c.add_argument("--kinds", type=str, default=None,
-                   help="kinds of input, comma-separated, taking turns (default: all)")
+                   help="kinds of input, comma-separated, taking turns (default: all; "
+                        "many-fingers only when --fingers has a count of 4 to 6, and with "
+                        "none of them many-fingers is refused)")
     c.add_argument("--max-pieces", type=int, default=None, metavar="P",
                    help="draw again a polygon with a candidate of more than P pieces (keeps "
                         "the files small; default: no limit)")
@@ -292,7 +340,7 @@ kinds: convex, star (star-shaped non-convex), near-tie (a symmetric polygon
   parallel (opposite edges parallel),
   frictionless (mu = 0 on some edges), coords-1e9, coords-1e-9 (exact decimal
   and fraction strings), nearly-parallel (edges parallel up to 10^-k),
-  many-fingers (4 to 6 fingers on small polygons).
+  many-fingers (4 to 6 fingers on small polygons, one per edge).
 on a cluster: start 'dask scheduler' on one machine and 'dask worker
   tcp://HOST:8786' (in an environment with exactgrasp installed) on others, then
   exactgrasp corpus --count 1000 --seed 1 --out corpus --scheduler tcp://HOST:8786
@@ -325,7 +373,8 @@ def _input_options(a, edges_help="only this combination, e.g. 1,2,4 (sets the nu
                                                 "input)")
     a.add_argument("--fingers", type=str, default=None, metavar="N",
                    help="number of fingers, one per edge (default: from the file, else 3)")
-    a.add_argument("--edges", type=str, default=None, metavar="LABELS", help=edges_help)
+    a.add_argument("--edges", type=str, default=None, metavar="LABELS",
+                   help=edges_help + "; 'all': every combination, whatever the file's 'edges'")
     a.add_argument("--mu", type=str, default=None, metavar="M",
                    help="friction coefficient for every edge (overrides the file's 'mu')")
 
@@ -349,8 +398,11 @@ _LIMIT_HELP = (
     ("max_fingers", "MAX_FINGERS", "largest number of fingers (default {})"),
     ("max_combinations", "MAX_COMBINATIONS",
      "largest number of edge combinations analysed (default {})"),
+    ("max_memory", "MAX_MEMORY",
+     "largest estimated peak memory of an analysis, in megabytes (default {})"),
     ("max_digits", "MAX_DIGITS",
-     "largest number of digits in one input number, numerator or denominator (default {})"),
+     "largest number of digits written in one input number: an integer, p or q of p/q, a "
+     "decimal's mantissa (default {})"),
     ("max_exponent", "MAX_EXPONENT",
      "largest decimal exponent in an input number such as 1e-9 (default {})"),
     ("max_file_bytes", "MAX_FILE_BYTES", "largest input file, in bytes (default {}); no more "
@@ -367,7 +419,7 @@ def _limit_options(a) -> None:
 
 #: The limit options, in the order Limits checks them.
 _LIMIT_NAMES = ("max_digits", "max_exponent", "max_file_bytes", "max_vertices", "max_fingers",
-                "max_combinations")
+                "max_combinations", "max_memory")
 
 
 def _limits(args):
@@ -400,7 +452,7 @@ def _finger_list(args) -> list[int] | None:
     if args.fingers is None:
         return None
     try:
-        fingers = [int(x) for x in args.fingers.split(",") if x.strip()]
+        fingers = [_int_option(x) for x in args.fingers.split(",") if x.strip()]
     except ValueError:
         raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
                          f"finger counts") from None
@@ -412,12 +464,23 @@ def _finger_list(args) -> list[int] | None:
 def _task_options(args) -> list[str]:
     """The options of each task's ``exactgrasp golden``: method and the limits given."""
     opts = ["--method", args.method]
-    for name in ("max_vertices", "max_fingers", "max_combinations", "max_digits",
+    for name in ("max_vertices", "max_fingers", "max_combinations", "max_memory", "max_digits",
                  "max_exponent", "max_file_bytes"):
         v = getattr(args, name, None)
         if v is not None:
             opts += [f"--{name.replace('_', '-')}", str(v)]
     return opts
+
+
+def _check_cluster_options(args) -> int:
+    """--jobs, --scheduler and --task-timeout checked (before anything is written or
+    removed); the number of local workers."""
+    from exactgrasp.outputs import cluster
+
+    if args.scheduler is not None and args.jobs is not None:
+        raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
+    cluster.check_timeout(args.task_timeout)
+    return _jobs(args)
 
 
 def _run_cluster(args, tasks, header) -> tuple[str, int]:
@@ -426,9 +489,7 @@ def _run_cluster(args, tasks, header) -> tuple[str, int]:
     from exactgrasp.outputs import cluster
     from exactgrasp.structure import plural
 
-    if args.scheduler is not None and args.jobs is not None:
-        raise InputError("--jobs: not with --scheduler (the cluster's workers run the tasks)")
-    jobs = _jobs(args)
+    jobs = _check_cluster_options(args)
     with _progress("files", "file") as tick:
         if tick is not None:
             tick.total = len(tasks)
@@ -455,7 +516,8 @@ def _corpus(args, limits) -> tuple[str, int]:
     fingers = None
     if args.fingers is not None:  # "2,3,4" or with weights "2:8,3:1"
         try:
-            fingers = [tuple(int(y) for y in x.split(":")) if ":" in x else int(x)
+            fingers = [tuple(_int_option(y) for y in x.split(":")) if ":" in x
+                       else _int_option(x)
                        for x in args.fingers.split(",") if x.strip()]
         except ValueError:
             raise InputError(f"--fingers: {args.fingers!r} is not a comma-separated list of "
@@ -465,13 +527,19 @@ def _corpus(args, limits) -> tuple[str, int]:
     inputs = corpus.generate(args.count, args.seed, fingers, kinds, max_pieces=args.max_pieces,
                              limits=limits)
     weights = corpus.finger_weights(fingers or corpus.DEFAULT_FINGERS, limits.max_fingers)
+    _check_cluster_options(args)
+    removed = corpus.remove_stale(inputs, args.out)  # before the new manifest replaces the old
     tasks = corpus.write_inputs(inputs, args.out, _task_options(args))
     header = {"command": "corpus",
               "parameters": {"count": args.count, "seed": args.seed,
                              "fingers": [list(p) for p in weights],
-                             "kinds": kinds or list(corpus.KINDS),
+                             "kinds": list(corpus.corpus_kinds(kinds, weights)),
                              "max_pieces": args.max_pieces, "options": _task_options(args)}}
-    return _run_cluster(args, tasks, header)
+    text, rc = _run_cluster(args, tasks, header)
+    if removed:
+        text = (f"removed {removed} file{'s' if removed != 1 else ''} of an earlier run that "
+                f"this run does not draw\n") + text
+    return text, rc
 
 
 def _golden_cluster(args, limits) -> tuple[str, int]:
@@ -655,10 +723,13 @@ def _progress(desc: str = "candidates", unit: str = "cand"):
     """A progress bar on stderr (tqdm) when stderr is a terminal; nothing otherwise, so that
     scripts, pipes and golden files see no difference. Yields the callback of each finished
     candidate (analyze) or task entry (corpus, golden --scheduler)."""
-    if not sys.stderr.isatty():
+    try:
+        terminal = sys.stderr is not None and sys.stderr.isatty()
+    except (AttributeError, OSError, ValueError):  # closed, or not a file
+        terminal = False
+    if not terminal:
         yield None
         return
-    import os
 
     from tqdm import tqdm
 
@@ -729,16 +800,18 @@ def _html(args, limits) -> str:
             f"wrote {path}: the interactive page (open it in a browser; it needs no network)\n")
 
 
-def _compare(args, limits) -> str:
+def _compare(args, limits) -> tuple[str, int]:
+    """exactgrasp compare: the report, and 0 when exact and float agree, else 1 (as verify)."""
     from exactgrasp.outputs import compare
 
     c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
                              tol=_tol(args), limits=limits, jobs=_jobs(args))
+    rc = 0 if c.agree else 1
     if args.format == "json":
-        return compare.comparison_json(c)
+        return compare.comparison_json(c), rc
     from exactgrasp.outputs import inputs
 
-    return compare.comparison_table(c, inputs.source_name(args.file))
+    return compare.comparison_table(c, inputs.source_name(args.file)), rc
 
 
 def _verify(args) -> tuple[str, int]:
@@ -760,6 +833,7 @@ def _paper(args) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
+    closed = _fill_closed_streams()
     for stream in (sys.stdout, sys.stderr):
         # a terminal or pipe that cannot show a character (the tables' "…", "≈" under
         # PYTHONIOENCODING=ascii) gets an escape, not a UnicodeEncodeError traceback
@@ -772,6 +846,10 @@ def main(argv: list[str] | None = None) -> int:
         args = _parser().parse_args(_join_negative_values(argv))
         if args.command is None:
             _parser().print_help()
+            return 2
+        if "stdout" in closed and args.command in TO_STDOUT:
+            print(f"exactgrasp: {args.command}: standard output is closed: the result has "
+                  f"nowhere to go", file=sys.stderr)
             return 2
         limits = _limits(args)
         with _no_int_str_limit():
@@ -788,6 +866,75 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("exactgrasp: interrupted", file=sys.stderr)
         return 130
+    except MemoryError:
+        pass  # the message below, once the exception and the work it holds are freed
+    print(f"exactgrasp: {_out_of_memory(argv)}", file=sys.stderr)
+    return 2
+
+
+#: The commands whose result is their standard output (the others write files and report).
+TO_STDOUT = ("analyze", "compare", "verify", "paper")
+
+
+def _fill_closed_streams() -> set[str]:
+    """Standard input, output or error closed when the command started (``2>&-``): the names
+    of those. Each one's file descriptor now reads or writes /dev/null, so no file opened later
+    takes its number (a C library's notes on descriptor 2 would land in that file), and
+    ``sys.stdout`` and ``sys.stderr`` write there too: what goes to a closed stream is dropped
+    without an error, and the stream still open gets its output."""
+    closed = set()
+    for fd, name in ((0, "stdin"), (1, "stdout"), (2, "stderr")):
+        if getattr(sys, name) is not None:
+            continue
+        closed.add(name)
+        try:
+            os.fstat(fd)
+        except OSError:  # the descriptor is free: /dev/null takes it
+            null = os.open(os.devnull, os.O_RDWR)
+            if null != fd:
+                os.dup2(null, fd)
+                os.close(null)
+        if name != "stdin":  # standard input stays None: reading '-' says it is closed
+            setattr(sys, name, open(fd, "w", encoding="utf-8", errors="backslashreplace",
+                                    closefd=False))
+    return closed
+
+
+def _out_of_memory(argv: list[str]) -> str:
+    """The one line of a MemoryError: what ran out of memory (the input files named on the
+    command line), the process's peak resident memory, and the options that bound the work."""
+    try:
+        args = _parser().parse_args(_join_negative_values(argv))
+    except (SystemExit, Exception):  # the error came before the command line was read
+        args = argparse.Namespace(command=None)
+    files = ([args.file] if getattr(args, "file", None) else getattr(args, "inputs", None)
+             or ([args.golden] if getattr(args, "golden", None) else []))
+    files = ["standard input" if f == "-" else f for f in files]
+    if len(files) > 3:
+        files = files[:3] + [f"{len(files) - 3} more"]
+    if args.command == "corpus":
+        what = "making the corpus"
+    elif files:
+        what = f"{'verifying' if args.command == 'verify' else 'analysing'} {', '.join(files)}"
+    else:
+        what = " ".join(["in exactgrasp"] + ([args.command] if args.command else []))
+    hint = ("; limit the work with --edges, --fingers or --max-memory"
+            if hasattr(args, "fingers") else "")
+    return _one_line(f"out of memory {what}{_peak_memory()}{hint}")
+
+
+def _peak_memory() -> str:
+    """' (peak resident memory 1.4 GB)', or '' where the system does not say (KiB on Linux)."""
+    try:
+        import resource
+
+        kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    except (ImportError, OSError):
+        return ""
+    if not sys.platform.startswith("linux") or kib <= 0:
+        return ""
+    return f" (peak resident memory {kib / (1 << 20):.1f} GB)" if kib >= 1 << 20 else \
+        f" (peak resident memory {kib >> 10} MB)"
 
 
 def _command(args, limits) -> tuple[object, int]:
@@ -800,9 +947,11 @@ def _command(args, limits) -> tuple[object, int]:
         return _golden(args, limits), 0
     if args.command == "verify":
         return _verify(args)
+    if args.command == "compare":
+        return _compare(args, limits)
     if args.command == "paper":
         return _paper(args), 0
-    run = {"analyze": _analyze, "compare": _compare, "plot": _plot, "html": _html}
+    run = {"analyze": _analyze, "plot": _plot, "html": _html}
     return run[args.command](args, limits), 0
 
 

@@ -46,8 +46,10 @@ def test_estimate_is_linear_in_combinations_and_grows_with_fingers():
         one = estimated_seconds(n, 1)
         assert one > 0 and estimated_seconds(n, 7) == pytest.approx(7 * one)
         assert estimated_seconds(n + 1, 1) > one
-    # above 6 fingers each finger multiplies the work by 4 (no table beyond 6)
-    assert estimated_seconds(8, 1) == pytest.approx(16 * estimated_seconds(6, 1))
+    # above 6 fingers each finger multiplies the work per piece by FINGER_GROWTH (no table
+    # beyond 6), and the typical pieces grow too
+    from exactgrasp.core.workload import FINGER_GROWTH
+    assert estimated_seconds(8, 1) > FINGER_GROWTH ** 2 * estimated_seconds(6, 1)
 
 
 def _first_refused_by_time(fingers):
@@ -75,9 +77,12 @@ def test_check_work_limits():
     assert N6 is not None
     with pytest.raises(LimitError, match="CPU"):
         check_work(N6, 6)  # within the combination limit, beyond the time estimate
-    check_work(N6 - 1, 6)
+    check_work(N6 - 1, 6, Limits(max_memory=10**6))  # (the typical pieces need GBs)
     check_work(N6, 6, pieces=False)  # no pieces: no estimate
-    check_work(N6, 6, Limits(max_combinations=MAX_COMBINATIONS))  # an explicit limit lifts it
+    # an explicit limit lifts the time estimate, not the memory estimate
+    with pytest.raises(LimitError, match="--max-memory"):
+        check_work(N6, 6, Limits(max_combinations=MAX_COMBINATIONS))
+    check_work(N6, 6, Limits(max_combinations=MAX_COMBINATIONS, max_memory=10**6))
 
 
 def test_analyze_applies_the_limits_before_any_work():
@@ -216,13 +221,20 @@ def _render(c):
 
 
 def test_keep_pieces_false_drops_the_piece_list_after_rendering():
+    from exactgrasp.core.numbers import printing_is_canonical
+
     got = {}
     full = paper_data.analysis()
     a = analyze(paper_data.polygon(), paper_data.mus(), 3, render=_render, keep_pieces=False,
                 sink=got.__setitem__)
-    assert got == {i: str(c.labels) for i, c in enumerate(full.candidates)}
+    # once this process met an unsplit radicand (a test of numbers may feed one), a text could
+    # depend on the process's history: then none is made and the candidates keep their pieces
+    canonical = printing_is_canonical()
+    assert got == {i: str(c.labels) if canonical else None
+                   for i, c in enumerate(full.candidates)}
     for lean, c in zip(a.candidates, full.candidates):
-        assert lean.pieces == () and lean.piece_count == len(c.pieces) > 0
+        assert lean.pieces == (() if canonical else c.pieces)
+        assert lean.piece_count == len(c.pieces) > 0
         assert lean.stable == c.stable and lean.labels == c.labels
     assert a.best.labels == full.best.labels
     kept = analyze(paper_data.polygon(), paper_data.mus(), 3, (1, 2, 4), render=_render,

@@ -14,16 +14,18 @@ import math
 import os
 from dataclasses import dataclass
 from fractions import Fraction
+from numbers import Rational
 from typing import Sequence
 
-from exactgrasp.core import numbers, trueball
+from exactgrasp.core import numbers, trueball, workload
 from exactgrasp.core.balls import inscribed_ball, paper_ball
 from exactgrasp.core.cone import extreme_rays_cdd
 from exactgrasp.core.epsilon import TORQUE_SCALES, BestEpsilon, Epsilon, best_epsilon, \
     grasp_epsilon
 from exactgrasp.core.epsilon import torque_scale as rho_of
-from exactgrasp.errors import InputError, LimitError
-from exactgrasp.structure import CandidateStructure, check_fingers, edge_combinations, plural
+from exactgrasp.errors import InputError, InputTypeError, LimitError, shown
+from exactgrasp.structure import CandidateStructure, check_edges, check_fingers, \
+    edge_combinations, plural
 from exactgrasp.core.friction import ConeEdge, cone_columns
 from exactgrasp.core.hyperplanes import Hyperplane, boundary_hyperplane
 from exactgrasp.core.icr import GFPRCube, ball_cube, best_piece, gfpr_cube, piece_cube
@@ -34,8 +36,8 @@ from exactgrasp.core.regions import Piece, make_pieces
 from exactgrasp.core.stable import PieceResult, choose_stable, contact_points, rank_key_compare
 from exactgrasp.core.volume import gfpr_volume as union_volume, volume_l
 
-__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work",
-           "piece_result", "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY"]
+__all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work", "check_memory",
+           "piece_result", "MAX_COMBINATIONS", "MAX_FINGERS", "RANK_BY", "METHODS"]
 
 # MAX_COMBINATIONS and MAX_FINGERS (limits.py) are the defaults of Limits.
 #: With the default combination limit, a job whose estimated CPU time (below) exceeds this
@@ -43,35 +45,51 @@ __all__ = ["Candidate", "Analysis", "analyze", "analyze_candidate", "check_work"
 #: explicit ``max_combinations`` lifts it.
 MAX_ESTIMATED_SECONDS = 1800
 
-#: Measured by ``make bench`` on a 2-core machine (December 2026): typical pieces per graspable
-#: candidate and CPU seconds per piece at n fingers. Used only to estimate refused jobs.
-PIECES_PER_CANDIDATE = {2: 6, 3: 25, 4: 180, 5: 750, 6: 2100}
-SECONDS_PER_PIECE = {2: 0.0003, 3: 0.0009, 4: 0.0016, 5: 0.004, 6: 0.015}
-
-
 def estimated_seconds(fingers: int, combinations: int) -> float:
-    """A rough CPU-time estimate of analysing ``combinations`` candidates of ``fingers`` edges
-    (the bench's typical pieces per candidate times its cost per piece)."""
-    k = min(max(fingers, 2), 6)
-    return combinations * PIECES_PER_CANDIDATE[k] * SECONDS_PER_PIECE[k] * (
-        4 ** max(0, fingers - 6))
+    """A rough CPU-time estimate of analysing ``combinations`` typical candidates of
+    ``fingers`` edges with small numbers (workload.estimate without a polygon); check_work
+    estimates from the polygon itself when it has one (workload.estimate_work)."""
+    return workload.estimate(fingers, combinations).seconds
 
 
 def check_work(edges: int, fingers: int, limits: Limits = DEFAULT_LIMITS, *,
-               pieces: bool = True) -> None:
+               pieces: bool = True, polygon: Polygon | None = None,
+               mus: Sequence[Fraction] | None = None) -> None:
     """Raise LimitError when every combination of ``fingers`` of ``edges`` edges is more than
     ``limits.max_combinations`` (None: MAX_COMBINATIONS) or, at that default and with
-    ``pieces``, estimated (:func:`estimated_seconds`) beyond MAX_ESTIMATED_SECONDS of CPU."""
+    ``pieces``, estimated beyond MAX_ESTIMATED_SECONDS of CPU, or (with ``pieces``, whatever
+    the combination limit) beyond ``limits.max_memory`` megabytes. With ``polygon`` and
+    ``mus`` the estimate is the polygon's (workload.estimate_work: its span vectors, the size
+    of its numbers), else that of typical candidates (workload.estimate)."""
     count = math.comb(edges, fingers)
     max_combinations = limits.max_combinations
     limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
-    est = estimated_seconds(fingers, count) if pieces else 0.0
+    if count > limit or not pieces:
+        work = workload.estimate(fingers, count)
+    elif polygon is not None:
+        work = workload.estimate_work(polygon, mus, fingers)
+    else:
+        work = workload.estimate(fingers, count)
+    est = work.seconds if pieces else 0.0
     if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
         raise LimitError(f"fingers: {plural(count, 'combination')} of {fingers} of {edges} "
                          f"edges would take about {_duration(est)} of CPU (the limit is "
                          f"{plural(limit, 'combination')} and "
                          f"{_duration(MAX_ESTIMATED_SECONDS)}; raise it "
                          f"with --max-combinations, or choose --edges)")
+    if pieces:
+        check_memory(work, limits, f"{plural(count, 'combination')} of {fingers} of {edges} "
+                                   f"edges")
+
+
+def check_memory(work: "workload.WorkEstimate", limits: Limits, what: str) -> None:
+    """Raise LimitError when the estimated peak memory ``work.megabytes`` exceeds
+    ``limits.max_memory``; ``what`` names the work in the message."""
+    if work.megabytes > limits.max_memory:
+        raise LimitError(f"fingers: {what} would need about {work.megabytes:,.0f} MB of memory "
+                         f"for their {work.pieces:,.0f} pieces (the limit is "
+                         f"{limits.max_memory:,} MB; raise it with --max-memory, or choose "
+                         f"fewer fingers)")
 
 
 def _duration(seconds: float) -> str:
@@ -207,6 +225,48 @@ def _by_epsilon(a: Candidate, b: Candidate) -> int:
 
 _RANK_COMPARE = {"ball": _by_ball, "icr": _by_icr, "epsilon": _by_epsilon}
 
+#: How the inscribed balls are found (``method=``): the certified LP or the paper's enumeration.
+METHODS = ("lp", "paper")
+
+
+def _check_arguments(polygon: object, mus: object, limits: object, flags: dict,
+                     method: object = "lp") -> tuple[Fraction, ...]:
+    """Refuse what analyze and analyze_candidate cannot take, each argument named: a polygon
+    not made by make_polygon, ``limits`` not a Limits, a flag that is not True or False, a
+    ``method`` not in METHODS; return ``mus`` checked (:func:`_check_mus`)."""
+    if not isinstance(polygon, Polygon):
+        raise InputTypeError(f"polygon: {shown(polygon)} is not a Polygon (make one with "
+                             f"make_polygon)")
+    if not isinstance(limits, Limits):
+        raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
+    for name, v in flags.items():
+        if not isinstance(v, bool):
+            raise InputTypeError(f"{name}: {shown(v)} is not True or False")
+    if not (isinstance(method, str) and method in METHODS):
+        raise InputError(f"method: {shown(method)} is not one of {', '.join(METHODS)}")
+    return _check_mus(mus, len(polygon.edges), limits)
+
+
+def _check_mus(mus: object, n_edges: int, limits: Limits) -> tuple[Fraction, ...]:
+    """One nonnegative exact friction coefficient per edge. Rationals are the caller's values,
+    taken as they are (the input limits bound what is read from text: a string here)."""
+    if not isinstance(mus, (list, tuple)):
+        raise InputTypeError(f"mus: {shown(mus)} is not a list of one friction coefficient per "
+                             f"edge (friction_coefficients(mu, n) makes one)")
+    if len(mus) != n_edges:
+        raise InputError(f"mus: {len(mus)} friction coefficients given for {n_edges} edges")
+    out = []
+    for i, m in enumerate(mus, 1):
+        if isinstance(m, Rational) and not isinstance(m, bool):
+            q = Fraction(m.numerator, m.denominator)
+        else:
+            q = exact(m, f"mus, edge {i}", limits=limits)
+        if q < 0:
+            raise InputError(f"mus, edge {i}: the friction coefficient {shown(q, as_str=True)} "
+                             f"is negative")
+        out.append(q)
+    return tuple(out)
+
 
 @dataclass(frozen=True)
 class _Options:
@@ -225,7 +285,8 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
                       pieces: bool = True, method: str = "lp",
                       true_icr: bool = False, true_ball: bool = False,
                       gfpr_volume: bool = False, torque_scale: object = "radius",
-                      epsilon_search: bool = False) -> Candidate:
+                      epsilon_search: bool = False,
+                      limits: Limits = DEFAULT_LIMITS) -> Candidate:
     """Everything for one combination of edge labels (1-based), built once.
 
     The cone columns and span vectors (eqs. 4-8), the boundary hyperplanes P_j (eqs. 13-21)
@@ -234,9 +295,27 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
     cube centre (``torque_scale`` rho, see epsilon.torque_scale) and, on request, the best
     epsilon found over the GFPR (``epsilon_search``), the largest cube (``true_icr``) and the
     largest ball (``true_ball``) of the whole GFPR and its volume (``gfpr_volume``).
+    ``labels`` are taken in label order; ``mus`` (one per edge of the polygon) and the torque
+    scale are read within ``limits``.
     """
+    mus = _check_arguments(polygon, mus, limits, dict(
+        pieces=pieces, true_icr=true_icr, true_ball=true_ball, gfpr_volume=gfpr_volume,
+        epsilon_search=epsilon_search), method)
+    labels = _check_labels(labels, len(polygon.edges))
+    if not (isinstance(torque_scale, str) and torque_scale in TORQUE_SCALES):
+        torque_scale = Radical(exact(torque_scale, "torque scale", limits=limits))
+    rho_of(polygon, torque_scale)
     return _build_candidate(polygon, mus, labels, _Options(
         pieces, method, true_icr, true_ball, gfpr_volume, torque_scale, epsilon_search))
+
+
+def _check_labels(labels: object, n_edges: int) -> tuple[int, ...]:
+    """analyze_candidate's ``labels``: two or more distinct edge labels, in label order."""
+    if isinstance(labels, (list, tuple)) and len(labels) < 2:
+        raise InputError(f"labels: {shown(labels)} names {len(labels)} edge; force closure "
+                         f"needs at least 2 fingers")
+    n = len(labels) if isinstance(labels, (list, tuple)) else 0
+    return check_edges(labels, n, n_edges)
 
 
 def _build_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int],
@@ -296,25 +375,30 @@ def piece_result(piece: Piece, method: str) -> PieceResult:
     return PieceResult(lean, volume, inscribed_ball(piece, "lp"), None, cube)
 
 
-def _check_request(polygon: Polygon, fingers: int, edges: Sequence[int] | None,
-                   limits: Limits, pieces: bool, rank_by: str, torque_scale: object):
+def _check_request(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
+                   edges: Sequence[int] | None, limits: Limits, pieces: bool, rank_by: str,
+                   torque_scale: object):
     """The combinations to analyse and the torque scale to use, after every check that can
     refuse the request before any work: rank_by, fingers (structure.check_fingers and
     ``limits.max_fingers``), the amount of work (check_work), edges, the torque scale."""
     N = len(polygon.edges)
     if rank_by not in RANK_BY:
-        raise InputError(f"rank-by: {rank_by!r} is not one of {', '.join(RANK_BY)}")
+        raise InputError(f"rank-by: {shown(rank_by)} is not one of {', '.join(RANK_BY)}")
     check_fingers(fingers, N)
     if fingers > limits.max_fingers:
         raise LimitError(f"fingers: {fingers} exceeds the limit of {limits.max_fingers} "
                          f"(raise it with --max-fingers)")
     if edges is None:
-        check_work(N, fingers, limits, pieces=pieces)
+        check_work(N, fingers, limits, pieces=pieces, polygon=polygon, mus=mus)
     combos = edge_combinations(N, fingers, edges)
+    if edges is not None and pieces:
+        check_memory(workload.estimate_work(polygon, mus, fingers, combos[0]), limits,
+                     f"edges {'-'.join(map(str, combos[0]))}")
     if not (isinstance(torque_scale, str) and torque_scale in TORQUE_SCALES):
         # parsed here, within the number limits; the workers get the exact value
         torque_scale = Radical(exact(torque_scale, "torque scale", limits=limits))
     rho_of(polygon, torque_scale)  # a bad torque scale is an InputError before any work
+    polygon.centroid  # computed once here, and sent to the workers with the polygon
     return combos, torque_scale
 
 
@@ -343,10 +427,14 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     (volume.gfpr_volume; what the tables print); ``rank_by`` is one of RANK_BY.
     ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
     """
-    combos, scale = _check_request(polygon, fingers, edges, limits, pieces, rank_by,
+    mus = _check_arguments(polygon, mus, limits, dict(
+        pieces=pieces, keep_pieces=keep_pieces, true_icr=true_icr, true_ball=true_ball,
+        gfpr_volume=gfpr_volume, epsilon_search=epsilon_search), method)
+    _check_workers(jobs, progress=progress, render=render, sink=sink)
+    combos, scale = _check_request(polygon, mus, fingers, edges, limits, pieces, rank_by,
                                    torque_scale)
     opts = _Options(pieces, method, true_icr, true_ball, gfpr_volume, scale, epsilon_search)
-    work = [(polygon, tuple(mus), c, opts, render, keep_pieces) for c in combos]
+    shared = (polygon, tuple(mus), opts, render, keep_pieces)
     cands: list[Candidate] = []
 
     def take(i, done):
@@ -358,21 +446,33 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             progress(cand)
 
     if jobs > 1 and len(combos) > 1:
-        _run_pool(work, min(jobs, len(combos)), take)
+        _run_pool(shared, combos, min(jobs, len(combos)), take)
     else:
-        for i, job in enumerate(work):
-            take(i, _candidate_job(job))
+        for i, labels in enumerate(combos):
+            take(i, _candidate_job(labels, shared))
     return Analysis(polygon, tuple(mus), fingers, tuple(cands), rank_by)
 
 
-def _run_pool(work: list, processes: int, take) -> None:
-    """_candidate_job on every job in worker processes, ``take(i, result)`` in job order."""
+def _check_workers(jobs: object, **callbacks: object) -> None:
+    """``jobs`` a positive count of worker processes; each callback None or callable."""
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise InputError(f"jobs: {shown(jobs)} is not a positive number of worker processes")
+    for name, f in callbacks.items():
+        if f is not None and not callable(f):
+            raise InputTypeError(f"{name}: {shown(f)} is not a function")
+
+
+def _run_pool(shared: tuple, combos: list, processes: int, take) -> None:
+    """_candidate_job on every combination in worker processes, ``take(i, result)`` in
+    order. What the candidates share (the polygon above all) goes to each worker once, with
+    its initializer: sent with every combination, its cost per candidate grew with the
+    polygon."""
     import sys
 
     pool = _pool_context().Pool(processes, initializer=_worker_init,
-                                initargs=(sys.get_int_max_str_digits(),))
+                                initargs=(sys.get_int_max_str_digits(), shared))
     try:
-        for i, done in enumerate(pool.imap(_candidate_job, work, chunksize=1)):
+        for i, done in enumerate(pool.imap(_worker_job, combos, chunksize=1)):
             take(i, done)
     except BaseException:
         # an error or Ctrl-C: stop the workers now, not after the queued candidates
@@ -400,19 +500,30 @@ def _pool_context():
     return ctx
 
 
-def _worker_init(int_max_str_digits: int) -> None:
+#: In a worker process: what every candidate of the analysis shares (_run_pool).
+_SHARED: tuple | None = None
+
+
+def _worker_init(int_max_str_digits: int, shared: tuple) -> None:
     """Each worker: the parent's limit on int <-> str conversions (the CLI lifts it; a forked
-    worker inherits it, a forkserver's does not), and Ctrl-C ignored: it reaches the whole
-    process group, the parent stops the pool and the workers stay quiet."""
+    worker inherits it, a forkserver's does not), the shared part of the jobs, and Ctrl-C
+    ignored: it reaches the whole process group, the parent stops the pool and the workers
+    stay quiet."""
     import signal
     import sys
 
+    global _SHARED
     sys.set_int_max_str_digits(int_max_str_digits)
+    _SHARED = shared
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def _candidate_job(job) -> tuple[Candidate, object]:
-    polygon, mus, labels, opts, render, keep_pieces = job
+def _worker_job(labels) -> tuple[Candidate, object]:
+    return _candidate_job(labels, _SHARED)
+
+
+def _candidate_job(labels, shared: tuple) -> tuple[Candidate, object]:
+    polygon, mus, opts, render, keep_pieces = shared
     cand = _build_candidate(polygon, mus, labels, opts)
     out = None if render is None else render(cand)
     if out is not None and not numbers.printing_is_canonical():

@@ -9,16 +9,18 @@ order is never changed, so edge labels always match the user's input.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.errors import DegenerateError, InputError
+from exactgrasp.errors import DegenerateError, InputError, InputTypeError, shown
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_VERTICES, Limits
 from exactgrasp.core.linalg import cross
 from exactgrasp.core.numbers import Radical, exact, sqrt
 
-__all__ = ["Edge", "Polygon", "make_polygon", "MAX_VERTICES"]
+__all__ = ["Edge", "Polygon", "make_polygon", "area_centroid", "first_conflict",
+           "first_conflict_quadratic", "MAX_VERTICES"]
 
 # MAX_VERTICES (limits.py) is the default of Limits.max_vertices.
 
@@ -73,6 +75,44 @@ class Polygon:
     def edge(self, label: int) -> Edge:
         return self.edges[label - 1]
 
+    # Polygon-wide quantities, computed once per polygon (cached in the instance, so a worker
+    # process gets them with the polygon): every candidate's epsilon uses them, and computing
+    # them per candidate made its cost grow with the number of vertices.
+    @functools.cached_property
+    def centroid(self) -> Vec:
+        """The area centroid (shoelace formula), exact: epsilon's torque reference c."""
+        return area_centroid(self.vertices)
+
+    @functools.cached_property
+    def radius(self) -> Radical:
+        """The largest distance from the centroid to a vertex, exact (GraspIt!'s maxRadius,
+        epsilon's default torque scale)."""
+        cx, cy = self.centroid
+        return sqrt(max((x - cx) ** 2 + (y - cy) ** 2 for x, y in self.vertices))
+
+
+def area_centroid(vs: Sequence[Vec]) -> Vec:
+    """The area centroid of the closed polygon through ``vs`` (shoelace formula), exact."""
+    vs = tuple(vs)
+    ks = [(x0 * y1 - x1 * y0, x0 + x1, y0 + y1)
+          for (x0, y0), (x1, y1) in zip(vs, vs[1:] + vs[:1])]
+    a6 = 3 * _tree_sum([k for k, _, _ in ks])
+    return (_tree_sum([k * sx for k, sx, _ in ks]) / a6,
+            _tree_sum([k * sy for k, _, sy in ks]) / a6)
+
+
+def _tree_sum(values: list[Fraction]) -> Fraction:
+    """The exact sum, added in pairs (a balanced tree): adding n fractions one by one to a
+    running total whose denominator keeps growing costs about n times the final size; in
+    pairs, about log n times (a polygon of thousands of vertices with distinct denominators).
+    """
+    if not values:
+        return Fraction(0)
+    while len(values) > 1:
+        values = [values[i] + values[i + 1] if i + 1 < len(values) else values[i]
+                  for i in range(0, len(values), 2)]
+    return Fraction(values[0])
+
 
 def _orient(a: Vec, b: Vec, c: Vec) -> int:
     v = cross((b[0] - a[0], b[1] - a[1]), (c[0] - a[0], c[1] - a[1]))
@@ -102,6 +142,10 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
     Collinear consecutive edges pointing the same way are allowed. At most
     ``limits.max_vertices`` vertices, each coordinate within the number limits (numbers.exact).
     """
+    if not isinstance(limits, Limits):
+        raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
+    if not isinstance(source, str):
+        raise InputTypeError(f"source: {shown(source)} is not a string")
     if not isinstance(vertices, (list, tuple)):
         raise InputError(f"{source}: 'vertices' must be a list of [x, y] pairs")
     N = len(vertices)
@@ -113,7 +157,7 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
     pts: list[Vec] = []
     for i, v in enumerate(vertices, 1):
         if not isinstance(v, (list, tuple)) or len(v) != 2:
-            raise InputError(f"{source}: vertex {i} must be a pair [x, y], got {v!r:.60}")
+            raise InputError(f"{source}: vertex {i} must be a pair [x, y], got {shown(v)}")
         pts.append((exact(v[0], f"{source}: vertex {i}, x", limits=limits),
                     exact(v[1], f"{source}: vertex {i}, y", limits=limits)))
     for i in range(N):
@@ -132,23 +176,11 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
     if all(_orient(pts[0], pts[1], p) == 0 for p in pts[2:]):
         raise DegenerateError(f"{source}: the polygon has zero area (all {N} vertices lie on "
                               f"one line)")
-    twice_area = sum((cross(pts[i], pts[(i + 1) % N]) for i in range(N)), Fraction(0))
+    twice_area = _tree_sum([cross(pts[i], pts[(i + 1) % N]) for i in range(N)])
     segs = [(pts[i], pts[(i + 1) % N]) for i in range(N)]
-    for i in range(N):
-        a, b = segs[i]
-        for j in range(i + 1, N):
-            c, d = segs[j]
-            if j == i + 1 or (i == 0 and j == N - 1):
-                # neighbours share one vertex; they may not overlap beyond it
-                shared, other_i, other_j = (b, a, d) if j == i + 1 else (a, b, c)
-                if (_orient(other_i, shared, other_j) == 0
-                        and _dot_sub(other_i, shared, other_j) > 0):
-                    raise DegenerateError(f"{source}: edges {i + 1} and {j + 1} fold back on "
-                                          f"each other at vertex {_fmt(shared)}")
-                continue
-            if _segments_meet(a, b, c, d):
-                raise DegenerateError(f"{source}: edges {i + 1} and {j + 1} intersect; "
-                                      f"the polygon must be simple")
+    found = first_conflict(segs)
+    if found is not None:
+        raise DegenerateError(f"{source}: {_conflict(segs, *found)}")
     if twice_area == 0:
         raise DegenerateError(f"{source}: the polygon has zero area")
     orientation = 1 if twice_area > 0 else -1
@@ -164,6 +196,118 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
 def _dot_sub(p: Vec, o: Vec, q: Vec) -> Fraction:
     # (p - o) . (q - o): positive when p and q lie on the same side of o
     return (p[0] - o[0]) * (q[0] - o[0]) + (p[1] - o[1]) * (q[1] - o[1])
+
+
+def _conflict(segs: Sequence[tuple[Vec, Vec]], i: int, j: int) -> str | None:
+    """Why edges i < j (0-based) make the closed polyline not simple, or None: neighbours
+    (which share one vertex) may not overlap beyond it; other edges may not meet at all.
+    The vertices are distinct (checked before)."""
+    N = len(segs)
+    a, b = segs[i]
+    c, d = segs[j]
+    if j == i + 1 or (i == 0 and j == N - 1):
+        shared, other_i, other_j = (b, a, d) if j == i + 1 else (a, b, c)
+        if _orient(other_i, shared, other_j) == 0 and _dot_sub(other_i, shared, other_j) > 0:
+            return (f"edges {i + 1} and {j + 1} fold back on each other at vertex "
+                    f"{_fmt(shared)}")
+        return None
+    if _segments_meet(a, b, c, d):
+        return f"edges {i + 1} and {j + 1} intersect; the polygon must be simple"
+    return None
+
+
+def first_conflict_quadratic(segs: Sequence[tuple[Vec, Vec]],
+                             rows: int | None = None) -> tuple[int, int] | None:
+    """The first pair of edges (i < j, 0-based, in that order) in conflict (_conflict), every
+    pair compared: O(n^2). Only the first ``rows`` values of i when given."""
+    N = len(segs)
+    for i in range(N if rows is None else min(rows, N)):
+        for j in range(i + 1, N):
+            if _conflict(segs, i, j) is not None:
+                return i, j
+    return None
+
+
+#: Pairs of edges compared one by one to name the first conflicting pair in label order once
+#: the sweep has found one (so small polygons get the same message as by comparing every
+#: pair); beyond it the sweep's own pair is named.
+NAME_BUDGET = 50_000
+
+
+def first_conflict(segs: Sequence[tuple[Vec, Vec]]) -> tuple[int, int] | None:
+    """A pair of edges (i < j, 0-based) in conflict (_conflict), or None when the closed
+    polyline is simple: a Shamos-Hoey sweep, O(n log n) exact predicates. The pair is the
+    first in label order (as :func:`first_conflict_quadratic` finds) when that takes at most
+    NAME_BUDGET comparisons, else the first pair the sweep meets."""
+    found = _sweep(segs)
+    if found is None:
+        return None
+    i = min(found)
+    if i * len(segs) <= NAME_BUDGET:
+        return first_conflict_quadratic(segs, i + 1)
+    return found
+
+
+def _sweep(segs: Sequence[tuple[Vec, Vec]]) -> tuple[int, int] | None:
+    """Shamos-Hoey: sweep the points in (x, y) order, keep the edges that cross the sweep
+    line ordered from below; a conflicting pair is adjacent in that order at some event
+    before (or at) the leftmost conflict point, so checking each pair that becomes adjacent
+    finds one. At one point, edges ending there leave before edges starting there enter (a
+    vertex's two edges touch legitimately). Exact rationals throughout."""
+    ends = [(min(a, b), max(a, b)) for a, b in segs]
+    events = sorted([(lo, 1, k) for k, (lo, _) in enumerate(ends)]
+                    + [(hi, 0, k) for k, (_, hi) in enumerate(ends)])
+    status: list[int] = []
+
+    def check(k: int, m: int):
+        pair = (min(k, m), max(k, m))
+        return pair if _conflict(segs, *pair) is not None else None
+
+    for p, enter, k in events:
+        if enter:
+            pos = _position(ends, status, k, p)
+            status.insert(pos, k)
+            for m in status[max(0, pos - 1):pos] + status[pos + 1:pos + 2]:
+                if (hit := check(k, m)) is not None:
+                    return hit
+        else:
+            pos = status.index(k)
+            del status[pos]
+            if 0 < pos < len(status) and (hit := check(status[pos - 1], status[pos])):
+                return hit
+    return None
+
+
+def _position(ends, status: list[int], k: int, p: Vec) -> int:
+    """Where edge k (entering at its left end p) goes in the sweep order: after every edge
+    below p, or through p with a smaller slope (binary search)."""
+    lo, hi = 0, len(status)
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if _below(ends[status[mid]], ends[k], p):
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
+def _below(t: tuple[Vec, Vec], s: tuple[Vec, Vec], p: Vec) -> bool:
+    """Whether edge t lies below edge s (which starts at p) on the sweep line through p: t's
+    height at x = p_x (a vertical t: p_y clamped to it) below p_y, or equal and t's slope
+    smaller (vertical: the largest)."""
+    (tx0, ty0), (tx1, ty1) = t
+    if tx0 == tx1:
+        y = min(max(p[1], ty0), ty1)
+    else:
+        y = ty0 + (p[0] - tx0) * (ty1 - ty0) / (tx1 - tx0)
+    if y != p[1]:
+        return y < p[1]
+    (sx0, sy0), (sx1, sy1) = s
+    # slopes compared without division: dy_t / dx_t < dy_s / dx_s, dx >= 0 (0: vertical)
+    dxt, dyt, dxs, dys = tx1 - tx0, ty1 - ty0, sx1 - sx0, sy1 - sy0
+    if dxt == 0 or dxs == 0:
+        return dxt != 0 and dxs == 0
+    return dyt * dxs < dys * dxt
 
 
 def _fmt(p: Vec) -> str:

@@ -4,8 +4,10 @@ Input ``i`` of a corpus with seed ``S`` is drawn from its own random stream,
 ``random.Random("exactgrasp-corpus/S/i")`` (seeded through SHA-512 of that text, the same on
 every platform and Python version), and only integer draws are made from it (``randrange``,
 ``choice``): no float is ever computed, so the same seed gives the same bytes everywhere. Its
-kind is ``kinds[i % len(kinds)]``; its finger count is drawn from ``fingers`` (2 and 3 fingers
-for every kind but many-fingers, 4 to 6 for many-fingers, see :func:`_fingers`) with the
+kind is ``kinds[i % len(kinds)]`` (by default every kind, many-fingers only when ``fingers``
+has a count of 4 to 6: :func:`corpus_kinds`); its finger count is drawn from ``fingers`` (2
+and 3 fingers for every kind but many-fingers, all of them when there is none, 4 to 6 for
+many-fingers, see :func:`_fingers`) with the
 weights given, by default falling by 4 per finger (cost and file size grow about tenfold per
 finger: section "Scale" of the README). Every coordinate and friction coefficient is exact: a JSON integer or a string
 ("2000000007/2", "3e-9", "1/10000000000"), read exactly by :mod:`exactgrasp.outputs.inputs`.
@@ -40,7 +42,8 @@ from typing import Sequence
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.errors import GraspError, InputError
 
-__all__ = ["KINDS", "CorpusInput", "generate", "finger_weights", "write_inputs", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
+__all__ = ["KINDS", "CorpusInput", "generate", "corpus_kinds", "finger_weights", "write_inputs",
+           "remove_stale", "INPUTS", "DEFAULT_FINGERS", "MAX_ATTEMPTS"]
 
 #: The kinds of input, in the order they take turns.
 KINDS = ("convex", "star", "near-tie", "parallel", "frictionless", "coords-1e9",
@@ -104,20 +107,37 @@ def generate(count: int, seed: int, fingers=None, kinds: Sequence[str] | None = 
     """
     weights = finger_weights(DEFAULT_FINGERS if fingers is None else fingers,
                              limits.max_fingers)
-    kinds = tuple(KINDS if kinds is None else kinds)
     if isinstance(count, bool) or not isinstance(count, int) or count < 1:
         raise InputError(f"--count: {count!r} is not a positive number of inputs")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise InputError(f"--seed: {seed!r} is not a whole number >= 0")
+    kinds = corpus_kinds(kinds, weights)
+    width = max(4, len(str(count - 1)))
+    return [_input(seed, i, kinds[i % len(kinds)], weights, width, max_pieces=max_pieces,
+                   limits=limits)
+            for i in range(count)]
+
+
+def corpus_kinds(kinds: Sequence[str] | None, fingers: tuple[tuple[int, int], ...]
+                 ) -> tuple[str, ...]:
+    """The kinds that take turns: ``kinds``, or when None every kind, many-fingers only when
+    ``fingers`` (:func:`finger_weights` pairs) has a count of 4 or more. many-fingers given in
+    ``kinds`` without such a count is an InputError: it has 4 to 6 fingers, one per edge."""
+    many = any(n >= 4 for n, _ in fingers)
+    if kinds is None:
+        return tuple(k for k in KINDS if many or k != "many-fingers")
+    kinds = tuple(kinds)
     if not kinds:
         raise InputError("--kinds: no kind given")
     for k in kinds:
         if k not in KINDS:
             raise InputError(f"--kinds: unknown kind {k!r} (known: {', '.join(KINDS)})")
-    width = max(4, len(str(count - 1)))
-    return [_input(seed, i, kinds[i % len(kinds)], weights, width, max_pieces=max_pieces,
-                   limits=limits)
-            for i in range(count)]
+    if "many-fingers" in kinds and not many:
+        given = ",".join(str(n) for n, _ in fingers)
+        raise InputError(f"--kinds: many-fingers has 4 to 6 fingers and --fingers ({given}) "
+                         f"has none of them; add one to --fingers or leave many-fingers out "
+                         f"of --kinds")
+    return kinds
 
 
 def finger_weights(fingers, top: int) -> tuple[tuple[int, int], ...]:
@@ -195,12 +215,13 @@ def _has_near_tie(prob, n: int, limits: Limits) -> bool:
 
 
 def _fingers(rng: random.Random, kind: str, fingers: tuple[tuple[int, int], ...]) -> int:
-    """many-fingers takes the counts of 4 to 6 (4 when there is none); every other kind the
+    """many-fingers takes the counts of 4 to 6 (corpus_kinds makes sure there is one); every
+    other kind the
     counts of 2 and 3 (all of them when there is none): with friction on every edge a candidate
     has 130 to 400 pieces at 4 fingers and 550 to 1600 at 5 (12 to 20 and 24 to 40 span
     vectors), megabytes each, while many-fingers' frictionless edges keep them few."""
     if kind == "many-fingers":
-        return _weighted(rng, tuple((n, w) for n, w in fingers if n >= 4) or ((4, 1),))
+        return _weighted(rng, tuple((n, w) for n, w in fingers if n >= 4))
     return _weighted(rng, tuple((n, w) for n, w in fingers if n <= 3) or fingers)
 
 
@@ -397,7 +418,7 @@ def write_inputs(inputs: Sequence[CorpusInput], out_dir, options: Sequence[str] 
     """Write each input to ``out_dir/inputs/<stem>.json`` (atomically) and return the tasks
     (:class:`exactgrasp.outputs.cluster.Task`) of their golden files ``out_dir/<stem>-<n>f.json``."""
     from exactgrasp.outputs.cluster import Task
-    from exactgrasp.outputs.golden import write_atomic
+    from exactgrasp.outputs.files import write_atomic
     from exactgrasp.outputs.inputs import output_dir
 
     folder = output_dir(output_dir(out_dir) / INPUTS)  # --out itself named in its error
@@ -413,3 +434,63 @@ def write_inputs(inputs: Sequence[CorpusInput], out_dir, options: Sequence[str] 
         tasks.append(Task(c.golden_name, f"{INPUTS}/{c.stem}.json", c.text, c.fingers,
                           tuple(options)))
     return tasks
+
+
+def _written_by(manifest: dict) -> list[str]:
+    """The files in the output directory that an earlier ``exactgrasp corpus`` run listed in
+    its manifest (golden files and ``inputs/<stem>.json``); names that are not such a file
+    (another folder, ``..``) are not the run's and are left out."""
+    from pathlib import PurePosixPath
+
+    from exactgrasp.outputs.cluster import MANIFEST
+
+    def plain(name) -> bool:
+        return (isinstance(name, str) and name.endswith(".json") and name != MANIFEST
+                and "\\" not in name and PurePosixPath(name).name == name
+                and not name.startswith("."))
+
+    out = []
+    for e in manifest.get("tasks", []):
+        if not isinstance(e, dict):
+            continue
+        if plain(e.get("output")):
+            out.append(e["output"])
+        folder, _, name = str(e.get("input")).partition("/")
+        if folder == INPUTS and plain(name):
+            out.append(f"{INPUTS}/{name}")
+    return out
+
+
+def remove_stale(inputs: Sequence[CorpusInput], out_dir) -> int:
+    """Remove from ``out_dir`` the files an earlier corpus run there listed in its manifest
+    (inputs and golden files) that ``inputs`` does not list: a run with other parameters (a
+    smaller count, other kinds or seed) leaves only its own files beside its manifest. Files
+    the old manifest does not list are not touched; a run with the same parameters removes
+    nothing (it completes what is missing). Returns the number of files removed."""
+    from pathlib import Path
+
+    from exactgrasp.outputs.cluster import MANIFEST, MANIFEST_SCHEMA
+
+    out = Path(out_dir)
+    try:
+        old = json.loads((out / MANIFEST).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return 0  # none, or not one: nothing is known to be ours
+    if not isinstance(old, dict) or old.get("schema") != MANIFEST_SCHEMA or \
+            old.get("command") != "corpus":
+        return 0
+    keep = {c.golden_name for c in inputs} | {f"{INPUTS}/{c.stem}.json" for c in inputs}
+    removed = 0
+    for name in dict.fromkeys(_written_by(old)):
+        if name in keep:
+            continue
+        try:
+            (out / name).unlink()
+        except FileNotFoundError:
+            continue
+        except OSError as e:
+            raise InputError(f"--out: cannot remove {out / name}, a file of an earlier run "
+                             f"({e.strerror or e})") from None
+        removed += 1
+    return removed
+
