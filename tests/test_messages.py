@@ -235,10 +235,10 @@ def test_jobs_1000_starts_no_more_workers_than_cores(monkeypatch, extra, expecte
 
     started = []
 
-    def serial_pool(work, processes, take):
+    def serial_pool(shared, combos, processes, take):  # records, then works in this process
         started.append(processes)
-        for i, job in enumerate(work):
-            take(i, analysis._candidate_job(job))
+        for i, labels in enumerate(combos):
+            take(i, analysis._candidate_job(labels, shared))
 
     monkeypatch.setattr(analysis, "default_jobs", lambda: 2)
     monkeypatch.setattr(analysis, "_run_pool", serial_pool)
