@@ -13,7 +13,13 @@ from typing import Sequence
 from exactgrasp.errors import InputError, shown
 
 __all__ = ["check_fingers", "check_edges", "label_order", "edge_combinations", "piece_name",
-           "PieceLabel", "CandidateStructure"]
+           "PieceLabel", "CandidateStructure", "plural"]
+
+
+def plural(n: int, word: str, many: str | None = None) -> str:
+    """'1 file', '2 files': the count and the word in its number (``many``: the plural where
+    it is not the word and an s). For every message that counts something."""
+    return f"{n} {word if n == 1 else (many or word + 's')}"
 
 
 def check_fingers(fingers: object, n_edges: int) -> int:
@@ -39,7 +45,7 @@ def check_edges(edges: Sequence[object], fingers: int, n_edges: int) -> tuple[in
         raise InputError(f"edges: {shown(edges)} is not a list of edge labels")
     labels = list(edges)
     if len(labels) != fingers:
-        raise InputError(f"edges: {len(labels)} edges given for {fingers} fingers")
+        raise InputError(f"edges: {plural(len(labels), 'edge')} given for {fingers} fingers")
     for e in labels:
         if isinstance(e, bool) or not isinstance(e, int) or not 1 <= e <= n_edges:
             raise InputError(f"edges: {shown(e)} is not an edge label (1..{n_edges})")
