@@ -25,7 +25,7 @@ from exactgrasp.core.epsilon import TORQUE_SCALES, BestEpsilon, Epsilon, best_ep
 from exactgrasp.core.epsilon import torque_scale as rho_of
 from exactgrasp.errors import InputError, InputTypeError, LimitError, shown
 from exactgrasp.structure import CandidateStructure, check_edges, check_fingers, \
-    edge_combinations
+    edge_combinations, plural
 from exactgrasp.core.friction import ConeEdge, cone_columns
 from exactgrasp.core.hyperplanes import Hyperplane, boundary_hyperplane
 from exactgrasp.core.icr import GFPRCube, ball_cube, best_piece, gfpr_cube, piece_cube
@@ -72,12 +72,14 @@ def check_work(edges: int, fingers: int, limits: Limits = DEFAULT_LIMITS, *,
         work = workload.estimate(fingers, count)
     est = work.seconds if pieces else 0.0
     if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
-        raise LimitError(f"fingers: {count} combinations of {fingers} of {edges} edges would "
-                         f"take about {_duration(est)} of CPU (the limit is {limit} "
-                         f"combinations and {_duration(MAX_ESTIMATED_SECONDS)}; raise it "
+        raise LimitError(f"fingers: {plural(count, 'combination')} of {fingers} of {edges} "
+                         f"edges would take about {_duration(est)} of CPU (the limit is "
+                         f"{plural(limit, 'combination')} and "
+                         f"{_duration(MAX_ESTIMATED_SECONDS)}; raise it "
                          f"with --max-combinations, or choose --edges)")
     if pieces:
-        check_memory(work, limits, f"{count} combinations of {fingers} of {edges} edges")
+        check_memory(work, limits, f"{plural(count, 'combination')} of {fingers} of {edges} "
+                                   f"edges")
 
 
 def check_memory(work: "workload.WorkEstimate", limits: Limits, what: str) -> None:
@@ -104,6 +106,20 @@ def default_jobs() -> int:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:  # not on Linux
         return max(1, os.cpu_count() or 1)
+
+
+def worker_count(jobs: int | None, tasks: int | None = None, *,
+                 oversubscribe: bool = False) -> int:
+    """How many worker processes to start when ``jobs`` are asked for (None: one a core): at
+    most the cores (:func:`default_jobs`; more would only share them, each process holding its
+    own copy of the pipeline), unless ``oversubscribe``, and at most ``tasks``; at least 1."""
+    cores = default_jobs()
+    n = cores if jobs is None else jobs
+    if not oversubscribe:
+        n = min(n, cores)
+    if tasks is not None:
+        n = min(n, tasks)
+    return max(1, n)
 
 
 @dataclass(frozen=True)

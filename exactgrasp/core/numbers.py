@@ -72,6 +72,7 @@ import flint
 
 from exactgrasp.core.limits import DEFAULT_LIMITS, MAX_DIGITS, MAX_EXPONENT, Limits
 from exactgrasp.errors import InputError, InputTypeError, shown
+from exactgrasp.structure import plural
 
 __all__ = ["printing_is_canonical", "exact", "Radical", "sqrt", "to_exact", "is_exact",
            "parse_radical", "MAX_DIGITS", "MAX_EXPONENT", "TRIAL_BOUND", "largest_integer"]
@@ -94,7 +95,8 @@ def _check_size(q: Fraction, what: str, text: object, max_digits: int) -> Fracti
     bound = _digit_bound(max_digits)
     for part in (q.numerator, q.denominator):
         if abs(part) >= bound:
-            raise InputError(f"{what}: {_quoted(text)} has more than {max_digits} digits")
+            raise InputError(f"{what}: {_quoted(text)} has more than "
+                             f"{plural(max_digits, 'digit')}")
     return q
 
 
@@ -150,7 +152,7 @@ def _parse_string(text: str, what: str, limits: Limits) -> Fraction:
     if m:
         num, den = (g.lstrip("+-").lstrip("0") for g in m.groups())
         if len(num) > digits or len(den) > digits:
-            raise InputError(f"{what}: {text:.60} has more than {digits} digits")
+            raise InputError(f"{what}: {text:.60} has more than {plural(digits, 'digit')}")
         if not den:
             raise InputError(f"{what}: {text!r} divides by zero")
         sign = -1 if (m.group(1).startswith("-")) != (m.group(2).startswith("-")) else 1
@@ -160,7 +162,7 @@ def _parse_string(text: str, what: str, limits: Limits) -> Fraction:
         sign, whole, frac, expo = m.group(1), m.group(2) or "", m.group(3) or "", m.group(4)
         whole = whole.lstrip("0")
         if len(whole) + len(frac) > digits:
-            raise InputError(f"{what}: {text:.60} has more than {digits} digits")
+            raise InputError(f"{what}: {text:.60} has more than {plural(digits, 'digit')}")
         e = 0
         if expo is not None:
             size = expo.lstrip("+-").lstrip("0") or "0"  # "e0001" is e1
