@@ -1,6 +1,6 @@
 """Every command README.md shows is run, and the output it shows is checked.
 
-A fenced block labelled ``console`` is a shell session. Each line starting with ``$ `` is a
+A fenced block labelled ``console`` is a shell transcript. Each line starting with ``$ `` is a
 command (a line ending in a backslash, or an open ``for``/``do`` loop, continues it on the next
 line); the lines up to the next ``$ `` line are an excerpt of what the command prints, stdout and
 stderr together:
