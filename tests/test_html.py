@@ -9,6 +9,7 @@ from __future__ import annotations
 import html as _html
 import itertools
 import json
+from fractions import Fraction
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -24,7 +25,8 @@ from exactgrasp.errors import GraspError, InputError  # noqa: E402
 from exactgrasp.core.numbers import Radical, sqrt  # noqa: E402
 
 from html_pages import (HOSTILE, PAPER, SQUARE, candidate, embedded,  # noqa: E402
-                        exact_cells, margin_point)
+                        exact_cells, margin_point, on_hyperplane, random_points)
+from exactgrasp.outputs import html_exact  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -63,7 +65,9 @@ def test_data_is_the_analysis_json(paper):
                 for f in d["fingers"]]
     assert contacts == [_floats(p) for p in st["contact_points"]]
     assert d["polygon"] == [[float(x), float(y)] for x, y in PAPER]
-    assert d["start"] == d["stable"]["centre"]
+    first = d["exact"]["anchors"][0]  # the page opens at the stable centre, exactly
+    assert (first["key"], first["exact"], first["verdict"]) == ("centre", ["5/2", "3", "3"],
+                                                                 "held")
 
 
 def test_icr_intervals_are_the_analysis_json(paper):
@@ -256,3 +260,112 @@ def test_random_candidates_data_and_cube(data):
     for corner in itertools.product(*[(x - w, x + w) for x in centre]):
         s = [x / L for x, L in zip(corner, Ls)]
         assert all(con.slack(s) >= 0 for con in c.icr.piece.constraints)
+
+
+# ---------------------------------------------------------------------------- the exact verdict
+
+def _balances(gs) -> bool:
+    """Direct test on the forces: some alpha >= 0, not all 0, with sum alpha_j g_j(l) = 0 (an
+    internal force of the span vectors with zero moment), by enumeration: one g_j = 0, or a
+    pair g_q > 0 > g_r (alpha_q = -g_r, alpha_r = g_q)."""
+    return any(g == 0 for g in gs) or any(p > 0 > q for p in gs for q in gs)
+
+
+def _strictly_positive_balance(c, gs) -> bool:
+    """Some balancing internal force uses every cone edge (the support of its k is all)."""
+    used = set()
+    pairs = any(p > 0 > q for p in gs for q in gs)
+    for ray, g in zip(c.rays, gs):
+        if g == 0 or pairs:
+            used |= {i for i, k in enumerate(ray) if k != 0}
+    return len(used) == len(c.columns)
+
+
+@pytest.mark.parametrize("labels", [(1, 2, 4), (1, 2, 3)])
+def test_verdict_against_the_forces(labels):
+    """html_exact.verdict at random rational points (half on a P_j or a box face) and at every
+    anchor: not-held exactly where no internal force in the cones has zero moment, the pieces
+    those whose half-spaces hold, held exactly where every finger is inside its edge, the point
+    is away from every bounding P_j and epsilon's status is force closure, which happens only
+    where a balancing force uses every cone edge."""
+    import random
+
+    from exactgrasp.core.epsilon import grasp_epsilon
+
+    poly, c = candidate(PAPER, "1/2", labels)
+    pts, _ = random_points(c, random.Random(5), 80)
+    pts += [a[2] for a in html_exact.anchors(c)]
+    seen = set()
+    for l in pts:
+        v = html_exact.verdict(poly, c, l)
+        gs = [h.g_l(l) for h in c.hyperplanes]
+        assert (v.kind == "not-held") == (not _balances(gs))
+        s = [x / e.length for x, e in zip(l, c.edges)]
+        want = [pr.piece.name for pr in c.pieces if not pr.piece.empty and
+                all(con.slack(s) >= 0 for con in pr.piece.constraints)]
+        assert list(v.pieces) == want
+        if v.kind == "not-held":
+            continue
+        fc = grasp_epsilon(poly, c.mus, c.labels, s).status == "force closure"
+        assert fc <= _strictly_positive_balance(c, gs)
+        inside = all(0 < x and x * x < e.length2 for x, e in zip(l, c.edges))
+        assert (v.kind == "held") == (inside and min(gs) < 0 < max(gs) and fc)
+        seen.add(v.kind)
+    assert seen == {"held", "boundary"}
+
+
+def test_verdict_reasons_at_the_paper_corners():
+    """1-2-4: the ICR cube corner (15/4, 17/4, 17/4) lies exactly on P1, which bounds the GFPR
+    there (every other g_j > 0): zero margin and epsilon = 0, never "not held"; its mirror
+    corner (5/4, 7/4, 7/4) on P2 likewise; the stable centre is held with a margin."""
+    poly, c = candidate(PAPER, "1/2", (1, 2, 4))
+    F = Fraction
+    v = html_exact.verdict(poly, c, [F(15, 4), F(17, 4), F(17, 4)])
+    assert (v.kind, v.reasons, v.signs) == ("boundary", ("plane:1", "epsilon:0"), (0, 1, 1, 1))
+    v = html_exact.verdict(poly, c, [F(5, 4), F(7, 4), F(7, 4)])
+    assert (v.kind, v.reasons) == ("boundary", ("plane:2", "epsilon:0"))
+    v = html_exact.verdict(poly, c, [F(5, 2), F(3), F(3)])
+    assert (v.kind, v.reasons, v.pieces) == ("held", (), ("V^2_12", "V^2_14", "V^1_23",
+                                                          "V^2_34"))
+    v = html_exact.verdict(poly, c, [F(0), F(3), F(3)])  # finger 1 at a vertex of the object
+    assert v.kind == "boundary" and "end:1" in v.reasons
+    assert html_exact.verdict(poly, c, [F(6), F(3), F(3)]).reasons == ("box",)
+    assert html_exact.verdict(poly, c, [F(5, 2), F(0), F(1, 2)]).kind == "not-held"
+
+
+def test_terms_are_the_exact_numbers():
+    """The page's terms [[m, "p/q"], ...] sum back to the exact number, radicands distinct and
+    increasing; the anchors' exact coordinates are those of html_exact.anchors."""
+    from exactgrasp.core.numbers import parse_radical
+
+    for x in (Radical(0), Radical(Fraction(-3, 7)), 5 * sqrt(2) / 4 + Fraction(1, 3),
+              sqrt(6) - sqrt(2) * sqrt(3) + sqrt(10)):
+        t = html_exact.terms(x)
+        back = sum((Fraction(q) * sqrt(int(m)) for m, q in t), Radical(0))
+        assert back == x
+        assert [int(m) for m, _ in t] == sorted({int(m) for m, _ in t})
+    poly, c = candidate(PAPER, "1/2", (1, 2, 3))
+    d = html_exact.exact_data(poly, c)
+    for entry, (key, _, l) in zip(d["anchors"], html_exact.anchors(c)):
+        assert entry["key"] == key
+        assert [parse_radical(x) for x in entry["exact"]] == list(l)
+        assert [sum((Fraction(q) * sqrt(int(m)) for m, q in t), Radical(0))
+                for t in entry["l"]] == list(l)
+    assert len(d["anchors"]) == 1 + 8 + 6 + 8 + 8
+
+
+def test_points_on_hyperplanes_are_in_the_gfpr():
+    """The constructed rational points on P_j lie on it exactly and are never not-held."""
+    import random
+
+    poly, c = candidate(PAPER, "1/2", (1, 2, 3))
+    rng = random.Random(2)
+    n = 0
+    for j in range(len(c.hyperplanes)):
+        l = on_hyperplane(c, j, rng)
+        if l is None:
+            continue
+        assert c.hyperplanes[j].g_l(l) == 0
+        assert html_exact.verdict(poly, c, l).kind != "not-held"
+        n += 1
+    assert n >= 4

@@ -45,10 +45,15 @@ from exactgrasp import __version__
 from exactgrasp.core.analysis import Candidate
 from exactgrasp.errors import GraspError, InputError
 from exactgrasp.core.icr import finger_intervals
+from exactgrasp.core.epsilon import centroid, torque_scale
 from exactgrasp.outputs.files import write_atomic
+from exactgrasp.outputs.html_exact import exact_data
+from exactgrasp.outputs.html_story import group_of, steps, story_html
+from exactgrasp.core.numbers import Radical
 from exactgrasp.outputs.inputs import output_dir
 from exactgrasp.outputs.plot.geometry import faces, section, sort_planar, vertices_l
-from exactgrasp.outputs.plot.style import BALL_COLOUR, FINGER_COLOURS, GFPR_COLOUR, piece_colours
+from exactgrasp.outputs.plot.style import (BALL_COLOUR, CUBE_COLOUR, FINGER_COLOURS, GFPR_COLOUR,
+                                           PLANE_COLOURS, piece_colours)
 from exactgrasp.core.polygon import Polygon
 from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
                                piece_rows, stable_rows)
@@ -62,6 +67,9 @@ GRID = 61
 #: the pairs of consecutive fingers).
 SECTION_PAIRS = 6
 _POINT = "#111111"
+_CONE_FILL = "rgba(140,140,140,0.35)"
+_CONE_LINE = "#555555"
+_FORCE = "#08519c"
 
 
 def _plotly():
@@ -135,49 +143,78 @@ def page_data(polygon: Polygon, c: Candidate, name: str | None = None) -> dict:
         # the independent contact regions and the cube inside the stable ball (icr.py)
         "icr": None if c.icr is None else {"name": icr_name(c), **_cube_data(c, icr_cube(c))},
         "ball_cube": None if c.icr is None else _cube_data(c, c.ball_cube),
+        "mechanics": _mechanics_data(polygon, c),
     }
+
+
+def _mechanics_data(polygon: Polygon, c: Candidate) -> dict:
+    """Float copies for drawing the balancing forces and the float epsilon at the current
+    point: the cone edges (ê and the unit e, by finger), the span vectors h_j in the ê basis,
+    the torque reference (the centroid) and scale rho of epsilon.py."""
+    by_edge = {e.label: i for i, e in enumerate(c.edges)}
+    return {"columns": [{"finger": by_edge[col.edge], "v": _fs(col.v), "unit": _fs(col.unit)}
+                        for col in c.columns],
+            "rays": [_fs(r) for r in c.rays],
+            "centroid": _fs(centroid(polygon)), "rho": _f(torque_scale(polygon))}
 
 
 # ---------------------------------------------------------------------------- the figures
 
 def _object_figure(go, polygon: Polygon, c: Candidate, data: dict):
-    """The object, its edge labels, the ICR intervals, the recommended contacts, and two
-    traces the script moves: the current contacts and their friction cones."""
+    """The object, its edge labels, the ICR intervals, the recommended contacts, and the traces
+    the script moves: the friction cones, the current contacts and the mechanics at l."""
     fig = go.Figure()
     xs = [float(v[0]) for v in polygon.vertices]
     ys = [float(v[1]) for v in polygon.vertices]
     fig.add_scatter(x=xs + xs[:1], y=ys + ys[:1], mode="lines", fill="toself",
-                    fillcolor="#eeeeee", line=dict(color="black", width=2), name="object",
-                    hoverinfo="skip")
+                    fillcolor="#f2f2f2", line=dict(color="black", width=2), name="object",
+                    hoverinfo="skip", showlegend=False)
     size = max(max(xs) - min(xs), max(ys) - min(ys))
     _add_edge_labels(fig, polygon, size)
     if data["icr"] is not None:
         _add_icr_bars(fig, data)
-    # where each finger's arc length starts: l_i = 0 at r_0i, growing along t_i
+    # where each finger's arc length starts, and which way it grows: l_i = 0 at r_0i, along t_i
+    for k, f in enumerate(data["fingers"]):
+        (sx, sy), (tx, ty) = f["start"], f["t"]
+        fig.add_annotation(x=sx + 0.12 * size * tx, y=sy + 0.12 * size * ty, ax=sx, ay=sy,
+                           xref="x", yref="y", axref="x", ayref="y", showarrow=True,
+                           arrowhead=2, arrowsize=1, arrowwidth=1.5,
+                           arrowcolor=FINGER_COLOURS[k % len(FINGER_COLOURS)], text="")
     fig.add_scatter(x=[f["start"][0] for f in data["fingers"]],
                     y=[f["start"][1] for f in data["fingers"]],
-                    text=[f"l{f['label']} = 0" for f in data["fingers"]], mode="markers+text",
-                    textposition="top right", marker=dict(size=6, color="#555555"),
-                    name="l_i = 0 (the edge's first vertex r_0i)", hoverinfo="skip")
+                    text=[f"l{_sub(f['label'])} = 0" for f in data["fingers"]],
+                    mode="markers+text", textposition="top right",
+                    marker=dict(size=6, color="#555555"),
+                    name="l\u1d62 = 0, growing along the arrow", hoverinfo="skip")
     if c.stable is not None:
         pts = c.contact_points()
         fig.add_scatter(x=[float(p[0]) for p in pts], y=[float(p[1]) for p in pts],
-                        mode="markers", marker=dict(size=13, color="white",
-                                                    line=dict(color="black", width=2)),
-                        name="recommended contacts (stable centre)")
+                        mode="markers", marker=dict(size=15, color="rgba(0,0,0,0)",
+                                                    line=dict(color=BALL_COLOUR, width=2)),
+                        name="recommended contacts (the stable centre c)")
     traces = {"cones": len(fig.data)}
-    fig.add_scatter(x=[], y=[], mode="lines", fill="toself", fillcolor="rgba(253,180,98,0.6)",
-                    line=dict(color="#b35806", width=1), name="friction cones (at the contacts)",
+    fig.add_scatter(x=[], y=[], mode="lines", fill="toself", fillcolor=_CONE_FILL,
+                    line=dict(color=_CONE_LINE, width=1), name="friction cones",
                     hoverinfo="skip")
+    traces["action"] = len(fig.data)
+    fig.add_scatter(x=[], y=[], mode="lines", line=dict(color=_FORCE, width=1, dash="dot"),
+                    name="lines of action", hoverinfo="skip")
+    traces["forces"] = len(fig.data)
+    fig.add_scatter(x=[], y=[], mode="lines+markers", line=dict(color=_FORCE, width=3),
+                    marker=dict(symbol="arrow", angleref="previous", size=[], color=_FORCE),
+                    name="finger forces of a balancing internal force", hoverinfo="skip")
     traces["contacts"] = len(fig.data)
     fig.add_scatter(x=[], y=[], mode="markers", name="current contacts",
-                    marker=dict(size=10, color=_POINT))
-    fig.update_layout(title="The object: contacts move with the sliders",
+                    marker=dict(size=12, color=[FINGER_COLOURS[k % len(FINGER_COLOURS)]
+                                                for k in range(len(data["fingers"]))],
+                                line=dict(color=_POINT, width=2)))
+    fig.update_layout(title=dict(text="The object: the fingers and their friction cones",
+                                 font=dict(size=14)),
                       xaxis=dict(title="x", scaleanchor="y", scaleratio=1,
                                  range=[min(xs) - 0.25 * size, max(xs) + 0.25 * size]),
                       yaxis=dict(title="y", range=[min(ys) - 0.2 * size, max(ys) + 0.2 * size]),
-                      legend=dict(orientation="h", y=-0.15), margin=dict(l=50, r=20, t=50, b=20),
-                      height=520, plot_bgcolor="white")
+                      legend=dict(orientation="h", y=-0.12, font=dict(size=11)),
+                      margin=dict(l=40, r=10, t=40, b=10), plot_bgcolor="white", autosize=True)
     return fig, traces
 
 
@@ -196,14 +233,14 @@ def _add_edge_labels(fig, polygon: Polygon, size: float) -> None:
 
 
 def _add_icr_bars(fig, data: dict) -> None:
-    """Each finger's ICR interval [c_i - w, c_i + w] as a thick bar on its edge."""
+    """Each finger's ICR interval [c_i - w, c_i + w] as a thick bar on its edge (one colour,
+    one legend entry for all)."""
     for k, f in enumerate(data["fingers"]):
-        colour = FINGER_COLOURS[k % len(FINGER_COLOURS)]
         (a, b), (sx, sy), (tx, ty) = data["icr"]["intervals"][k], f["start"], f["t"]
         fig.add_scatter(x=[sx + a * tx, sx + b * tx], y=[sy + a * ty, sy + b * ty],
-                        mode="lines", line=dict(color=colour, width=9), opacity=0.7,
-                        name=f"ICR on edge {f['label']} (independent contact region)",
-                        hoverinfo="name")
+                        mode="lines", line=dict(color=CUBE_COLOUR, width=9), opacity=0.45,
+                        name="ICR: each finger anywhere in its interval", legendgroup="icr",
+                        showlegend=k == 0, hoverinfo="name")
 
 
 def _fan(face: Sequence[Sequence[float]], offset: int):
@@ -278,78 +315,116 @@ def _region3_figure(go, c: Candidate, data: dict):
     L = [f["length"] for f in data["fingers"]]
     bx, by, bz = _box_lines(L)
     fig.add_scatter3d(x=bx, y=by, z=bz, mode="lines", line=dict(color="#888888", width=2),
-                      name="box 0 <= l <= L", hoverinfo="skip")
+                      name="box 0 \u2264 l \u2264 L", hoverinfo="skip", showlegend=False)
     _add_planes(go, fig, c)
     _add_pieces3(go, fig, c)
     if c.stable is not None:
         _add_ball_and_cubes(go, fig, c, data)
     traces = {"point": len(fig.data)}
-    fig.add_scatter3d(x=[], y=[], z=[], mode="markers", marker=dict(size=6, color=_POINT),
+    # the current point: a large marker, and three lines through it across the box, so that it
+    # stays visible inside the ball
+    fig.add_scatter3d(x=[], y=[], z=[], mode="markers",
+                      marker=dict(size=9, color=_POINT, symbol="diamond",
+                                  line=dict(color="white", width=2)),
                       name="current finger positions l")
+    traces["cross"] = len(fig.data)
+    fig.add_scatter3d(x=[], y=[], z=[], mode="lines", line=dict(color=_POINT, width=3),
+                      name="lines through l", showlegend=False, hoverinfo="skip")
     la = c.labels
+    axis = lambda k: dict(title=f"l{_sub(la[k])} (edge {la[k]})", range=[-0.02 * L[k], 1.02 * L[k]])
     fig.update_layout(
-        title="Finger positions l: the box, the pieces and the stable ball (drag to turn)",
-        scene=dict(xaxis_title=f"l{la[0]} (edge {la[0]})", yaxis_title=f"l{la[1]} (edge {la[1]})",
-                   zaxis_title=f"l{la[2]} (edge {la[2]})", aspectmode="data",
-                   camera=dict(eye=dict(x=1.9, y=-1.9, z=1.2))),
-        legend=dict(orientation="h", y=0), margin=dict(l=0, r=0, t=50, b=0), height=760)
+        title=dict(text="Finger positions l: the GFPR's pieces and the stable ball (drag to turn)",
+                   font=dict(size=14)),
+        scene=dict(xaxis=axis(0), yaxis=axis(1), zaxis=axis(2), aspectmode="data",
+                   camera=dict(eye=dict(x=1.7, y=-1.7, z=1.1))),
+        legend=dict(orientation="h", y=0.0, font=dict(size=11), groupclick="togglegroup"),
+        margin=dict(l=0, r=0, t=40, b=0), autosize=True)
     return fig, traces
 
 
 def _add_planes(go, fig, c: Candidate) -> None:
-    """Each boundary plane P_j clipped to the box (hidden until chosen in the legend)."""
-    for h in c.hyperplanes:
+    """Each boundary plane P_j clipped to the box, in its own colour, labelled at its middle
+    with an arrow to its + side (g_j > 0); shown at first when there are at most four."""
+    shown = True if len(c.hyperplanes) <= 4 else "legendonly"
+    for k, (h, (unit, _)) in enumerate(zip(c.hyperplanes, c.unit_hyperplanes)):
         sec = section(h)
-        if len(sec) >= 3:
-            nrm = [float(a) for a in h.normal_l]
-            fig.add_trace(_mesh(go, [sort_planar(sec, nrm)], name=f"P{h.label}", opacity=0.35,
-                                color="#999999", visible="legendonly", showlegend=True,
-                                hoverinfo="name"))
+        if len(sec) < 3:
+            continue
+        colour = PLANE_COLOURS[k % len(PLANE_COLOURS)]
+        name = f"P{_sub(h.label)}"
+        nrm = [float(a) for a in h.normal_l]
+        fig.add_trace(_mesh(go, [sort_planar(sec, nrm)], name=name, opacity=0.22, color=colour,
+                            visible=shown, showlegend=True, hoverinfo="name",
+                            legendgroup=f"P{h.label}"))
+        mid = [sum(float(p[i]) for p in sec) / len(sec) for i in range(3)]
+        u = [float(x) for x in unit]
+        size = 0.12 * max(float(e.length) for e in c.edges)
+        tip = [m + size * x for m, x in zip(mid, u)]
+        fig.add_scatter3d(x=[mid[0], tip[0]], y=[mid[1], tip[1]], z=[mid[2], tip[2]],
+                          mode="lines+text", text=[name, name + "\u207a"],
+                          textfont=dict(color=colour, size=13), line=dict(color=colour, width=5),
+                          visible=shown, showlegend=False, legendgroup=f"P{h.label}",
+                          hoverinfo="skip", name=f"{name}: the + side")
 
 
 def _add_pieces3(go, fig, c: Candidate) -> None:
-    """Every nonempty piece (the Stable GFPR shown, the others in the legend), then the GFPR."""
+    """The Stable GFPR shown, the other pieces in one legend entry (on demand), the
+    lower-dimensional pieces in another, then the GFPR."""
     colours = piece_colours(c)
     st = c.stable
+    first = {"full": True, "flat": True}
     for pr in c.pieces:
         p = pr.piece
         if p.empty:
             continue
         stable = st is not None and p.key == st.piece.key
-        label = p.name + (" (Stable GFPR)" if stable else "")
-        if p.full_dimensional:
-            fig.add_trace(_mesh(go, faces(p), name=label, color=_hex(colours[p.key]),
-                                opacity=0.45 if stable else 0.18, showlegend=True,
-                                hoverinfo="name",
-                                visible=True if stable else "legendonly"))
+        if p.full_dimensional and stable:
+            fig.add_trace(_mesh(go, faces(p), name=f"{piece_text(p.name)}: the Stable GFPR",
+                                color=GFPR_COLOUR, opacity=0.45, hoverinfo="name"))
+        elif p.full_dimensional:
+            fig.add_trace(_mesh(go, faces(p), name="every piece V\u02e2_qr (click)",
+                                hovertext=piece_text(p.name), hoverinfo="text",
+                                color=_hex(colours[p.key]), opacity=0.18,
+                                legendgroup="pieces", showlegend=first["full"],
+                                visible="legendonly"))
+            first["full"] = False
         else:
             vl = vertices_l(p)
             fig.add_scatter3d(x=[v[0] for v in vl], y=[v[1] for v in vl],
                               z=[v[2] for v in vl], mode="markers+lines" if len(vl) > 1
-                              else "markers", marker=dict(size=3, color="black"),
-                              name=f"{p.name} (dim {p.dimension})", visible="legendonly")
+                              else "markers", marker=dict(size=3, color="#777777",
+                                                          symbol="square"),
+                              line=dict(color="#777777"), hovertext=piece_text(p.name),
+                              hoverinfo="text", name="lower-dimensional pieces",
+                              legendgroup="flat", showlegend=first["flat"],
+                              visible="legendonly")
+            first["flat"] = False
     full = [pr for pr in c.pieces if pr.piece.full_dimensional]
     if full:  # the GFPR: the union of the pieces (eq. 31), drawn as the pieces together
         fig.add_trace(_mesh(go, [f for pr in full for f in faces(pr.piece)],
-                            name="GFPR (union of the pieces)", color=GFPR_COLOUR, opacity=0.12,
-                            showlegend=True, hoverinfo="name"))
+                            name="GFPR (the union of the pieces)", color=GFPR_COLOUR,
+                            opacity=0.10, showlegend=True, hoverinfo="name"))
 
 
 def _add_ball_and_cubes(go, fig, c: Candidate, data: dict) -> None:
     """The stable ball, the ICR cube, the cube inside the ball and the stable centre."""
     ctr, r = data["stable"]["centre"], data["stable"]["radius"]
-    fig.add_trace(_sphere(go, ctr, r, name=f"stable ball (r ~ {dec(c.stable.radius)})",
-                          color=BALL_COLOUR, opacity=0.55, showlegend=True, hoverinfo="name"))
-    for cube, label, colour, shown in ((data["icr"], "ICR cube", "#ffd92f", True),
+    fig.add_trace(_sphere(go, ctr, r, name=f"stable ball (r \u2248 {dec(c.stable.radius)})",
+                          color=BALL_COLOUR, opacity=0.3, showlegend=True, hoverinfo="name"))
+    for cube, label, colour, shown in ((data["icr"], "ICR cube", CUBE_COLOUR, True),
                                        (data["ball_cube"], "cube in the stable ball",
-                                        "#ff7f00", "legendonly")):
+                                        BALL_COLOUR, "legendonly")):
         lo, hi = zip(*cube["intervals"])
-        fig.add_trace(_mesh(go, _box_faces(lo, hi),
-                            name=f"{label} (w ~ {cube['half_width']:.3f})", color=colour,
-                            opacity=0.3, showlegend=True, hoverinfo="name", visible=shown))
+        x, y, z = _box_lines([b - a for a, b in zip(lo, hi)])
+        fig.add_scatter3d(x=[None if v is None else v + lo[0] for v in x],
+                          y=[None if v is None else v + lo[1] for v in y],
+                          z=[None if v is None else v + lo[2] for v in z], mode="lines",
+                          line=dict(color=colour, width=4, dash="solid" if shown is True
+                                    else "dash"),
+                          name=f"{label} (w \u2248 {cube['half_width']:.3f})", visible=shown,
+                          hoverinfo="name")
     fig.add_scatter3d(x=[ctr[0]], y=[ctr[1]], z=[ctr[2]], mode="markers",
-                      marker=dict(size=4, color="white", line=dict(color="black", width=1)),
-                      name="stable centre")
+                      marker=dict(size=4, color=BALL_COLOUR), name="stable centre c")
 
 
 def _region2_figure(go, c: Candidate, data: dict):
@@ -357,46 +432,66 @@ def _region2_figure(go, c: Candidate, data: dict):
     fig = go.Figure()
     L = [f["length"] for f in data["fingers"]]
     fig.add_scatter(x=[0, L[0], L[0], 0, 0], y=[0, 0, L[1], L[1], 0], mode="lines",
-                    line=dict(color="#888888"), name="box 0 <= l <= L", hoverinfo="skip")
+                    line=dict(color="#888888"), name="box 0 \u2264 l \u2264 L",
+                    hoverinfo="skip", showlegend=False)
     colours = piece_colours(c)
+    st = c.stable
     for pr in c.pieces:
         p = pr.piece
         if p.empty:
             continue
+        stable = st is not None and p.key == st.piece.key
         vl = sort_planar(vertices_l(p))
+        colour = GFPR_COLOUR if stable else _hex(colours[p.key]) if p.full_dimensional \
+            else "#777777"
         fig.add_scatter(x=[v[0] for v in vl] + [vl[0][0]], y=[v[1] for v in vl] + [vl[0][1]],
                         mode="lines+markers" if not p.full_dimensional else "lines",
                         fill="toself" if p.full_dimensional else None,
-                        fillcolor=_hex(colours[p.key]) if p.full_dimensional else None,
-                        opacity=0.6, line=dict(color="black", width=1), name=p.name)
-    for h in c.hyperplanes:
+                        fillcolor=colour if p.full_dimensional else None,
+                        opacity=0.55, line=dict(color="#333333", width=1),
+                        name=piece_text(p.name) + (": the Stable GFPR" if stable else ""))
+    for k, (h, (unit, _)) in enumerate(zip(c.hyperplanes, c.unit_hyperplanes)):
         sec = section(h)
         if len(sec) == 2:
-            fig.add_scatter(x=[p[0] for p in sec], y=[p[1] for p in sec], mode="lines",
-                            line=dict(dash="dash", width=1.5), name=f"P{h.label}")
-    st = c.stable
+            colour = PLANE_COLOURS[k % len(PLANE_COLOURS)]
+            (x0, y0), (x1, y1) = [[float(a) for a in p] for p in sec]
+            mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+            u = [float(a) for a in unit]
+            d = 0.08 * max(L)
+            fig.add_scatter(x=[x0, x1], y=[y0, y1], mode="lines",
+                            line=dict(dash="dash", width=2, color=colour),
+                            name=f"P{_sub(h.label)}", legendgroup=f"P{h.label}")
+            fig.add_scatter(x=[mx, mx + d * u[0]], y=[my, my + d * u[1]], mode="lines+text",
+                            text=["", f"P{_sub(h.label)}\u207a"], textposition="top center",
+                            textfont=dict(color=colour), line=dict(color=colour, width=2),
+                            showlegend=False, legendgroup=f"P{h.label}", hoverinfo="skip")
     if st is not None:
         (cx, cy), r = data["stable"]["centre"], data["stable"]["radius"]
         t = [2 * math.pi * a / 96 for a in range(97)]
         fig.add_scatter(x=[cx + r * math.cos(a) for a in t], y=[cy + r * math.sin(a) for a in t],
                         mode="lines", line=dict(color=BALL_COLOUR, width=2),
-                        name=f"stable disc (r ~ {dec(st.radius)})")
-        for cube, label, colour in ((data["icr"], "ICR square", "#e6ab02"),
-                                    (data["ball_cube"], "square in the stable disc", "#ff7f00")):
+                        name=f"stable disc (r \u2248 {dec(st.radius)})")
+        for cube, label, colour, dash in ((data["icr"], "ICR square", CUBE_COLOUR, "solid"),
+                                          (data["ball_cube"], "square in the stable disc",
+                                           BALL_COLOUR, "dot")):
             (a0, b0), (a1, b1) = cube["intervals"]
             fig.add_scatter(x=[a0, b0, b0, a0, a0], y=[a1, a1, b1, b1, a1], mode="lines",
-                            line=dict(color=colour, width=2),
-                            name=f"{label} (w ~ {cube['half_width']:.3f})")
+                            line=dict(color=colour, width=2, dash=dash),
+                            name=f"{label} (w \u2248 {cube['half_width']:.3f})")
     traces = {"point": len(fig.data)}
-    fig.add_scatter(x=[], y=[], mode="markers", marker=dict(size=11, color=_POINT),
+    fig.add_scatter(x=[], y=[], mode="markers",
+                    marker=dict(size=14, color=_POINT, symbol="diamond",
+                                line=dict(color="white", width=2)),
                     name="current finger positions l")
     la = c.labels
-    fig.update_layout(title="Finger positions l: the GFPR in the rectangle",
+    fig.update_layout(title=dict(text="Finger positions l: the GFPR in the rectangle",
+                                 font=dict(size=14)),
                       xaxis=dict(title=f"l{la[0]} (edge {la[0]})", scaleanchor="y",
                                  scaleratio=1, range=[-0.05 * L[0], 1.05 * L[0]]),
                       yaxis=dict(title=f"l{la[1]} (edge {la[1]})",
                                  range=[-0.05 * L[1], 1.05 * L[1]]),
-                      margin=dict(l=50, r=20, t=50, b=40), height=560, plot_bgcolor="white")
+                      legend=dict(font=dict(size=11)), dragmode=False,
+                      margin=dict(l=50, r=10, t=40, b=40), plot_bgcolor="white", autosize=True)
     return fig, traces
 
 
@@ -406,21 +501,39 @@ def _section_pairs(n: int) -> list[tuple[int, int]]:
 
 
 def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
-    """More than 3 fingers: the section of the GFPR through the current point in (l_i, l_j);
-    the script fills the heatmap (the float test on a GRID x GRID grid)."""
+    """More than 3 fingers: the section of the GFPR through the current point in (l_i, l_j),
+    the others fixed; the script fills the heatmap (the float test on a GRID x GRID grid, a
+    picture) and draws the sections of the P_j, of the stable ball and of the ICR cube."""
     fig = go.Figure()
     Li, Lj = data["fingers"][i]["length"], data["fingers"][j]["length"]
     fig.add_heatmap(x=[Li * a / (GRID - 1) for a in range(GRID)],
                     y=[Lj * a / (GRID - 1) for a in range(GRID)], z=[],
-                    zmin=0, zmax=1, colorscale=[[0, "#ffffff"], [1, GFPR_COLOUR]],
-                    showscale=False, hoverinfo="skip", name="GFPR section")
-    fig.add_scatter(x=[], y=[], mode="markers", marker=dict(size=10, color=_POINT),
+                    zmin=0, zmax=1, colorscale=[[0, "#ffffff"], [1, "#b3e2cd"]],
+                    showscale=False, hoverinfo="skip", name="GFPR (section)")
+    fig.add_scatter(x=[], y=[], mode="markers",
+                    marker=dict(size=12, color=_POINT, symbol="diamond",
+                                line=dict(color="white", width=2)),
                     name="current point", showlegend=False)
+    fig.add_scatter(x=[], y=[], mode="lines", line=dict(color=BALL_COLOUR, width=2),
+                    name="stable ball (section)", showlegend=False, hoverinfo="skip")
+    fig.add_scatter(x=[], y=[], mode="lines", line=dict(color=CUBE_COLOUR, width=2),
+                    name="ICR cube (section)", showlegend=False, hoverinfo="skip")
+    planes = []
+    for k, h in enumerate(c.hyperplanes):
+        planes.append(len(fig.data))
+        colour = PLANE_COLOURS[k % len(PLANE_COLOURS)]
+        fig.add_scatter(x=[], y=[], mode="lines+text", text=[], textposition="top center",
+                        textfont=dict(color=colour, size=10),
+                        line=dict(color=colour, width=1, dash="dash"), showlegend=False,
+                        name=f"P{_sub(h.label)}", hoverinfo="name")
     la = c.labels
-    fig.update_layout(title=f"GFPR section in (l{la[i]}, l{la[j]}), the others fixed",
-                      xaxis=dict(title=f"l{la[i]}"), yaxis=dict(title=f"l{la[j]}"),
-                      margin=dict(l=50, r=10, t=40, b=40), height=330, width=380)
-    return fig, {"grid": 0, "point": 1, "pair": [i, j]}
+    fig.update_layout(title=dict(text=f"section in (l{_sub(la[i])}, l{_sub(la[j])}) through l",
+                                 font=dict(size=12)),
+                      xaxis=dict(title=f"l{_sub(la[i])}", range=[0, Li]),
+                      yaxis=dict(title=f"l{_sub(la[j])}", range=[0, Lj]),
+                      margin=dict(l=40, r=6, t=28, b=34), height=270, width=290,
+                      dragmode=False)
+    return fig, {"grid": 0, "point": 1, "ball": 2, "icr": 3, "planes": planes, "pair": [i, j]}
 
 
 # ---------------------------------------------------------------------------- the tables
@@ -497,140 +610,53 @@ def _figure_json(pio, fig) -> dict:
     return json.loads(pio.to_json(fig, validate=True, pretty=False, engine="json"))
 
 
-_SCRIPT = r"""
-"use strict";
-const D = JSON.parse(document.getElementById("exactgrasp-data").textContent);
-const n = D.fingers.length;
-const CONFIG = {displaylogo: false, responsive: true};
-const SHOWN = 12;  // pieces named under the verdict (the Stable GFPR first)
+def _script() -> str:
+    """The page's script: the exact arithmetic (html_exact.js), then the page (html_page.js),
+    package files read as text."""
+    here = Path(__file__).resolve().parent
+    return "\n".join((here / name).read_text(encoding="utf-8")
+                     for name in ("html_exact.js", "html_page.js"))
 
-// g_j(l) = normal_j . l + offset_j: P_j^+ is g_j >= 0 (unit normal form, floats of exact values)
-function g(h, l) {
-  let v = h.offset;
-  for (let i = 0; i < n; i++) v += h.normal[i] * l[i];
-  return v;
-}
-
-// The GFPR test of regions.in_gfpr, IN FLOATING POINT: l in the box and min g_j <= 0 <= max g_j;
-// and the full-dimensional pieces containing l (V^1_qr: g_q >= 0 >= g_r; V^2_qr: g_q <= 0 <= g_r).
-function verdict(l) {
-  const inBox = l.every((x, i) => x >= 0 && x <= D.fingers[i].length);
-  const gs = D.hyperplanes.map(h => g(h, l));
-  const held = inBox && gs.length >= 2 && Math.min(...gs) <= 0 && 0 <= Math.max(...gs);
-  const pieces = inBox ? D.pieces.filter(p => gs[p.plus - 1] >= 0 && gs[p.minus - 1] <= 0)
-                               .map(p => p.name) : [];
-  return {held: held, inBox: inBox, gs: gs, pieces: pieces};
-}
-
-function contact(f, x) { return [f.start[0] + x * f.t[0], f.start[1] + x * f.t[1]]; }
-
-// The current contacts r_0i + l_i t_i (eq. 9) and their friction cones, drawn to scale
-function objectTraces(l) {
-  const extent = k => Math.max(...D.polygon.map(v => v[k])) - Math.min(...D.polygon.map(v => v[k]));
-  const size = Math.max(extent(0), extent(1));
-  const cx = [], cy = [], px = [], py = [];
-  D.fingers.forEach((f, i) => {
-    const p = contact(f, l[i]);
-    px.push(p[0]); py.push(p[1]);
-    cx.push(p[0]); cy.push(p[1]);
-    f.cone.forEach(u => { cx.push(p[0] + 0.15 * size * u[0]); cy.push(p[1] + 0.15 * size * u[1]); });
-    cx.push(p[0], null); cy.push(p[1], null);
-  });
-  return {cones: [cx, cy], contacts: [px, py]};
-}
-
-const fmt = x => x.toFixed(3);
-
-function update() {
-  const l = D.fingers.map((f, i) => Number(document.getElementById("l" + i).value));
-  D.fingers.forEach((f, i) => { document.getElementById("l" + i + "-num").value = fmt(l[i]); });
-  const v = verdict(l);
-  const out = document.getElementById("verdict");
-  out.textContent = v.held ? "held" : "not held";
-  out.className = v.held ? "held" : "not-held";
-  const gmin = Math.min(...v.gs), gmax = Math.max(...v.gs);
-  document.getElementById("why").textContent = !v.inBox ? "l is outside the box 0 <= l <= L" :
-    "min_j g_j(l) = " + fmt(gmin) + ", max_j g_j(l) = " + fmt(gmax) +
-    (v.held ? ": min <= 0 <= max" : ": 0 is not between them");
-  const st = D.stable, isStable = p => st !== null && p === st.name;
-  const named = v.pieces.filter(isStable).concat(v.pieces.filter(p => !isStable(p)));
-  document.getElementById("pieces").textContent = named.length === 0 ? "in no piece" :
-    "in " + named.slice(0, SHOWN).map(p => isStable(p) ? p + " (the Stable GFPR)" : p)
-      .join(", ") + (named.length > SHOWN ? " and " + (named.length - SHOWN) + " more" : "");
-  if (st) {
-    const d = Math.hypot(...l.map((x, i) => x - st.centre[i]));
-    const iv = D.icr.intervals;
-    const inCube = l.every((x, i) => x >= iv[i][0] && x <= iv[i][1]);
-    document.getElementById("ball").textContent =
-      "distance from the stable centre |l - c| = " + fmt(d) + (d <= st.radius ? " <= " : " > ") +
-      "r = " + fmt(st.radius) + (d <= st.radius ? ": inside the stable ball" : ": outside it") +
-      "; every finger in its ICR interval: " + (inCube ? "yes" : "no");
-  }
-  const o = objectTraces(l);
-  Plotly.restyle("object-view", {x: [o.cones[0], o.contacts[0]], y: [o.cones[1], o.contacts[1]]},
-                 [D.traces.object.cones, D.traces.object.contacts]);
-  if (D.traces.region) {
-    const upd = {x: [[l[0]]], y: [[l[1]]]};
-    if (n === 3) upd.z = [[l[2]]];
-    Plotly.restyle("region-view", upd, [D.traces.region.point]);
-  }
-  D.traces.sections.forEach((s, k) => updateSection("section-" + k, s, l));
-}
-
-// A 2-D section through l: the float test on a grid in (l_i, l_j), the other positions fixed.
-function updateSection(id, s, l) {
-  const [i, j] = s.pair, z = [], N = D.grid;
-  for (let b = 0; b < N; b++) {
-    const row = [];
-    for (let a = 0; a < N; a++) {
-      const m = l.slice();
-      m[i] = D.fingers[i].length * a / (N - 1);
-      m[j] = D.fingers[j].length * b / (N - 1);
-      row.push(verdict(m).held ? 1 : 0);
-    }
-    z.push(row);
-  }
-  Plotly.restyle(id, {z: [z]}, [s.grid]);
-  Plotly.restyle(id, {x: [[l[i]]], y: [[l[j]]]}, [s.point]);
-}
-
-function setAll(l) {
-  D.fingers.forEach((f, i) => { document.getElementById("l" + i).value = l[i]; });
-  update();
-}
-
-const figs = JSON.parse(document.getElementById("exactgrasp-figures").textContent);
-Plotly.newPlot("object-view", figs.object.data, figs.object.layout, CONFIG);
-if (figs.region) Plotly.newPlot("region-view", figs.region.data, figs.region.layout, CONFIG);
-figs.sections.forEach((f, k) => Plotly.newPlot("section-" + k, f.data, f.layout, CONFIG));
-D.fingers.forEach((f, i) => {
-  document.getElementById("l" + i).addEventListener("input", update);
-  document.getElementById("l" + i + "-num").addEventListener("change", e => {
-    document.getElementById("l" + i).value = e.target.value;
-    update();
-  });
-});
-document.getElementById("to-centre").addEventListener("click", () => setAll(D.start));
-setAll(D.start);
-document.body.dataset.ready = "yes";
-"""
 
 _STYLE = """
-body { font-family: sans-serif; margin: 1em 2em; color: #222; }
-h1 { font-size: 1.4em; } h1 .name { font-weight: normal; }
-.columns { display: flex; flex-wrap: wrap; gap: 2em; align-items: flex-start; }
-.pictures { flex: 1 1 640px; min-width: 520px; } .tables { flex: 1 1 520px; min-width: 420px; }
-.slider { display: grid; grid-template-columns: 9em 1fr 6em; gap: 0.6em; align-items: center; }
-.slider input[type=range] { width: 100%; }
-#verdict { font-size: 1.3em; padding: 0 0.3em; } .held { background: #b8e6b8; }
-.not-held { background: #f4b6b6; }
-.float-note { color: #555; font-size: 0.9em; }
+body { font-family: sans-serif; margin: 0.6em 1.2em; color: #222; }
+header h1 { font-size: 1.3em; margin: 0.2em 0; } h1 .name { font-weight: normal; }
+header p { margin: 0.2em 0; font-size: 0.92em; max-width: 110em; }
+#story { display: flex; flex-wrap: wrap; gap: 0.25em; margin: 0.2em 0; }
+#story button { font-size: 0.85em; } #story button[aria-pressed=true] { background: #cde; }
+.step { min-height: 2.6em; margin-bottom: 0.4em; font-size: 0.92em; }
+.predict summary { cursor: pointer; color: #084; }
+abbr[title] { text-decoration: underline dotted; cursor: help; }
+.layout { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
+.controls { flex: 0 0 21em; position: sticky; top: 0.5em; max-height: calc(100vh - 1em);
+  overflow-y: auto; font-size: 0.9em; background: #fafafa; border: 1px solid #ddd;
+  padding: 0.5em 0.7em; box-sizing: border-box; }
+.controls h2 { font-size: 1.05em; margin: 0.2em 0 0.4em; }
+.views { flex: 1 1 40em; min-width: 0; display: flex; flex-wrap: wrap; gap: 0.5em; }
+#object-view { flex: 1 1 26em; min-width: 20em; height: 36em; }
+#region-view { flex: 1.3 1 30em; min-width: 22em; height: 40em; }
+.sections { flex: 1.3 1 30em; display: flex; flex-wrap: wrap; }
+.finger { display: grid; grid-template-columns: 4.2em 1fr 4.5em; gap: 0.1em 0.4em;
+  align-items: center; margin-bottom: 0.35em; }
+.finger input[type=text] { width: 100%; box-sizing: border-box; font-family: monospace; }
+.finger input[type=range] { grid-column: 1 / 4; width: 100%; margin: 0; }
+.finger .of { color: #555; font-size: 0.85em; }
+input[aria-invalid=true] { outline: 2px solid #c00; }
+#input-error { color: #b00; min-height: 1em; margin: 0.2em 0; }
+.anchors { display: flex; flex-wrap: wrap; gap: 0.3em; margin: 0.3em 0; }
+.anchors select { max-width: 100%; }
+.verdict { font-size: 1.2em; font-weight: bold; padding: 0.2em 0.4em; margin: 0.4em 0 0.2em; }
+.v-held { background: #b8e6b8; } .v-boundary { background: #ffe08a; }
+.v-not-held { background: #f4b6b6; }
+.controls p { margin: 0.25em 0; }
+.note { color: #555; font-size: 0.88em; }
+details.tables { margin-top: 1em; } details.tables summary { font-weight: bold; cursor: pointer; }
 table { border-collapse: collapse; margin: 0.8em 0; font-size: 0.85em; }
 caption { text-align: left; font-weight: bold; padding-bottom: 0.3em; }
 td, th { border: 1px solid #ccc; padding: 0.15em 0.4em; vertical-align: top; }
 td.exact, p.exact { font-family: monospace; word-break: break-all; }
-.sections { display: flex; flex-wrap: wrap; }
 .scroll { max-height: 36em; overflow: auto; border: 1px solid #ddd; }
+@media (max-width: 60em) { .controls { position: static; flex: 1 1 100%; max-height: none; } }
 """
 
 
@@ -644,8 +670,13 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
     data = page_data(polygon, c, name)
     figs = _page_figures(go, pio, polygon, c, data)
     data["grid"] = GRID
-    data["start"] = (data["stable"]["centre"] if c.stable is not None
-                     else [f["length"] / 2 for f in data["fingers"]])
+    xs = [v[0] for v in data["polygon"]]
+    ys = [v[1] for v in data["polygon"]]
+    data["size"] = max(max(xs) - min(xs), max(ys) - min(ys))
+    for f, e in zip(data["fingers"], c.edges):
+        f["length_text"] = str(e.length)
+    # last: every exact number of the page exported in one pass (one version of the base)
+    data["exact"] = exact_data(polygon, c)
     return _document(c, name, data, figs, get_plotlyjs())
 
 
@@ -670,17 +701,74 @@ def _page_figures(go, pio, polygon: Polygon, c: Candidate, data: dict) -> dict:
             fig, tr = _section_figure(go, c, data, i, j)
             figs["sections"].append(_figure_json(pio, fig))
             data["traces"]["sections"].append(tr)
+    for fig in [figs["object"], figs["region"], *figs["sections"]]:
+        for t in (fig or {"data": []})["data"]:
+            t["meta"] = group_of(t.get("name", ""))  # what the story's steps show or hide
+    data["story"] = [{"key": s["key"], "groups": s["groups"], "panel": s["panel"]}
+                     for s in steps(c)]
     return figs
 
 
-def _sliders(data: dict) -> str:
-    """A range slider and a number field per finger (arc length 0 to L_i)."""
-    return "\n".join(
-        f'<div class="slider"><label for="l{i}">l{f["label"]} on edge {f["label"]}</label>'
-        f'<input type="range" id="l{i}" min="0" max="{f["length"]!r}" step="any">'
-        f'<input type="number" id="l{i}-num" min="0" max="{f["length"]!r}" step="any" '
-        f'aria-label="l{f["label"]}"></div>'
-        for i, f in enumerate(data["fingers"]))
+def _slider_max(length) -> str:
+    """floor(1000 L)/1000 as a decimal: the slider's last step, never beyond the edge."""
+    k = _floor1000(Radical(length) if not isinstance(length, Radical) else length)
+    return f"{k // 1000}.{k % 1000:03d}"
+
+
+def _floor1000(x: Radical) -> int:
+    k = math.floor(float(x) * 1000)
+    while Radical(k + 1) <= x * 1000:  # the float guess corrected exactly
+        k += 1
+    while Radical(k) > x * 1000:
+        k -= 1
+    return k
+
+
+def _controls(c: Candidate, data: dict) -> str:
+    """Per finger a text box (data-finger: a decimal or a fraction, applied on change) and a
+    slider (multiples of 1/1000), then the anchors the buttons snap to."""
+    rows = []
+    for i, (f, e) in enumerate(zip(data["fingers"], c.edges)):
+        lab = f["label"]
+        sub = _sub(lab)
+        rows.append(
+            f'<div class="finger"><label for="l-{lab}">l{sub} on edge {lab}</label>'
+            f'<input type="text" id="l-{lab}" data-finger="{lab}" spellcheck="false" '
+            f'autocomplete="off" inputmode="decimal">'
+            f'<span class="of">of {_html.escape(str(e.length))}</span>'
+            f'<input type="range" data-slider="{lab}" min="0" max="{_slider_max(e.length)}" '
+            f'step="0.001" aria-label="l{sub} slider"></div>')
+    anchors = data["exact"]["anchors"]
+    groups: dict[str, list] = {}
+    for a in anchors[1:]:
+        groups.setdefault(_GROUPS[a["key"].rstrip("pm+-0123456789") or a["key"]], []).append(a)
+    opts = "".join(
+        f'<optgroup label="{_html.escape(g)}">' + "".join(
+            f'<option value="{_html.escape(a["key"])}">{_html.escape(a["text"])}</option>'
+            for a in items) + "</optgroup>" for g, items in groups.items())
+    first = anchors[0]
+    return ("\n".join(rows) + '\n<p id="input-error" role="alert"></p>\n'
+            f'<div class="anchors"><button type="button" data-anchor="{first["key"]}">'
+            f'{_html.escape(first["text"])}</button>'
+            f'<select id="anchor-select" aria-label="snap to an exact point">'
+            f'<option value="">snap to an exact point\u2026</option>{opts}</select></div>')
+
+
+_GROUPS = {"icr": "ICR cube corners", "axis": "the ball along each axis",
+           "ballcube": "corners of the cube in the ball", "cr": "c \u00b1 r corners (outside the ball)"}
+
+
+def piece_text(name: str) -> str:
+    """A piece's name typeset: V^2_12 as V\u00b2\u2081\u2082."""
+    sup = {"1": "\u00b9", "2": "\u00b2"}
+    if name.startswith("V^") and "_" in name:
+        side, qr = name[2:].split("_", 1)
+        return "V" + sup.get(side, side) + _sub(qr)
+    return name
+
+
+def _sub(label) -> str:
+    return "".join(chr(0x2080 + int(ch)) for ch in str(label))
 
 
 def _views(n: int, sections: int) -> str:
@@ -688,8 +776,12 @@ def _views(n: int, sections: int) -> str:
     views = '<div id="object-view"></div>\n'
     if n in (2, 3):
         return views + '<div id="region-view"></div>\n'
-    return views + '<div class="sections">' + "".join(
-        f'<div id="section-{k}"></div>' for k in range(sections)) + "</div>\n"
+    return views + '<div class="sections" id="sections">' + "".join(
+        f'<div id="section-{k}"></div>' for k in range(sections)) + (
+        '<p class="note key">Sections through the current point, the other fingers where '
+        'they are (click one to move there). Green: the GFPR (drawn by a float test on a '
+        'grid: a picture; the verdict is exact); dashed: the P<sub>j</sub>; red: the stable '
+        'ball; blue: the ICR cube; the diamond: l.</p></div>\n')
 
 
 def _intro(c: Candidate) -> str:
@@ -706,51 +798,56 @@ def _intro(c: Candidate) -> str:
 
 
 def _document(c: Candidate, name: str | None, data: dict, figs: dict, plotlyjs: str) -> str:
-    """The HTML text: head (style, plotly), sliders and views, the exact tables, the data."""
+    """The HTML text: head (style, plotly), the controls beside the views, the exact tables
+    folded below, the data."""
     st = c.stable
     labels = "-".join(map(str, c.labels))
     esc = _html.escape
-    sliders = _sliders(data)
     views = _views(len(c.edges), len(figs["sections"]))
     name_html = f' <span class="name">{esc(name)}</span>' if name else ""
     title = f"exactgrasp: candidate {labels}" + (f" ({name})" if name else "")
-    intro = _intro(c)
     stable_line = "" if st is None else '<p id="ball"></p>'
-    button = "back to the recommended contacts" if st is not None else "back to the middle"
     return f"""<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
 <meta name="generator" content="exactgrasp {esc(__version__)}">
 <title>{esc(title)}</title>
 <style>{_STYLE}</style>
 <script>{plotlyjs}</script>
 </head>
 <body>
+<header>
 <h1>Candidate {labels}{name_html}</h1>
-<p>{esc(intro)}</p>
-<div class="columns">
-<div class="pictures">
+{story_html(c, esc(_intro(c)))}
+</header>
+<div class="layout">
+<aside class="controls" id="controls">
 <h2>Move the fingers</h2>
-{sliders}
-<p><button id="to-centre" type="button">{button}</button></p>
-<p>Object: <strong id="verdict"></strong> <span id="why"></span></p>
-<p class="float-note">(the GFPR test min_j g_j(l) &lt;= 0 &lt;= max_j g_j(l) on the hyperplanes
-P_j, evaluated in this browser in floating point: near a boundary it may err; the exact tables
-decide)</p>
-<p id="pieces"></p>
+{_controls(c, data)}
+<div id="verdict" class="verdict" data-verdict=""></div>
+<p id="reasons" data-reasons=""></p>
+<p id="pieces" data-pieces=""></p>
 {stable_line}
-{views}</div>
-<div class="tables">
-<h2>Exact results</h2>
+<p id="anchor-check" class="note" data-anchor="" data-python=""></p>
+<p id="balance"></p>
+<p id="epsilon"></p>
+<svg id="g-bars" width="280" height="90" role="img" aria-label="g_j at the current point"></svg>
+<p class="note">The verdict is exact: the finger positions are rationals (or an exact point's
+square roots) and every sign is decided in exact arithmetic in this browser.</p>
+</aside>
+<main class="views" id="views">
+{views}</main>
+</div>
+<details class="tables" id="tables"><summary>Exact results (tables)</summary>
 {_tables(c)}
-<p class="float-note">Made by exactgrasp {esc(__version__)} from the exact analysis; decimal
+<p class="note">Made by exactgrasp {esc(__version__)} from the exact analysis; decimal
 columns (~) are rounded copies of the exact values beside them.</p>
-</div>
-</div>
+</details>
 <script type="application/json" id="exactgrasp-data">{_json_for_html(data)}</script>
 <script type="application/json" id="exactgrasp-figures">{_json_for_html(figs)}</script>
-<script>{_SCRIPT}</script>
+<script>{_script()}</script>
 </body>
 </html>
 """
