@@ -38,6 +38,7 @@ import html as _html
 import itertools
 import json
 import math
+from fractions import Fraction
 from pathlib import Path
 from typing import Sequence
 
@@ -55,6 +56,7 @@ from exactgrasp.outputs.plot.geometry import faces, section, sort_planar, vertic
 from exactgrasp.outputs.plot.style import (BALL_COLOUR, CUBE_COLOUR, FINGER_COLOURS, GFPR_COLOUR,
                                            PLANE_COLOURS, piece_colours)
 from exactgrasp.core.polygon import Polygon
+from exactgrasp.core.regions import facet_vertices
 from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
                                piece_rows, stable_rows)
 from exactgrasp.core.stable import tie_ranked
@@ -380,7 +382,8 @@ def _add_pieces3(go, fig, c: Candidate) -> None:
         stable = st is not None and p.key == st.piece.key
         if p.full_dimensional and stable:
             fig.add_trace(_mesh(go, faces(p), name=f"{piece_text(p.name)}: the Stable GFPR",
-                                color=GFPR_COLOUR, opacity=0.45, hoverinfo="name"))
+                                color=GFPR_COLOUR, opacity=0.45, hoverinfo="name",
+                                showlegend=True))
         elif p.full_dimensional:
             fig.add_trace(_mesh(go, faces(p), name="every piece V\u02e2_qr (click)",
                                 hovertext=piece_text(p.name), hoverinfo="text",
@@ -399,11 +402,49 @@ def _add_pieces3(go, fig, c: Candidate) -> None:
                               legendgroup="flat", showlegend=first["flat"],
                               visible="legendonly")
             first["flat"] = False
-    full = [pr for pr in c.pieces if pr.piece.full_dimensional]
-    if full:  # the GFPR: the union of the pieces (eq. 31), drawn as the pieces together
-        fig.add_trace(_mesh(go, [f for pr in full for f in faces(pr.piece)],
-                            name="GFPR (the union of the pieces)", color=GFPR_COLOUR,
-                            opacity=0.10, showlegend=True, hoverinfo="name"))
+    outer = _union_boundary_faces(c)
+    if outer:  # the GFPR: the union of the pieces (eq. 31), drawn by its boundary
+        fig.add_trace(_mesh(go, outer, name="GFPR (the union of the pieces)",
+                            color=GFPR_COLOUR, opacity=0.12, showlegend=True, hoverinfo="name"))
+
+
+def _union_boundary_faces(c: Candidate) -> list:
+    """The facets of the pieces that bound their union (a picture of the GFPR's boundary, not
+    of every piece's faces): a facet is drawn when the point just outside its centre, a step of
+    2^-20 along its outward normal in s-coordinates, is outside the GFPR (tested exactly, by
+    the test of regions.in_gfpr in s: the box, and min g_j <= 0 <= max g_j)."""
+    step = Fraction(1, 1 << 20)
+    out = []
+    for pr in c.pieces:
+        p = pr.piece
+        if not p.full_dimensional:
+            continue
+        for f, ids, poly in zip(p.facets, facet_vertices(p), _facet_polygons(p)):
+            if poly is None:
+                continue
+            con = p.constraints[f]
+            mid = [sum(p.vertices_s[i][k] for i in ids) / len(ids) for k in range(len(con.c))]
+            s = [x - step * ci for x, ci in zip(mid, con.c)]
+            gs = [h.g_s(s) for h in c.hyperplanes]
+            inside = all(0 <= x <= 1 for x in s) and min(gs) <= 0 <= max(gs)
+            if not inside:
+                out.append(poly)
+    return out
+
+
+def _facet_polygons(p) -> list:
+    """Per facet of ``p`` (in the order of p.facets) its polygon as plot.geometry.faces draws
+    it, None where the facet has fewer than 3 vertices."""
+    vl = vertices_l(p)
+    Ls = [math.sqrt(float(L2)) for L2 in p.lengths2]
+    out = []
+    for f, ids in zip(p.facets, facet_vertices(p)):
+        if len(ids) < 3:
+            out.append(None)
+            continue
+        normal = [float(ci) / L for ci, L in zip(p.constraints[f].c, Ls)]
+        out.append(sort_planar([vl[i] for i in ids], normal))
+    return out
 
 
 def _add_ball_and_cubes(go, fig, c: Candidate, data: dict) -> None:
@@ -529,8 +570,9 @@ def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
     la = c.labels
     fig.update_layout(title=dict(text=f"section in (l{_sub(la[i])}, l{_sub(la[j])}) through l",
                                  font=dict(size=12)),
-                      xaxis=dict(title=f"l{_sub(la[i])}", range=[0, Li]),
-                      yaxis=dict(title=f"l{_sub(la[j])}", range=[0, Lj]),
+                      xaxis=dict(title=f"l{_sub(la[i])}", range=[0, Li], scaleanchor="y",
+                                 scaleratio=1, constrain="domain"),
+                      yaxis=dict(title=f"l{_sub(la[j])}", range=[0, Lj], constrain="domain"),
                       margin=dict(l=40, r=6, t=28, b=34), height=270, width=290,
                       dragmode=False)
     return fig, {"grid": 0, "point": 1, "ball": 2, "icr": 3, "planes": planes, "pair": [i, j]}

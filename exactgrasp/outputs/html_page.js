@@ -171,8 +171,11 @@ function show(v) {
   const ps = document.getElementById("pieces");
   ps.dataset.pieces = v.pieces.join(",");
   const st = D.stable;
-  ps.textContent = v.pieces.length === 0 ? "in no piece" : "in " + v.pieces.map(p =>
-    pieceText(p) + (st && p === st.name ? " (the Stable GFPR)" : "")).join(", ");
+  const named = v.pieces.map(p => pieceText(p) + (st && p === st.name ? " (the Stable GFPR)" : ""));
+  const SHOWN = 10;
+  ps.textContent = named.length === 0 ? "in no piece" : "in " + named.slice(0, SHOWN).join(", ") +
+    (named.length > SHOWN ? " and " + (named.length - SHOWN) + " more" : "");
+  ps.title = named.join(", ");
   const an = document.getElementById("anchor-check");
   const a = state.anchor === null ? null : ANCHORS.get(state.anchor);
   an.dataset.anchor = a ? a.key : "";
@@ -262,6 +265,8 @@ function forceTraces(b, l) {
   return {arrows: [ax, ay, sz], action: [lx, ly]};
 }
 
+const approxText = x => (E.sign(x) === 0 ? " = 0" : " \u2248 " + fmt(E.approx(x), x));
+
 function showBalance(b) {
   const out = document.getElementById("balance");
   if (!b) {
@@ -269,8 +274,8 @@ function showBalance(b) {
     return;
   }
   out.textContent = "Balancing internal force (in " + pieceText(b.piece) + "): α" + SUB(b.q) +
-    "h" + SUB(b.q) + " + α" + SUB(b.r) + "h" + SUB(b.r) + " with α" + SUB(b.q) + " ≈ " +
-    fmt(E.approx(b.aq), b.aq) + ", α" + SUB(b.r) + " ≈ " + fmt(E.approx(b.ar), b.ar) +
+    "h" + SUB(b.q) + " + α" + SUB(b.r) + "h" + SUB(b.r) + " with α" + SUB(b.q) + approxText(b.aq) +
+    ", α" + SUB(b.r) + approxText(b.ar) +
     (b.zero ? " (its moment α" + SUB(b.q) + "g" + SUB(b.q) + " + α" + SUB(b.r) + "g" +
      SUB(b.r) + " = 0 exactly)" : "");
 }
@@ -296,7 +301,7 @@ function showBars(v) {
   });
   el("line", {x1: 0, x2: W, y1: mid, y2: mid, stroke: "#000", "stroke-width": 1});
   el("text", {x: 2, y: 10, "font-size": 10, fill: "#555"}, "gⱼ(l) > 0 (Pⱼ⁺)");
-  el("text", {x: 2, y: mid + 14, "font-size": 10, fill: "#555"}, "0");
+  el("text", {x: W - 2, y: mid - 3, "font-size": 10, fill: "#555", "text-anchor": "end"}, "0");
   svg.innerHTML = parts.join("");
 }
 
