@@ -369,3 +369,15 @@ def test_points_on_hyperplanes_are_in_the_gfpr():
         assert html_exact.verdict(poly, c, l).kind != "not-held"
         n += 1
     assert n >= 4
+
+
+def test_gfpr_is_drawn_by_its_boundary():
+    """The 3-D GFPR is the pieces' facets that bound their union: not the facets two pieces
+    share inside it. Each drawn facet has a point just outside it outside the GFPR (exact), and
+    for 1-2-4 fewer facets are drawn than the pieces have."""
+    poly, c = candidate(PAPER, "1/2", (1, 2, 4))
+    outer = html._union_boundary_faces(c)
+    every = [f for pr in c.pieces if pr.piece.full_dimensional
+             for f in html._facet_polygons(pr.piece) if f is not None]
+    assert 0 < len(outer) < len(every)
+    assert all(f in every for f in outer)

@@ -41,6 +41,7 @@ ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
 VIEWPORT = {"width": 1400, "height": 900}
 ROOT = Path(__file__).resolve().parent.parent
 SHOT = ROOT / "docs" / "img" / "html_paper_1-2-4.png"
+CORNER = ROOT / "docs" / "img" / "html_paper_1-2-4_corner.png"
 #: the pages checked: key -> (vertices, mu, edges, name)
 PAGES = {"paper": (PAPER, "1/2", (1, 2, 4), "the paper's trapezoid"),
          "p123": (PAPER, "1/2", (1, 2, 3), None),
@@ -131,6 +132,8 @@ class Opened:
                 e.value = t;
                 e.dispatchEvent(new Event("change", {bubbles: true}));
             });
+            const said = document.getElementById("controls").innerText;
+            if (/[-\u2212]0[.]0+(?![0-9])/.test(said)) throw new Error("a negative zero: " + said);
             return (%s)();
         })""" % _READ, [[text(x) for x in l] for l in points])
 
@@ -505,7 +508,16 @@ def test_screenshot(context, pages, tmp_path):
     opened.page.close()
     with Image.open(shot) as im:
         assert im.width == VIEWPORT["width"] and im.height >= VIEWPORT["height"]
+    corner = tmp_path / "corner.png"
+    opened = Opened(context, pages["paper"][0])
+    opened.page.click('button[data-step="joint"]')
+    opened.page.select_option("#anchor-select", "icrppp")
+    assert opened.read()[0] == "boundary"
+    opened.page.wait_for_timeout(500)
+    opened.page.screenshot(path=str(corner))
+    opened.page.close()
     if os.environ.get("EXACTGRASP_UPDATE_SCREENSHOT"):
         shutil.copyfile(shot, SHOT)
+        shutil.copyfile(corner, CORNER)
     with Image.open(SHOT) as im:
         assert im.format == "PNG" and im.width == VIEWPORT["width"]
