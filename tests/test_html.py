@@ -381,3 +381,21 @@ def test_gfpr_is_drawn_by_its_boundary():
              for f in html._facet_polygons(pr.piece) if f is not None]
     assert 0 < len(outer) < len(every)
     assert all(f in every for f in outer)
+
+
+def test_two_processes_write_the_same_bytes(tmp_path):
+    """The page is the same bytes from two separate processes (each with its own coprime base
+    of square roots: the exported terms do not depend on what a process met before)."""
+    import subprocess
+    import sys
+
+    src = tmp_path / "p.json"
+    src.write_text(json.dumps({"vertices": PAPER, "mu": "1/2"}))
+    pages = []
+    for k in range(2):
+        out = tmp_path / f"o{k}"
+        subprocess.run([sys.executable, "-m", "exactgrasp", "html", str(src), "--edges",
+                        "1,2,3", "--out", str(out)], check=True, capture_output=True)
+        pages.append((out / "p_1-2-3.html").read_bytes())
+    assert pages[0] == pages[1]
+    assert b'data-finger="3"' in pages[0]
