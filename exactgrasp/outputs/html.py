@@ -491,21 +491,7 @@ def _region2_figure(go, c: Candidate, data: dict):
                         fillcolor=colour if p.full_dimensional else None,
                         opacity=0.55, line=dict(color="#333333", width=1),
                         name=piece_text(p.name) + (": the Stable GFPR" if stable else ""))
-    for k, (h, (unit, _)) in enumerate(zip(c.hyperplanes, c.unit_hyperplanes)):
-        sec = section(h)
-        if len(sec) == 2:
-            colour = PLANE_COLOURS[k % len(PLANE_COLOURS)]
-            (x0, y0), (x1, y1) = [[float(a) for a in p] for p in sec]
-            mx, my = (x0 + x1) / 2, (y0 + y1) / 2
-            u = [float(a) for a in unit]
-            d = 0.08 * max(L)
-            fig.add_scatter(x=[x0, x1], y=[y0, y1], mode="lines",
-                            line=dict(dash="dash", width=2, color=colour),
-                            name=f"P{_sub(h.label)}", legendgroup=f"P{h.label}")
-            fig.add_scatter(x=[mx, mx + d * u[0]], y=[my, my + d * u[1]], mode="lines+text",
-                            text=["", f"P{_sub(h.label)}\u207a"], textposition="top center",
-                            textfont=dict(color=colour), line=dict(color=colour, width=2),
-                            showlegend=False, legendgroup=f"P{h.label}", hoverinfo="skip")
+    _add_lines2(fig, c, L)
     if st is not None:
         (cx, cy), r = data["stable"]["centre"], data["stable"]["radius"]
         t = [2 * math.pi * a / 96 for a in range(97)]
@@ -534,6 +520,25 @@ def _region2_figure(go, c: Candidate, data: dict):
                       legend=dict(font=dict(size=11)), dragmode=False,
                       margin=dict(l=50, r=10, t=40, b=40), plot_bgcolor="white", autosize=True)
     return fig, traces
+
+
+def _add_lines2(fig, c: Candidate, L) -> None:
+    """2 fingers: each P_j a dashed line in its colour, an arrow from its middle to its + side."""
+    for k, (h, (unit, _)) in enumerate(zip(c.hyperplanes, c.unit_hyperplanes)):
+        sec = section(h)
+        if len(sec) == 2:
+            colour = PLANE_COLOURS[k % len(PLANE_COLOURS)]
+            (x0, y0), (x1, y1) = [[float(a) for a in p] for p in sec]
+            mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+            u = [float(a) for a in unit]
+            d = 0.08 * max(L)
+            fig.add_scatter(x=[x0, x1], y=[y0, y1], mode="lines",
+                            line=dict(dash="dash", width=2, color=colour),
+                            name=f"P{_sub(h.label)}", legendgroup=f"P{h.label}")
+            fig.add_scatter(x=[mx, mx + d * u[0]], y=[my, my + d * u[1]], mode="lines+text",
+                            text=["", f"P{_sub(h.label)}\u207a"], textposition="top center",
+                            textfont=dict(color=colour), line=dict(color=colour, width=2),
+                            showlegend=False, legendgroup=f"P{h.label}", hoverinfo="skip")
 
 
 def _section_pairs(n: int) -> list[tuple[int, int]]:

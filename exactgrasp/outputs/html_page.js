@@ -265,7 +265,11 @@ function forceTraces(b, l) {
   return {arrows: [ax, ay, sz], action: [lx, ly]};
 }
 
-const approxText = x => (E.sign(x) === 0 ? " = 0" : " \u2248 " + fmt(E.approx(x), x));
+// the weights' proportions, for reading (the exact weights make the moment exactly 0)
+function ratio(b) {
+  const q = E.approx(b.aq), r = E.approx(b.ar), t = q + r;
+  return fmt(q / t, b.aq) + " : " + fmt(r / t, b.ar);
+}
 
 function showBalance(b) {
   const out = document.getElementById("balance");
@@ -274,8 +278,7 @@ function showBalance(b) {
     return;
   }
   out.textContent = "Balancing internal force (in " + pieceText(b.piece) + "): α" + SUB(b.q) +
-    "h" + SUB(b.q) + " + α" + SUB(b.r) + "h" + SUB(b.r) + " with α" + SUB(b.q) + approxText(b.aq) +
-    ", α" + SUB(b.r) + approxText(b.ar) +
+    "h" + SUB(b.q) + " + α" + SUB(b.r) + "h" + SUB(b.r) + ", α" + SUB(b.q) + " : α" + SUB(b.r) + " ≈ " + ratio(b) +
     (b.zero ? " (its moment α" + SUB(b.q) + "g" + SUB(b.q) + " + α" + SUB(b.r) + "g" +
      SUB(b.r) + " = 0 exactly)" : "");
 }

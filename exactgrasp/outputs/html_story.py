@@ -100,6 +100,14 @@ def steps(c: Candidate) -> list[dict]:
                   f"The bars show every g<sub>j</sub>(l).",
              question="When are all the bars on one side of 0, and what does the page say then?",
              answer="Then no mix of the h<sub>j</sub> has zero moment: not held."),
+    ]
+    return out + _later_steps(piece, free, free_text)
+
+
+
+def _later_steps(piece, free, free_text) -> list[dict]:
+    """Steps 4 to 8: the pieces, the GFPR, the ball, joint against independent, epsilon."""
+    return [
         dict(key="pieces", title="4 pieces V\u02e2_qr",
              groups=["always", "cones", "forces", "planes", "pieces", "stable"],
              panel=["balance", "g-bars"],
@@ -142,7 +150,6 @@ def steps(c: Candidate) -> list[dict]:
              question="What is epsilon at a point on the boundary?",
              answer="0: the origin is on the wrench hull's boundary, or outside it."),
     ]
-    return out
 
 
 def _piece_html(name: str) -> str:
