@@ -54,7 +54,7 @@ from exactgrasp.core.numbers import Radical
 from exactgrasp.outputs.inputs import output_dir
 from exactgrasp.outputs.plot.geometry import faces, section, sort_planar, vertices_l
 from exactgrasp.outputs.plot.style import (BALL_COLOUR, CUBE_COLOUR, FINGER_COLOURS, GFPR_COLOUR,
-                                           PLANE_COLOURS, piece_colours)
+                                           piece_colours)
 from exactgrasp.core.polygon import Polygon
 from exactgrasp.core.regions import facet_vertices
 from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
@@ -71,7 +71,10 @@ SECTION_PAIRS = 6
 _POINT = "#111111"
 _CONE_FILL = "rgba(140,140,140,0.35)"
 _CONE_LINE = "#555555"
-_FORCE = "#08519c"
+_FORCE = "#111111"  # the mechanics at the current point: black, as the current point
+#: the P_j on the page: no red (the ball), blue (the ICR) or green (the GFPR)
+_PLANES = ("#ff7f00", "#984ea3", "#a65628", "#f781bf", "#737373", "#e6ab02", "#c51b7d",
+           "#01665e", "#8c6bb1", "#fdae6b", "#4d4d4d", "#b15928")
 
 
 def _plotly():
@@ -352,7 +355,7 @@ def _add_planes(go, fig, c: Candidate) -> None:
         sec = section(h)
         if len(sec) < 3:
             continue
-        colour = PLANE_COLOURS[k % len(PLANE_COLOURS)]
+        colour = _PLANES[k % len(_PLANES)]
         name = f"P{_sub(h.label)}"
         nrm = [float(a) for a in h.normal_l]
         fig.add_trace(_mesh(go, [sort_planar(sec, nrm)], name=name, opacity=0.22, color=colour,
@@ -527,7 +530,7 @@ def _add_lines2(fig, c: Candidate, L) -> None:
     for k, (h, (unit, _)) in enumerate(zip(c.hyperplanes, c.unit_hyperplanes)):
         sec = section(h)
         if len(sec) == 2:
-            colour = PLANE_COLOURS[k % len(PLANE_COLOURS)]
+            colour = _PLANES[k % len(_PLANES)]
             (x0, y0), (x1, y1) = [[float(a) for a in p] for p in sec]
             mx, my = (x0 + x1) / 2, (y0 + y1) / 2
             u = [float(a) for a in unit]
@@ -567,7 +570,7 @@ def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
     planes = []
     for k, h in enumerate(c.hyperplanes):
         planes.append(len(fig.data))
-        colour = PLANE_COLOURS[k % len(PLANE_COLOURS)]
+        colour = _PLANES[k % len(_PLANES)]
         fig.add_scatter(x=[], y=[], mode="lines+text", text=[], textposition="top center",
                         textfont=dict(color=colour, size=10),
                         line=dict(color=colour, width=1, dash="dash"), showlegend=False,

@@ -296,7 +296,7 @@ function showBars(v) {
     " " + k + '="' + x + '"').join("") + (txt === undefined ? "/>" : ">" + txt + "</" + tag + ">"));
   gu.forEach((x, j) => {
     const s = v.signs[j], h = s === 0 ? 0 : Math.max(2, 32 * Math.abs(x) / big);
-    const colour = s > 0 ? "#4575b4" : s < 0 ? "#d73027" : "#111";
+    const colour = s > 0 ? "#5e3c99" : s < 0 ? "#e66101" : "#111";
     if (s === 0) el("rect", {x: j * w + 3, y: mid - 2, width: w - 6, height: 4, fill: colour});
     else el("rect", {x: j * w + 3, y: s > 0 ? mid - h : mid, width: w - 6, height: h, fill: colour});
     el("text", {x: j * w + w / 2, y: Hh - 2, "text-anchor": "middle", "font-size": 11},
