@@ -210,6 +210,10 @@ def test_cli_writes_one_page(tmp_path, capsys):
     assert d["icr"]["name"] == "the largest cube of the whole GFPR"
     assert d["icr"]["half_width"] == 1.25  # 5/4, in V^2_12 (README: the same as the piece's)
     assert "whole GFPR (in V^2_12)" in (tmp_path / "t" / "in_1-2-4.html").read_text()
+    legend = [t.get("name", "") for t in embedded((tmp_path / "t" / "in_1-2-4.html").read_text(
+        encoding="utf-8"), "figures")["object"]["data"]]
+    assert ("ICR (the largest cube of the whole GFPR): each finger anywhere in its interval"
+            in legend)
     assert main(["html", str(src), "--fingers", "3", "--out", str(tmp_path / "b")]) == 0
     assert "candidate 2-3-4 (the best candidate)" in capsys.readouterr().out
     assert (tmp_path / "b" / "in_2-3-4.html").exists()

@@ -264,6 +264,9 @@ def test_typed_values_exact_or_refused(paper):
     assert o.text("#input-error") == ""
     assert o.read() == ["boundary", "V^2_12,V^2_13,V^2_14", "plane:1,epsilon:0"]
     assert "P\u2081" in o.text("#reasons")
+    marked = o.page.evaluate("""() => [...document.querySelectorAll("tr.here")]
+        .map(tr => tr.dataset.piece).sort()""")
+    assert marked == ["V^2_12", "V^2_13", "V^2_14"]  # the exact table's rows, marked
     # the slider: its Home key puts l2 at 0, an end of edge 2
     o.page.focus('input[data-slider="2"]')
     o.page.keyboard.press("Home")

@@ -244,7 +244,8 @@ def _add_icr_bars(fig, data: dict) -> None:
         (a, b), (sx, sy), (tx, ty) = data["icr"]["intervals"][k], f["start"], f["t"]
         fig.add_scatter(x=[sx + a * tx, sx + b * tx], y=[sy + a * ty, sy + b * ty],
                         mode="lines", line=dict(color=CUBE_COLOUR, width=9), opacity=0.45,
-                        name="ICR: each finger anywhere in its interval", legendgroup="icr",
+                        name=f"ICR ({data['icr']['name']}): each finger anywhere in its "
+                             f"interval", legendgroup="icr",
                         showlegend=k == 0, hoverinfo="name")
 
 
@@ -594,9 +595,12 @@ def _cells(row: Sequence[str], exact_from: int, tag: str = "td") -> str:
 
 
 def _table(header: Sequence[str], rows: Sequence[Sequence[str]], exact_from: int,
-           caption: str) -> str:
+           caption: str, keys: Sequence[str] | None = None) -> str:
+    """A table; with ``keys``, each row carries data-piece="KEY" (the script marks the rows
+    of the pieces containing the current point)."""
     head = "".join(f"<th>{_html.escape(h)}</th>" for h in header)
-    body = "\n".join(f"<tr>{_cells(r, exact_from)}</tr>" for r in rows)
+    attrs = [f' data-piece="{_html.escape(k)}"' for k in keys] if keys else [""] * len(rows)
+    body = "\n".join(f"<tr{a}>{_cells(r, exact_from)}</tr>" for a, r in zip(attrs, rows))
     return (f"<table><caption>{_html.escape(caption)}</caption>\n<thead><tr>{head}</tr></thead>"
             f"\n<tbody>\n{body}\n</tbody></table>")
 
@@ -614,7 +618,8 @@ def _tables(c: Candidate) -> str:
         table = _table(["piece", "vertices", "radius ~", "cube w ~", "volume ~", "centre l ~",
                         "radius", "volume"], piece_rows(ranked), 6,
                        "full-dimensional pieces, most stable first (radius, then volume; "
-                       "eqs. 25-26, 39-55)")
+                       "eqs. 25-26, 39-55); marked: those containing the current point",
+                       [pr.piece.name for pr in ranked])
         # a long list scrolls in its own box, so that the tables after it stay in sight
         parts.append(table if len(ranked) <= 25 else f'<div class="scroll">{table}</div>')
     flat = [f"{pr.piece.name} (dim {pr.piece.dimension})" for pr in c.pieces
@@ -705,6 +710,7 @@ table { border-collapse: collapse; margin: 0.8em 0; font-size: 0.85em; }
 caption { text-align: left; font-weight: bold; padding-bottom: 0.3em; }
 td, th { border: 1px solid #ccc; padding: 0.15em 0.4em; vertical-align: top; }
 td.exact, p.exact { font-family: monospace; word-break: break-all; }
+tr.here td { background: #fff2b3; }
 .scroll { max-height: 36em; overflow: auto; border: 1px solid #ddd; }
 @media (max-width: 60em) { .controls { position: static; flex: 1 1 100%; max-height: none; } }
 """
@@ -805,7 +811,8 @@ def _controls(c: Candidate, data: dict) -> str:
 
 
 _GROUPS = {"icr": "ICR cube corners", "axis": "the ball along each axis",
-           "ballcube": "corners of the cube in the ball", "cr": "c \u00b1 r corners (outside the ball)"}
+           "ballcube": "corners of the cube in the ball",
+           "cr": "c \u00b1 r corners (outside the ball)"}
 
 
 def piece_text(name: str) -> str:

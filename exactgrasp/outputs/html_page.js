@@ -176,6 +176,9 @@ function show(v) {
   ps.textContent = named.length === 0 ? "in no piece" : "in " + named.slice(0, SHOWN).join(", ") +
     (named.length > SHOWN ? " and " + (named.length - SHOWN) + " more" : "");
   ps.title = named.join(", ");
+  const inside = new Set(v.pieces);
+  document.querySelectorAll("tr[data-piece]").forEach(tr =>
+    tr.classList.toggle("here", inside.has(tr.dataset.piece)));
   const an = document.getElementById("anchor-check");
   const a = state.anchor === null ? null : ANCHORS.get(state.anchor);
   an.dataset.anchor = a ? a.key : "";
