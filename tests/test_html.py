@@ -20,6 +20,7 @@ import strategies as sg
 pytest.importorskip("plotly")
 
 from exactgrasp.outputs import html, report  # noqa: E402
+from exactgrasp.outputs.plot.geometry import facet_polygons  # noqa: E402
 from exactgrasp.cli import main  # noqa: E402
 from exactgrasp.errors import GraspError, InputError  # noqa: E402
 from exactgrasp.core.numbers import Radical, sqrt  # noqa: E402
@@ -382,7 +383,7 @@ def test_gfpr_is_drawn_by_its_boundary():
     poly, c = candidate(PAPER, "1/2", (1, 2, 4))
     outer = html._union_boundary_faces(c)
     every = [f for pr in c.pieces if pr.piece.full_dimensional
-             for f in html._facet_polygons(pr.piece) if f is not None]
+             for f in facet_polygons(pr.piece) if f is not None]
     assert 0 < len(outer) < len(every)
     assert all(f in every for f in outer)
 

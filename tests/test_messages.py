@@ -130,6 +130,15 @@ def test_html_of_mu_tiny_writes_nothing_on_stderr(tmp_path):
     assert r.stderr == b""
 
 
+@pytest.mark.parametrize("command", ["plot", "html"])
+def test_a_candidate_whose_faces_are_too_small_for_floats_draws_without_warnings(command,
+                                                                                  tmp_path):
+    """mu = 1e-150, 1-2-3: faces whose vertices coincide once converted to floats."""
+    r = run(command, MU_TINY, "--edges", "1,2,3", "--out", tmp_path)
+    assert r.returncode == 0, r.stderr[-500:]
+    assert r.stderr == b""
+
+
 def test_plot_of_mu_tiny_writes_nothing_on_stderr(tmp_path):
     r = run("plot", MU_TINY, "--out", tmp_path)
     assert r.returncode == 0, r.stderr[-500:]

@@ -52,7 +52,8 @@ from exactgrasp.outputs.html_exact import exact_data
 from exactgrasp.outputs.html_story import group_of, steps, story_html
 from exactgrasp.core.numbers import Radical
 from exactgrasp.outputs.inputs import output_dir
-from exactgrasp.outputs.plot.geometry import faces, scaled_floats, section, sort_planar, vertices_l
+from exactgrasp.outputs.plot.geometry import (faces, facet_polygons, scaled_floats, section,
+                                              sort_planar, vertices_l)
 from exactgrasp.outputs.plot.style import (BALL_COLOUR, CUBE_COLOUR, FINGER_COLOURS, GFPR_COLOUR,
                                            piece_colours)
 from exactgrasp.core.polygon import Polygon
@@ -423,7 +424,7 @@ def _union_boundary_faces(c: Candidate) -> list:
         p = pr.piece
         if not p.full_dimensional:
             continue
-        for f, ids, poly in zip(p.facets, facet_vertices(p), _facet_polygons(p)):
+        for f, ids, poly in zip(p.facets, facet_vertices(p), facet_polygons(p)):
             if poly is None:
                 continue
             con = p.constraints[f]
@@ -433,21 +434,6 @@ def _union_boundary_faces(c: Candidate) -> list:
             inside = all(0 <= x <= 1 for x in s) and min(gs) <= 0 <= max(gs)
             if not inside:
                 out.append(poly)
-    return out
-
-
-def _facet_polygons(p) -> list:
-    """Per facet of ``p`` (in the order of p.facets) its polygon as plot.geometry.faces draws
-    it, None where the facet has fewer than 3 vertices."""
-    vl = vertices_l(p)
-    Ls = [math.sqrt(float(L2)) for L2 in p.lengths2]
-    out = []
-    for f, ids in zip(p.facets, facet_vertices(p)):
-        if len(ids) < 3:
-            out.append(None)
-            continue
-        normal = [float(ci) / L for ci, L in zip(p.constraints[f].c, Ls)]
-        out.append(sort_planar([vl[i] for i in ids], normal))
     return out
 
 

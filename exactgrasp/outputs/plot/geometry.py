@@ -17,7 +17,8 @@ from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.numbers import Radical
 from exactgrasp.core.regions import Piece
 
-__all__ = ["lengths", "section", "sort_planar", "vertices_l", "faces", "inside", "scaled_floats"]
+__all__ = ["lengths", "section", "sort_planar", "vertices_l", "facet_polygons", "faces", "inside",
+           "scaled_floats"]
 
 
 def lengths(c: Candidate) -> list[float]:
@@ -47,8 +48,12 @@ def sort_planar(points: Sequence[Sequence[float]], normal: Sequence[float] | Non
             normal = vt[2]
         nrm = np.asarray(normal, dtype=float)
         u = D[np.argmax(np.linalg.norm(D, axis=1))]
-        u = u / np.linalg.norm(u)
         w = np.cross(nrm, u)
+        if not (np.linalg.norm(u) > 0 and np.linalg.norm(w) > 0):
+            # the face is too small for floats (mu = 1e-150: its vertices differ by 1e-150
+            # beside values near 5, so they coincide once converted): drawn as it comes
+            return [tuple(p) for p in P]
+        u = u / np.linalg.norm(u)
         w = w / np.linalg.norm(w)
         ang = np.arctan2(D @ w, D @ u)
     return [tuple(P[i]) for i in np.argsort(ang, kind="stable")]
@@ -59,18 +64,24 @@ def vertices_l(p: Piece) -> list[tuple[float, ...]]:
     return [tuple(float(x) for x in v) for v in p.vertices_l]
 
 
-def faces(p: Piece) -> list[list[tuple[float, ...]]]:
-    """The facets of a full-dimensional 3D piece as polygons (vertex sets exact, order by angle)."""
+def facet_polygons(p: Piece) -> list[list[tuple[float, ...]] | None]:
+    """Per facet of a full-dimensional 3D piece (in the order of p.facets) its polygon (vertex
+    set exact, order by angle), None where the facet has fewer than 3 vertices."""
     Ls = [math.sqrt(float(L2)) for L2 in p.lengths2]
     vl = vertices_l(p)
-    faces = []
+    out: list[list[tuple[float, ...]] | None] = []
     for f, ids in zip(p.facets, regions.facet_vertices(p)):
-        con = p.constraints[f]
-        on = [vl[i] for i in ids]
-        if len(on) >= 3:
-            normal = [x / L for x, L in zip(scaled_floats(con.c), Ls)]
-            faces.append(sort_planar(on, normal))
-    return faces
+        if len(ids) < 3:
+            out.append(None)
+            continue
+        normal = [x / L for x, L in zip(scaled_floats(p.constraints[f].c), Ls)]
+        out.append(sort_planar([vl[i] for i in ids], normal))
+    return out
+
+
+def faces(p: Piece) -> list[list[tuple[float, ...]]]:
+    """The facets of a full-dimensional 3D piece as polygons (vertex sets exact, order by angle)."""
+    return [f for f in facet_polygons(p) if f is not None]
 
 
 def scaled_floats(values: Sequence) -> list[float]:
