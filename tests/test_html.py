@@ -377,15 +377,20 @@ def test_points_on_hyperplanes_are_in_the_gfpr():
 
 
 def test_gfpr_is_drawn_by_its_boundary():
-    """The 3-D GFPR is the pieces' facets that bound their union: not the facets two pieces
-    share inside it. Each drawn facet has a point just outside it outside the GFPR (exact), and
-    for 1-2-4 fewer facets are drawn than the pieces have."""
+    """The 3-D GFPR is drawn by the exact boundary of the union (regions.gfpr_boundary), in l:
+    not the facets two pieces share inside it; for 1-2-4 fewer polygons than the pieces have
+    facets (tests/test_gfpr_boundary.py checks the polygons themselves)."""
+    from exactgrasp.core.regions import gfpr_boundary
+
     poly, c = candidate(PAPER, "1/2", (1, 2, 4))
     outer = html._union_boundary_faces(c)
+    exact = gfpr_boundary(c.hyperplanes)
     every = [f for pr in c.pieces if pr.piece.full_dimensional
              for f in facet_polygons(pr.piece) if f is not None]
-    assert 0 < len(outer) < len(every)
-    assert all(f in every for f in outer)
+    assert 0 < len(outer) == len(exact) < len(every)
+    Ls = [float(e.length) for e in c.edges]
+    for drawn, ex in zip(outer, exact):
+        assert drawn == [tuple(float(x) * L for x, L in zip(v, Ls)) for v in ex]
 
 
 def test_two_processes_write_the_same_bytes(tmp_path):

@@ -41,7 +41,7 @@ from exactgrasp.structure import PieceLabel
 __all__ = ["Constraint", "Polytope", "Piece", "SignRegion", "BoxCuts", "make_piece",
            "make_piece_cdd", "make_pieces", "make_polytope", "half_space", "sign_regions",
            "in_gfpr", "box_constraints", "affine_dimension", "vertex_masks", "facet_vertices",
-           "section"]
+           "section", "gfpr_boundary"]
 
 
 @dataclass(frozen=True)
@@ -519,3 +519,120 @@ def _check_point(hyperplanes: object, l: object) -> None:
             Radical(x)  # the printed form or an exact number, else InputError
         elif isinstance(x, bool) or not isinstance(x, (Radical, Rational)):
             raise InputTypeError(f"l, finger {i}: {shown(x)} is not an exact number")
+
+
+# ---------------------------------------------------------------- the GFPR's boundary (3 fingers)
+
+Polygon3 = tuple[tuple[Fraction, ...], ...]
+
+
+def gfpr_boundary(hyperplanes: Sequence[Hyperplane]) -> list[Polygon3]:
+    """The boundary of the GFPR (eq. 31) of three fingers as convex polygons in s, exact, each
+    with its vertices in cyclic order.
+
+    By sign_regions the GFPR (m >= 2) is the box less the interiors of K+ ∩ box and K- ∩ box.
+    So its boundary is made of the facets of a full-dimensional K± ∩ box that lie on a P_j, and
+    of the box's faces less K+ and K- (a convex polygon less a convex set: the parts outside
+    its half-spaces one after another). Up to sets of area 0 (where two polygons meet), the
+    union of the polygons is the boundary; a picture of the union's boundary, with no interior
+    face of two pieces in it.
+    """
+    if len(hyperplanes) < 2 or len(hyperplanes[0].c) != 3:
+        return []
+    regions = [R for R in sign_regions(hyperplanes) if R.in_box.full_dimensional]
+    out: list[Polygon3] = []
+    for R in regions:  # the facets of K± ∩ box on a P_j
+        P = R.in_box
+        for f, ids in zip(P.facets, facet_vertices(P)):
+            if P.constraints[f].name.startswith("P") and len(ids) >= 3:
+                out.append(_cyclic([P.vertices_s[i] for i in ids], P.constraints[f].c))
+    for i in range(3):  # the box's faces s_i = 0 and s_i = 1 less K+ and K-
+        for v in (Fraction(0), Fraction(1)):
+            parts = [_box_face(i, v)]
+            for R in regions:
+                parts = [q for part in parts for q in _less(part, R.halves)]
+            out.extend(parts)
+    return out
+
+
+def _box_face(i: int, v: Fraction) -> Polygon3:
+    """The square s_i = v of the unit cube, its corners in cyclic order."""
+    j, k = [a for a in range(3) if a != i]
+    out = []
+    for a, b in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        p = [Fraction(0)] * 3
+        p[i], p[j], p[k] = v, Fraction(a), Fraction(b)
+        out.append(tuple(p))
+    return tuple(out)
+
+
+def _clip(poly: Polygon3, c: Sequence[Fraction], c0: Fraction, sign: int) -> Polygon3:
+    """The part of a convex polygon where sign * (c . s + c0) >= 0 (Sutherland-Hodgman, exact;
+    the cyclic order is kept)."""
+    def val(p):
+        return sign * (c0 + sum(ci * pi for ci, pi in zip(c, p)))
+
+    out: list[tuple[Fraction, ...]] = []
+    for a, b in zip(poly, poly[1:] + poly[:1]):
+        va, vb = val(a), val(b)
+        if va >= 0:
+            out.append(a)
+        if (va > 0 > vb) or (va < 0 < vb):
+            t = va / (va - vb)
+            out.append(tuple(x + t * (y - x) for x, y in zip(a, b)))
+    return tuple(out)
+
+
+def _less(poly: Polygon3, halves: Sequence[Constraint]) -> list[Polygon3]:
+    """A convex polygon less the convex set {every half >= 0}: the convex parts where the first
+    k - 1 halves hold and the k-th fails, k = 1, ..., m; parts of area 0 left out."""
+    out = []
+    rest = poly
+    for h in halves:
+        part = _clip(rest, h.c, h.c0, -1)
+        if _has_area(part):
+            out.append(part)
+        rest = _clip(rest, h.c, h.c0, 1)
+        if not _has_area(rest):
+            break
+    return out
+
+
+def _has_area(poly: Polygon3) -> bool:
+    """Whether the polygon's vertices span a plane (three of them not on one line), exactly."""
+    if len(poly) < 3:
+        return False
+    a = poly[0]
+    for b in poly[1:]:
+        for c in poly[1:]:
+            u = [x - y for x, y in zip(b, a)]
+            w = [x - y for x, y in zip(c, a)]
+            if (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                    u[0] * w[1] - u[1] * w[0]) != (0, 0, 0):
+                return True
+    return False
+
+
+def _cyclic(points: Sequence[tuple[Fraction, ...]], normal: Sequence[Fraction]) -> Polygon3:
+    """The vertices of a convex polygon on a plane with this normal in cyclic order, by exact
+    comparisons: projected onto the two coordinates the normal's largest one leaves, sorted by
+    angle around an interior point (the mean of the vertices)."""
+    from functools import cmp_to_key
+
+    drop = max(range(3), key=lambda k: abs(normal[k]))
+    x, y = [k for k in range(3) if k != drop]
+    cx = sum(p[x] for p in points) / len(points)
+    cy = sum(p[y] for p in points) / len(points)
+
+    def half(p):  # 0 for angles in [0, pi), 1 for [pi, 2 pi)
+        dx, dy = p[x] - cx, p[y] - cy
+        return 0 if dy > 0 or (dy == 0 and dx > 0) else 1
+
+    def cmp(p, q):
+        hp, hq = half(p), half(q)
+        if hp != hq:
+            return hp - hq
+        cross = (p[x] - cx) * (q[y] - cy) - (p[y] - cy) * (q[x] - cx)
+        return -1 if cross > 0 else (1 if cross < 0 else 0)
+
+    return tuple(sorted(points, key=cmp_to_key(cmp)))

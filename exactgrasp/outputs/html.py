@@ -52,12 +52,11 @@ from exactgrasp.outputs.html_exact import exact_data
 from exactgrasp.outputs.html_story import group_of, steps, story_html
 from exactgrasp.core.numbers import Radical
 from exactgrasp.outputs.inputs import output_dir
-from exactgrasp.outputs.plot.geometry import (faces, facet_polygons, scaled_floats, section,
-                                              sort_planar, vertices_l)
+from exactgrasp.outputs.plot.geometry import faces, scaled_floats, section, sort_planar, vertices_l
 from exactgrasp.outputs.plot.style import (BALL_COLOUR, CUBE_COLOUR, FINGER_COLOURS, GFPR_COLOUR,
                                            piece_colours)
 from exactgrasp.core.polygon import Polygon
-from exactgrasp.core.regions import facet_vertices
+from exactgrasp.core.regions import gfpr_boundary
 from exactgrasp.outputs.report import (dec, hyperplane_rows, icr_cube, icr_interval_rows, icr_rows, num,
                                piece_rows, stable_rows)
 from exactgrasp.core.stable import tie_ranked
@@ -414,27 +413,11 @@ def _add_pieces3(go, fig, c: Candidate) -> None:
 
 
 def _union_boundary_faces(c: Candidate) -> list:
-    """The facets of the pieces that bound their union (a picture of the GFPR's boundary, not
-    of every piece's faces): a facet is drawn when the point just outside its centre, a step of
-    2^-20 along its outward normal in s-coordinates, is outside the GFPR (tested exactly, by
-    the test of regions.in_gfpr in s: the box, and min g_j <= 0 <= max g_j)."""
-    step = Fraction(1, 1 << 20)
-    out = []
-    for pr in c.pieces:
-        p = pr.piece
-        if not p.full_dimensional:
-            continue
-        for f, ids, poly in zip(p.facets, facet_vertices(p), facet_polygons(p)):
-            if poly is None:
-                continue
-            con = p.constraints[f]
-            mid = [sum(p.vertices_s[i][k] for i in ids) / len(ids) for k in range(len(con.c))]
-            s = [x - step * ci for x, ci in zip(mid, con.c)]
-            gs = [h.g_s(s) for h in c.hyperplanes]
-            inside = all(0 <= x <= 1 for x in s) and min(gs) <= 0 <= max(gs)
-            if not inside:
-                out.append(poly)
-    return out
+    """The GFPR drawn by its boundary (regions.gfpr_boundary: exact polygons in s, the union's
+    boundary with no face two pieces share inside it), in arc length l as floats to be drawn."""
+    Ls = [float(e.length) for e in c.edges]
+    return [[tuple(float(x) * L for x, L in zip(v, Ls)) for v in poly]
+            for poly in gfpr_boundary(c.hyperplanes)]
 
 
 def _add_ball_and_cubes(go, fig, c: Candidate, data: dict) -> None:
