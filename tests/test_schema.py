@@ -87,7 +87,9 @@ def test_load_refusals(tmp_path):
 
 
 def test_readme_load_analysis_example():
-    """The README's load_analysis block, run as written (from the README text itself)."""
+    """The README's load_analysis block (a doctest; tests/test_readme.py runs it too), its
+    statements run from the README text itself: the values it names are the exact ones."""
+    import doctest
     import os
 
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
@@ -98,10 +100,11 @@ def test_readme_load_analysis_example():
     cwd = Path.cwd()
     try:
         os.chdir(ROOT)
-        exec(compile(block, "README.md", "exec"), ns)
+        for ex in doctest.DocTestParser().get_examples(block):
+            exec(compile(ex.source, "README.md", "single"), ns)
     finally:
         os.chdir(cwd)
     c = ns["c"]
     assert c["stable"]["radius"] == 5 * sqrt(2) / 4
     assert c["lengths"] == [5, 11, 6]
-    assert "# [5, 11, 6]" in block and "5*sqrt(2)/4" in block
+    assert "5*sqrt(2)/4" in block and "[5, 11, 6]" in block

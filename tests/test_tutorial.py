@@ -34,7 +34,7 @@ FENCE = re.compile(r"^```([\w-]*)[ \t]*\n(.*?)^```[ \t]*$", re.M | re.S)
 IMAGE = re.compile(r"!\[[^\]]*\]\(img/([^)\s]+)\)")
 #: images the tutorial shows that its code does not write: screenshots taken by a browser test
 #: (tests/test_html_browser.py checks and retakes them)
-BROWSER_SHOTS = {"html_paper_1-2-4.png"}
+BROWSER_SHOTS = {"html_paper_1-2-4.png", "html_paper_1-2-4_corner.png"}
 
 
 @dataclass

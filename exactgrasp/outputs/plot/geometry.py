@@ -48,12 +48,14 @@ def sort_planar(points: Sequence[Sequence[float]], normal: Sequence[float] | Non
             normal = vt[2]
         nrm = np.asarray(normal, dtype=float)
         u = D[np.argmax(np.linalg.norm(D, axis=1))]
-        w = np.cross(nrm, u)
-        if not (np.linalg.norm(u) > 0 and np.linalg.norm(w) > 0):
+        if not np.linalg.norm(u) > 0:
             # the face is too small for floats (mu = 1e-150: its vertices differ by 1e-150
             # beside values near 5, so they coincide once converted): drawn as it comes
             return [tuple(p) for p in P]
         u = u / np.linalg.norm(u)
+        w = np.cross(nrm, u)
+        if not np.linalg.norm(w) > 0:  # likewise: no direction left across u
+            return [tuple(p) for p in P]
         w = w / np.linalg.norm(w)
         ang = np.arctan2(D @ w, D @ u)
     return [tuple(P[i]) for i in np.argsort(ang, kind="stable")]
