@@ -404,3 +404,39 @@ def test_two_processes_write_the_same_bytes(tmp_path):
         pages.append((out / "p_1-2-3.html").read_bytes())
     assert pages[0] == pages[1]
     assert b'data-finger="3"' in pages[0]
+
+
+def _shown_ticks(axis: dict) -> list[float]:
+    """The tick values an axis of the page's figure labels (an array of ticks, as plotly
+    draws them when tickmode is "array")."""
+    assert axis["tickmode"] == "array"
+    assert len(axis["ticktext"]) == len(axis["tickvals"])
+    return axis["tickvals"]
+
+
+@pytest.mark.parametrize("vertices, mu, labels", [(PAPER, "1/2", (1, 2, 4)),
+                                                  (SQUARE, "1/3", (1, 3)),
+                                                  (PAPER, "1/2", (1, 2, 3, 4))])
+def test_zero_is_labelled_once_where_axes_meet(vertices, mu, labels):
+    """Where two axes meet at the origin only one of them labels 0 (plotly's own ticks print
+    both there, read as "00"): in the 3-D view l1 and l2 label 0, the third axis starts at its
+    first tick above 0; in the rectangle and the sections the horizontal axis labels 0, the
+    vertical one does not. Every tick lies on its edge, 0 <= tick <= L."""
+    poly, c = candidate(vertices, mu, labels)
+    figs = embedded(html.page(poly, c), "figures")
+    Ls = [float(e.length) for e in c.edges]
+    if len(labels) == 3:
+        scene = figs["region"]["layout"]["scene"]
+        axes = [(scene[a], Ls[k]) for k, a in enumerate(("xaxis", "yaxis", "zaxis"))]
+        zero = [True, True, False]
+    else:
+        lays = [figs["region"]["layout"]] if figs["region"] else [
+            f["layout"] for f in figs["sections"]]
+        axes, zero = [], []
+        for lay, (i, j) in zip(lays, [(0, 1)] if figs["region"] else html._section_pairs(4)):
+            axes += [(lay["xaxis"], Ls[i]), (lay["yaxis"], Ls[j])]
+            zero += [True, False]
+    for (axis, L), z in zip(axes, zero):
+        ticks = _shown_ticks(axis)
+        assert (0 in ticks) == z and len(ticks) >= 2
+        assert all(0 <= t <= L for t in ticks)

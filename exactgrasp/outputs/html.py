@@ -338,7 +338,10 @@ def _region3_figure(go, c: Candidate, data: dict):
     fig.add_scatter3d(x=[], y=[], z=[], mode="lines", line=dict(color=_POINT, width=3),
                       name="lines through l", showlegend=False, hoverinfo="skip")
     la = c.labels
-    axis = lambda k: dict(title=f"l{_sub(la[k])} (edge {la[k]})", range=[-0.02 * L[k], 1.02 * L[k]])
+    # the l1 and l3 axes' zero ticks meet at the box's corner nearest the viewer: 0 is
+    # labelled on l1 (and l2, at another corner) only
+    axis = lambda k: dict(title=f"l{_sub(la[k])} (edge {la[k]})",
+                          range=[-0.02 * L[k], 1.02 * L[k]], **axis_ticks(L[k], k != 2))
     fig.update_layout(
         title=dict(text="Finger positions l: the GFPR's pieces and the stable ball (drag to turn)",
                    font=dict(size=14)),
@@ -347,6 +350,18 @@ def _region3_figure(go, c: Candidate, data: dict):
         legend=dict(orientation="h", y=0.0, font=dict(size=11), groupclick="togglegroup"),
         margin=dict(l=0, r=0, t=40, b=0), autosize=True)
     return fig, traces
+
+
+def axis_ticks(length: float, zero: bool) -> dict:
+    """Ticks at multiples of a round step (1, 2 or 5 times a power of ten, about five of them)
+    from 0 to ``length``, 0 labelled only when ``zero``: two axes meeting at the origin label it
+    once (plotly's automatic ticks print both zeros there, read as "00")."""
+    raw = length / 5
+    power = 10.0 ** math.floor(math.log10(raw))
+    step = next(m * power for m in (1, 2, 5, 10) if m * power >= raw)
+    vals = [k * step for k in range(int(length / step + 1e-9) + 1)]
+    vals = [round(v, 12) for v in vals if zero or v > 0]
+    return dict(tickmode="array", tickvals=vals, ticktext=[f"{v:g}" for v in vals])
 
 
 def _add_planes(go, fig, c: Candidate) -> None:
@@ -504,9 +519,10 @@ def _region2_figure(go, c: Candidate, data: dict):
     fig.update_layout(title=dict(text="Finger positions l: the GFPR in the rectangle",
                                  font=dict(size=14)),
                       xaxis=dict(title=f"l{la[0]} (edge {la[0]})", scaleanchor="y",
-                                 scaleratio=1, range=[-0.05 * L[0], 1.05 * L[0]]),
+                                 scaleratio=1, range=[-0.05 * L[0], 1.05 * L[0]],
+                                 **axis_ticks(L[0], True)),
                       yaxis=dict(title=f"l{la[1]} (edge {la[1]})",
-                                 range=[-0.05 * L[1], 1.05 * L[1]]),
+                                 range=[-0.05 * L[1], 1.05 * L[1]], **axis_ticks(L[1], False)),
                       legend=dict(font=dict(size=11)), dragmode=False,
                       margin=dict(l=50, r=10, t=40, b=40), plot_bgcolor="white", autosize=True)
     return fig, traces
@@ -566,8 +582,9 @@ def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
     fig.update_layout(title=dict(text=f"section in (l{_sub(la[i])}, l{_sub(la[j])}) through l",
                                  font=dict(size=12)),
                       xaxis=dict(title=f"l{_sub(la[i])}", range=[0, Li], scaleanchor="y",
-                                 scaleratio=1, constrain="domain"),
-                      yaxis=dict(title=f"l{_sub(la[j])}", range=[0, Lj], constrain="domain"),
+                                 scaleratio=1, constrain="domain", **axis_ticks(Li, True)),
+                      yaxis=dict(title=f"l{_sub(la[j])}", range=[0, Lj], constrain="domain",
+                                 **axis_ticks(Lj, False)),
                       margin=dict(l=40, r=6, t=28, b=34), height=270, width=290,
                       dragmode=False)
     return fig, {"grid": 0, "point": 1, "ball": 2, "icr": 3, "planes": planes, "pair": [i, j]}
