@@ -304,7 +304,8 @@ def test_nothing_overlaps_at_800(context, pages):
     page.goto(pages["paper"][0].resolve().as_uri(), wait_until="commit")
     page.wait_for_selector("body[data-ready=yes]", timeout=120000)
     page.wait_for_timeout(300)
-    boxes = page.evaluate("""() => ["#controls", "#object-view", "#region-view", "#tables"]
+    boxes = page.evaluate("""() => ["#controls", "#object-view", "#region-view", "#slice",
+                                     "#tables"]
         .map(s => { const r = document.querySelector(s).getBoundingClientRect();
                     return [s, r.left, r.top, r.right, r.bottom]; })""")
     for a, b in ((a, b) for i, a in enumerate(boxes) for b in boxes[i + 1:]):
@@ -472,6 +473,54 @@ def test_story_steps_show_what_they_introduce(opened, pages):
     after = o.page.evaluate("""() => document.getElementById("region-view").data
         .map(t => t.visible === undefined ? true : t.visible)""")
     assert after == before
+    assert o.errors == []
+
+
+def _slice(o) -> dict:
+    return o.page.evaluate("""() => { const gd = document.getElementById("slice-view");
+        return {fixed: gd.dataset.fixed, z: gd.data[0].z, x: gd.data[0].x,
+                title: gd.layout.xaxis.title.text + "," + gd.layout.yaxis.title.text,
+                point: [gd.data[1].x[0], gd.data[1].y[0]]}; }""")
+
+
+def test_three_fingers_slice(opened, pages):
+    """Three fingers: beside the 3-D view a slice through l with one finger fixed (the first at
+    first); its grid follows the fixed finger's value; another fixed finger chosen, its axes are
+    the other two; a click in it moves those two fingers, the fixed one stays, and the verdict is
+    the pipeline's at the new point."""
+    o = opened["paper"]
+    path, poly, c = pages["paper"]
+    o.page.bring_to_front()
+    o.page.click("button[data-anchor]")
+    o.page.wait_for_function("document.body.dataset.drawn === document.body.dataset.updates")
+    first = _slice(o)
+    assert first["fixed"] == "0" and first["title"] == "l₂,l₄"
+    assert len(first["z"]) == html.GRID and 0 < sum(map(sum, first["z"])) < html.GRID ** 2
+    assert first["point"] == [3, 3]  # (l2, l4) at the stable centre (5/2, 3, 3)
+    for value in ("1/2", "9/2"):  # the fixed finger moved: its slice changes
+        o.type_points([[Fraction(value), Fraction(3), Fraction(3)]])
+        o.page.wait_for_function("document.body.dataset.drawn === document.body.dataset.updates")
+        moved = _slice(o)
+        assert moved["z"] != first["z"] and moved["point"] == [3, 3], value
+        first = moved
+    o.page.select_option("#slice-fixed", "1")  # l2 fixed: the slice in (l1, l4)
+    o.page.wait_for_function("document.getElementById('slice-view').dataset.fixed === '1'")
+    o.page.wait_for_function("document.body.dataset.drawn === document.body.dataset.updates")
+    second = _slice(o)
+    assert second["title"] == "l₁,l₄" and second["point"] == [4.5, 3]
+    assert len(second["x"]) == html.GRID and second["x"][-1] == float(c.edges[0].length)
+    before = _values(o)
+    o.page.locator("#slice-view").scroll_into_view_if_needed()  # below the views at 1400x900
+    x, y = o.page.evaluate(_PIXEL, ["slice-view", 1, 2])  # (l1, l4) = (1, 2)
+    o.page.mouse.click(x, y)
+    after = _values(o)
+    assert after[1] == before[1] == "3"
+    l1, l4 = Fraction(after[0]), Fraction(after[2])
+    assert abs(l1 - 1) < Fraction(1, 10) and abs(l4 - 2) < Fraction(1, 10)
+    assert o.read() == expected(poly, c, [l1, Fraction(3), l4])
+    o.page.select_option("#slice-fixed", "0")
+    o.page.click("button[data-anchor]")
+    o.page.evaluate("window.scrollTo(0, 0)")
     assert o.errors == []
 
 

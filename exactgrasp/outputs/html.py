@@ -552,9 +552,9 @@ def _section_pairs(n: int) -> list[tuple[int, int]]:
     return pairs if len(pairs) <= SECTION_PAIRS else [(i, i + 1) for i in range(n - 1)]
 
 
-def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
-    """More than 3 fingers: the section of the GFPR through the current point in (l_i, l_j),
-    the others fixed; the script fills the heatmap (the float test on a GRID x GRID grid, a
+def _section_figure(go, c: Candidate, data: dict, i: int, j: int, title: str | None = None):
+    """More than 3 fingers, or the slice of 3: the section of the GFPR through the current
+    point in (l_i, l_j), the others fixed; the script fills the heatmap (the float test on a GRID x GRID grid, a
     picture) and draws the sections of the P_j, of the stable ball and of the ICR cube."""
     fig = go.Figure()
     Li, Lj = data["fingers"][i]["length"], data["fingers"][j]["length"]
@@ -579,7 +579,8 @@ def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
                         line=dict(color=colour, width=1, dash="dash"), showlegend=False,
                         name=f"P{_sub(h.label)}", hoverinfo="name")
     la = c.labels
-    fig.update_layout(title=dict(text=f"section in (l{_sub(la[i])}, l{_sub(la[j])}) through l",
+    title = title or f"section in (l{_sub(la[i])}, l{_sub(la[j])}) through l"
+    fig.update_layout(title=dict(text=title,
                                  font=dict(size=12)),
                       xaxis=dict(title=f"l{_sub(la[i])}", range=[0, Li], scaleanchor="y",
                                  scaleratio=1, constrain="domain", **axis_ticks(Li, True)),
@@ -694,6 +695,7 @@ abbr[title] { text-decoration: underline dotted; cursor: help; }
 #object-view { flex: 1 1 26em; min-width: 20em; height: 36em; }
 #region-view { flex: 1.3 1 30em; min-width: 22em; height: 40em; }
 .sections { flex: 1.3 1 30em; display: flex; flex-wrap: wrap; }
+.slice { flex: 0 1 19em; font-size: 0.9em; } .slice .note { max-width: 19em; }
 .finger { display: grid; grid-template-columns: 4.2em 1fr 4.5em; gap: 0.1em 0.4em;
   align-items: center; margin-bottom: 0.35em; }
 .finger input[type=text] { width: 100%; box-sizing: border-box; font-family: monospace; }
@@ -750,17 +752,23 @@ def _page_figures(go, pio, polygon: Polygon, c: Candidate, data: dict) -> dict:
     (more); the traces the script moves go into ``data["traces"]``."""
     n = len(c.edges)
     obj, obj_traces = _object_figure(go, polygon, c, data)
-    figs = {"object": _figure_json(pio, obj), "region": None, "sections": []}
-    data["traces"] = {"object": obj_traces, "region": None, "sections": []}
+    figs = {"object": _figure_json(pio, obj), "region": None, "sections": [], "slices": []}
+    data["traces"] = {"object": obj_traces, "region": None, "sections": [], "slices": []}
     if n in (2, 3):
         fig, tr = (_region2_figure if n == 2 else _region3_figure)(go, c, data)
         figs["region"], data["traces"]["region"] = _figure_json(pio, fig), tr
-    else:
+    if n == 3:  # beside the 3-D view, a slice through l with one finger fixed (chosen on the page)
+        for k, (i, j) in enumerate(((1, 2), (0, 2), (0, 1))):
+            fig, tr = _section_figure(go, c, data, i, j, f"slice through l, l{_sub(c.labels[k])} "
+                                                        f"fixed")
+            figs["slices"].append(_figure_json(pio, fig))
+            data["traces"]["slices"].append(tr)
+    elif n > 3:
         for i, j in _section_pairs(n):
             fig, tr = _section_figure(go, c, data, i, j)
             figs["sections"].append(_figure_json(pio, fig))
             data["traces"]["sections"].append(tr)
-    for fig in [figs["object"], figs["region"], *figs["sections"]]:
+    for fig in [figs["object"], figs["region"], *figs["sections"], *figs["slices"]]:
         for t in (fig or {"data": []})["data"]:
             t["meta"] = group_of(t.get("name", ""))  # what the story's steps show or hide
     data["story"] = [{"key": s["key"], "groups": s["groups"], "panel": s["panel"]}
@@ -831,11 +839,25 @@ def _sub(label) -> str:
     return "".join(chr(0x2080 + int(ch)) for ch in str(label))
 
 
-def _views(n: int, sections: int) -> str:
+def _slice_html(labels) -> str:
+    """3 fingers: the slice's place, the choice of its fixed finger, and its key."""
+    opts = "".join(f'<option value="{k}">l{_sub(lab)} (edge {lab})</option>'
+                   for k, lab in enumerate(labels))
+    return ('<div class="slice" id="slice"><label>fixed finger: <select id="slice-fixed">'
+            f'{opts}</select></label><div id="slice-view"></div>'
+            '<p class="note key">The slice through the current point with the chosen finger '
+            'where it is (click in it to move there). Green: the GFPR (a float test on a grid: '
+            'a picture; the verdict is exact); dashed: the P<sub>j</sub>; red: the stable ball; '
+            'blue: the ICR cube; the diamond: l.</p></div>\n')
+
+
+def _views(n: int, sections: int, labels=()) -> str:
     """The plots' places: the object, and the region or the ``sections`` sections."""
     views = '<div id="object-view"></div>\n'
-    if n in (2, 3):
+    if n == 2:
         return views + '<div id="region-view"></div>\n'
+    if n == 3:
+        return views + '<div id="region-view"></div>\n' + _slice_html(labels)
     return views + '<div class="sections" id="sections">' + "".join(
         f'<div id="section-{k}"></div>' for k in range(sections)) + (
         '<p class="note key">Sections through the current point, the other fingers where '
@@ -863,7 +885,7 @@ def _document(c: Candidate, name: str | None, data: dict, figs: dict, plotlyjs: 
     st = c.stable
     labels = "-".join(map(str, c.labels))
     esc = _html.escape
-    views = _views(len(c.edges), len(figs["sections"]))
+    views = _views(len(c.edges), len(figs["sections"]), c.labels)
     name_html = f' <span class="name">{esc(name)}</span>' if name else ""
     title = f"exactgrasp: candidate {labels}" + (f" ({name})" if name else "")
     stable_line = "" if st is None else '<p id="ball"></p>'

@@ -381,6 +381,7 @@ function redraw() {
     }
   }
   D.traces.sections.forEach((s, k) => updateSection("section-" + k, s, l));
+  if (D.traces.slices.length) updateSection("slice-view", D.traces.slices[state.fixed], l);
 }
 
 // A section through l, drawn on a grid by the float copy of the GFPR test (a picture only).
@@ -475,10 +476,10 @@ function linkObject() {
 }
 
 // Click in a 2-D view (the rectangle of two fingers, a section) to move the point there.
-function linkPlane(id, i, j) {
+function linkPlane(id, pair) {  // pair(): the two fingers of the plane's axes
   const gd = document.getElementById(id);
   gd.addEventListener("click", ev => {
-    const [x, y] = dataPoint(gd, ev);
+    const [i, j] = pair(), [x, y] = dataPoint(gd, ev);
     if (x < 0 || y < 0 || x > D.fingers[i].length || y > D.fingers[j].length) return;
     setFromPointer(i, x);
     setFromPointer(j, y);
@@ -495,7 +496,8 @@ function showStep(key) {
     b.setAttribute("aria-pressed", String(b.dataset.step === key)));
   document.querySelectorAll("[data-step-text]").forEach(d => { d.hidden = d.dataset.stepText !== key; });
   PANEL.forEach(id => { const e = document.getElementById(id); if (e) e.hidden = !step.panel.includes(id); });
-  const ids = ["object-view", "region-view"].concat(D.traces.sections.map((s, k) => "section-" + k));
+  const ids = ["object-view", "region-view", "slice-view"].concat(
+    D.traces.sections.map((s, k) => "section-" + k));
   ids.forEach(id => {
     const gd = document.getElementById(id);
     if (!gd || !gd.data) return;
@@ -512,20 +514,39 @@ const figs = JSON.parse(document.getElementById("exactgrasp-figures").textConten
 Plotly.newPlot("object-view", figs.object.data, figs.object.layout, CONFIG);
 if (figs.region) Plotly.newPlot("region-view", figs.region.data, figs.region.layout, CONFIG);
 figs.sections.forEach((f, k) => Plotly.newPlot("section-" + k, f.data, f.layout, CONFIG));
+state.fixed = 0;
+if (figs.slices.length) Plotly.newPlot("slice-view", figs.slices[0].data, figs.slices[0].layout, CONFIG);
+// the slice's fixed finger chosen: its figure drawn through l, the story's step kept
+function fixFinger(k) {
+  state.fixed = k;
+  const f = figs.slices[k], gd = document.getElementById("slice-view");
+  return Plotly.react(gd, f.data, f.layout, CONFIG).then(() => {
+    gd.dataset.fixed = String(k);
+    redraw();
+    if (document.body.dataset.step) showStep(document.body.dataset.step);
+  });
+}
+const fixedSelect = document.getElementById("slice-fixed");
+if (fixedSelect) fixedSelect.addEventListener("change", () => fixFinger(Number(fixedSelect.value)));
 inputs.forEach((inp, i) => inp.addEventListener("change", () => onTyped(i)));
 sliders.forEach((sl, i) => sl.addEventListener("input", () => onSlid(i)));
 document.querySelectorAll("button[data-anchor]").forEach(b =>
   b.addEventListener("click", () => snap(b.dataset.anchor)));
 const select = document.getElementById("anchor-select");
 select.addEventListener("change", () => { if (select.value) snap(select.value); });
-[["object-view", figs.object], ["region-view", figs.region]].concat(
+[["object-view", figs.object], ["region-view", figs.region],
+ ["slice-view", figs.slices[0]]].concat(
   figs.sections.map((f, k) => ["section-" + k, f])).forEach(([id, f]) => {
   if (f) ORIGINAL[id] = f.data.map(t => (t.visible === undefined ? true : t.visible));
 });
 document.querySelectorAll("button[data-step]").forEach(b =>
   b.addEventListener("click", () => showStep(b.dataset.step)));
 linkObject();
-if (n === 2) linkPlane("region-view", 0, 1);
-D.traces.sections.forEach((sec, k) => linkPlane("section-" + k, sec.pair[0], sec.pair[1]));
+if (n === 2) linkPlane("region-view", () => [0, 1]);
+D.traces.sections.forEach((sec, k) => linkPlane("section-" + k, () => sec.pair));
+if (D.traces.slices.length) {
+  document.getElementById("slice-view").dataset.fixed = "0";
+  linkPlane("slice-view", () => D.traces.slices[state.fixed].pair);
+}
 snap(X.anchors[0].key);
 document.body.dataset.ready = "yes";
