@@ -440,3 +440,26 @@ def test_zero_is_labelled_once_where_axes_meet(vertices, mu, labels):
         ticks = _shown_ticks(axis)
         assert (0 in ticks) == z and len(ticks) >= 2
         assert all(0 <= t <= L for t in ticks)
+
+
+def test_glossary_is_one_dict_the_page_embeds(paper):
+    """The page's glossary (its tooltips' text and the patterns the script wraps in <abbr>) is
+    html_story.GLOSSARY, in its order; each pattern compiles, has no capturing group (the
+    script finds the term by its group's index) and matches the notation as the page writes
+    it, not inside a word."""
+    import re
+
+    from exactgrasp.outputs.html_story import GLOSSARY
+
+    poly, c, text = paper
+    assert embedded(text)["glossary"] == [{"term": k, **v} for k, v in GLOSSARY.items()]
+    written = {"P_j^+/-": "P\u2081\u207a", "P_j": "P\u2083", "h_j": "h\u2c7c", "g_j": "g\u2082",
+               "piece": "V\u00b2\u2081\u2082", "alpha weights": "\u03b1\u2081",
+               "arc length": "l\u2084", "epsilon": "\u03b5", "ICR": "ICR",
+               "inscribed ball": "stable ball", "Stable GFPR": "Stable GFPR"}
+    for term, v in GLOSSARY.items():
+        pattern = re.compile(v["forms"])
+        assert pattern.groups == 0, term
+        assert pattern.search(f"({written.get(term, term)})"), term
+    assert not re.search(GLOSSARY["h_j"]["forms"], "with\u2081")
+    assert not re.search(GLOSSARY["arc length"]["forms"], "all\u2081")

@@ -524,6 +524,63 @@ def test_three_fingers_slice(opened, pages):
     assert o.errors == []
 
 
+#: how the page writes each glossary term (forms of this test's own, not the page's patterns)
+TERM_FORMS = {"Stable GFPR": ["Stable GFPR"], "GFPR": ["GFPR"],
+              "friction cone": ["friction cone"], "span vector": ["span vector"],
+              "internal force": ["internal force"], "force closure": ["force closure"],
+              "inscribed ball": ["stable ball"], "ICR": ["ICR"], "epsilon": ["\u03b5"],
+              "P_j^+/-": ["P\u2c7c\u207a", "P\u2081\u207a"], "P_j": ["P\u2081", "P\u2c7c"],
+              "h_j": ["h\u2081", "h\u2c7c"], "g_j": ["g\u2081", "g\u2c7c"],
+              "piece": ["V\u00b2\u2081\u2082", "piece"], "alpha weights": ["\u03b1\u2081"],
+              "arc length": ["arc length", "l\u2081"]}
+
+_TEXTS = """() => {  // every visible text node by section, with its glossary ancestor if any
+    const skip = e => ["SCRIPT", "STYLE", "svg", "SELECT", "OPTION"].includes(e.nodeName) ||
+                      e.classList.contains("js-plotly-plot");
+    const sections = [["nav", document.getElementById("story")]].concat(
+        [...document.querySelectorAll("[data-step-text]")].map(e => ["step " + e.dataset.stepText, e]),
+        [["controls", document.getElementById("controls")], ["views", document.getElementById("views")],
+         ["tables", document.getElementById("tables")]]);
+    return sections.map(([name, root]) => {
+        const out = [], w = document.createTreeWalker(root, NodeFilter.SHOW_ELEMENT | NodeFilter.SHOW_TEXT,
+            {acceptNode: n => n.nodeType === 3 ? NodeFilter.FILTER_ACCEPT
+                : skip(n) ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_SKIP});
+        while (w.nextNode()) {
+            const a = w.currentNode.parentElement.closest("abbr");
+            out.push([w.currentNode.nodeValue, a ? [a.dataset.term, a.title, a.textContent] : null]);
+        }
+        return [name, out];
+    });
+}"""
+
+
+@pytest.mark.parametrize("key", ["paper", "p123", "four"])
+def test_glossary_tooltips(opened, pages, key):
+    """Every term of html_story.GLOSSARY appears on the page with its tooltip (an <abbr> whose
+    title is the glossary's text); in every section of the visible text (the story's buttons,
+    each step, the controls with the verdict and the mechanics, the views' keys, the tables)
+    every occurrence of a term -- so its first one -- is inside such an <abbr>."""
+    from exactgrasp.outputs.html_story import GLOSSARY
+
+    assert set(TERM_FORMS) == set(GLOSSARY)
+    o = opened[key]
+    o.page.bring_to_front()
+    o.page.click("button[data-anchor]")
+    found, checked = set(), 0
+    for name, texts in o.page.evaluate(_TEXTS):
+        for text, gloss in texts:
+            if gloss is not None:
+                term, title, shown = gloss
+                assert title == GLOSSARY[term]["text"], (name, shown)
+                found.add(term)
+                continue
+            for term, forms in TERM_FORMS.items():
+                assert not any(f in text for f in forms), (key, name, term, text)
+            checked += 1
+    assert set(GLOSSARY) == found
+    assert checked > 100  # the words around the terms were looked at too
+
+
 def test_hostile_name_runs_nothing(context, pages):
     opened = Opened(context, pages["hostile"][0])
     opened.page.wait_for_timeout(300)

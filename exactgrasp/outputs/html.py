@@ -49,7 +49,7 @@ from exactgrasp.core.icr import finger_intervals
 from exactgrasp.core.epsilon import centroid, torque_scale
 from exactgrasp.outputs.files import write_atomic
 from exactgrasp.outputs.html_exact import exact_data
-from exactgrasp.outputs.html_story import group_of, steps, story_html
+from exactgrasp.outputs.html_story import GLOSSARY, group_of, steps, story_html
 from exactgrasp.core.numbers import Radical
 from exactgrasp.outputs.inputs import output_dir
 from exactgrasp.outputs.plot.geometry import (faces, facet_polygons, scaled_floats, section,
@@ -670,11 +670,12 @@ def _figure_json(pio, fig) -> dict:
 
 
 def _script() -> str:
-    """The page's script: the exact arithmetic (html_exact.js), then the page (html_page.js),
+    """The page's script: the exact arithmetic (html_exact.js), the glossary's tooltips
+    (html_gloss.js), then the page (html_page.js),
     package files read as text."""
     here = Path(__file__).resolve().parent
     return "\n".join((here / name).read_text(encoding="utf-8")
-                     for name in ("html_exact.js", "html_page.js"))
+                     for name in ("html_exact.js", "html_gloss.js", "html_page.js"))
 
 
 _STYLE = """
@@ -731,6 +732,7 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
     data = page_data(polygon, c, name)
     figs = _page_figures(go, pio, polygon, c, data)
     data["grid"] = GRID
+    data["glossary"] = [{"term": k, **v} for k, v in GLOSSARY.items()]
     xs = [v[0] for v in data["polygon"]]
     ys = [v[1] for v in data["polygon"]]
     data["size"] = max(max(xs) - min(xs), max(ys) - min(ys))

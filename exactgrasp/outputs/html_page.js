@@ -345,6 +345,8 @@ function showEpsilon(v) {
     : "ε ≈ " + e.toFixed(4) + " here (float; the exact ε is given at the exact points)";
 }
 
+// the elements whose words change with l: their terms glossed after every change
+const DYNAMIC = ["verdict", "reasons", "pieces", "ball", "anchor-check", "balance", "epsilon"];
 function update() {
   const v = exactVerdict(state.l);
   show(v);
@@ -352,6 +354,7 @@ function update() {
   showBalance(balance(v));
   showBars(v);
   showEpsilon(v);
+  DYNAMIC.forEach(id => Gloss.apply(document.getElementById(id)));
   if (frame === null) frame = setTimeout(() => { frame = null; redraw(); }, 0);
   document.body.dataset.updates = String(Number(document.body.dataset.updates || "0") + 1);
   return v;
@@ -548,5 +551,7 @@ if (D.traces.slices.length) {
   document.getElementById("slice-view").dataset.fixed = "0";
   linkPlane("slice-view", () => D.traces.slices[state.fixed].pair);
 }
+["header", "controls", "views", "tables"].forEach(id =>
+  Gloss.apply(id === "header" ? document.querySelector("header") : document.getElementById(id)));
 snap(X.anchors[0].key);
 document.body.dataset.ready = "yes";

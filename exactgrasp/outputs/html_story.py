@@ -19,31 +19,86 @@ __all__ = ["GLOSSARY", "steps", "group_of", "story_html", "GROUPS"]
 GROUPS = ("always", "cones", "forces", "planes", "pieces", "stable", "gfpr", "ball", "icr",
           "joint")
 
+#: subscript characters of the page's notation (digits, i, j, r, k)
+_SUBS = "\u2080-\u2089\u2c7c\u1d62\u1d63\u2096"
+
+#: The page's technical terms: what each means (the tooltip) and how the page writes it (a
+#: regular expression, valid in Python and in JavaScript, most specific terms first). Every
+#: occurrence in the page's visible text carries the tooltip: the story's by ``_abbr``, the
+#: rest (headings, labels, verdict, tables) by the script (html_gloss.js), from this dict.
 GLOSSARY = {
-    "friction cone": "the directions in which a finger can push without slipping: within "
-                     "atan(mu) of the edge's inward normal (eqs. 1-3)",
-    "span vector": "h_j, an extreme internal force: finger forces on the cone edges that sum "
-                   "to zero force (eqs. 4-8)",
-    "g_j": "the moment of the internal force h_j at finger positions l (eq. 13); in unit form "
-           "the signed distance from l to P_j",
-    "P_j": "the hyperplane g_j(l) = 0 of finger positions; P_j+ is g_j >= 0, P_j- is g_j <= 0 "
-           "(eqs. 19-21)",
-    "piece": "V^1_qr = P_q+ and P_r- in the box, V^2_qr = P_q- and P_r+: there a positive "
-             "mix of h_q and h_r has zero moment (eqs. 22-30)",
-    "GFPR": "Graspable Finger Position Region: the union of the pieces, where some internal "
-            "force in the closed cones balances the object (eq. 31)",
-    "stable ball": "the largest ball inside one piece; its centre c is the recommended "
-                   "grasp, its piece the Stable GFPR (eqs. 39-53)",
-    "ICR": "independent contact regions: an interval per finger in which every finger may "
-           "move at once and on its own (the largest cube of finger positions)",
-    "epsilon": "Ferrari-Canny's epsilon: the largest ball around 0 in the grasp wrench "
-               "hull; > 0 exactly when the grasp is force closure",
+    "Stable GFPR": dict(
+        text="the piece of the GFPR with the largest inscribed ball (ties: the larger "
+             "volume); its ball's centre c is the recommended grasp (eqs. 39-53)",
+        forms=r"Stable GFPR"),
+    "GFPR": dict(
+        text="Graspable Finger Position Region: the union of the pieces V^s_qr, where some "
+             "internal force in the closed friction cones balances the object (eq. 31)",
+        forms=r"\bGFPR\b|Graspable Finger Position Region"),
+    "friction cone": dict(
+        text="the directions in which a finger can push without slipping: within atan(mu) "
+             "of the edge's inward normal (eqs. 1-3)",
+        forms=r"friction cones?"),
+    "span vector": dict(
+        text="h_j, an extreme internal force: finger forces on the friction cones' edges "
+             "that sum to zero force (eqs. 4-8)",
+        forms=r"span vectors?"),
+    "internal force": dict(
+        text="finger forces inside the friction cones whose sum is zero; it holds the "
+             "object when its moment is zero too (eqs. 4-8)",
+        forms=r"internal forces?"),
+    "force closure": dict(
+        text="the finger forces can resist any disturbing force and torque: the contact "
+             "wrenches' positive span is everything (epsilon > 0)",
+        forms=r"force[ -]closure"),
+    "inscribed ball": dict(
+        text="the stable ball: the largest ball of finger positions inside one piece; any "
+             "joint move |l - c| <= r of the fingers keeps the grasp (eqs. 39-53)",
+        forms=r"(?:inscribed|stable) (?:ball|disc)s?"),
+    "ICR": dict(
+        text="independent contact regions: an interval on each finger's edge in which every "
+             "finger may move at once and on its own (the largest cube of finger positions)",
+        forms=r"\bICRs?\b|independent contact regions?"),
+    "epsilon": dict(
+        text="Ferrari-Canny's epsilon: the radius of the largest ball around 0 in the convex "
+             "hull of the contact wrenches; > 0 exactly when the grasp is force closure",
+        forms=r"\u03b5|\bepsilon\b|Ferrari-Canny"),
+    "P_j^+/-": dict(
+        text="the sides of P_j: P_j+ where g_j >= 0, P_j- where g_j <= 0 (eqs. 19-21)",
+        forms=rf"(?<![A-Za-z])P(?:[{_SUBS}]+|_j)[\u207a\u207b]"),
+    "P_j": dict(
+        text="the hyperplane g_j(l) = 0 of finger positions: there h_j alone has zero "
+             "moment (eqs. 19-21)",
+        forms=rf"(?<![A-Za-z])P(?:[{_SUBS}]+|_j\b)"),
+    "h_j": dict(
+        text="the j-th span vector: an extreme internal force, the cone edges' weights "
+             "(eqs. 4-8)",
+        forms=rf"(?<![A-Za-z])h(?:[{_SUBS}]+|_j\b)"),
+    "g_j": dict(
+        text="the moment of the internal force h_j at finger positions l (eq. 13), affine "
+             "in l; in unit form the signed distance from l to P_j",
+        forms=rf"(?<![A-Za-z])g(?:[{_SUBS}]+|_j\b)"),
+    "piece": dict(
+        text="V^1_qr = P_q+ and P_r- in the box, V^2_qr = P_q- and P_r+: there a positive "
+             "mix of h_q and h_r has zero moment (eqs. 22-30); pieces overlap",
+        forms=rf"(?<![A-Za-z])V(?:[\u00b9\u00b2\u02e2](?:[{_SUBS}]+|_\w+)|\^[12s]_\w+)"
+              r"|\bpieces?\b"),
+    "alpha weights": dict(
+        text="alpha_q, alpha_r >= 0: the weights of the two span vectors in a balancing "
+             "internal force, chosen so that alpha_q g_q + alpha_r g_r = 0",
+        forms=rf"\u03b1(?:[{_SUBS}]+)?|\balpha\b"),
+    "arc length": dict(
+        text="l_i: finger i's position, the arc length along its edge from the first "
+             "vertex (l_i = 0) in the direction t_i, 0 <= l_i <= L_i (eq. 9)",
+        forms=rf"arc lengths?|(?<![A-Za-z|])l(?:[{_SUBS}]+|_i\b)"),
 }
 
 
 def _abbr(term: str, shown: str | None = None) -> str:
-    return (f'<abbr title="{_html.escape(GLOSSARY[term])}">'
-            f'{_html.escape(shown or term)}</abbr>')
+    """The term (``shown``: HTML, else the term) with its tooltip."""
+    return (f'<abbr data-term="{_html.escape(term)}" '
+            f'title="{_html.escape(GLOSSARY[term]["text"])}">'
+            f'{shown or _html.escape(term)}</abbr>')
 
 
 def group_of(name: str) -> str:
@@ -96,7 +151,8 @@ def steps(c: Candidate) -> list[dict]:
              groups=["always", "cones", "forces", "planes"], panel=["balance", "g-bars"],
              text=f"The moment of h<sub>j</sub> at l is {_abbr('g_j', 'g<sub>j</sub>(l)')} "
                   f"(eq. 13), affine in l; it is zero on the plane "
-                  f"{_abbr('P_j', 'P<sub>j</sub>')} and positive on its + side (eqs. 13-21). "
+                  f"{_abbr('P_j', 'P<sub>j</sub>')} and positive on its + side, "
+                  f"{_abbr('P_j^+/-', 'P<sub>j</sub><sup>+</sup>')} (eqs. 13-21). "
                   f"The bars show every g<sub>j</sub>(l).",
              question="When are all the bars on one side of 0, and what does the page say then?",
              answer="Then no mix of the h<sub>j</sub> has zero moment: not held."),
@@ -130,7 +186,7 @@ def _later_steps(piece, free, free_text) -> list[dict]:
         dict(key="ball", title="6 the stable ball", groups=["always", "cones", "forces", "gfpr",
                                                            "stable", "ball"],
              panel=["balance", "g-bars", "ball"],
-             text=f"The largest ball inside a piece, the {_abbr('stable ball')} (eqs. 39-53): "
+             text=f"The largest ball inside a piece, the {_abbr('inscribed ball', 'stable ball')} (eqs. 39-53): "
                   f"its centre c is the recommended grasp, its piece the Stable GFPR.",
              question="Move one finger by r from c (the axis points): still held?",
              answer="Yes: c \u00b1 r e<sub>i</sub> is on the ball, inside the piece."),
@@ -146,7 +202,8 @@ def _later_steps(piece, free, free_text) -> list[dict]:
         dict(key="epsilon", title="8 epsilon", groups=list(GROUPS),
              panel=["balance", "epsilon", "g-bars", "ball"],
              text=f"{_abbr('epsilon')} measures the margin: the largest disturbance the "
-                  f"grasp resists. Exact at the exact points, a float reading elsewhere.",
+                  f"grasp resists, > 0 exactly when the grasp is in force closure. Exact at the "
+                  f"exact points, a float reading elsewhere.",
              question="What is epsilon at a point on the boundary?",
              answer="0: the origin is on the wrench hull's boundary, or outside it."),
     ]
