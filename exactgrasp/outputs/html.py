@@ -49,7 +49,7 @@ from exactgrasp.core.icr import finger_intervals
 from exactgrasp.core.epsilon import centroid, torque_scale
 from exactgrasp.outputs.files import write_atomic
 from exactgrasp.outputs.html_exact import exact_data
-from exactgrasp.outputs.html_story import group_of, steps, story_html
+from exactgrasp.outputs.html_story import GLOSSARY, group_of, steps, story_html
 from exactgrasp.core.numbers import Radical
 from exactgrasp.outputs.inputs import output_dir
 from exactgrasp.outputs.plot.geometry import faces, scaled_floats, section, sort_planar, vertices_l
@@ -337,7 +337,10 @@ def _region3_figure(go, c: Candidate, data: dict):
     fig.add_scatter3d(x=[], y=[], z=[], mode="lines", line=dict(color=_POINT, width=3),
                       name="lines through l", showlegend=False, hoverinfo="skip")
     la = c.labels
-    axis = lambda k: dict(title=f"l{_sub(la[k])} (edge {la[k]})", range=[-0.02 * L[k], 1.02 * L[k]])
+    # the l1 and l3 axes' zero ticks meet at the box's corner nearest the viewer: 0 is
+    # labelled on l1 (and l2, at another corner) only
+    axis = lambda k: dict(title=f"l{_sub(la[k])} (edge {la[k]})",
+                          range=[-0.02 * L[k], 1.02 * L[k]], **axis_ticks(L[k], k != 2))
     fig.update_layout(
         title=dict(text="Finger positions l: the GFPR's pieces and the stable ball (drag to turn)",
                    font=dict(size=14)),
@@ -346,6 +349,18 @@ def _region3_figure(go, c: Candidate, data: dict):
         legend=dict(orientation="h", y=0.0, font=dict(size=11), groupclick="togglegroup"),
         margin=dict(l=0, r=0, t=40, b=0), autosize=True)
     return fig, traces
+
+
+def axis_ticks(length: float, zero: bool) -> dict:
+    """Ticks at multiples of a round step (1, 2 or 5 times a power of ten, about five of them)
+    from 0 to ``length``, 0 labelled only when ``zero``: two axes meeting at the origin label it
+    once (plotly's automatic ticks print both zeros there, read as "00")."""
+    raw = length / 5
+    power = 10.0 ** math.floor(math.log10(raw))
+    step = next(m * power for m in (1, 2, 5, 10) if m * power >= raw)
+    vals = [k * step for k in range(int(length / step + 1e-9) + 1)]
+    vals = [round(v, 12) for v in vals if zero or v > 0]
+    return dict(tickmode="array", tickvals=vals, ticktext=[f"{v:g}" for v in vals])
 
 
 def _add_planes(go, fig, c: Candidate) -> None:
@@ -487,9 +502,10 @@ def _region2_figure(go, c: Candidate, data: dict):
     fig.update_layout(title=dict(text="Finger positions l: the GFPR in the rectangle",
                                  font=dict(size=14)),
                       xaxis=dict(title=f"l{la[0]} (edge {la[0]})", scaleanchor="y",
-                                 scaleratio=1, range=[-0.05 * L[0], 1.05 * L[0]]),
+                                 scaleratio=1, range=[-0.05 * L[0], 1.05 * L[0]],
+                                 **axis_ticks(L[0], True)),
                       yaxis=dict(title=f"l{la[1]} (edge {la[1]})",
-                                 range=[-0.05 * L[1], 1.05 * L[1]]),
+                                 range=[-0.05 * L[1], 1.05 * L[1]], **axis_ticks(L[1], False)),
                       legend=dict(font=dict(size=11)), dragmode=False,
                       margin=dict(l=50, r=10, t=40, b=40), plot_bgcolor="white", autosize=True)
     return fig, traces
@@ -519,9 +535,9 @@ def _section_pairs(n: int) -> list[tuple[int, int]]:
     return pairs if len(pairs) <= SECTION_PAIRS else [(i, i + 1) for i in range(n - 1)]
 
 
-def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
-    """More than 3 fingers: the section of the GFPR through the current point in (l_i, l_j),
-    the others fixed; the script fills the heatmap (the float test on a GRID x GRID grid, a
+def _section_figure(go, c: Candidate, data: dict, i: int, j: int, title: str | None = None):
+    """More than 3 fingers, or the slice of 3: the section of the GFPR through the current
+    point in (l_i, l_j), the others fixed; the script fills the heatmap (the float test on a GRID x GRID grid, a
     picture) and draws the sections of the P_j, of the stable ball and of the ICR cube."""
     fig = go.Figure()
     Li, Lj = data["fingers"][i]["length"], data["fingers"][j]["length"]
@@ -546,11 +562,13 @@ def _section_figure(go, c: Candidate, data: dict, i: int, j: int):
                         line=dict(color=colour, width=1, dash="dash"), showlegend=False,
                         name=f"P{_sub(h.label)}", hoverinfo="name")
     la = c.labels
-    fig.update_layout(title=dict(text=f"section in (l{_sub(la[i])}, l{_sub(la[j])}) through l",
+    title = title or f"section in (l{_sub(la[i])}, l{_sub(la[j])}) through l"
+    fig.update_layout(title=dict(text=title,
                                  font=dict(size=12)),
                       xaxis=dict(title=f"l{_sub(la[i])}", range=[0, Li], scaleanchor="y",
-                                 scaleratio=1, constrain="domain"),
-                      yaxis=dict(title=f"l{_sub(la[j])}", range=[0, Lj], constrain="domain"),
+                                 scaleratio=1, constrain="domain", **axis_ticks(Li, True)),
+                      yaxis=dict(title=f"l{_sub(la[j])}", range=[0, Lj], constrain="domain",
+                                 **axis_ticks(Lj, False)),
                       margin=dict(l=40, r=6, t=28, b=34), height=270, width=290,
                       dragmode=False)
     return fig, {"grid": 0, "point": 1, "ball": 2, "icr": 3, "planes": planes, "pair": [i, j]}
@@ -635,11 +653,12 @@ def _figure_json(pio, fig) -> dict:
 
 
 def _script() -> str:
-    """The page's script: the exact arithmetic (html_exact.js), then the page (html_page.js),
+    """The page's script: the exact arithmetic (html_exact.js), the glossary's tooltips
+    (html_gloss.js), then the page (html_page.js),
     package files read as text."""
     here = Path(__file__).resolve().parent
     return "\n".join((here / name).read_text(encoding="utf-8")
-                     for name in ("html_exact.js", "html_page.js"))
+                     for name in ("html_exact.js", "html_gloss.js", "html_page.js"))
 
 
 _STYLE = """
@@ -660,6 +679,7 @@ abbr[title] { text-decoration: underline dotted; cursor: help; }
 #object-view { flex: 1 1 26em; min-width: 20em; height: 36em; }
 #region-view { flex: 1.3 1 30em; min-width: 22em; height: 40em; }
 .sections { flex: 1.3 1 30em; display: flex; flex-wrap: wrap; }
+.slice { flex: 0 1 19em; font-size: 0.9em; } .slice .note { max-width: 19em; }
 .finger { display: grid; grid-template-columns: 4.2em 1fr 4.5em; gap: 0.1em 0.4em;
   align-items: center; margin-bottom: 0.35em; }
 .finger input[type=text] { width: 100%; box-sizing: border-box; font-family: monospace; }
@@ -695,6 +715,7 @@ def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
     data = page_data(polygon, c, name)
     figs = _page_figures(go, pio, polygon, c, data)
     data["grid"] = GRID
+    data["glossary"] = [{"term": k, **v} for k, v in GLOSSARY.items()]
     xs = [v[0] for v in data["polygon"]]
     ys = [v[1] for v in data["polygon"]]
     data["size"] = max(max(xs) - min(xs), max(ys) - min(ys))
@@ -716,17 +737,23 @@ def _page_figures(go, pio, polygon: Polygon, c: Candidate, data: dict) -> dict:
     (more); the traces the script moves go into ``data["traces"]``."""
     n = len(c.edges)
     obj, obj_traces = _object_figure(go, polygon, c, data)
-    figs = {"object": _figure_json(pio, obj), "region": None, "sections": []}
-    data["traces"] = {"object": obj_traces, "region": None, "sections": []}
+    figs = {"object": _figure_json(pio, obj), "region": None, "sections": [], "slices": []}
+    data["traces"] = {"object": obj_traces, "region": None, "sections": [], "slices": []}
     if n in (2, 3):
         fig, tr = (_region2_figure if n == 2 else _region3_figure)(go, c, data)
         figs["region"], data["traces"]["region"] = _figure_json(pio, fig), tr
-    else:
+    if n == 3:  # beside the 3-D view, a slice through l with one finger fixed (chosen on the page)
+        for k, (i, j) in enumerate(((1, 2), (0, 2), (0, 1))):
+            fig, tr = _section_figure(go, c, data, i, j, f"slice through l, l{_sub(c.labels[k])} "
+                                                        f"fixed")
+            figs["slices"].append(_figure_json(pio, fig))
+            data["traces"]["slices"].append(tr)
+    elif n > 3:
         for i, j in _section_pairs(n):
             fig, tr = _section_figure(go, c, data, i, j)
             figs["sections"].append(_figure_json(pio, fig))
             data["traces"]["sections"].append(tr)
-    for fig in [figs["object"], figs["region"], *figs["sections"]]:
+    for fig in [figs["object"], figs["region"], *figs["sections"], *figs["slices"]]:
         for t in (fig or {"data": []})["data"]:
             t["meta"] = group_of(t.get("name", ""))  # what the story's steps show or hide
     data["story"] = [{"key": s["key"], "groups": s["groups"], "panel": s["panel"]}
@@ -797,11 +824,25 @@ def _sub(label) -> str:
     return "".join(chr(0x2080 + int(ch)) for ch in str(label))
 
 
-def _views(n: int, sections: int) -> str:
+def _slice_html(labels) -> str:
+    """3 fingers: the slice's place, the choice of its fixed finger, and its key."""
+    opts = "".join(f'<option value="{k}">l{_sub(lab)} (edge {lab})</option>'
+                   for k, lab in enumerate(labels))
+    return ('<div class="slice" id="slice"><label>fixed finger: <select id="slice-fixed">'
+            f'{opts}</select></label><div id="slice-view"></div>'
+            '<p class="note key">The slice through the current point with the chosen finger '
+            'where it is (click in it to move there). Green: the GFPR (a float test on a grid: '
+            'a picture; the verdict is exact); dashed: the P<sub>j</sub>; red: the stable ball; '
+            'blue: the ICR cube; the diamond: l.</p></div>\n')
+
+
+def _views(n: int, sections: int, labels=()) -> str:
     """The plots' places: the object, and the region or the ``sections`` sections."""
     views = '<div id="object-view"></div>\n'
-    if n in (2, 3):
+    if n == 2:
         return views + '<div id="region-view"></div>\n'
+    if n == 3:
+        return views + '<div id="region-view"></div>\n' + _slice_html(labels)
     return views + '<div class="sections" id="sections">' + "".join(
         f'<div id="section-{k}"></div>' for k in range(sections)) + (
         '<p class="note key">Sections through the current point, the other fingers where '
@@ -829,7 +870,7 @@ def _document(c: Candidate, name: str | None, data: dict, figs: dict, plotlyjs: 
     st = c.stable
     labels = "-".join(map(str, c.labels))
     esc = _html.escape
-    views = _views(len(c.edges), len(figs["sections"]))
+    views = _views(len(c.edges), len(figs["sections"]), c.labels)
     name_html = f' <span class="name">{esc(name)}</span>' if name else ""
     title = f"exactgrasp: candidate {labels}" + (f" ({name})" if name else "")
     stable_line = "" if st is None else '<p id="ball"></p>'
