@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
+import math
 from fractions import Fraction
 from typing import Sequence
 
@@ -239,6 +240,7 @@ def first_conflict(segs: Sequence[tuple[Vec, Vec]]) -> tuple[int, int] | None:
     polyline is simple: a Shamos-Hoey sweep, O(n log n) exact predicates. The pair is the
     first in label order (as :func:`first_conflict_quadratic` finds) when that takes at most
     NAME_BUDGET comparisons, else the first pair the sweep meets."""
+    segs = _integral(segs)
     found = _sweep(segs)
     if found is None:
         return None
@@ -246,6 +248,22 @@ def first_conflict(segs: Sequence[tuple[Vec, Vec]]) -> tuple[int, int] | None:
     if i * len(segs) <= NAME_BUDGET:
         return first_conflict_quadratic(segs, i + 1)
     return found
+
+
+def _integral(segs: Sequence[tuple[Vec, Vec]]) -> Sequence[tuple[Vec, Vec]]:
+    """The edges with every coordinate times the common denominator D of them all, as Python
+    integers, when D is at most 2^256 (else the edges as given). Every predicate of the sweep
+    is a sign of a form homogeneous in the coordinates, so the positive factor D changes no
+    answer, and integer arithmetic is several times faster than Fractions."""
+    D = 1
+    for a, _ in segs:
+        for x in a:
+            D = math.lcm(D, Fraction(x).denominator)
+            if D > 1 << 256:
+                return segs
+    if D == 1 and all(type(x) is int for a, _ in segs for x in a):
+        return segs
+    return [tuple(tuple(int(Fraction(x) * D) for x in v) for v in seg) for seg in segs]
 
 
 def _sweep(segs: Sequence[tuple[Vec, Vec]]) -> tuple[int, int] | None:
@@ -298,10 +316,14 @@ def _below(t: tuple[Vec, Vec], s: tuple[Vec, Vec], p: Vec) -> bool:
     (tx0, ty0), (tx1, ty1) = t
     if tx0 == tx1:
         y = min(max(p[1], ty0), ty1)
+        if y != p[1]:
+            return y < p[1]
     else:
-        y = ty0 + (p[0] - tx0) * (ty1 - ty0) / (tx1 - tx0)
-    if y != p[1]:
-        return y < p[1]
+        # the sign of t's height at x = p_x less p_y, times tx1 - tx0 > 0: no division, so
+        # integer coordinates stay integers
+        h = (ty0 - p[1]) * (tx1 - tx0) + (p[0] - tx0) * (ty1 - ty0)
+        if h != 0:
+            return h < 0
     (sx0, sy0), (sx1, sy1) = s
     # slopes compared without division: dy_t / dx_t < dy_s / dx_s, dx >= 0 (0: vertical)
     dxt, dyt, dxs, dys = tx1 - tx0, ty1 - ty0, sx1 - sx0, sy1 - sy0
