@@ -9,8 +9,8 @@ the inputs' change events as a user types -- equals the exact pipeline's
 exactly on a hyperplane P_j or on a face of the box; a hostile name runs nothing; at 1400x900
 the controls, the verdict and both views are on screen at once, and at 800 px nothing overlaps.
 
-The README's and the tutorial's screenshot, docs/img/html_paper_1-2-4.png, is taken here: to
-retake it (then look at it, and commit), run `make screenshot`
+The screenshot of the interactive page guide and of the tutorial, docs/img/html_paper_1-2-4.png,
+is taken here: to retake it (then look at it, and commit), run `make screenshot`
 (EXACTGRASP_UPDATE_SCREENSHOT=1 .venv/bin/python -m pytest tests/test_html_browser.py -k
 screenshot).
 """

@@ -1,4 +1,8 @@
-"""Every command README.md shows is run, and the output it shows is checked.
+"""Every command README.md and the documentation show is run, and the output they show is
+checked.
+
+The documents: README.md, docs/*.md and docs/guides/*.md (:data:`DOCUMENTS`), except
+docs/tutorial.md, which tests/test_tutorial.py runs with its whole output and its figures.
 
 A fenced block labelled ``console`` is a shell transcript. Each line starting with ``$ `` is a
 command (a line ending in a backslash, or an open ``for``/``do`` loop, continues it on the next
@@ -16,10 +20,8 @@ with the virtualenv's ``exactgrasp`` first on PATH. A block that shows something
 run here (a cluster of several machines, the synopsis of the command line) is not labelled
 ``console``; :data:`NOT_RUN` names those blocks by their first line, with the reason, and
 :func:`test_every_command_block_is_run_or_declared` fails on any other block that shows a
-command, so a new example cannot escape the check.
-
-The same checker runs docs/tutorial.md's console blocks in tests/test_tutorial.py with the whole
-output; this one compares excerpts, as a README shows them.
+command, so a new example cannot escape the check. A ``python`` block is a doctest and runs in
+the same directory.
 """
 
 from __future__ import annotations
@@ -35,9 +37,14 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 README = ROOT / "README.md"
-FENCE = re.compile(r"^```([\w-]*)[ \t]*\n(.*?)^```[ \t]*$", re.M | re.S)
+#: the documents whose blocks are run: the README and the pages of the documentation site
+DOCUMENTS = [README, *sorted((ROOT / "docs").glob("*.md")),
+             *sorted((ROOT / "docs" / "guides").glob("*.md"))]
+DOCUMENTS.remove(ROOT / "docs" / "tutorial.md")  # tests/test_tutorial.py runs it whole
+#: a fence opens with a language (``console``) or a MyST directive (``{toctree}``)
+FENCE = re.compile(r"^```([\w-]*|\{[\w-]+\}[^\n]*?)[ \t]*\n(.*?)^```[ \t]*$", re.M | re.S)
 BIN = Path(sys.executable).parent
-#: what a command may take at most (the slowest README block runs the float facade over every
+#: what a command may take at most (the slowest block runs the float facade over every
 #: golden file)
 TIMEOUT = 900
 
@@ -58,6 +65,11 @@ class Block:
     lang: str
     body: str
     line: int  # line of the opening fence, 1-based
+    doc: str = "README.md"  # the document, relative to the repository
+
+    @property
+    def where(self) -> str:
+        return f"{self.doc}:{self.line}"
 
     @property
     def first(self) -> str:
@@ -71,8 +83,8 @@ class Command:
     expected: list[str]
 
 
-def blocks(text: str) -> list[Block]:
-    return [Block(m.group(1), m.group(2), text.count("\n", 0, m.start()) + 1)
+def blocks(text: str, doc: str = "README.md") -> list[Block]:
+    return [Block(m.group(1), m.group(2), text.count("\n", 0, m.start()) + 1, doc)
             for m in FENCE.finditer(text)]
 
 
@@ -101,7 +113,7 @@ def commands(block: Block) -> list[Command]:
         elif out:
             out[-1].expected.append(line.rstrip())
         else:
-            raise ValueError(f"README.md:{block.line + 1 + i}: output before any command")
+            raise ValueError(f"{block.doc}:{block.line + 1 + i}: output before any command")
         i += 1
     return out
 
@@ -160,10 +172,10 @@ def run_block(block: Block, tmp: Path) -> list[str]:
                            stderr=subprocess.STDOUT, text=True, timeout=TIMEOUT)
         got = p.stdout.splitlines()
         if "Traceback (most recent call last)" in p.stdout:
-            problems.append(f"README.md:{cmd.line}: $ {cmd.text}\n  printed a traceback")
+            problems.append(f"{block.doc}:{cmd.line}: $ {cmd.text}\n  printed a traceback")
         missing = excerpt_matches(cmd.expected, got)
         if missing is not None:
-            problems.append(f"README.md:{cmd.line}: $ {cmd.text}\n  (exit {p.returncode}) "
+            problems.append(f"{block.doc}:{cmd.line}: $ {cmd.text}\n  (exit {p.returncode}) "
                             f"does not print the line shown: {missing!r}\n  it printed:\n"
                             + "\n".join("    " + x for x in got[:80]))
     return problems
@@ -195,10 +207,19 @@ def test_commands_are_split_as_a_shell_would_read_them():
     assert [c.expected for c in cs] == [[], ["x"], ["..."]]
 
 
-# ------------------------------------------------------------------ the README
+# ------------------------------------------------------------------ the documents
 
 def _readme_blocks() -> list[Block]:
-    return blocks(README.read_text(encoding="utf-8"))
+    """The blocks of every document of :data:`DOCUMENTS`."""
+    return [b for d in DOCUMENTS
+            for b in blocks(d.read_text(encoding="utf-8"), d.relative_to(ROOT).as_posix())]
+
+
+def test_the_documents_are_the_readme_and_the_site():
+    names = {d.relative_to(ROOT).as_posix() for d in DOCUMENTS}
+    assert {"README.md", "docs/commands.md", "docs/guides/conformance.md",
+            "docs/guides/corpus.md"} <= names
+    assert "docs/tutorial.md" not in names
 
 
 def _console_blocks() -> list[Block]:
@@ -209,22 +230,23 @@ def test_every_command_block_is_run_or_declared():
     """A block showing a command (a line starting with ``$ ``, ``exactgrasp `` or ``make ``) is
     either run (``console``) or named in NOT_RUN with its reason."""
     shows = re.compile(r"^(\S*\$ |exactgrasp |make |\.venv/)", re.M)
-    loose = [f"README.md:{b.line}: {b.first!r}" for b in _readme_blocks()
+    loose = [f"{b.where}: {b.first!r}" for b in _readme_blocks()
              if b.lang not in ("console", "json", "python") and shows.search(b.body)
              and b.first.rstrip() not in NOT_RUN]
     assert not loose, "blocks that show commands but are neither run nor declared:\n" + "\n".join(
         loose)
     firsts = {b.first.rstrip() for b in _readme_blocks()}
-    assert set(NOT_RUN) <= firsts, "NOT_RUN names blocks the README no longer has"
+    assert set(NOT_RUN) <= firsts, "NOT_RUN names blocks the documents no longer have"
     for b in _console_blocks():
-        assert b.first.startswith("$ "), f"README.md:{b.line}: a console block starts with '$ '"
-    assert len(_console_blocks()) >= 4
+        assert b.first.startswith("$ "), f"{b.where}: a console block starts with '$ '"
+    assert len(_console_blocks()) >= 6
+    assert [b for b in _console_blocks() if b.doc == "README.md"]
 
 
 def _params() -> list:
     """The console blocks; one that runs the float facade (``--engine float``) shows what its
     rounding gives, so ``make test-cpus`` runs it under every BLAS kernel too."""
-    return [pytest.param(b, id=f"README.md:{b.line}",
+    return [pytest.param(b, id=b.where,
                          marks=[pytest.mark.float_rounding] if "--engine float" in b.body else [])
             for b in _console_blocks()]
 
@@ -240,7 +262,7 @@ def _python_blocks() -> list[Block]:
 
 
 def test_python_blocks_are_doctests_that_pass(tmp_path):
-    """Every Python block of the README runs as a doctest (in the directory of the console
+    """Every Python block of the documents runs as a doctest (in the directory of the console
     blocks) and prints what it shows."""
     import doctest
     import io
@@ -252,9 +274,9 @@ def test_python_blocks_are_doctests_that_pass(tmp_path):
     os.chdir(work)
     try:
         for b in pys:
-            assert b.body.lstrip().startswith(">>> "), f"README.md:{b.line}: not a doctest"
-            test = doctest.DocTestParser().get_doctest(b.body, {}, f"README.md:{b.line}",
-                                                       str(README), b.line)
+            assert b.body.lstrip().startswith(">>> "), f"{b.where}: not a doctest"
+            test = doctest.DocTestParser().get_doctest(b.body, {}, b.where,
+                                                       str(ROOT / b.doc), b.line)
             report = io.StringIO()
             res = doctest.DocTestRunner(verbose=False).run(test, out=report.write)
             assert res.attempted > 0 and res.failed == 0, report.getvalue()

@@ -5,7 +5,7 @@
 * with check_floats every float copy of the corpus agrees with its exact value, and a wrong
   copy is named by its path in the document;
 * it refuses what is not an analysis (a missing file, an input file, bad JSON, a cube root);
-* the README's example runs as written.
+* the conformance guide's load_analysis example runs as written.
 
 Version 1 and upgrade() are tested in test_schema2.py.
 """
@@ -86,13 +86,14 @@ def test_load_refusals(tmp_path):
         load_analysis(tmp_path / "cube.json")
 
 
-def test_readme_load_analysis_example():
-    """The README's load_analysis block (a doctest; tests/test_readme.py runs it too), its
-    statements run from the README text itself: the values it names are the exact ones."""
+def test_docs_load_analysis_example():
+    """The load_analysis block of the conformance guide (a doctest; tests/test_readme.py runs it
+    too), its statements run from the guide's text itself: the values it names are the exact
+    ones."""
     import doctest
     import os
 
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    readme = (ROOT / "docs" / "guides" / "conformance.md").read_text(encoding="utf-8")
     at = readme.index("`exactgrasp.load_analysis` reads a golden file with every number exact")
     block = readme[readme.index("```python\n", at) + 10:]
     block = block[:block.index("```")]
@@ -101,7 +102,7 @@ def test_readme_load_analysis_example():
     try:
         os.chdir(ROOT)
         for ex in doctest.DocTestParser().get_examples(block):
-            exec(compile(ex.source, "README.md", "single"), ns)
+            exec(compile(ex.source, "conformance.md", "single"), ns)
     finally:
         os.chdir(cwd)
     c = ns["c"]

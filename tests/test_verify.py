@@ -569,7 +569,7 @@ def test_malformed_theirs_is_one_line_exit_2(tmp_path, kind):
 
 
 def test_an_unreadable_file_of_theirs_in_a_directory_fails_alone(planted):
-    """README's recipe: a planner that fails on one input leaves an empty file; verify over the
+    """The conformance guide's recipe: a planner that fails on one input leaves an empty file; verify over the
     directory reports that file as failed and still verifies the others (exit 1, not 2)."""
     gold, theirs = planted
     (theirs / "paper-2f.json").write_text("")
