@@ -1,8 +1,11 @@
 # exactgrasp build / set-up.  GNU make.
 #
 #   make deps     system packages (libcdd-dev, libgmp-dev, lrslib, chromium); apt-get only when missing
-#   make .venv    virtualenv with `pip install -e '.[test]'` (redone only when pyproject.toml changes)
-#   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options)
+#   make .venv    virtualenv with `pip install -e '.[test,docs]'` (redone only when pyproject.toml
+#                 or this Makefile's install line changes)
+#   make test     run the test suite (PYTEST_ARGS='-k foo -x' to pass options); it builds the
+#                 documentation too (tests/test_docs_site.py)
+#   make docs     the documentation site into docs/_build/html (sphinx-build -W: a warning fails)
 #   make test-cpus  the float-sensitive tests (-m float_rounding) once per OpenBLAS kernel this
 #                 CPU can run (Prescott, Sandybridge, Haswell, Zen, SkylakeX; tests/cpus.sh)
 #   make demo     the paper's example through the CLI; its Figs. 7-10 and its html page into out/
@@ -29,7 +32,7 @@ CHROMIUM    ?= /usr/bin/chromium
 
 SHELL := /bin/bash
 
-.PHONY: all deps venv .venv setup demo test test-cpus screenshot proofs bench corpus clean
+.PHONY: all deps venv .venv setup demo test test-cpus screenshot proofs bench corpus docs clean
 
 all: setup
 
@@ -65,10 +68,19 @@ deps:
 $(VPY):
 	$(PYTHON) -m venv $(VENV)
 
-# Reinstall only when pyproject.toml changes (deps is order-only: checked, never forces a reinstall).
+# Reinstall only when pyproject.toml changes, or the extras installed here do (the stamp records
+# them: a venv made before the docs extra existed is brought up to date). deps is order-only:
+# checked, never forces a reinstall.
+EXTRAS      := test,docs
 $(STAMP): pyproject.toml | deps $(VPY)
-	$(VPIP) install -e '.[test]'
-	@touch $@
+	$(VPIP) install -e '.[$(EXTRAS)]'
+	@echo '$(EXTRAS)' > $@
+
+# a stamp of other extras is out of date
+ifneq ($(shell cat $(STAMP) 2>/dev/null),$(EXTRAS))
+$(STAMP): FORCE
+endif
+FORCE:
 
 setup venv .venv: $(STAMP)
 
@@ -87,6 +99,10 @@ test: setup
 # Not part of `make test` or CI: those leave the machine's own OPENBLAS_* settings alone.
 test-cpus: setup
 	tests/cpus.sh $(VPY) $(PYTEST_ARGS)
+
+docs: setup
+	$(VPY) -m sphinx -W --keep-going -q -b html docs docs/_build/html
+	@echo "docs: open docs/_build/html/index.html"
 
 screenshot: setup
 	EXACTGRASP_UPDATE_SCREENSHOT=1 $(VPY) -m pytest -q tests/test_html_browser.py -k screenshot
@@ -114,4 +130,4 @@ bench: setup
 	$(VPY) bench/estimate.py
 
 clean:
-	rm -rf $(VENV) *.egg-info build .pytest_cache
+	rm -rf $(VENV) *.egg-info build .pytest_cache docs/_build docs/api
