@@ -1,4 +1,4 @@
-"""What the Ferrari–Canny epsilon (issue 14) adds to an analysis (not a test).
+"""What the Ferrari–Canny epsilon adds to an analysis (not a test).
 
     .venv/bin/python bench/epsilon.py [--quick]
 

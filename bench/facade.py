@@ -1,4 +1,4 @@
-"""Time the float facade beside the exact pipeline (issue 4, "Measure").
+"""Time the float facade beside the exact pipeline.
 
     .venv/bin/python bench/facade.py [--repeat N] [--only paper|12-gon]
 

@@ -7,7 +7,8 @@ the workload's own): the exact analysis with one process (CPU and wall seconds, 
 pieces, exact basic solves per full-dimensional piece, LP stages, fallbacks to the basis
 enumeration, JSON sizes at each ``--detail``), the same with ``--jobs 2`` (wall, and CPU of all
 processes), and the float facade on the same work (CPU seconds; the ratio exact / float is
-what exactness costs a user). Targets of issue 9 are printed beside the figures.
+what exactness costs a user). Each workload's target CPU time is printed
+beside its figures.
 
 Workloads: the paper's object (3 fingers), bench/run.py's rational 12-gon (3 and 4 fingers),
 examples/octagon-rational.json (4 and 5 fingers), examples/hexagon.json (5 and 6 fingers).

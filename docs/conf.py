@@ -39,7 +39,7 @@ exclude_patterns = ["_build", "api/_template*"]
 # work both on GitHub and in the built site
 myst_heading_anchors = 4
 myst_enable_extensions = ["dollarmath"]
-# the docs show shell sessions, JSON and text; none of them is Python to highlight strictly
+# the docs show shell transcripts, JSON and text; none of them is Python to highlight strictly
 highlight_language = "none"
 
 autodoc_default_options = {"members": True, "undoc-members": True, "show-inheritance": True}

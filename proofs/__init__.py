@@ -1,4 +1,4 @@
-"""Machine-checked statements of the paper's propositions and claims (issue 5).
+"""Machine-checked statements of the paper's propositions and claims.
 
 Run ``python -m proofs`` from the repository root (``make proofs``) for the status table;
 ``python -m proofs KEY ...`` runs only some claims, ``--quick`` uses smaller bounds.

@@ -1,4 +1,4 @@
-"""Is the Stable GFPR's centre also a good grasp by the Ferrari–Canny epsilon? (issue 14)
+"""Is the Stable GFPR's centre also a good grasp by the Ferrari–Canny epsilon?
 
 The paper chooses the finger positions as the centre of the largest ball inscribed in a piece
 of the GFPR (eq. 53): the positions that tolerate the largest displacement of the fingers. It

@@ -1,4 +1,4 @@
-"""Tests of the ``exactgrasp analyze`` command for the exact core (issue 2): JSON output, options,
+"""Tests of the ``exactgrasp analyze`` command for the exact core: JSON output, options,
 ``python -m exactgrasp``, and one test per kind of bad input (exit status 2, exactly one line on
 stderr naming the file or the field, no traceback). Run as real subprocesses.
 """

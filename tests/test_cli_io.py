@@ -1,4 +1,4 @@
-"""The command's input and output channels (issue 10): hostile sources (devices, pipes, large
+"""The command's input and output channels: hostile sources (devices, pipes, large
 standard input) are read at most up to the limit, under a memory limit and a timeout; ``-`` is
 standard input; a UTF-8 byte-order mark is accepted; Ctrl-C, a full disk and a closed pipe end
 with one line (or none) and the documented exit status, never a traceback.

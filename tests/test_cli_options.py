@@ -1,4 +1,4 @@
-"""The command line's options and exit statuses (issue 10): one rule for fingers and edges shared
+"""The command line's options and exit statuses: one rule for fingers and edges shared
 by analyze, compare and plot; every shipped example runs with no flags; compare reports a failing
 float side and keeps the exact one; the limit options on every command that reads an input;
 golden validates before writing; non-graspable plots and empty or negative --edges are errors;

@@ -1,4 +1,4 @@
-"""``exactgrasp corpus`` (issue 12, items 2, 3 and 5): the generator, the Dask runner and its
+"""``exactgrasp corpus``: the generator, the Dask runner and its
 manifest, and the shipped corpus tests/corpus.
 
 * the generator: same seed, same bytes; every kind has its property, checked from the exact

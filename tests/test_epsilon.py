@@ -1,4 +1,4 @@
-"""The Ferrari–Canny epsilon (issue 14, exactgrasp/core/epsilon.py): hand-checked grasps, the paper's
+"""The Ferrari–Canny epsilon (exactgrasp/core/epsilon.py): hand-checked grasps, the paper's
 stable grasp pinned, exact versus scipy's qhull (the float facade) on random grasps, exact
 versus the independent force-closure LP (proofs/force_closure.py), and degenerate hulls where
 the float hull misjudges."""

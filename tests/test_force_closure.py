@@ -1,4 +1,4 @@
-"""Force closure versus the GFPR (issue 5, proofs/force_closure.py): exact examples and the
+"""Force closure versus the GFPR (proofs/force_closure.py): exact examples and the
 theorem, checked on random points with the independent exact LP."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The golden corpus (issue 4, item 4): examples/, tests/golden/ (written by
+"""The golden corpus: examples/, tests/golden/ (written by
 exactgrasp.outputs.golden) and schemas/analysis-2.json. The exact reader is tested in
 test_schema.py, the parser of exact strings in test_expression.py.
 
@@ -268,7 +268,7 @@ BREAKAGES = {
     "best without radius": lambda d: d["best"].pop("radius"),
     "cone edge name": lambda d: _set(["name"], "e11")(_graspable(d)["cone_edges"][0]),
     "point with 3 coordinates": lambda d: d["edges"][0]["start"].append(d["edges"][0]["start"][0]),
-    # schema 2 (issue 12): explicit fields a third-party reader asked for
+    # schema 2: explicit fields a third-party reader asked for
     "graspable without stable": lambda d: _graspable(d).pop("stable"),
     "graspable without lengths": lambda d: _graspable(d).pop("lengths"),
     "piece without full_dimensional": lambda d: _nonempty_piece(d).pop("full_dimensional"),

@@ -1,4 +1,4 @@
-"""Hardened input (issue 4, item 5): the command line against malformed and adversarial files.
+"""Hardened input: the command line against malformed and adversarial files.
 
 Property 1: every malformed file -- random JSON, wrong types, NaN and Infinity literals,
 1e999999, huge integers (up to 6000 digits, beyond Python's int-str limit of 4300), deep nesting
@@ -472,7 +472,7 @@ def test_regression_raised_digit_limit_beyond_python_int_str_limit(tmp_path):
     assert sys.get_int_max_str_digits() == INT_STR_LIMIT  # restored
 
 
-# ------------------------------------------------------------------ one Limits value (issue 15)
+# ------------------------------------------------------------------ one Limits value
 
 def test_limits_are_a_value_passed_in_not_module_globals(tmp_path, monkeypatch):
     """The raised limits reach the parsers as a Limits value: a 250-digit number passes with

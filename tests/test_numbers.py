@@ -652,7 +652,7 @@ def test_prop_root_fractions(n, i):
 
 
 def test_sqrt_of_huge_radicand_needs_no_factorisation():
-    # regression (issue 10): beyond 200 bits sqrt needed a factorisation and refused
+    # regression: beyond 200 bits sqrt needed a factorisation and refused
     # ("... needs its factorisation, which is beyond the limit of 200 bits"). The coprime base
     # takes any radicand; perfect squares and smooth numbers still reduce.
     assert sqrt(Fraction(10**80)) == 10**40

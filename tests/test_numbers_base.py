@@ -1,4 +1,4 @@
-"""Tests of the coprime base behind :class:`exactgrasp.core.numbers.Radical` (issue 10).
+"""Tests of the coprime base behind :class:`exactgrasp.core.numbers.Radical`.
 
 The base is built by gcds, never by factorisation, and it is refined as radicands come in, so
 these tests use large primes (30 to 40 digits, beyond the word-size splitting and far beyond
@@ -316,7 +316,7 @@ def run_cli(*args, timeout=600):
 
 @pytest.mark.parametrize("stem", ["octagon-9-decimals", "paper-float-dump", "mu-1e-150"])
 def test_inputs_as_people_write_them_are_analysed_exactly(stem):
-    # regression (issue 10): these were refused ("needs its factorisation, which is beyond the
+    # regression: these were refused ("needs its factorisation, which is beyond the
     # limit of 200 bits") or ran for minutes
     t = time.perf_counter()
     out = run_cli("analyze", f"examples/{stem}.json", "--fingers", "3", "--format", "json",

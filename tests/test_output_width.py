@@ -1,4 +1,4 @@
-"""Readable output beyond the analyze tables (issue 10): compare's lines stay within 160
+"""Readable output beyond the analyze tables: compare's lines stay within 160
 characters on inputs with very long exact values, and an ASCII-only output stream gets escapes
 instead of a UnicodeEncodeError traceback."""
 

@@ -278,7 +278,7 @@ def test_cli_plot_requires_out(capsys):
     assert "--out" in capsys.readouterr().err
 
 
-# ------------------------------------------------------------------ readable text (issue 10)
+# ------------------------------------------------------------------ readable text
 
 def _long_expression_figures(name: str, labels):
     """The figures of a shipped example whose exact values are long, built as write_figures

@@ -1,4 +1,4 @@
-"""The fast subset of ``python -m proofs`` (issue 5): each claim's check at small bounds.
+"""The fast subset of ``python -m proofs``: each claim's check at small bounds.
 
 ``make proofs`` runs everything at the bounds stated in proofs/README.md.
 """

@@ -1,5 +1,5 @@
 """Human tables (report.py, paper.py): readable widths, directed rounding of certified bounds,
-and every fact the JSON has that a reader needs (issue 10, "Readable output").
+and every fact the JSON has that a reader needs.
 
 Widths are counted in characters (the shortening marker report.CUT is one character).
 """
@@ -270,7 +270,7 @@ def test_paper_report_keeps_exact_values_whole(paper_analysis_table):
     assert report.WIDTH == 160
 
 
-# ------------------------------------------------------------------ results built once (issue 15)
+# ------------------------------------------------------------------ results built once
 
 @pytest.fixture(scope="module")
 def paper_frozen():

@@ -1,4 +1,4 @@
-"""Exact at scale (issue 9): the canonical centre by certified LP stages against the exact
+"""Exact at scale: the canonical centre by certified LP stages against the exact
 enumeration on the irredundant H-representation, the integer box-cut pieces against cddlib,
 identical pieces with identical centres, worker processes with byte-identical output, JSON
 detail levels, progress only on a terminal, and the limits' time estimate."""

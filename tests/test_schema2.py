@@ -1,4 +1,4 @@
-"""Schema exactgrasp.analysis/2 (issue 12, item 4): the fields a third-party reader asked for,
+"""Schema exactgrasp.analysis/2: the fields a third-party reader asked for,
 checked against what they repeat (edges, names, dimensions, radii), and version 1 still read.
 
 * a graspable candidate whose piece list is empty has "pieces": [] and "stable": null;
@@ -132,8 +132,8 @@ def test_version_1_still_read_and_upgraded(stem):
     up = schema.upgrade(v1)
     v2 = load_analysis(GOLDEN / f"{stem}.json")
     # version 1 never recorded ties; the saved version-1 files predate the additive fields of
-    # issue 11 (icr, best.icr_half_width, best.rank_by) and issue 14 (stable.epsilon,
-    # best.epsilon2)
+    # the independent contact regions (icr, best.icr_half_width, best.rank_by) and of epsilon
+    # (stable.epsilon, best.epsilon2)
     for c in v2["candidates"]:
         c.pop("icr", None)
         for p in c.get("pieces", []):

@@ -1,4 +1,4 @@
-"""Tests of exactgrasp/core/trueball.py: the certified largest ball of the whole GFPR (issue 5)."""
+"""Tests of exactgrasp/core/trueball.py: the certified largest ball of the whole GFPR."""
 
 from __future__ import annotations
 
@@ -253,7 +253,7 @@ def test_a_true_ball_no_larger_than_the_pieces_is_the_stable_ball():
     """Where the search finds nothing larger, the true ball starts from the Stable GFPR's ball,
     chosen by the paper's rule (radius, then volume: eq. 53), not the first largest radius:
     on the paper's 1-2-3, V^2_25, V^2_26, V^2_35 and V^2_36 tie at radius 5/2 and V^2_26 has
-    the largest volume (a review found V^2_25 reported)."""
+    the largest volume, so V^2_26, not V^2_25, is the starting ball."""
     for labels in [(1, 2, 3), (1, 2, 4)]:
         c = analyze_candidate(paper_data.polygon(), paper_data.mus(), labels)
         tb = candidate_true_ball(c)

@@ -1,4 +1,4 @@
-"""`exactgrasp verify` (issue 12, item 1): the golden corpus against itself, planted errors named,
+"""`exactgrasp verify`: the golden corpus against itself, planted errors named,
 ties, other optimal centres, hyperplanes in another order, the output formats and exit codes.
 
 Their files are made from golden ones the way another implementation would write them: every
@@ -336,7 +336,7 @@ def test_the_check_tables_name_the_compared_fields():
     assert ("volume", "volumes", ("volume",), True) in verify.PIECE_CHECKS
     rows = verify.PIECE_CHECKS + verify.CANDIDATE_CHECKS + verify.STABLE_CHECKS
     assert {row[1] for row in rows} <= set(verify.KINDS)
-    # the independent contact regions (issue 11) are optional rows: compared when given
+    # the independent contact regions are optional rows: compared when given
     assert ("icr half-width", "icr", ("icr", "half_width"), False) in verify.PIECE_CHECKS
 
 
@@ -527,7 +527,7 @@ def test_a_version_1_golden_file_has_no_ties_to_accept(tmp_path):
 def test_icr_half_widths_are_compared_when_given_and_optional_otherwise():
     doc = floats_only(raw("paper-3f.json"))
     c = cand(doc, (1, 2, 4))
-    assert c["icr"]["best_piece"]["half_width"]["float"] == 1.25  # w = 5/4 (issue 11)
+    assert c["icr"]["best_piece"]["half_width"]["float"] == 1.25  # w = 5/4
     piece(c, 1, 4, 2)["icr"]["half_width"]["float"] += 1e-6
     c["icr"]["stable_ball"]["half_width"]["float"] -= 1e-3
     res = check(doc)
@@ -559,7 +559,7 @@ def _malformed(kind: str) -> dict:
 @pytest.mark.parametrize("kind", ["number with other keys", "best not an object",
                                   "edges of lists", "normal of words", "short normal"])
 def test_malformed_theirs_is_one_line_exit_2(tmp_path, kind):
-    """Parts that are not what the schema says (found by a review: each was a traceback)."""
+    """Parts that are not what the schema says: each is one line and exit 2, not a traceback."""
     bad = tmp_path / "paper-3f.json"
     bad.write_text(json.dumps(_malformed(kind)))
     rc, out, err = run_cli("verify", GOLDEN / "paper-3f.json", bad)
@@ -588,7 +588,7 @@ def test_an_unreadable_file_of_theirs_in_a_directory_fails_alone(planted):
 def test_every_double_of_theirs_is_readable(tmp_path):
     """THEIRS are another program's floats, not input files: mu = 1e-150 gives an epsilon^2
     near 1e-301 (its exact value has a 317-digit denominator), beyond the input limits of 200
-    digits and exponents; it is read and verified (a review found exit 2 here). The extremes
+    digits and exponents; it is read and verified (not refused with exit 2). The extremes
     of the double range read exactly too."""
     from exactgrasp.core.numbers import exact
 

@@ -1,4 +1,4 @@
-"""The float facade as the first "other implementation" (issue 12): `analyze --engine float`
+"""The float facade as the first "other implementation": `analyze --engine float`
 writes its results in the analysis schema, and `verify` checks them against golden files.
 
 * on the golden corpus it passes everywhere except the two inputs built to be hard for floats

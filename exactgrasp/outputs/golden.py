@@ -26,8 +26,8 @@ __all__ = ["golden_name", "golden_text", "write_golden", "plan_golden", "finger_
 DEFAULT_FINGERS = (2, 3, 4)
 
 #: The shipped corpus (examples/<stem>.json -> tests/golden/<stem>-<n>f.json). "redundant-facets"
-#: has pieces whose defining constraints include redundant ones that used to move the
-#: canonical centre (issue 9).
+#: has pieces whose defining constraints include redundant ones, which must not move the
+#: canonical centre.
 CORPUS: tuple[tuple[str, tuple[int, ...]], ...] = (
     ("triangle", (2, 3)),
     ("square", (2, 3, 4)),

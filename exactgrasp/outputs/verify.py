@@ -314,7 +314,7 @@ def _get(d, path: Sequence[str]):
 #: Metric fields of a piece: (name in reports, kind, path in the piece, required). Compared
 #: where the golden piece has them; a required field missing from THEIRS is a failure unless
 #: THEIRS' detail level leaves it out, an optional one (a feature their planner may not have,
-#: such as the independent contact regions of issue 11) is compared only when given.
+#: such as the independent contact regions) is compared only when given.
 PIECE_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
     ("volume", "volumes", ("volume",), True),
     ("inscribed radius", "radii", ("inscribed_ball", "radius"), True),
