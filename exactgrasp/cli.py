@@ -832,6 +832,15 @@ def _paper(args) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The ``exactgrasp`` command: run it on ``argv`` (default: the process's arguments) and
+    return its exit status (0 done, 1 a check failed, 2 bad input or usage, 130 interrupted,
+    141 the reader went away). Only this function prints or exits.
+
+    Example:
+        >>> from exactgrasp.cli import main
+        >>> main(["analyze", "no-such-file.json"])  # one line on stderr names the file
+        2
+    """
     argv = sys.argv[1:] if argv is None else list(argv)
     closed = _fill_closed_streams()
     for stream in (sys.stdout, sys.stderr):

@@ -8,11 +8,31 @@ __all__ = ["GraspError", "InputError", "InputTypeError", "DegenerateError", "Lim
 
 
 class GraspError(Exception):
-    """Base class of every exception raised on purpose by exactgrasp."""
+    """Base class of every exception raised on purpose by exactgrasp.
+
+    Example:
+        >>> from exactgrasp import GraspError, exact
+        >>> try:
+        ...     exact("one half")
+        ... except GraspError as e:
+        ...     print(type(e).__name__, e)
+        InputError value: 'one half' is not a number (expected an integer, 'p/q' or a decimal)
+    """
 
 
 class InputError(GraspError, ValueError):
-    """Bad input: polygon, friction, fingers, edges, a value or a file."""
+    """Bad input: polygon, friction, fingers, edges, a value or a file.
+
+    It is also a ValueError, so code that catches ValueError catches it.
+
+    Example:
+        >>> from exactgrasp import InputError, friction_coefficients
+        >>> try:
+        ...     friction_coefficients(["1/2", "1/3"], 3)
+        ... except InputError as e:
+        ...     print(e)
+        mu: a list of friction coefficients needs one value per edge (3), got 2
+    """
 
 
 class InputTypeError(InputError, TypeError):
@@ -21,11 +41,31 @@ class InputTypeError(InputError, TypeError):
 
 
 class DegenerateError(InputError):
-    """The input is well formed but geometrically degenerate (zero area, zero-length edge...)."""
+    """The input is well formed but geometrically degenerate (zero area, zero-length edge...).
+
+    Example:
+        >>> from exactgrasp import DegenerateError, make_polygon
+        >>> try:
+        ...     make_polygon([[0, 0], [1, 1], [2, 2]])
+        ... except DegenerateError as e:
+        ...     print(e)
+        polygon: the polygon has zero area (all 3 vertices lie on one line)
+    """
 
 
 class LimitError(InputError):
-    """The input is valid but exceeds a documented work limit (raise it with an option)."""
+    """The input is valid but exceeds a documented work limit (raise it with an option).
+
+    Example:
+        >>> from exactgrasp import Limits, LimitError, analyze, friction_coefficients
+        >>> from exactgrasp import make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> try:
+        ...     analyze(square, friction_coefficients(0, 4), 3, limits=Limits(max_fingers=2))
+        ... except LimitError as e:
+        ...     print(e)
+        fingers: 3 exceeds the limit of 2 (raise it with --max-fingers)
+    """
 
 
 def shown(value: object, width: int = 60, *, as_str: bool = False) -> str:

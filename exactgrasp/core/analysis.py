@@ -129,6 +129,13 @@ class Candidate(CandidateStructure):
 
     A candidate that is not graspable has no rays and nothing after them; one analysed without
     pieces (``analyze(pieces=False)``) stops at its hyperplanes.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> print(c.stable.piece.name, c.stable.radius, c.stable.volume)
+        V^2_12 5*sqrt(2)/4 1075/8
     """
 
     edges: tuple[Edge, ...]
@@ -186,7 +193,17 @@ RANK_BY = ("ball", "icr", "epsilon")
 
 @dataclass(frozen=True)
 class Analysis:
-    """Every candidate of one polygon, in lexicographic order of their labels (frozen)."""
+    """Every candidate of one polygon, in lexicographic order of their labels (frozen).
+
+    Built by :func:`analyze`; ``best`` is the first of ``ranking``.
+
+    Example:
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> a = analyze(poly, friction_coefficients("1/3", 4), 2)
+        >>> [c.labels for c in a.ranking]
+        [(1, 3), (2, 4)]
+    """
 
     polygon: Polygon
     mus: tuple[Fraction, ...]
@@ -295,8 +312,30 @@ def analyze_candidate(polygon: Polygon, mus: Sequence[Fraction], labels: Sequenc
     cube centre (``torque_scale`` rho, see epsilon.torque_scale) and, on request, the best
     epsilon found over the GFPR (``epsilon_search``), the largest cube (``true_icr``) and the
     largest ball (``true_ball``) of the whole GFPR and its volume (``gfpr_volume``).
-    ``labels`` are taken in label order; ``mus`` (one per edge of the polygon) and the torque
-    scale are read within ``limits``.
+
+    Args:
+        polygon: the object (:func:`~exactgrasp.core.polygon.make_polygon`).
+        mus: one exact friction coefficient per edge of the polygon.
+        labels: the edges that carry a finger, 1-based, taken in increasing order.
+        pieces, method, true_icr, true_ball, gfpr_volume, torque_scale, epsilon_search:
+            as in :func:`analyze`.
+        limits: the number limits the friction coefficients and the torque scale are read
+            within.
+
+    Returns:
+        The frozen :class:`Candidate`.
+
+    Raises:
+        InputError: a bad argument, e.g. a label that is no edge or given twice.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (4, 2, 1))
+        >>> c.labels, c.graspable, len(c.rays), len(c.hyperplanes)
+        ((1, 2, 4), True, 4, 4)
+        >>> [str(x) for x in c.stable.ball.center_l]
+        ['5/2', '3', '3']
     """
     mus = _check_arguments(polygon, mus, limits, dict(
         pieces=pieces, true_icr=true_icr, true_ball=true_ball, gfpr_volume=gfpr_volume,
@@ -411,21 +450,63 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             epsilon_search: bool = False) -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
-    ``limits`` bounds the fingers and the combinations (limits.Limits). ``jobs`` > 1 analyses
-    the candidates in that many worker processes; the result (and so every output) is the same
-    for every ``jobs``: candidates are independent and are collected in their order.
-    ``progress``, if given, is called with each finished Candidate.
-    ``render`` (a picklable function of a Candidate, e.g. its JSON text) runs beside the
-    analysis, in the worker that made the candidate, and ``sink(index, result)`` receives its
-    results in candidate order: so an output is made in parallel too; a result is None when
-    the worker's text could depend on its history (numbers.printing_is_canonical), and the
-    caller renders that candidate itself (its pieces are kept). With ``keep_pieces``
-    false the returned candidates keep their stable piece but not the list of pieces (what a
-    rendered output needs no more; it saves sending them back from the workers).
-    ``true_icr`` adds the largest cube of each candidate's whole GFPR (icr.gfpr_cube),
-    ``true_ball`` its certified largest ball (trueball.true_ball), ``gfpr_volume`` its volume
-    (volume.gfpr_volume; what the tables print); ``rank_by`` is one of RANK_BY.
-    ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
+    For each combination: the graspable test and span vectors (eqs. 4-8), the boundary
+    hyperplanes P_j (eqs. 13-21), the pieces V^s_qr of the GFPR (eqs. 22-31) with their
+    inscribed balls (eqs. 39-52) and volumes (eqs. 54-55), the Stable GFPR (eq. 53), the
+    independent contact regions and the Ferrari–Canny epsilon; then the ranking of the
+    candidates. Everything is exact (:func:`analyze_candidate` does one combination).
+
+    Args:
+        polygon: the object, from :func:`~exactgrasp.core.polygon.make_polygon`.
+        mus: one exact friction coefficient per edge of the polygon
+            (:func:`~exactgrasp.core.friction.friction_coefficients`).
+        fingers: the number of fingers n >= 2, one per edge.
+        edges: one combination of ``fingers`` edge labels (1-based) to analyse alone; None
+            analyses every combination.
+        pieces: False stops each candidate at its hyperplanes (no pieces, balls or ranking).
+        method: ``"lp"`` (certified LP stages) or ``"paper"`` (the paper's enumeration of
+            (n+1)-subsets of hyperplanes) for the inscribed balls.
+        limits: the size limits (:class:`~exactgrasp.core.limits.Limits`): fingers,
+            combinations, the CPU-time and memory estimates.
+        jobs: > 1 analyses the candidates in that many worker processes; the result is the
+            same for every ``jobs`` (candidates are independent and collected in order).
+        progress: if given, called with each finished :class:`Candidate`.
+        render: a picklable function of a Candidate (e.g. its JSON text), run in the worker
+            that made the candidate; ``sink(index, result)`` receives its results in
+            candidate order. A result is None when the worker's text could depend on its
+            history (numbers.printing_is_canonical): the caller renders that candidate itself.
+        sink: see ``render``.
+        keep_pieces: False keeps each candidate's stable piece but not its list of pieces.
+        true_icr: add the largest cube of each candidate's whole GFPR (icr.gfpr_cube).
+        true_ball: add the certified largest ball of each candidate's whole GFPR
+            (trueball.true_ball).
+        gfpr_volume: add the volume of each candidate's whole GFPR (volume.gfpr_volume).
+        rank_by: ``"ball"`` (the paper's rule), ``"icr"`` or ``"epsilon"`` (RANK_BY).
+        torque_scale: rho of the epsilon's torques: ``"radius"`` (the largest distance from
+            the centroid to a vertex) or a positive exact number.
+        epsilon_search: search each candidate's GFPR for the largest epsilon.
+
+    Returns:
+        The :class:`Analysis`: every candidate in lexicographic order of its labels, and
+        ``best`` and ``ranking``.
+
+    Raises:
+        InputError: a bad argument (the message names it), e.g. more fingers than edges.
+        LimitError: more fingers or combinations than ``limits`` allow, or an estimated CPU
+            time or memory beyond them.
+
+    Example:
+        The paper's object (section 5) with three fingers:
+
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> a = analyze(poly, friction_coefficients("1/2", 4), 3)
+        >>> [c.labels for c in a.candidates]
+        [(1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)]
+        >>> a.best.labels, a.best.stable.piece.name
+        ((2, 3, 4), 'V^1_23')
+        >>> print(a.candidates[1].stable.piece.name, a.candidates[1].stable.radius)
+        V^2_12 5*sqrt(2)/4
     """
     mus = _check_arguments(polygon, mus, limits, dict(
         pieces=pieces, keep_pieces=keep_pieces, true_icr=true_icr, true_ball=true_ball,

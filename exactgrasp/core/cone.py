@@ -40,6 +40,13 @@ def canonical_ray(k: Sequence[Fraction]) -> Ray:
 
 
 def support(k: Sequence[Fraction]) -> tuple[int, ...]:
+    """The indices (0-based) of the nonzero entries of ``k``: the cone edges a span vector uses.
+
+    Example:
+        >>> from exactgrasp.core.cone import support
+        >>> support([0, 3, 0, 1])
+        (1, 3)
+    """
     return tuple(i for i, x in enumerate(k) if x != 0)
 
 

@@ -55,9 +55,29 @@ class ConeEdge:
 
 def friction_coefficients(mu: object, n_edges: int, source: str = "mu", *,
                           limits: Limits = DEFAULT_LIMITS) -> tuple[Fraction, ...]:
-    """Per-edge exact friction coefficients from one value or a list of one value per edge
-    (each within the number limits, numbers.exact), none negative; ``source`` names them in
-    errors."""
+    """Per-edge exact friction coefficients from one value or a list of one value per edge.
+
+    Args:
+        mu: one value for every edge, or a list of ``n_edges`` values; each an exact number
+            (an int, a Fraction, or text such as ``"1/2"`` or ``"0.5"``; numbers.exact), none
+            negative (0 is a frictionless edge).
+        n_edges: the number of edges of the polygon.
+        source: what the coefficients are called in error messages.
+        limits: the number limits each value is read within.
+
+    Returns:
+        One Fraction per edge, in edge order.
+
+    Raises:
+        InputError: a negative value, a Python float, or a list of the wrong length.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients
+        >>> friction_coefficients("1/2", 3)
+        (Fraction(1, 2), Fraction(1, 2), Fraction(1, 2))
+        >>> friction_coefficients(["0.3", 0, "1/4"], 3)
+        (Fraction(3, 10), Fraction(0, 1), Fraction(1, 4))
+    """
     if not isinstance(source, str):
         raise InputTypeError(f"source: {shown(source)} is not a string")
     if not isinstance(limits, Limits):
@@ -84,8 +104,28 @@ def friction_coefficients(mu: object, n_edges: int, source: str = "mu", *,
 
 
 def cone_edges(edge: Edge, mu: object) -> tuple[ConeEdge, ...]:
-    """The rational cone edges ê_i1, ê_i2 of ``edge`` (one edge, the normal, when mu = 0);
-    ``mu`` an exact nonnegative number (numbers.exact)."""
+    """The rational cone edges ê_i1, ê_i2 of ``edge`` (eq. 1): n_i − mu t_i and n_i + mu t_i
+    up to a positive factor, with n_i the inward normal and t_i the edge's direction.
+
+    Args:
+        edge: one edge of a polygon (``Polygon.edges``).
+        mu: the edge's friction coefficient, an exact nonnegative number (numbers.exact).
+
+    Returns:
+        The two cone edges (ConeEdge, with the direction ``v`` and its squared length), or one,
+        the normal, when mu = 0.
+
+    Raises:
+        InputError: ``edge`` is no Edge, or ``mu`` is negative or not exact.
+
+    Example:
+        >>> from exactgrasp import cone_edges, make_polygon
+        >>> edge = make_polygon([[0, 0], [1, 0], [0, 1]]).edges[0]
+        >>> [e.v for e in cone_edges(edge, "1/2")]
+        [(Fraction(-1, 2), Fraction(1, 1)), (Fraction(1, 2), Fraction(1, 1))]
+        >>> len(cone_edges(edge, 0))
+        1
+    """
     if not isinstance(edge, Edge):
         raise InputTypeError(f"edge: {shown(edge)} is not an Edge (take one from "
                              f"Polygon.edges)")

@@ -52,6 +52,15 @@ class Limits:
 
     ``max_memory`` (megabytes) bounds the analysis's estimated peak memory, whatever the
     combination limit (workload.estimate_work).
+
+    Example:
+        >>> from exactgrasp import Limits
+        >>> Limits().max_fingers, Limits(max_combinations=2000).max_combinations
+        (6, 2000)
+        >>> Limits(max_digits=0)
+        Traceback (most recent call last):
+        ...
+        exactgrasp.errors.InputError: --max-digits: 0 is not a positive limit
     """
 
     max_digits: int = MAX_DIGITS

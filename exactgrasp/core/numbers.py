@@ -113,14 +113,34 @@ def _quoted(text: object) -> str:
 def exact(value: object, what: str = "value", *, limits: Limits = DEFAULT_LIMITS) -> Fraction:
     """Return ``value`` as an exact :class:`Fraction`.
 
-    Accepts ints, Fractions (any :class:`numbers.Rational`), and strings: integers, ``"p/q"`` and
-    decimals (``"0.1"`` is 1/10, ``"2.5e-3"`` is 1/400). A Python float is refused: it is a binary
-    fraction, and taking 0.1 as 3602879701896397/36028797018963968 silently would be a bug.
-    ``what`` names the value in error messages (e.g. ``"vertex 3, x"``). An input number is held
-    to ``limits.max_digits`` digits and ``limits.max_exponent``: the digits as written (an
+    A Python float is refused: it is a binary fraction, and taking 0.1 as
+    3602879701896397/36028797018963968 silently would be a bug. An input number is held to
+    ``limits.max_digits`` digits and ``limits.max_exponent``: the digits as written (an
     integer's, p's and q's of ``"p/q"``, a decimal's mantissa; leading zeros are no digits of
     its size), so ``"1e200"`` is read at the defaults although 10^200 has 201 digits. A
     decimal's value has at most max_digits + max_exponent digits.
+
+    Args:
+        value: an int, a Fraction (any :class:`numbers.Rational`), or a string: an integer,
+            ``"p/q"`` or a decimal (``"0.1"`` is 1/10, ``"2.5e-3"`` is 1/400).
+        what: names the value in error messages (e.g. ``"vertex 3, x"``).
+        limits: the digit and exponent limits.
+
+    Returns:
+        The exact value.
+
+    Raises:
+        InputError: a float, a boolean, text that is not a number, or more digits or a larger
+            exponent than ``limits`` allow.
+
+    Example:
+        >>> from exactgrasp import exact
+        >>> exact("0.1"), exact("2.5e-3"), exact("-7/21")
+        (Fraction(1, 10), Fraction(1, 400), Fraction(-1, 3))
+        >>> exact(0.1)  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        exactgrasp.errors.InputError: value: 0.1 is a float; give it exactly, ...
     """
     if not isinstance(limits, Limits):
         raise InputTypeError(f"limits: {shown(limits)} is not a Limits")
@@ -538,6 +558,15 @@ class Radical:
 
     Invariant: ``_t`` maps keys b_S (products of distinct elements of the base of version ``_v``)
     to nonzero fmpq coefficients; every public operation first rewrites it to the current version.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import Radical, sqrt
+        >>> r = (sqrt(2) + 1) / 3
+        >>> print(r, r * (sqrt(2) - 1) * 3)
+        1/3 + sqrt(2)/3 1
+        >>> sqrt(2) < Fraction(99, 70), Radical("5*sqrt(2)/4") == 5 * sqrt(2) / 4
+        (True, True)
     """
 
     __slots__ = ("_t", "_v", "_hash")
@@ -946,6 +975,21 @@ def sqrt(value: object) -> Radical:
 
     Square roots of ints and Fractions are cached: the same L_i^2 and |normal|^2 recur in every
     piece of a candidate (Radicals are immutable, so sharing them is safe).
+
+    Args:
+        value: a nonnegative exact rational (an int, a Fraction, or text for numbers.exact).
+
+    Returns:
+        sqrt(value), exact: no factorisation is needed, whatever the size of ``value``.
+
+    Raises:
+        InputError: a negative or inexact value.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import sqrt
+        >>> print(sqrt(8), sqrt(Fraction(9, 4)), sqrt(2) * sqrt(6))
+        2*sqrt(2) 3/2 2*sqrt(3)
     """
     if type(value) is Fraction or type(value) is int:
         return _sqrt_cached(value)

@@ -66,7 +66,14 @@ class Edge:
 
 @dataclass(frozen=True)
 class Polygon:
-    """A simple polygon with nonzero area; build it with :func:`make_polygon`."""
+    """A simple polygon with nonzero area; build it with :func:`make_polygon`.
+
+    Example:
+        >>> from exactgrasp import make_polygon
+        >>> poly = make_polygon([[0, 0], [0, 1], [1, 0]])   # clockwise
+        >>> poly.orientation, poly.area, poly.edges[1].length2
+        (-1, Fraction(1, 2), Fraction(2, 1))
+    """
 
     vertices: tuple[Vec, ...]
     edges: tuple[Edge, ...]
@@ -137,11 +144,35 @@ def make_polygon(vertices: Sequence[Sequence[object]], *, limits: Limits = DEFAU
                  source: str = "polygon") -> Polygon:
     """Validate exact vertices and build the :class:`Polygon`.
 
-    Refuses (InputError naming vertex or edge): fewer than 3 vertices, non-numeric or float
-    coordinates, a repeated consecutive vertex (zero-length edge), a repeated vertex anywhere,
-    a self-intersection (including an edge folding back on its neighbour), and zero area.
-    Collinear consecutive edges pointing the same way are allowed. At most
-    ``limits.max_vertices`` vertices, each coordinate within the number limits (numbers.exact).
+    Edge i runs from vertex i to vertex i+1 (labels 1..n, as given); clockwise and
+    counter-clockwise both work. Collinear consecutive edges pointing the same way are allowed.
+
+    Args:
+        vertices: at least 3 points ``[x, y]``, each coordinate an exact number (numbers.exact:
+            an int, a Fraction or text; a float is refused).
+        limits: at most ``limits.max_vertices`` vertices, each coordinate within the number
+            limits.
+        source: what the polygon is called in error messages.
+
+    Returns:
+        The frozen Polygon, with its edges, orientation and area.
+
+    Raises:
+        InputError: fewer than 3 vertices or more than ``limits.max_vertices``, or a
+            non-numeric or float coordinate, or one beyond the number limits.
+        DegenerateError: a repeated vertex (a zero-length edge), a self-intersection (an edge
+            folding back on its neighbour included) or zero area; the message names the vertex
+            or the edges.
+
+    Example:
+        >>> from exactgrasp import make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> poly.area, [e.label for e in poly.edges]
+        (Fraction(85, 2), [1, 2, 3, 4])
+        >>> make_polygon([[0, 0], [1, 1], [1, 0], [0, 1]])  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        exactgrasp.errors.DegenerateError: polygon: edges 1 and 3 intersect; ...
     """
     if not isinstance(limits, Limits):
         raise InputTypeError(f"limits: {shown(limits)} is not a Limits")

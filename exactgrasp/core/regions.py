@@ -489,8 +489,31 @@ def _maximal(masks: Sequence[int]) -> tuple[int, ...] | None:
 
 
 def in_gfpr(hyperplanes: Sequence[Hyperplane], l: Sequence) -> bool:
-    """Exact GFPR membership of arc-length point l (see the module docstring for the proof):
-    ``hyperplanes`` a candidate's (Candidate.hyperplanes), ``l`` one exact number per finger."""
+    """Exact GFPR membership of the arc-length point l (eq. 31; the module docstring proves it).
+
+    l is in the GFPR when it lies in the box 0 <= l_i <= L_i and the moments g_j(l) of the
+    hyperplanes P_j do not all have one strict sign: min_j g_j(l) <= 0 <= max_j g_j(l).
+
+    Args:
+        hyperplanes: a candidate's boundary hyperplanes (``Candidate.hyperplanes``).
+        l: one exact arc length per finger (ints, Fractions or Radicals).
+
+    Returns:
+        Whether l lies in the GFPR (its boundary included); False for fewer than two
+        hyperplanes.
+
+    Raises:
+        InputError: ``hyperplanes`` is not a list of Hyperplanes, or ``l`` is not a list of
+            their dimension.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, in_gfpr, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> in_gfpr(c.hyperplanes, [Fraction(5, 2), 3, 3]), in_gfpr(c.hyperplanes, [0, 0, 0])
+        (True, False)
+    """
     _check_point(hyperplanes, l)
     if len(hyperplanes) < 2:
         return False

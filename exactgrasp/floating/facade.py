@@ -93,6 +93,8 @@ class FloatEdge:
 
 @dataclass(frozen=True)
 class FloatPolygon:
+    """The polygon in floats: vertices, edges, orientation (the facade's :class:`Polygon`)."""
+
     vertices: tuple[tuple[float, float], ...]
     edges: tuple[FloatEdge, ...]
     orientation: int
@@ -404,6 +406,8 @@ def _choose(items: Sequence, radius, volume, key, tol: float):
 
 @dataclass
 class FloatCandidate(CandidateStructure):
+    """One combination of edges and what the facade computed for it, in floats."""
+
     edges: tuple[FloatEdge, ...]
     columns: list[FloatColumn]
     supports: list[tuple[int, ...]]
@@ -429,6 +433,8 @@ class FloatCandidate(CandidateStructure):
 
 @dataclass
 class FloatAnalysis:
+    """Every candidate of one polygon as the facade computed it, in floats."""
+
     polygon: FloatPolygon
     mus: tuple[float, ...]
     fingers: int

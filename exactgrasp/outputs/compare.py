@@ -66,6 +66,8 @@ DEFAULT_TOL = 1e-9
 
 @dataclass
 class _Err:
+    """The largest absolute and relative error of one kind of quantity (ErrorStat), and where."""
+
     max_abs: float | None = None
     max_rel: float | None = None
     count: int = 0
@@ -292,6 +294,7 @@ def _show(v) -> str:
 
 
 def comparison_table(c: Comparison, source: str = "") -> str:
+    """The text of ``exactgrasp compare``: errors per kind and the disagreements of ``c``."""
     from exactgrasp.outputs.report import format_table, shorten
 
     fl = c.float

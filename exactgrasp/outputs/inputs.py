@@ -48,6 +48,9 @@ _FIELDS = {"vertices", "mu", "fingers", "edges", "name"}
 
 @dataclass(frozen=True)
 class Problem:
+    """An input file, read: the polygon, one mu per edge, and the file's fingers, edges and name
+    (None where it has none)."""
+
     polygon: Polygon
     mus: tuple[Fraction, ...]
     fingers: int | None
@@ -81,8 +84,28 @@ def _int_text(s: str, max_digits: int):
 
 def parse_problem(text: str, source: str = "input", *,
                   limits: Limits = DEFAULT_LIMITS) -> Problem:
-    """Parse the JSON text of an input file (``source`` names it in errors), every number and
-    the polygon's size within ``limits``."""
+    """Parse the JSON text of an input file, every number and the polygon's size within ``limits``.
+
+    Args:
+        text: the file's text: an object with ``vertices``, ``mu`` and optionally ``fingers``,
+            ``edges`` and ``name``; numbers are read exactly from their text (``0.1`` is 1/10).
+        source: what the text is called in error messages (the file name).
+        limits: the size limits.
+
+    Returns:
+        A Problem: ``polygon``, ``mus`` (one per edge), ``fingers``, ``edges`` and ``name``
+        (None where the file has none).
+
+    Raises:
+        InputError: bad JSON, a missing or unknown field, a bad polygon or value, or one
+            beyond ``limits`` (the message names ``source`` and the field).
+
+    Example:
+        >>> from exactgrasp import parse_problem
+        >>> p = parse_problem('{"vertices": [[0, 0], [1, 0], [0, 1]], "mu": 0.25, "fingers": 2}')
+        >>> p.mus, p.fingers, len(p.polygon.edges)
+        ((Fraction(1, 4), Fraction(1, 4), Fraction(1, 4)), 2, 3)
+    """
     if not isinstance(source, str):
         raise InputTypeError(f"source: {shown(source)} is not a string")
     if not isinstance(text, (str, bytes, bytearray)):
@@ -184,7 +207,29 @@ def read_source(path, limit: int | None = None) -> bytes:
 
 
 def load_problem(path: str, *, limits: Limits = DEFAULT_LIMITS) -> Problem:
-    """Read and validate an input file (``-``: standard input) within ``limits``."""
+    """Read and validate an input file within ``limits``.
+
+    Args:
+        path: the file's name; ``-`` reads standard input. No more than
+            ``limits.max_file_bytes`` bytes plus one are read.
+        limits: the size limits.
+
+    Returns:
+        The Problem, as :func:`parse_problem` gives it.
+
+    Raises:
+        InputError: the file cannot be read, is larger than ``limits.max_file_bytes``, or
+            its content is not a valid input (the message names the file).
+
+    Example:
+        >>> import os, tempfile
+        >>> from exactgrasp import load_problem
+        >>> path = os.path.join(tempfile.mkdtemp(), "square.json")
+        >>> with open(path, "w") as f:
+        ...     _ = f.write('{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/3"}')
+        >>> load_problem(path).polygon.area
+        Fraction(1, 1)
+    """
     if not isinstance(path, (str, os.PathLike)):
         raise InputTypeError(f"path: {shown(path)} is not a file name")
     if not isinstance(limits, Limits):

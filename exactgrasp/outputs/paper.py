@@ -191,6 +191,7 @@ def paper_rows() -> list[dict]:
 
 
 def paper_json() -> str:
+    """The JSON text of ``exactgrasp paper --format json``: every row of the paper's comparison."""
     return dumps({"rows": paper_rows()}) + "\n"
 
 

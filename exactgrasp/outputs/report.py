@@ -277,6 +277,8 @@ def _gfpr_ball_dict(tb) -> dict | None:
 
 def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
                   _candidates: bool = True) -> dict:
+    """The analysis ``a`` as the JSON tree of schema ``exactgrasp.analysis/2`` (dicts and
+    lists)."""
     if detail not in DETAILS:
         raise ValueError(f"detail: {detail!r} is not one of {DETAILS}")
     poly = a.polygon
@@ -334,6 +336,9 @@ def dumps(obj, indent: int = 0) -> str:
 
 
 def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full") -> str:
+    """The JSON text (schema ``exactgrasp.analysis/2``) of the analysis ``a``, as
+    ``analyze --format json`` writes it; ``detail`` is ``full``, ``pieces`` or ``summary``.
+    """
     return "".join(analysis_json_chunks(a, pieces=pieces, detail=detail))
 
 

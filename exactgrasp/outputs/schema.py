@@ -110,13 +110,32 @@ def _box_coordinate(name: str, edges) -> int | None:
 def load_analysis(path: str | Path, *, check_floats: bool = False) -> dict:
     """Read an analysis JSON file (e.g. a golden file) with every number exact.
 
-    Returns the document as nested dicts and lists, in which each number object
-    ``{"exact": ..., "float": ...}`` is replaced by its exact value (Fraction or Radical)::
+    Every number object ``{"exact": ..., "float": ...}`` is replaced by its exact value (a
+    Fraction or a Radical); schema versions 1 and 2 are read (a version-1 file is upgraded).
 
-        doc = load_analysis("tests/golden/paper-3f.json")
-        c = next(c for c in doc["candidates"] if c["edges"] == [1, 2, 4])
-        c["stable"]["radius"]            # Radical('5*sqrt(2)/4'), the paper's V^2_12
-        c["stable"]["volume"]            # Fraction(1075, 8)
+    Args:
+        path: the file's name.
+        check_floats: also check that every float copy agrees with its exact value.
+
+    Returns:
+        The document as nested dicts and lists.
+
+    Raises:
+        InputError: the file cannot be read, is not an analysis, or a number's exact text is
+            not a sum of rational multiples of square roots (the message names its place).
+
+    Example:
+        >>> import os, tempfile
+        >>> from exactgrasp import analyze, friction_coefficients, load_analysis, make_polygon
+        >>> from exactgrasp.outputs.report import analysis_json
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> path = os.path.join(tempfile.mkdtemp(), "square-2f.json")
+        >>> with open(path, "w") as f:
+        ...     _ = f.write(analysis_json(analyze(square, friction_coefficients("1/3", 4), 2)))
+        >>> doc = load_analysis(path)
+        >>> c = doc["candidates"][1]
+        >>> c["edges"], c["stable"]["radius"]
+        ([1, 3], Radical('sqrt(2)/6'))
     """
     if not isinstance(path, (str, Path)):
         raise InputTypeError(f"path: {shown(path)} is not a file name")

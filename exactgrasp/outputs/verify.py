@@ -72,6 +72,9 @@ REFERENCE = ("canonical centres",)
 
 @dataclass(frozen=True)
 class Tolerance:
+    """The tolerance of metric values: x passes against g when |x - g| <= atol + rtol * |g|
+    (exact rationals)."""
+
     rtol: Fraction
     atol: Fraction
 
@@ -118,6 +121,8 @@ class FileResult:
 
 @dataclass
 class Verification:
+    """The result of ``exactgrasp verify``: the tolerance and one FileResult per golden file."""
+
     tolerance: Tolerance
     files: list[FileResult]
 

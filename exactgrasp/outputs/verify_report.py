@@ -58,6 +58,7 @@ def _file_dict(f: FileResult) -> dict:
 
 
 def verification_dict(v: Verification) -> dict:
+    """The verification ``v`` as the JSON tree of schema ``exactgrasp.verify/1``."""
     return {"schema": VERIFY_SCHEMA, "rtol": str(v.tolerance.rtol), "atol": str(v.tolerance.atol),
             "passed": v.passed, "files": [_file_dict(f) for f in v.files],
             "errors": _total(v)}
@@ -74,6 +75,7 @@ def _cand(c) -> str:
 
 
 def verification_table(v: Verification) -> str:
+    """The text of ``exactgrasp verify``: a row per file, the largest errors, failures and ties."""
     tol = v.tolerance
     nf = sum(1 for f in v.files if not f.passed)
     out = [f"exactgrasp verify: {plural(len(v.files), 'file')}, "

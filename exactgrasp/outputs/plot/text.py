@@ -75,6 +75,13 @@ def piece_tex(p: Piece) -> str:
 
 
 def dimension_word(d: int) -> str:
+    """A piece's dimension ``d`` in words, for figure notes.
+
+    Example:
+        >>> from exactgrasp.outputs.plot.text import dimension_word
+        >>> dimension_word(1), dimension_word(4)
+        ('a segment', 'dimension 4')
+    """
     return {0: "a point", 1: "a segment", 2: "a polygon"}.get(d, f"dimension {d}")
 
 
