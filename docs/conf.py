@@ -45,11 +45,14 @@ highlight_language = "none"
 autodoc_default_options = {"members": True, "undoc-members": True, "show-inheritance": True}
 autodoc_member_order = "bysource"
 autodoc_typehints = "description"
+# types beside the arguments a docstring describes; a dataclass's fields are listed once
+autodoc_typehints_description_target = "documented"
 
 html_theme = "alabaster"
 html_title = f"exactgrasp {release}"
 html_static_path: list[str] = []
-html_theme_options = {"description": "exact analytical grasp planning", "fixed_sidebar": False}
+html_theme_options = {"description": "exact analytical grasp planning", "fixed_sidebar": False,
+                      "page_width": "1140px", "sidebar_width": "240px"}
 
 
 def public_modules() -> list[str]:

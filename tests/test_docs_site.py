@@ -11,6 +11,7 @@ implementation of one's own.
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from html.parser import HTMLParser
@@ -21,8 +22,11 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 
-pytest.importorskip("sphinx", reason="the docs extra (pip install -e '.[docs]') builds the site")
-pytest.importorskip("myst_parser", reason="the docs extra (pip install -e '.[docs]')")
+# make test installs the docs extra; elsewhere (pip install '.[test]' alone) the site is not
+# built here. In CI a missing extra is a failure, not a skip, so a broken install cannot pass.
+if not os.environ.get("CI"):
+    pytest.importorskip("sphinx", reason="the docs extra (pip install -e '.[docs]') builds it")
+    pytest.importorskip("myst_parser", reason="the docs extra (pip install -e '.[docs]')")
 
 
 class _Links(HTMLParser):
