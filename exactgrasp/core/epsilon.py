@@ -166,7 +166,25 @@ def centroid(polygon: Polygon) -> tuple[Fraction, Fraction]:
 def torque_scale(polygon: Polygon, scale: object = "radius") -> Radical:
     """rho: "radius" (GraspIt!'s maxRadius: the largest distance from the centroid to a vertex,
     Polygon.radius) or a positive exact rational (rho = 1 is Dex-Net's default
-    torque_scaling = 1/rho = 1)."""
+    torque_scaling = 1/rho = 1).
+
+    Args:
+        polygon: the object.
+        scale: ``"radius"`` or a positive exact number.
+
+    Returns:
+        rho, exact.
+
+    Raises:
+        InputError: a scale that is neither ``"radius"`` nor a positive exact number.
+
+    Example:
+        >>> from exactgrasp.core.epsilon import torque_scale
+        >>> from exactgrasp import make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> print(torque_scale(poly), torque_scale(poly, 1))
+        sqrt(127469)/51 1
+    """
     if scale in TORQUE_SCALES:  # "radius"
         return polygon.radius
     v = exact(scale, "torque scale")
@@ -293,7 +311,33 @@ def hull_epsilon(wrenches: Sequence[Wrench], rho: Radical = Radical(1)) -> Epsil
 
 def grasp_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int],
                   s: Sequence, *, scale: object = "radius") -> Epsilon:
-    """epsilon of fingers on the edges ``labels`` at fractions ``s`` (l_i = s_i L_i)."""
+    """epsilon of fingers on the edges ``labels`` at fractions ``s`` (l_i = s_i L_i).
+
+    Args:
+        polygon: the object.
+        mus: one exact friction coefficient per edge.
+        labels: the edges that carry a finger.
+        s: each finger's position as a fraction of its edge, 0 <= s_i <= 1 (exact).
+        scale: the torque scale rho (:func:`torque_scale`).
+
+    Returns:
+        The Epsilon: ``status`` (``force closure``, ``boundary``, ``outside`` or ``flat``),
+        ``epsilon2`` exactly, ``epsilon`` when it lies in the square-root field, certified
+        ``bounds``, and the nearest facet.
+
+    Raises:
+        InputError: a bad argument, e.g. a fraction outside [0, 1].
+
+    Example:
+        >>> from exactgrasp.core.epsilon import grasp_epsilon
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> c = analyze_candidate(poly, mus, (1, 2, 4))
+        >>> e = grasp_epsilon(poly, mus, (1, 2, 4), c.stable.ball.center_s)
+        >>> e.status, str(e.epsilon)
+        ('force closure', '102*sqrt(13196645)/2639329')
+    """
     edges = tuple(polygon.edge(i) for i in labels)
     cols = cone_columns(edges, mus)
     rho = torque_scale(polygon, scale)

@@ -99,7 +99,24 @@ def _cube(lengths2, s, w, method) -> Cube:
 
 def piece_cube(piece: Piece) -> Cube | None:
     """The largest cube of a full-dimensional piece, with the canonical centre (module doc);
-    None for an empty or lower-dimensional piece (its cubes have w = 0)."""
+    None for an empty or lower-dimensional piece (its cubes have w = 0).
+
+    Args:
+        piece: a piece V^s_qr (``PieceResult.piece``).
+
+    Returns:
+        The Cube (``half_width`` w, ``center_l`` and ``center_s``), or None.
+
+    Example:
+        >>> from exactgrasp.core.icr import piece_cube
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> c = analyze_candidate(poly, mus, (1, 2, 4))
+        >>> cube = piece_cube(c.stable.piece)
+        >>> print(cube.half_width, [str(x) for x in cube.center_l])
+        5/4 ['5/2', '3', '3']
+    """
     if not piece.full_dimensional:
         return None
     ms = l1_column(piece.constraints, piece.lengths2)
@@ -153,7 +170,26 @@ def cube_corners_l(cube: Cube) -> list[tuple[Radical, ...]]:
 
 def finger_intervals(edges, cube: Cube) -> list[dict]:
     """Per finger the interval [c_i - w, c_i + w] of arc length on its edge and its two end
-    points as contact points r_0i + l t_i (eq. 9): what each finger may do independently."""
+    points as contact points r_0i + l t_i (eq. 9): what each finger may do independently.
+
+    Args:
+        edges: the candidate's edges (``Candidate.edges``).
+        cube: a cube of finger positions (e.g. ``Candidate.icr.cube``).
+
+    Returns:
+        One dict per finger: ``label``, ``from`` and ``to`` (arc lengths), ``from_point`` and
+        ``to_point`` (contact points).
+
+    Example:
+        >>> from exactgrasp.core.icr import finger_intervals
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> c = analyze_candidate(poly, mus, (1, 2, 4))
+        >>> first = finger_intervals(c.edges, c.icr.cube)[0]
+        >>> first["label"], str(first["from"]), str(first["to"])
+        (1, '5/4', '15/4')
+    """
     lengths = [e.length for e in edges]
     lo = [c - cube.half_width for c in cube.center_l]
     hi = [c + cube.half_width for c in cube.center_l]
@@ -347,6 +383,24 @@ def gfpr_cube(hyperplanes: Sequence[Hyperplane], pieces: Sequence[PieceResult]) 
     The centre: the best piece's cube when it is as large as the maximum (then the cube lies in
     that piece); otherwise the lexicographic max-min centre of the first pair (in the order of
     the bounds, ties in the order of the directions) whose LP attains the maximum.
+
+    Args:
+        hyperplanes: the candidate's boundary hyperplanes (``Candidate.hyperplanes``).
+        pieces: its pieces with their cubes (``Candidate.pieces``).
+
+    Returns:
+        The GFPRCube (``cube``: half-width and centre; ``piece``: the key of the piece that
+        holds it, when one does), or None when the GFPR holds no cube of positive width.
+
+    Example:
+        >>> from exactgrasp.core.icr import gfpr_cube
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> c = analyze_candidate(poly, mus, (1, 2, 4))
+        >>> g = gfpr_cube(c.hyperplanes, c.pieces)
+        >>> print(g.cube.half_width, g.best_piece_half_width)
+        5/4 5/4
     """
     if len(hyperplanes) < 2:
         return None

@@ -131,7 +131,19 @@ def rref(M: Sequence[Sequence]) -> tuple[list[list], list[int]]:
 
 
 def rank(M: Sequence[Sequence]) -> int:
-    """Rank of M."""
+    """Rank of M.
+
+    Args:
+        M: a matrix of exact numbers.
+
+    Returns:
+        Its rank.
+
+    Example:
+        >>> from exactgrasp.core.linalg import rank
+        >>> rank([[1, 2], [2, 4]])
+        1
+    """
     if not M or not M[0]:
         return 0
     if is_rational_matrix(M):
@@ -140,7 +152,19 @@ def rank(M: Sequence[Sequence]) -> int:
 
 
 def det(M: Sequence[Sequence]):
-    """Determinant of a square matrix (Gaussian elimination with exact pivots)."""
+    """Determinant of a square matrix (Gaussian elimination with exact pivots).
+
+    Args:
+        M: a square matrix (rows of exact numbers: ints, Fractions or Radicals).
+
+    Returns:
+        The exact determinant.
+
+    Example:
+        >>> from exactgrasp.core.linalg import det
+        >>> det([[1, 2], [3, 4]])
+        Fraction(-2, 1)
+    """
     if M and is_rational_matrix(M):
         return _frac(_qmat(M).det())
     A = _copy(M)
@@ -163,7 +187,20 @@ def det(M: Sequence[Sequence]):
 
 
 def solve(M: Sequence[Sequence], b: Sequence):
-    """The unique x with M x = b for square M, or None when M is singular."""
+    """The unique x with M x = b for square M, or None when M is singular.
+
+    Args:
+        M: a square matrix of exact numbers.
+        b: the right-hand side.
+
+    Returns:
+        The list x, or None.
+
+    Example:
+        >>> from exactgrasp.core.linalg import solve
+        >>> solve([[2, 0], [0, 4]], [1, 1])
+        [Fraction(1, 2), Fraction(1, 4)]
+    """
     n = len(M)
     aug = [list(row) + [bi] for row, bi in zip(M, b)]
     R, piv = rref(aug)

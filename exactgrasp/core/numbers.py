@@ -875,6 +875,20 @@ def parse_radical(text: str) -> Fraction | Radical:
     radicand that is not square-free (``"sqrt(8)"``) is normalised, like terms are added.
     Raises InputError (a ValueError) for any other spelling (see :func:`exactgrasp.outputs.expression.parse_exact`
     for arithmetic expressions).
+
+    Args:
+        text: the printed form of a number.
+
+    Returns:
+        A Fraction or a Radical.
+
+    Raises:
+        InputError: any other spelling.
+
+    Example:
+        >>> from exactgrasp.core.numbers import parse_radical
+        >>> parse_radical("5*sqrt(2)/4"), parse_radical("sqrt(8)"), parse_radical("5/8")
+        (Radical('5*sqrt(2)/4'), Radical('2*sqrt(2)'), Fraction(5, 8))
     """
     try:
         terms = _printed_terms(text) if isinstance(text, str) else None

@@ -69,7 +69,25 @@ def tie_ranked(pieces: Sequence[PieceResult]) -> list[PieceResult]:
 
 
 def contact_points(edges: Sequence[Edge], center_s: Sequence[Radical]) -> list[tuple[Radical, Radical]]:
-    """r_i = r_0i + l_i t_i = r_0i + s_i d_i for the recommended positions (eq. 9)."""
+    """r_i = r_0i + l_i t_i = r_0i + s_i d_i for the recommended positions (eq. 9).
+
+    Args:
+        edges: the candidate's edges.
+        center_s: the finger positions as fractions s_i of the edges (e.g. a ball's
+            ``center_s``).
+
+    Returns:
+        One exact contact point (x, y) per finger.
+
+    Example:
+        >>> from exactgrasp.core.stable import contact_points
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> c = analyze_candidate(poly, mus, (1, 2, 4))
+        >>> [tuple(map(str, p)) for p in contact_points(c.edges, c.stable.ball.center_s)]
+        [('2', '9/2'), ('5', '2'), ('5', '7')]
+    """
     return [(Radical(e.start[0]) + s * e.d[0], Radical(e.start[1]) + s * e.d[1])
             for e, s in zip(edges, center_s)]
 

@@ -98,6 +98,21 @@ def gfpr_volume(hyperplanes: Sequence[Hyperplane]) -> Radical:
     {all g_j > 0} and {all g_j < 0} (regions.py), two disjoint convex sets whose closures have
     the same volumes, so vol(GFPR) = vol(box) - vol(all g_j >= 0) - vol(all g_j <= 0).
     For m = 1 the union of eq. (31) is empty: 0.
+
+    Args:
+        hyperplanes: the candidate's boundary hyperplanes.
+
+    Returns:
+        The exact volume, in arc-length coordinates.
+
+    Example:
+        >>> from exactgrasp.core.volume import gfpr_volume
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> c = analyze_candidate(poly, mus, (1, 2, 4))
+        >>> print(gfpr_volume(c.hyperplanes))
+        141649/960
     """
     if len(hyperplanes) < 2:
         return Radical(0)

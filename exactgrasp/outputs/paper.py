@@ -143,7 +143,18 @@ def _vertex_rows(pr, printed, eq, label, announced: int) -> list[dict]:
 
 
 def paper_rows() -> list[dict]:
-    """One row for every number section 5 prints (see the module docstring)."""
+    """One row for every number section 5 prints (see the module docstring).
+
+    Returns:
+        One dict per number: ``quantity``, ``equation``, ``paper`` (as printed), ``exact``,
+        ``float`` and ``verdict`` (``agrees`` or ``differs``).
+
+    Example:
+        >>> from exactgrasp.outputs.paper import paper_rows
+        >>> rows = paper_rows()
+        >>> len(rows), sum(r["verdict"] == "differs" for r in rows)
+        (57, 5)
+    """
     a = paper_analysis()
     poly = a.polygon
     rows: list[dict] = []

@@ -338,6 +338,26 @@ def dumps(obj, indent: int = 0) -> str:
 def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full") -> str:
     """The JSON text (schema ``exactgrasp.analysis/2``) of the analysis ``a``, as
     ``analyze --format json`` writes it; ``detail`` is ``full``, ``pieces`` or ``summary``.
+
+    Args:
+        a: the analysis (:func:`exactgrasp.analyze`).
+        pieces: False leaves out the pieces (an analysis made without them).
+        detail: ``full``, ``pieces`` or ``summary``.
+
+    Returns:
+        The text, the same bytes run to run.
+
+    Raises:
+        ValueError: an unknown ``detail``.
+
+    Example:
+        >>> from exactgrasp.outputs.report import analysis_json
+        >>> import json
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> doc = json.loads(analysis_json(analyze(square, friction_coefficients("1/3", 4), 2)))
+        >>> doc["schema"], doc["candidates"][1]["stable"]["radius"]
+        ('exactgrasp.analysis/2', {'exact': 'sqrt(2)/6', 'float': 0.23570226039551584})
     """
     return "".join(analysis_json_chunks(a, pieces=pieces, detail=detail))
 
