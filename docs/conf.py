@@ -186,7 +186,13 @@ def _optional_pages(app, docname, source) -> None:
             source[0] = re.sub(rf"^{name}\n", "", source[0], flags=re.M)
 
 
+def _index_outdated(app, env, added, changed, removed) -> list[str]:
+    # the index's toctree depends on which optional pages exist: read it again every build
+    return ["index"]
+
+
 def setup(app):
     app.connect("source-read", _optional_pages)
+    app.connect("env-get-outdated", _index_outdated)
     app.connect("builder-inited", _write_api_pages)
     app.connect("autodoc-process-docstring", _docstring)
