@@ -131,7 +131,21 @@ def parse_exact(text: str):
     :func:`~exactgrasp.core.numbers.parse_radical`, the printer's inverse; anything else must be
     an arithmetic expression in decimal numbers, + - * / ** ( ) and sqrt of rationals (what
     sympy prints for such numbers, e.g. "(1 + sqrt(2))/3", "2**(1/2)"), read without sympy
-    and without eval. Raises ValueError otherwise.
+    and without eval.
+
+    Args:
+        text: the number's text, as another program (or sympy) writes it.
+
+    Returns:
+        A Fraction or a Radical.
+
+    Raises:
+        ValueError: text that is not such a number.
+
+    Example:
+        >>> from exactgrasp.outputs.expression import parse_exact
+        >>> parse_exact("(1 + sqrt(2))/2"), parse_exact("2**(1/2)"), parse_exact("0.25")
+        (Radical('1/2 + sqrt(2)/2'), Radical('sqrt(2)'), Fraction(1, 4))
     """
     if not isinstance(text, str):
         raise ValueError(f"{text!r} is not a string")
