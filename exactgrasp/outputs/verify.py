@@ -72,6 +72,9 @@ REFERENCE = ("canonical centres",)
 
 @dataclass(frozen=True)
 class Tolerance:
+    """The tolerance of metric values: x passes against g when |x - g| <= atol + rtol * |g|
+    (exact rationals)."""
+
     rtol: Fraction
     atol: Fraction
 
@@ -118,6 +121,8 @@ class FileResult:
 
 @dataclass
 class Verification:
+    """The result of ``exactgrasp verify``: the tolerance and one FileResult per golden file."""
+
     tolerance: Tolerance
     files: list[FileResult]
 
@@ -314,7 +319,7 @@ def _get(d, path: Sequence[str]):
 #: Metric fields of a piece: (name in reports, kind, path in the piece, required). Compared
 #: where the golden piece has them; a required field missing from THEIRS is a failure unless
 #: THEIRS' detail level leaves it out, an optional one (a feature their planner may not have,
-#: such as the independent contact regions of issue 11) is compared only when given.
+#: such as the independent contact regions) is compared only when given.
 PIECE_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
     ("volume", "volumes", ("volume",), True),
     ("inscribed radius", "radii", ("inscribed_ball", "radius"), True),
