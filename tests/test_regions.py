@@ -390,3 +390,13 @@ def test_sign_regions_of_124():
     # outside the box K+ goes on: s = (0, 2, 2) is in K+ (l2 + l4 > 17/2) but not in the box
     far = (F(0), F(2), F(2))
     assert kp.contains(far) and not kp.in_box.contains_s(far)
+
+
+def test_in_gfpr_reads_exact_texts_as_the_numbers_they_print():
+    """A point given as exact texts ("5/2", "sqrt(2)") is judged as the same point in numbers."""
+    from exactgrasp import analyze_candidate, friction_coefficients, in_gfpr, make_polygon
+    poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+    c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+    assert in_gfpr(c.hyperplanes, ["5/2", "3", 3]) is in_gfpr(c.hyperplanes, [Fraction(5, 2), 3, 3])
+    assert in_gfpr(c.hyperplanes, ["5/2", "3", 3]) is True
+    assert in_gfpr(c.hyperplanes, ["0", "0", "0"]) is False

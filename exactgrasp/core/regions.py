@@ -517,9 +517,10 @@ def in_gfpr(hyperplanes: Sequence[Hyperplane], l: Sequence) -> bool:
     _check_point(hyperplanes, l)
     if len(hyperplanes) < 2:
         return False
+    # Strings ("5/2", the printed form) become numbers once, for the box and the moments alike.
+    l = [li if isinstance(li, Radical) else Radical(li) for li in l]
     L2s = hyperplanes[0].lengths2
     for li, L2 in zip(l, L2s):
-        li = Radical(li) if not isinstance(li, Radical) else li
         if li < 0 or li * li > L2:
             return False
     vals = [h.g_l(l) for h in hyperplanes]
