@@ -18,6 +18,7 @@
                       [--max-pieces P] [--jobs N | --scheduler ADDRESS] [--task-timeout S]
                       [limit options]
     exactgrasp verify GOLDEN THEIRS [--rtol R] [--atol A] [--format table|json|junit]
+    exactgrasp verify --schema-only THEIRS
     exactgrasp --version
 
 FILE ``-`` is standard input. The command line overrides the file (inputs.resolve: --edges sets
@@ -317,12 +318,25 @@ def _parser() -> argparse.ArgumentParser:
                 "file name. Combinatorial answers must match exactly; metric values within "
                 "|theirs - golden| <= atol + rtol * |golden|; a centre passes when it is an "
                 "optimal centre of the golden piece; a recorded tie within the tolerance passes "
-                "either way. Exit 0 when everything passes, 1 when something fails.",
+                "either way. Exit 0 when everything passes, 1 when something fails. "
+                "'verify --schema-only THEIRS' checks only the form of their files (a file, a "
+                "directory of them or -), without golden files: against "
+                "schemas/implementation-2.json (or the analysis schema a file claims), one line "
+                "per error with its JSON path; docs/implementers.md describes the format.",
                 "exit status: 0 everything passed; 1 something failed; 2 bad input or usage\n"
-                "(one line on stderr); 130 interrupted; 141 the reader of the output went away.\n")
+                "(one line on stderr); 130 interrupted; 141 the reader of the output went away.\n"
+                "With --schema-only: 0 every file valid; 1 some file invalid; 2 a file cannot\n"
+                "be read (not JSON, no such file).\n")
+    v.usage = ("exactgrasp verify [-h] GOLDEN THEIRS [--rtol R] [--atol A] "
+               "[--format table|json|junit] [--max-file-bytes N]\n"
+               "       exactgrasp verify --schema-only THEIRS [--max-file-bytes N]")
     v.add_argument("golden", metavar="GOLDEN", help="a golden file or a directory of them")
-    v.add_argument("theirs", metavar="THEIRS", help="their file, or a directory with a file of "
-                                                    "the same name per golden file")
+    v.add_argument("theirs", metavar="THEIRS", nargs="?",
+                   help="their file, or a directory with a file of the same name per golden "
+                        "file")
+    v.add_argument("--schema-only", action="store_true",
+                   help="validate THEIRS (the one file or directory given) against its JSON "
+                        "Schema only, without golden files")
     v.add_argument("--rtol", type=str, default=None,
                    help="relative tolerance (default 1e-9), exact from its decimal text")
     v.add_argument("--atol", type=str, default=None,
@@ -818,11 +832,30 @@ def _verify(args) -> tuple[str, int]:
     """exactgrasp verify: the report, and 0 when everything passed, else 1."""
     from exactgrasp.outputs import verify, verify_report
 
+    if args.schema_only:
+        return _schema_only(args)
+    if args.theirs is None:
+        raise InputError("usage: the following arguments are required: THEIRS "
+                         "(see 'exactgrasp --help')")
     tol = verify.parse_tolerance(args.rtol, args.atol)
     v = verify.verify_paths(args.golden, args.theirs, tol, limit=args.max_file_bytes)
     fmt = {"table": verify_report.verification_table, "json": verify_report.verification_json,
            "junit": verify_report.verification_junit}[args.format]
     return fmt(v), 0 if v.passed else 1
+
+
+def _schema_only(args) -> tuple[str, int]:
+    """exactgrasp verify --schema-only THEIRS: one line per error, 0 valid / 1 invalid / 2
+    unreadable."""
+    from exactgrasp.outputs import implementation_schema
+
+    if args.theirs is not None:
+        raise InputError("usage: --schema-only takes one file or directory, THEIRS (no golden "
+                         "file) (see 'exactgrasp --help')")
+    if args.rtol is not None or args.atol is not None or args.format != "table":
+        raise InputError("usage: --schema-only checks the form only: --rtol, --atol and "
+                         "--format do not apply (see 'exactgrasp --help')")
+    return implementation_schema.check_paths(args.golden, limit=args.max_file_bytes)
 
 
 def _paper(args) -> str:

@@ -92,7 +92,7 @@ def test_engine_float_cli_output(tmp_path):
     assert rc == 0 and err.getvalue() == ""
     text = out.getvalue()
     doc = json.loads(text)
-    assert doc["schema"] == report.SCHEMA
+    assert doc["schema"] == report.IMPLEMENTATION_SCHEMA == "exactgrasp.implementation/2"
     gold = json.loads((GOLDEN / "paper-2f.json").read_text())
     assert [c["edges"] for c in doc["candidates"]] == [c["edges"] for c in gold["candidates"]]
     for c, g in zip(doc["candidates"], gold["candidates"]):

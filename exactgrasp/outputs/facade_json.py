@@ -1,11 +1,14 @@
-"""The float facade's results in the analysis schema (``exactgrasp analyze --engine float``).
+"""The float facade's results as another implementation's file (``exactgrasp analyze --engine
+float``).
 
-The document has the shape of ``exactgrasp.analysis/2`` (docs/design.md), with every number an
-object ``{"float": x}`` instead of ``{"exact": ..., "float": ...}``: the form in which another
-(float) implementation hands its results to ``exactgrasp verify``. Fields the facade does not
-compute are left out: the pieces' H-representations (``inequalities``, ``equalities``) and the
-recorded ``ties`` (a golden file's record, not an implementation's answer). Lists are in the
-exact path's order (facade.py keeps it), so two runs give the same bytes.
+The document is ``exactgrasp.implementation/2`` (JSON Schema ``schemas/implementation-2.json``,
+docs/implementers.md): the shape of ``exactgrasp.analysis/2`` (docs/design.md) with every
+number an object ``{"float": x}`` instead of ``{"exact": ..., "float": ...}``, the form in which
+another (float) implementation hands its results to ``exactgrasp verify``. Fields the facade
+does not compute are left out and declared so in ``omitted`` (:data:`OMITTED`): the pieces'
+H-representations, the independent contact regions, epsilon, the GFPR's ball and the ties (a
+golden file's record, not an implementation's answer). Lists are in the exact path's order
+(facade.py keeps it), so two runs give the same bytes.
 
 Every value here is a float made by facade.py; this module converts nothing exact (the input's
 exact numbers become floats once, as ``exactgrasp compare`` gives them to the facade).
@@ -19,10 +22,13 @@ from typing import Sequence
 from exactgrasp.errors import GraspError, InputError
 from exactgrasp.floating.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandidate, FloatPiece, \
     float_analyze
-from exactgrasp.outputs.report import DETAILS, SCHEMA, dumps, piece_fields
+from exactgrasp.outputs.report import DETAILS, IMPLEMENTATION_SCHEMA, dumps, piece_fields
 
 __all__ = ["float_analysis_dict", "float_analysis_json", "float_analyze_exact",
-           "float_analyze_request"]
+           "float_analyze_request", "OMITTED"]
+
+#: The fields the facade does not compute, in the words of the schema's "omitted".
+OMITTED = ("inequalities", "icr", "epsilon", "gfpr_ball", "ties")
 
 
 def _f(x) -> dict:
@@ -66,12 +72,14 @@ def _candidate(c: FloatCandidate, detail: str) -> dict:
 
 
 def float_analysis_dict(a: FloatAnalysis, detail: str = "full") -> dict:
-    """The facade's analysis as an analysis-schema document of ``{"float": x}`` numbers."""
+    """The facade's analysis as an ``exactgrasp.implementation/2`` document of
+    ``{"float": x}`` numbers."""
     if detail not in DETAILS:
         raise ValueError(f"detail: {detail!r} is not one of {DETAILS}")
     poly = a.polygon
     out = {
-        "schema": SCHEMA,
+        "schema": IMPLEMENTATION_SCHEMA,
+        "omitted": list(OMITTED),
         "input": {"vertices": [_vec(v) for v in poly.vertices], "mu": _vec(a.mus),
                   "fingers": a.fingers},
         "edges": [{"label": e.label, "start": _vec(e.start), "end": _vec(e.end),

@@ -25,13 +25,18 @@ from exactgrasp.structure import piece_name
 __all__ = ["num", "dumps", "analysis_json", "SCHEMAS", "NEAR_TIE", "piece_fields", "analysis_json_chunks", "candidate_json",
            "analysis_dict", "analysis_table", "dec", "dec_directed",
            "format_table", "shorten", "hyperplane_rows", "piece_rows", "stable_rows", "icr_cube",
-           "icr_rows", "icr_interval_rows", "SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
+           "icr_rows", "icr_interval_rows", "SCHEMA", "IMPLEMENTATION_SCHEMA", "WIDTH", "CUT", "CUT_NOTE"]
 
 SCHEMA = "exactgrasp.analysis/2"
 #: Every schema version :func:`exactgrasp.load_analysis` reads (version 2: a graspable candidate
 #: always has ``pieces`` and ``stable``, pieces say ``full_dimensional``, candidates repeat their
 #: box ``lengths``, piece half-spaces name the ``coordinate`` they bound, ties are recorded).
 SCHEMAS = ("exactgrasp.analysis/1", SCHEMA)
+#: The schema of another (float) implementation's results, as ``exactgrasp verify`` reads them
+#: and ``analyze --engine float`` writes them: the fields of version 2 with any number a bare
+#: JSON number, ``{"float": x}`` or an exact object, and only the answers required
+#: (JSON Schema ``schemas/implementation-2.json``, docs/implementers.md).
+IMPLEMENTATION_SCHEMA = "exactgrasp.implementation/2"
 #: A piece (a candidate) is recorded in ``stable.ties`` (``best.ties``) when its radius is below
 #: the chosen one by at most this fraction of the chosen radius (decided exactly); a gap of 0 is
 #: an exact tie, decided by volume and then by the (q, r, side) or edge order.

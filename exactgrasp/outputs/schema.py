@@ -75,10 +75,12 @@ def upgrade(doc: dict) -> dict:
     adds, in place; a version-2 document unchanged. Version 1 left out ``pieces`` and ``stable``
     of a graspable candidate with one span vector, said nothing of ``full_dimensional``, of the
     candidate's ``lengths`` or of the ``coordinate`` a box side bounds, and recorded no ties
-    (``ties`` stays absent: version 1 does not know them)."""
-    from exactgrasp.outputs.report import SCHEMA
+    (``ties`` stays absent: version 1 does not know them). A document of another
+    implementation (``exactgrasp.implementation/2``) has version 2's fields already, or leaves
+    them out on purpose: it is unchanged too."""
+    from exactgrasp.outputs.report import IMPLEMENTATION_SCHEMA, SCHEMA
 
-    if doc.get("schema") == SCHEMA:
+    if doc.get("schema") in (SCHEMA, IMPLEMENTATION_SCHEMA):
         return doc
     lengths = {e["label"]: e["length"] for e in doc.get("edges") or []}
     summary = doc.get("detail") == "summary"

@@ -48,7 +48,7 @@ from exactgrasp.outputs.expression import parse_exact
 from exactgrasp.outputs.inputs import read_source, source_name
 from exactgrasp.core.limits import Limits
 from exactgrasp.core.numbers import MAX_DIGITS, Radical, exact, sqrt
-from exactgrasp.outputs.report import NEAR_TIE, SCHEMAS
+from exactgrasp.outputs.report import IMPLEMENTATION_SCHEMA, NEAR_TIE, SCHEMAS
 from exactgrasp.outputs.schema import parse_analysis, upgrade
 from exactgrasp.structure import piece_name, plural
 
@@ -224,9 +224,10 @@ def _exactify(o, name: str, where: str = "", cache: dict | None = None):
 
 
 def _check_schema(doc, name: str) -> None:
-    if not isinstance(doc, dict) or doc.get("schema") not in SCHEMAS:
+    names = (IMPLEMENTATION_SCHEMA,) + SCHEMAS
+    if not isinstance(doc, dict) or doc.get("schema") not in names:
         raise InputError(f"{name}: not an analysis document (its 'schema' must be one of "
-                         f"{', '.join(SCHEMAS)})")
+                         f"{', '.join(names)})")
     if not isinstance(doc.get("candidates"), list):
         raise InputError(f"{name}: 'candidates' must be a list")
 
