@@ -177,8 +177,10 @@ def _parser() -> argparse.ArgumentParser:
     _jobs_option(a)
     a.add_argument("--engine", choices=["exact", "float"], default="exact",
                    help="'exact' (default), or 'float': the float facade (numpy/scipy, one "
-                        "tolerance --tol) written in the same schema with {\"float\": x} "
-                        "numbers, JSON only: an example input for 'exactgrasp verify'")
+                        "tolerance --tol) written as another implementation's file "
+                        "(exactgrasp.implementation/2: {\"float\": x} numbers, the fields it "
+                        "does not compute listed in 'omitted'), JSON only: an example input "
+                        "for 'exactgrasp verify'")
     a.add_argument("--tol", type=str, default=None,
                    help="with --engine float: the facade's tolerance (default: 1e-9)")
     a.add_argument("--true-ball", action="store_true",
