@@ -177,7 +177,7 @@ def _number_message(v) -> str:
 def _messages(e) -> list[tuple[list, str]]:
     """(JSON path, message) lines for one jsonschema error."""
     path, v, kind = list(e.absolute_path), e.instance, e.validator
-    if kind == "oneOf" and e.schema.get("$comment") == "number":
+    if kind == "anyOf" and e.schema.get("$comment") == "number":
         return [(path, _number_message(v))]
     if kind == "oneOf":
         return _one_of(e)
@@ -193,7 +193,7 @@ def _messages(e) -> list[tuple[list, str]]:
     if kind == "additionalProperties":
         known = e.schema.get("properties", {})
         return [(path + [k], "unknown field") for k in v if k not in known]
-    if kind == "maxProperties":
+    if kind == "maxProperties" and len(path) == 2 and path[0] == "candidates":
         extra = ", ".join(f'"{k}"' for k in v if k not in ("edges", "graspable"))
         return [(path, f'a candidate that is not graspable has only "edges" and "graspable" '
                        f"(here also {extra})")]
@@ -212,6 +212,8 @@ def _other(e) -> str:
             if want == IMPLEMENTATION_SCHEMA else "")
     if kind in ("minItems", "maxItems"):
         return f"{len(v)} items, {'at least' if kind == 'minItems' else 'at most'} {want} wanted"
+    if kind == "maxProperties":
+        return f"{len(v)} fields, at most {want} here ({', '.join(json.dumps(k) for k in v)})"
     if kind == "minimum":
         return f"{_show(v)} is below {want}"
     if kind == "uniqueItems":
