@@ -255,7 +255,8 @@ PLANTED = [
      'candidates[0]: a candidate that is not graspable has only "edges" and "graspable" '
      '(here also "lengths")'),
     (lambda d: d["candidates"][1]["hyperplanes"][0].__setitem__("offest", 1),
-     "candidates[1].hyperplanes[0].offest: unknown field"),
+     "candidates[1].hyperplanes[0].offest: unknown field (a field of your own is named "
+     "x-...)"),
     (lambda d: d.pop("edges"), '"edges" is missing'),
 ]
 
@@ -267,6 +268,17 @@ def test_schema_only_names_each_planted_error_in_one_line(tmp_path, paper2, chan
     assert (rc, err) == (1, "")
     assert out.count("\n") == 1 and out.startswith(f"{p}: {line}"), out
     assert "Fraction(" not in out and "Radical(" not in out
+
+
+def test_schema_only_fields_of_your_own_are_named_x(tmp_path, paper2):
+    doc = copy.deepcopy(paper2)
+    doc["x-timing"] = {"seconds": 1.5}
+    doc["candidates"][1]["stable"]["x-solver"] = "highs"
+    p = write(tmp_path, "t.json", doc)
+    assert run_cli("verify", "--schema-only", str(p))[:2] == (
+        0, f"{p}: valid (exactgrasp.implementation/2)\n")
+    rc, out, err = run_cli("verify", str(GOLDEN / "paper-2f.json"), str(p))
+    assert (rc, err) == (0, "") and "all passed" in out
 
 
 def test_schema_only_every_number_form_is_a_number(tmp_path, paper2):

@@ -43,6 +43,8 @@ MAX_FILE_BYTES = 64_000_000
 #: Longest integer read (digits): a label or count, never more.
 MAX_INT_DIGITS = 400
 
+#: The field names of a candidate that is not graspable (the schema's propertyNames).
+NOT_GRASPABLE = "^(edges|graspable|x-.*)$"
 #: How to declare a missing field instead of giving it (the hint of a "missing" line).
 _DECLARE = {
     "pieces": 'or say "detail": "summary"',
@@ -192,7 +194,8 @@ def _messages(e) -> list[tuple[list, str]]:
         return [(path, f'"{field}" is missing' + (f" ({hint})" if hint else ""))]
     if kind == "additionalProperties":
         known = e.schema.get("properties", {})
-        return [(path + [k], "unknown field") for k in v if k not in known]
+        return [(path + [k], "unknown field (a field of your own is named x-...)")
+                for k in v if k not in known and not k.startswith("x-")]
     if kind == "maxProperties" and len(path) == 2 and path[0] == "candidates":
         extra = ", ".join(f'"{k}"' for k in v if k not in ("edges", "graspable"))
         return [(path, f'a candidate that is not graspable has only "edges" and "graspable" '
@@ -218,6 +221,9 @@ def _other(e) -> str:
         return f"{_show(v)} is below {want}"
     if kind == "uniqueItems":
         return "an item is given twice"
+    if kind == "pattern" and want == NOT_GRASPABLE:
+        return f'a candidate that is not graspable has only "edges" and "graspable" (here also ' \
+               f'{_show(v)})'
     if kind == "pattern":
         return f"{_show(v)} is not a cone-edge name k<edge label><1 or 2>" \
             if want.startswith("^k") else f"{_show(v)} does not match {want}"
