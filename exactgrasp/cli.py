@@ -332,7 +332,8 @@ def _parser() -> argparse.ArgumentParser:
     v.usage = ("exactgrasp verify [-h] GOLDEN THEIRS [--rtol R] [--atol A] "
                "[--format table|json|junit] [--max-file-bytes N]\n"
                "       exactgrasp verify --schema-only THEIRS [--max-file-bytes N]")
-    v.add_argument("golden", metavar="GOLDEN", help="a golden file or a directory of them")
+    v.add_argument("golden", metavar="GOLDEN", nargs="?",
+                   help="a golden file or a directory of them")
     v.add_argument("theirs", metavar="THEIRS", nargs="?",
                    help="their file, or a directory with a file of the same name per golden "
                         "file")
@@ -837,8 +838,9 @@ def _verify(args) -> tuple[str, int]:
     if args.schema_only:
         return _schema_only(args)
     if args.theirs is None:
-        raise InputError("usage: the following arguments are required: THEIRS "
-                         "(see 'exactgrasp --help')")
+        missing = "THEIRS" if args.golden is not None else "GOLDEN, THEIRS"
+        raise InputError(f"usage: the following arguments are required: {missing} "
+                         f"(see 'exactgrasp --help')")
     tol = verify.parse_tolerance(args.rtol, args.atol)
     v = verify.verify_paths(args.golden, args.theirs, tol, limit=args.max_file_bytes)
     fmt = {"table": verify_report.verification_table, "json": verify_report.verification_json,
@@ -851,7 +853,7 @@ def _schema_only(args) -> tuple[str, int]:
     unreadable."""
     from exactgrasp.outputs import implementation_schema
 
-    if args.theirs is not None:
+    if args.golden is None or args.theirs is not None:
         raise InputError("usage: --schema-only takes one file or directory, THEIRS (no golden "
                          "file) (see 'exactgrasp --help')")
     if args.rtol is not None or args.atol is not None or args.format != "table":

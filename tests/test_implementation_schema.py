@@ -335,6 +335,8 @@ def test_schema_only_unreadable_files(tmp_path, paper2):
     (["--schema-only", "a.json", "b.json"], "--schema-only takes one file or directory"),
     (["--schema-only", "a.json", "--rtol", "1e-3"], "--rtol, --atol and --format"),
     (["a.json"], "the following arguments are required: THEIRS"),
+    (["--schema-only"], "--schema-only takes one file or directory"),
+    ([], "the following arguments are required: GOLDEN, THEIRS"),
 ])
 def test_schema_only_usage(argv, needle):
     rc, out, err = run_cli("verify", *argv)
