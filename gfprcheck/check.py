@@ -25,6 +25,11 @@ def check_file(path: str, report: Report) -> list[str]:
             doc = json.load(f)
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
         raise Malformed(f"cannot read JSON: {e}") from None
+    return check_document(doc, path, report)
+
+
+def check_document(doc, path: str, report: Report) -> list[str]:
+    """Check a parsed document named `path` (see :func:`check_file`)."""
     ctx = Ctx(report, path)
     if not ctx.ok(get(doc, "schema", "document") == "exactgrasp.analysis/2", "schema",
                   f"schema {doc.get('schema')!r} is not exactgrasp.analysis/2"):

@@ -32,6 +32,8 @@ def centroid_and_scale(verts) -> tuple:
         p, q = [x.rational() for x in verts[i]], [x.rational() for x in verts[(i + 1) % n]]
         w = p[0] * q[1] - p[1] * q[0]
         a2, cx, cy = a2 + w, cx + (p[0] + q[0]) * w, cy + (p[1] + q[1]) * w
+    if a2 == 0:  # not a simple polygon (the polygon claim fails): no centroid
+        return None, None
     c = [cx / (3 * a2), cy / (3 * a2)]
     rho2 = max((x.rational() - c[0]) ** 2 + (y.rational() - c[1]) ** 2 for x, y in verts)
     return c, rho2
@@ -57,7 +59,7 @@ def check_epsilon(ctx: Ctx, claim: str, eps, cones, contacts, ref) -> None:
     ws = get(cert, "wrenches", claim, list)
     refc = rats(get(cert, "reference", claim), claim + ".reference")
     wr = [vec(w, f"{claim}.wrenches") for w in ws]
-    ok = refc == c and sgn(rho) > 0 and rho * rho == rho2 and len(wr) == len(cones)
+    ok = c is not None and refc == c and sgn(rho) > 0 and rho * rho == rho2 and len(wr) == len(cones)
     for w, (f, _, e) in zip(wr, cones):
         arm = sub(contacts[f], c)
         ok = ok and len(w) == 3 and w[0] == e[0] and w[1] == e[1] and w[2] * rho == cross2(arm, e)

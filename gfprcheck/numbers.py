@@ -26,6 +26,7 @@ decides anything.
 """
 from __future__ import annotations
 
+import functools
 import math
 import re
 from fractions import Fraction
@@ -177,10 +178,16 @@ class Num:
     def __float__(self):
         return float(sum(c * Fraction(math.isqrt(m << 200), 1 << 100) for m, c in self.t.items()))
 
-    def __repr__(self):
-        if not self.t:
-            return "0"
-        return " + ".join(f"{c}*sqrt({m})" if m != 1 else str(c) for m, c in sorted(self.t.items()))
+    def __str__(self):
+        """The golden files' printed form (:func:`parse` reads it back)."""
+        out = ""
+        for m, c in sorted(self.canonical().t.items()):
+            p, q = abs(c.numerator), c.denominator
+            s = (f"{p}" if m == 1 else f"sqrt({m})" if p == 1 else f"{p}*sqrt({m})") + (f"/{q}" if q != 1 else "")
+            out = (("-" if c < 0 else "") + s) if not out else out + (" - " if c < 0 else " + ") + s
+        return out or "0"
+
+    __repr__ = __str__
 
 
 def _num(x) -> Num:
@@ -241,10 +248,20 @@ _TERM = re.compile(r"(?:(?:([1-9][0-9]*)\*)?sqrt\(([1-9][0-9]*)\)|(0|[1-9][0-9]*
 _SEP = re.compile(r" ([+-]) ")
 
 
+_RATIONAL = re.compile(r"-?(?:0|[1-9][0-9]*)(?:/[1-9][0-9]*)?")
+
+
 def parse(text) -> Num:
     """The Num a printed exact string denotes; ValueError when it is not in the printed form."""
     if not isinstance(text, str):
         raise ValueError(f"exact value {text!r} is not a string")
+    return _parse(text)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _parse(text: str) -> Num:  # Nums are never mutated, so a parsed value can be shared
+    if _RATIONAL.fullmatch(text):
+        return Num({1: Fraction(text)})
     pos, sign, out = 0, 1, Num()
     if text.startswith("-"):
         pos, sign = 1, -1

@@ -20,6 +20,8 @@ from .report import Ctx, Malformed, get, num, vec
 def rat(obj, where: str) -> Fraction:
     """A number object that the format requires to be rational."""
     x = num(obj, where)
+    if len(x.t) == 1 and 1 in x.t:
+        return x.t[1]
     if not x.is_rational():
         raise Malformed(f"{where}: expected a rational number")
     return x.rational()
