@@ -140,6 +140,8 @@ def check_piece(ctx, p, hs, labels, lens, n, key, full, cubes, centres_s) -> Non
     pieces.check_facets(ctx, p, cert, rows, verts, facets, dim)
     pieces.check_boundary(ctx, p, cert, rows, verts, facets, imp, dim, lens, n)
     if not p.get("full_dimensional"):
+        ctx.ok("inscribed_ball" not in p and "icr" not in p, "dimension",
+               "a piece that is not full-dimensional has no ball or cube")
         return
     lens2 = [(L * L).rational() for L in lens]
     vol = num(get(p, "volume", "piece"), "volume")

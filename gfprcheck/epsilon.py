@@ -60,7 +60,7 @@ def check_epsilon(ctx: Ctx, claim: str, eps, cones, contacts, ref) -> None:
     refc = rats(get(cert, "reference", claim), claim + ".reference")
     wr = [vec(w, f"{claim}.wrenches") for w in ws]
     ok = c is not None and refc == c and sgn(rho) > 0 and rho * rho == rho2 and len(wr) == len(cones)
-    for w, (f, _, e) in zip(wr, cones):
+    for w, (f, _, e) in zip(wr, cones) if ok else ():
         arm = sub(contacts[f], c)
         ok = ok and len(w) == 3 and w[0] == e[0] and w[1] == e[1] and w[2] * rho == cross2(arm, e)
     if not ctx.ok(ok, claim + "_wrenches", "the reference, torque scale or wrenches are not the convention's"):
