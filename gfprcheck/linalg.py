@@ -9,8 +9,6 @@ from __future__ import annotations
 
 from itertools import combinations
 
-from fractions import Fraction
-
 from .numbers import Num
 
 
@@ -21,7 +19,7 @@ def sgn(x) -> int:
 
 def dot(u, v) -> Num:
     """The inner product sum u_i v_i."""
-    s = Fraction(0)
+    s = 0
     for a, b in zip(u, v):
         s = a * b + s
     return s
@@ -44,12 +42,12 @@ def det(rows) -> Num:
     """The determinant of a square matrix, by expansion along the first row."""
     n = len(rows)
     if n == 0:
-        return Fraction(1)
+        return 1
     if n == 1:
         return rows[0][0]
     if n == 2:
         return rows[0][0] * rows[1][1] - rows[0][1] * rows[1][0]
-    s = Fraction(0)
+    s = 0
     for j in range(n):
         x = rows[0][j]
         if not isinstance(x, Num) and not x:  # an exact rational zero adds nothing

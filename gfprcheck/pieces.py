@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 from itertools import combinations
-from math import factorial
+from math import factorial, lcm
 
 from .linalg import det, dot, has_rank, sgn, sub
 from .numbers import Num
@@ -43,7 +43,11 @@ def indices(v, where: str, size: int) -> list[int]:
 
 def slack(row, s):
     """c . s + c0 of a constraint row (c, c0) at the point s."""
-    return dot(row[0], s) + row[1]
+    v = row[1]
+    for c, x in zip(row[0], s):
+        if c:  # box rows have a single nonzero coefficient
+            v = c * x + v
+    return v
 
 
 def combination(rows, y):
@@ -211,10 +215,13 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
     comp = [i for i in range(n) if i not in K]
     ok = apex == rats(cert["point_s"], "point_s") and len(K) == dim == len(set(K)) and \
         has_rank([[rows[j][0][i] for i in comp] for j in imp], n - dim)
-    proj = [[p[i] for i in K] for p in verts]
-    a = [apex[i] for i in K]
+    # integer coordinates (times the common denominator D) for the determinants: det scales by
+    # D^dim > 0, so signs, containment and (after dividing by D^dim) the volume are unchanged
+    D = lcm(*(x.denominator for p in verts + [apex] for x in p))
+    proj = [[int(p[i] * D) for i in K] for p in verts]
+    a = [int(apex[i] * D) for i in K]
     ridges: dict = {}
-    total = Fraction(0)
+    total = 0
     dets = []
     for t, s in enumerate(simp):
         w = f"simplices[{t}]"
@@ -234,8 +241,11 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
     ok = ok and closed and (simp or dim == 0) and (dim != 0 or verts == [apex])
     if ok and dim >= 2:
         vi0 = dets[0][0]
-        p = [sum(proj[v][k] for v in vi0) / dim - a[k] for k in range(dim)]
-        for vi, d in dets[1:]:
+        p = [sum(proj[v][k] for v in vi0) - dim * a[k] for k in range(dim)]  # dim * (centroid - apex)
+        mid = [sum(verts[v][i] for v in vi0) / dim for i in range(n)]
+        for (vi, d), s in zip(dets[1:], simp[1:]):
+            if slack(rows[facets[s["facet"]]], mid) != 0:
+                continue  # not on that simplex's facet plane, so not in the simplex
             cols = [[proj[v][k] - a[k] for k in range(dim)] for v in vi]
             inside = all(det([list(r) for r in zip(*(cols[:i] + [p] + cols[i + 1:]))]) >= 0 for i in range(dim))
             ok = ok and not inside
@@ -243,7 +253,7 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
            "triangulation of the boundary on listed facets")
     vol = num(get(piece, "volume", "piece"), "volume")
     if dim == n:
-        want = Num.of(total / factorial(n))
+        want = Num.of(Fraction(total, factorial(n) * D ** n))
         for L in lens:
             want = want * L
     else:
