@@ -43,6 +43,7 @@ def check_document(doc, path: str, report: Report) -> list[str]:
     n = get(inp, "fingers", "input", int)
     if len(mus) != len(verts) or any(len(v) != 2 for v in verts):
         raise Malformed("input: vertices and mu do not match")
+    ctx.ok(all(sgn(m) >= 0 for m in mus), "input", "a friction coefficient is negative")
     orient = geometry.check_polygon(ctx, verts)
     edges = geometry.check_edges(ctx, doc, verts)
     ref = epsilon.centroid_and_scale(verts)

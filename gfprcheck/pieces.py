@@ -159,6 +159,8 @@ def check_vertices(ctx: Ctx, piece, cert, rows, lens, n: int) -> list:
             all(slack(r, s) >= 0 for r in rows) and len(tv) == n and \
             all(slack(rows[j], s) == 0 for j in tv) and det([rows[j][0] for j in tv]) != 0
         ctx.ok(good, "vertices", f"vertex {v} is not a vertex of the piece (feasible, n independent tight rows)")
+    # listed once each, in lexicographic order (in l as in s, since every L_i > 0)
+    ctx.ok(all(a < b for a, b in zip(out, out[1:])), "vertices", "vertices repeated or not in lexicographic order")
     return out
 
 
