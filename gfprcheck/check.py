@@ -138,7 +138,8 @@ def check_piece(ctx, p, hs, labels, lens, n, key, full, cubes, centres_s) -> Non
     imp, dim = pieces.check_class(ctx, p, cert, rows, n)
     verts = pieces.check_vertices(ctx, p, cert, rows, lens, n)
     facets = pieces.indices(cert["facets"], "facets", len(rows))
-    pieces.check_facets(ctx, p, cert, rows, verts, facets, dim)
+    eqs = pieces.indices(cert["equalities"], "equalities", len(rows))
+    pieces.check_facets(ctx, p, cert, rows, verts, facets, eqs, dim, n)
     pieces.check_boundary(ctx, p, cert, rows, verts, facets, imp, dim, lens, n)
     if not p.get("full_dimensional"):
         ctx.ok("inscribed_ball" not in p and "icr" not in p, "dimension",

@@ -135,8 +135,7 @@ def check_class(ctx: Ctx, piece, cert, rows, n: int) -> tuple[list, int]:
     ctx.ok(piece.get("dimension") == dim and piece.get("full_dimensional") == (dim == n),
            "dimension", f"the certificate gives dimension {dim}")
     idx = indices(get(cert, "equalities", "certificate"), "equalities", len(rows))
-    ctx.ok(set(idx) <= set(imp) and has_rank([rows[j][0] for j in idx], rank), "equalities",
-           "the listed equalities are not implicit rows spanning the affine hull")
+    ctx.ok(set(idx) <= set(imp), "equalities", "a listed equality is not an implicit row")
     return imp, dim
 
 
@@ -170,22 +169,53 @@ def affine_rank_is(points, k: int) -> bool:
     return has_rank(diffs, k) and not has_rank(diffs, k + 1) if k >= 0 else not points
 
 
-def check_facets(ctx: Ctx, piece, cert, rows, verts, facets, dim: int) -> None:
-    """Claim `facets` (the irredundant H-representation): each listed inequality is tight at d
-    affinely independent vertices (d = dimension), so its plane meets the piece in a facet; no
-    two listed inequalities are tight at the same vertex set (no facet listed twice). That
-    every facet is listed, and so that every dropped row is redundant, follows from the
-    boundary triangulation, whose simplices cover the boundary and lie on listed facets."""
-    fv = get(cert, "facet_vertices", "certificate", list)
-    ctx.ok(len(fv) == len(facets), "facets", "facet_vertices does not match the inequalities")
-    seen = set()
-    for k, (vi, ci) in enumerate(zip(fv, facets)):
-        vi = indices(vi, f"facet_vertices[{k}]", len(verts))
-        on = frozenset(v for v, s in enumerate(verts) if slack(rows[ci], s) == 0)
-        good = len(vi) == dim and set(vi) <= on and affine_rank_is([verts[v] for v in vi], dim - 1) \
-            and on not in seen
-        seen.add(on)
-        ctx.ok(good, "facets", f"inequality {k} ({rows and ci}) is not a facet of the piece")
+def check_facets(ctx: Ctx, piece, cert, rows, verts, facets, eqs, dim: int, n: int) -> None:
+    """Claim `facets` (the irredundant H-representation).
+
+    Full-dimensional piece: each listed inequality is tight at n affinely independent vertices,
+    so its plane meets the piece in a facet, and no two are tight at the same vertex set (no
+    facet listed twice); that every facet is listed follows from the boundary triangulation,
+    whose simplices cover the boundary and lie on listed facets. Dimension d < n: each dropped
+    defining row j is implied, c_j = sum lambda_k c_k + sum mu_e c_e over the listed
+    inequalities (lambda >= 0) and equalities (mu free) with c0_j >= the same combination of
+    offsets, so it holds wherever the listed rows do; each listed row has a witness point that
+    satisfies every other listed row and violates it, so none can be dropped.
+    """
+    if dim == n:
+        fv = get(cert, "facet_vertices", "certificate", list)
+        ctx.ok(len(fv) == len(facets), "facets", "facet_vertices does not match the inequalities")
+        seen = set()
+        for k, (vi, ci) in enumerate(zip(fv, facets)):
+            vi = indices(vi, f"facet_vertices[{k}]", len(verts))
+            on = frozenset(v for v, s in enumerate(verts) if slack(rows[ci], s) == 0)
+            good = len(vi) == n and set(vi) <= on and affine_rank_is([verts[v] for v in vi], n - 1) \
+                and on not in seen
+            seen.add(on)
+            ctx.ok(good, "facets", f"inequality {k} is not a facet of the piece")
+        return
+    listed = list(facets) + list(eqs)
+    ok = len(set(listed)) == len(listed)
+    implied = get(cert, "implied", "certificate", list)
+    covered = set()
+    for k, im in enumerate(implied):
+        w = f"implied[{k}]"
+        j = indices([get(im, "constraint", w, int)], w, len(rows))[0]
+        lam, mu = rats(get(im, "inequalities", w), w), rats(get(im, "equalities", w), w)
+        if len(lam) != len(facets) or len(mu) != len(eqs):
+            ok = False
+            continue
+        c, c0 = combination([rows[i] for i in listed], lam + mu)
+        ok = ok and all(x >= 0 for x in lam) and c == rows[j][0] and rows[j][1] >= c0
+        covered.add(j)
+    ok = ok and covered == set(range(len(rows))) - set(listed)
+    wit = get(cert, "witnesses", "certificate", list)
+    ok = ok and len(wit) == len(listed)
+    for k, (pt, ci) in enumerate(zip(wit, listed)):
+        s = rats(pt, f"witnesses[{k}]")
+        ok = ok and len(s) == n and all((slack(rows[i], s) >= 0) if m < len(facets) else (slack(rows[i], s) == 0)
+                                        for m, i in enumerate(listed) if i != ci)
+        ok = ok and ((slack(rows[ci], s) < 0) if k < len(facets) else (slack(rows[ci], s) != 0))
+    ctx.ok(ok, "facets", "the implied rows and witnesses do not certify an irredundant H-representation")
 
 
 def _ridges(simplex, sign: int):
@@ -235,7 +265,8 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
         d = det([[proj[v][k] - a[k] for v in vi] for k in range(dim)])
         dets.append((vi, d))
         sign = 1 if d > 0 else -1
-        ok = ok and d != 0 and (d > 0 or dim == 1) and all(slack(rows[facets[fi]], verts[v]) == 0 for v in vi)
+        ok = ok and d != 0 and (d > 0 or dim == 1) and facets[fi] not in imp and \
+            all(slack(rows[facets[fi]], verts[v]) == 0 for v in vi)
         total += d
         for r, o in _ridges(list(vi), sign):
             ridges.setdefault(r, []).append(o)

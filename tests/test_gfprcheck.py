@@ -27,6 +27,7 @@ def _load(name):
 
 
 DOCS = {name: _load(name) for name in ("paper-2f.json", "triangle-3f.json", "rectangle-mu0-3f.json")}
+# (tests/data/gfprcheck holds `exactgrasp golden examples/<stem>.json --fingers <n> --certificates`)
 
 
 def _failures(doc):
@@ -239,7 +240,23 @@ def facet_dropped(doc):
     return p, "boundary"
 
 
-PIECE_PLANTS = [radius_changed, weaker_dual, multiplier_negated, multiplier_scaled, icr_multiplier_negated,
+def witness_not_violating(doc):
+    p = _piece(doc, lambda p: not p["empty"] and p["dimension"] < 3 and p["certificate"]["witnesses"])
+    cert = p["certificate"]
+    cert["witnesses"][0] = cert["point_s"]  # satisfies every row, so it shows nothing
+    return p, "facets"
+
+
+def implied_wrong(doc):
+    p = _piece(doc, lambda p: not p["empty"] and p["dimension"] < 3 and any(
+        v["exact"] != "0" for im in p["certificate"]["implied"] for v in im["equalities"]))
+    im = next(im for im in p["certificate"]["implied"] if any(v["exact"] != "0" for v in im["equalities"]))
+    k = next(i for i, v in enumerate(im["equalities"]) if v["exact"] != "0")
+    im["equalities"][k] = _x(parse(im["equalities"][k]["exact"]) * 2)
+    return p, "facets"
+
+
+PIECE_PLANTS = [witness_not_violating, implied_wrong, radius_changed, weaker_dual, multiplier_negated, multiplier_scaled, icr_multiplier_negated,
                 vertex_dropped, vertex_moved, triangulation_hole, simplex_doubled, called_empty,
                 farkas_scaled, dimension_wrong, facet_dropped]
 
@@ -303,6 +320,16 @@ def epsilon2_changed(doc):
     return "1-2-3", "stable_epsilon_nearest"
 
 
+def epsilon_called_zero(doc):
+    # the origin is strictly inside the hull: no half-space through it holds every wrench
+    eps = _cand(doc)["stable"]["epsilon"]
+    eps.update(status="outside", epsilon2=_x(0), bounds=[_x(0), _x(0)], expression="sqrt(0)")
+    eps.pop("epsilon", None)
+    eps["certificate"] = {k: v for k, v in eps["certificate"].items() if k in ("reference", "wrenches")}
+    eps["certificate"]["normal"] = [_x(0), _x(0), _x(1)]
+    return "1-2-3", "stable_epsilon_hull"
+
+
 def tie_planted(doc):
     c = _cand(doc)
     p = _piece(doc, _full)
@@ -325,7 +352,7 @@ def icr_best_swapped(doc):
     return "1-2-3", "icr_best_piece"
 
 
-CAND_PLANTS = [stable_swapped, span_vector_removed, hyperplane_offset, cone_edge_rotated, nearest_farther,
+CAND_PLANTS = [epsilon_called_zero, stable_swapped, span_vector_removed, hyperplane_offset, cone_edge_rotated, nearest_farther,
                epsilon_triangle_dropped, epsilon2_changed, tie_planted, contact_point_moved, icr_best_swapped]
 
 
