@@ -74,16 +74,10 @@ def defining_rows(hs, q: int, r: int, side: int, labels) -> list:
 
 
 def check_constraints(ctx: Ctx, piece, cert, hs, labels, lens) -> list:
-    """Claim `constraints`: the certificate's rows are the piece's defining half-spaces, and the
-    document's `inequalities` / `equalities` are the rows `facets` / `equalities` in arc length
-    (normal_i * L_i = c_i, offset = c0, same name and coordinate). Returns [(c, c0)]."""
-    rows = get(cert, "constraints", "certificate", list)
-    want = defining_rows(hs, piece["q"], piece["r"], piece["side"], labels)
-    got = []
-    for k, row in enumerate(rows):
-        w = f"constraints[{k}]"
-        got.append((get(row, "name", w, str), rats(get(row, "c", w), w + ".c"), rat(get(row, "c0", w), w)))
-    ctx.ok(got == want, "constraints", "the rows are not the defining half-spaces of the piece")
+    """Claims `inequalities`, `equalities`: the document's H-representation is the defining rows
+    (built here from the checked `hyperplanes_s` and the box) `facets` / `equalities` in arc
+    length (normal_i * L_i = c_i, offset = c0, same name and coordinate). Returns [(c, c0)]."""
+    got = defining_rows(hs, piece["q"], piece["r"], piece["side"], labels)
     out = [(c, c0) for _, c, c0 in got]
     for key in ("inequalities", "equalities"):
         listed = piece.get(key, [])

@@ -205,13 +205,12 @@ def simplex_doubled(doc):
 
 def called_empty(doc):
     p = _piece(doc, _full)
-    cert = p["certificate"]
     for k in list(p):
         if k not in ("q", "r", "side"):
             del p[k]
     p.update(empty=True, full_dimensional=False)
-    p["certificate"] = {"constraints": cert["constraints"], "facets": [], "equalities": [],
-                        "farkas": [_x(1)] + [_x(0)] * (len(cert["constraints"]) - 1)}
+    rows = 2 * 3 + 2  # P_q, P_r and the box
+    p["certificate"] = {"facets": [], "equalities": [], "farkas": [_x(1)] + [_x(0)] * (rows - 1)}
     return p, "empty"
 
 
