@@ -27,9 +27,10 @@ def rat(obj, where: str) -> Fraction:
     return x.rational()
 
 
-def rats(objs, where: str) -> list[Fraction]:
-    if not isinstance(objs, list):
-        raise Malformed(f"{where}: expected a list of numbers")
+def rats(objs, where: str, size: int | None = None) -> list[Fraction]:
+    """A list of rationals (of the given length, when given)."""
+    if not isinstance(objs, list) or size is not None and len(objs) != size:
+        raise Malformed(f"{where}: expected a list of {size or ''} numbers")
     return [rat(o, f"{where}[{i}]") for i, o in enumerate(objs)]
 
 
@@ -114,7 +115,7 @@ def check_class(ctx: Ctx, piece, cert, rows, n: int) -> tuple[list, int]:
     point_s is relatively interior, its dimension is n - rank(implicit rows). Full-dimensional
     means dimension n (an interior point, no implicit row). Returns (implicit, dimension).
     """
-    p = rats(get(cert, "point_s", "certificate"), "point_s")
+    p = rats(get(cert, "point_s", "certificate"), "point_s", n)
     imp = indices(get(cert, "implicit", "certificate"), "implicit", len(rows))
     good = len(p) == n and all((slack(r, p) == 0) if j in imp else (slack(r, p) > 0)
                                for j, r in enumerate(rows))
@@ -144,7 +145,7 @@ def check_vertices(ctx: Ctx, piece, cert, rows, lens, n: int) -> list:
     ctx.ok(len(vs) == len(doc) == len(tight), "vertices", "vertex lists of different lengths")
     out = []
     for v, (vsv, dv, tv) in enumerate(zip(vs, doc, tight)):
-        s = rats(vsv, f"vertices_s[{v}]")
+        s = rats(vsv, f"vertices_s[{v}]", n)
         out.append(s)
         tv = indices(tv, f"vertex_tight[{v}]", len(rows))
         lv = vec(dv, f"vertices[{v}]")
@@ -205,7 +206,7 @@ def check_facets(ctx: Ctx, piece, cert, rows, verts, facets, eqs, dim: int, n: i
     wit = get(cert, "witnesses", "certificate", list)
     ok = ok and len(wit) == len(listed)
     for k, (pt, ci) in enumerate(zip(wit, listed)):
-        s = rats(pt, f"witnesses[{k}]")
+        s = rats(pt, f"witnesses[{k}]", n)
         ok = ok and len(s) == n and all((slack(rows[i], s) >= 0) if m < len(facets) else (slack(rows[i], s) == 0)
                                         for m, i in enumerate(listed) if i != ci)
         ok = ok and ((slack(rows[ci], s) < 0) if k < len(facets) else (slack(rows[ci], s) != 0))
@@ -235,9 +236,11 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
     twice). Hence the volume is sum det[v_1 - apex, ...] / n! in s, times L_1 ... L_n in l.
     """
     b = get(cert, "boundary", "certificate", dict)
-    apex = rats(get(b, "apex_s", "boundary"), "apex_s")
+    apex = rats(get(b, "apex_s", "boundary"), "apex_s", n)
     K = indices(get(b, "coordinates", "boundary"), "coordinates", n)
     simp = get(b, "simplices", "boundary", list)
+    if len(K) != dim:
+        raise Malformed(f"boundary.coordinates: expected {dim} coordinate indices")
     comp = [i for i in range(n) if i not in K]
     ok = apex == rats(cert["point_s"], "point_s") and len(K) == dim == len(set(K)) and \
         has_rank([[rows[j][0][i] for i in comp] for j in imp], n - dim)
