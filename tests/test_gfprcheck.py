@@ -74,6 +74,18 @@ def test_certified_files_pass_through_the_cli():
     assert "3 file(s)" in r.stdout and "0 failed" in r.stdout and r.stderr == ""
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("folder", ["tests/golden", "tests/golden_certified"])
+def test_shipped_certified_golden_files_pass(folder):
+    """Every golden file that carries certificates is certified by the checker."""
+    files = [f for f in sorted((ROOT / folder).glob("*.json")) if '"certificates": {' in f.read_text()]
+    if not files:
+        pytest.skip(f"no certified files in {folder}")
+    r = _run(*files)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr
+    assert f"{len(files)} file(s)" in r.stdout and "0 failed" in r.stdout
+
+
 def test_every_claim_of_the_sample_is_checked():
     report = Report()
     check_document(DOCS["triangle-3f.json"], "doc", report)
