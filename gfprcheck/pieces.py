@@ -238,7 +238,8 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
     b = get(cert, "boundary", "certificate", dict)
     apex = rats(get(b, "apex_s", "boundary"), "apex_s", n)
     K = indices(get(b, "coordinates", "boundary"), "coordinates", n)
-    simp = get(b, "simplices", "boundary", list)
+    simp = [{"facet": get(g, "facet", "boundary.facets", int), "vertices": vi}
+            for g in get(b, "facets", "boundary", list) for vi in get(g, "simplices", "boundary.facets", list)]
     if len(K) != dim:
         raise Malformed(f"boundary.coordinates: expected {dim} coordinate indices")
     comp = [i for i in range(n) if i not in K]

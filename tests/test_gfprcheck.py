@@ -176,8 +176,8 @@ def icr_multiplier_negated(doc):
 
 def _renumber(cert, drop):
     b = cert["boundary"]
-    b["simplices"] = [dict(s, vertices=[v - (v > drop) for v in s["vertices"]])
-                      for s in b["simplices"] if drop not in s["vertices"]]
+    b["facets"] = [dict(g, simplices=[[v - (v > drop) for v in s] for s in g["simplices"] if drop not in s])
+                   for g in b["facets"]]
     for k, fv in enumerate(cert["facet_vertices"]):
         cert["facet_vertices"][k] = [v - (v > drop) for v in fv if v != drop]
 
@@ -204,14 +204,14 @@ def vertex_moved(doc):
 
 def triangulation_hole(doc):
     p = _piece(doc, _full)
-    del p["certificate"]["boundary"]["simplices"][0]
+    del p["certificate"]["boundary"]["facets"][0]["simplices"][0]
     return p, "boundary"
 
 
 def simplex_doubled(doc):
     p = _piece(doc, _full)
-    simp = p["certificate"]["boundary"]["simplices"]
-    simp.extend(copy.deepcopy(simp))  # every ridge in four simplices
+    for g in p["certificate"]["boundary"]["facets"]:
+        g["simplices"].extend(copy.deepcopy(g["simplices"]))  # every ridge in four simplices
     return p, "boundary"
 
 
@@ -247,7 +247,7 @@ def facet_dropped(doc):
     del p["certificate"]["facet_vertices"][0]
     # the triangulation's simplices on that facet no longer lie on a listed one
     b = p["certificate"]["boundary"]
-    b["simplices"] = [dict(s, facet=s["facet"] - 1) for s in b["simplices"] if s["facet"] != 0]
+    b["facets"] = [dict(g, facet=g["facet"] - 1) for g in b["facets"] if g["facet"] != 0]
     return p, "boundary"
 
 
