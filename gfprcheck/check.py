@@ -11,7 +11,6 @@ from itertools import combinations
 
 from . import centres, epsilon, geometry, pieces, ranking
 from .linalg import sgn
-from .numbers import Num
 from .report import Ctx, Malformed, Report, get, num, vec
 
 FORMAT = "exactgrasp.certificates/1"

@@ -12,7 +12,6 @@ from __future__ import annotations
 from fractions import Fraction
 
 from .linalg import cross2, dot, has_rank, sgn, sub
-from .numbers import Num
 from .pieces import indices, rat, rats
 from .report import Ctx, Malformed, get, num, vec
 

@@ -11,7 +11,7 @@ from itertools import combinations
 
 from .linalg import cross2, dot, parallel_positive, sgn, sub
 from .numbers import Num
-from .report import Ctx, Malformed, get, num, vec
+from .report import Ctx, get, num, vec
 
 
 def _orient(a, b, c) -> int:

@@ -12,7 +12,7 @@ from fractions import Fraction
 from itertools import combinations
 from math import factorial, lcm
 
-from .linalg import det, dot, has_rank, sgn, sub
+from .linalg import det, has_rank, sub
 from .numbers import Num
 from .report import Ctx, Malformed, get, num, vec
 

@@ -13,7 +13,6 @@ from fractions import Fraction
 from functools import cmp_to_key
 
 from .linalg import sgn
-from .numbers import Num
 from .report import Ctx, get, num, vec
 
 TIE = Fraction(1, 10 ** 6)
