@@ -215,6 +215,14 @@ def simplex_doubled(doc):
     return p, "boundary"
 
 
+def projection_not_injective(doc):
+    # a segment projected on a coordinate that is constant along it: its ends collapse
+    p = _piece(doc, lambda p: not p["empty"] and p["dimension"] == 1)
+    a, b = p["certificate"]["vertices_s"]
+    p["certificate"]["boundary"]["coordinates"] = [next(i for i in range(3) if a[i] == b[i])]
+    return p, "boundary"
+
+
 def called_empty(doc):
     p = _piece(doc, _full)
     for k in list(p):
@@ -268,7 +276,7 @@ def implied_wrong(doc):
 
 
 PIECE_PLANTS = [witness_not_violating, implied_wrong, radius_changed, weaker_dual, multiplier_negated, multiplier_scaled, icr_multiplier_negated,
-                vertex_dropped, vertex_moved, triangulation_hole, simplex_doubled, called_empty,
+                vertex_dropped, vertex_moved, triangulation_hole, projection_not_injective, simplex_doubled, called_empty,
                 farkas_scaled, dimension_wrong, facet_dropped]
 
 
