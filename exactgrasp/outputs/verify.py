@@ -46,8 +46,11 @@ from exactgrasp.outputs.compare import ErrorStat
 from exactgrasp.errors import InputError
 from exactgrasp.outputs.expression import parse_exact
 from exactgrasp.outputs.inputs import read_source, source_name
+from exactgrasp.core.epsilon import centroid, grasp_wrenches, hull_epsilon
+from exactgrasp.core.friction import cone_columns
 from exactgrasp.core.limits import Limits
 from exactgrasp.core.numbers import MAX_DIGITS, Radical, exact, sqrt
+from exactgrasp.core.polygon import make_polygon
 from exactgrasp.outputs.report import NEAR_TIE, SCHEMAS
 from exactgrasp.outputs.schema import parse_analysis, upgrade
 from exactgrasp.structure import piece_name, plural
@@ -64,8 +67,9 @@ DEFAULT_ATOL = "1e-12"
 MAX_FILE_BYTES = 64_000_000
 
 #: Kinds of metric value, in report order.
-KINDS = ("input", "lengths", "normals", "offsets", "vertices", "volumes", "radii", "centres",
-         "contact points", "icr", "canonical centres")
+KINDS = ("input", "edges", "lengths", "cone edges", "span vectors", "normals", "offsets",
+         "vertices", "facets", "volumes", "radii", "centres", "contact points", "icr", "epsilon",
+         "canonical centres")
 #: Kinds reported for reference only (never a failure).
 REFERENCE = ("canonical centres",)
 
@@ -103,17 +107,35 @@ class FileResult:
     checks: int = 0
     #: the golden candidates' edge labels, in file order
     labels: list[tuple[int, ...]] = field(default_factory=list)
+    #: THEIR ``omitted`` list (OMITTABLE words)
+    omitted: list[str] = field(default_factory=list)
+    #: per candidate (golden edge labels): golden hyperplane label -> THEIR label
+    maps: dict = field(default_factory=dict)
+    #: per candidate: epsilon^2 at THEIR stable centre, where it was evaluated exactly
+    epsilon_at_theirs: dict = field(default_factory=dict)
+    #: the golden polygon (for epsilon at THEIR points), made when first needed
+    polygon: object = None
+    #: differences that follow from a plane THEIRS negated (counted, not listed)
+    consequences: int = 0
 
     @property
     def passed(self) -> bool:
         return not self.failures
 
-    def fail(self, cand, what: str, expected, got, piece: str | None = None) -> None:
+    def fail(self, cand, what: str, expected, got, piece: str | None = None) -> dict:
         d = {"candidate": None if cand is None else list(cand), "what": what}
         if piece is not None:
             d["piece"] = piece
-        d["expected"], d["got"] = _text(expected, golden=True), _text(got)
+        d["expected"], d["got"] = _texts(expected, got)
         self.failures.append(d)
+        return d
+
+    def done(self) -> None:
+        """(A comparison into this result is complete: nothing to count, see _Scratch.)"""
+
+    def omits(self, word: str | None) -> bool:
+        """THEIRS declares (``omitted``) that it does not compute this field."""
+        return word is not None and word in self.omitted
 
 
 @dataclass
@@ -126,22 +148,88 @@ class Verification:
         return all(f.passed for f in self.files)
 
 
+class Vec(tuple):
+    """A vector of numbers in a report: its coordinates, each to 17 significant digits."""
+
+
+class Parts(tuple):
+    """A report text of several parts (strings and values); the golden and THEIR texts are
+    formatted side by side, so the digits where a number of THEIRS departs are marked."""
+
+
+def _is_value(x) -> bool:
+    return isinstance(x, (int, Fraction, Radical)) and not isinstance(x, bool)
+
+
+def _digits(x) -> str:
+    return f"{float(x):.17g}"
+
+
+def _mark(a: str, b: str) -> tuple[str, str]:
+    """Two decimal texts with the first differing digit onwards in brackets."""
+    i = next((k for k, (x, y) in enumerate(zip(a, b)) if x != y), min(len(a), len(b)))
+    if a == b:
+        return a, b
+    return a[:i] + "[" + a[i:] + "]", b[:i] + "[" + b[i:] + "]"
+
+
+def _with_exact(x, digits: str) -> str:
+    """An exact value (golden, or given exactly by THEIRS) as its exact form ~ its digits."""
+    if isinstance(x, Fraction) and x.denominator != 1 or isinstance(x, Radical) \
+            and str(x) != digits:
+        return f"{x} ~ {digits}"
+    return digits
+
+
+def _pair(e, g, golden_exact: bool = True) -> tuple[str, str]:
+    """One golden part and THEIR part, as texts."""
+    if _is_value(e) and _is_value(g):
+        de, dg = _mark(_digits(e), _digits(g))
+        return (_with_exact(e, de) if golden_exact else de,
+                _with_exact(g, dg) if isinstance(g, Radical) else dg)
+    if isinstance(e, Vec) and isinstance(g, Vec) and len(e) == len(g) and all(
+            _is_value(x) for x in e + g):
+        marked = [_mark(_digits(x), _digits(y)) for x, y in zip(e, g)]
+        return ("(" + ", ".join(m[0] for m in marked) + ")",
+                "(" + ", ".join(m[1] for m in marked) + ")")
+    return _text(e, golden=True), _text(g)
+
+
+def _texts(expected, got) -> tuple[str, str]:
+    """The expected and got texts of a failure."""
+    E = expected if isinstance(expected, Parts) else Parts([expected])
+    G = got if isinstance(got, Parts) else Parts([got])
+    if len(E) != len(G):
+        return "".join(_text(x, golden=True) for x in E), "".join(_text(x) for x in G)
+    pairs = [(x, y) if isinstance(x, str) and isinstance(y, str) else _pair(x, y)
+             for x, y in zip(E, G)]
+    return "".join(p[0] for p in pairs), "".join(p[1] for p in pairs)
+
+
 def _text(v, golden: bool = False) -> str:
-    """A value in a report: labels 1-2-4; THEIR numbers (Fractions read from decimal text) as
-    the decimal they were; exact golden values with a decimal copy."""
-    if golden and isinstance(v, Fraction) and v.denominator != 1:
-        return f"{v} ~ {float(v)!r}"
+    """A value in a report: labels 1-2-4; THEIR numbers (Fractions read from decimal text) to
+    17 significant digits; exact values (golden, or given exactly) with their exact form."""
     if v is None:
         return "none"
+    if isinstance(v, str):
+        return v
     if isinstance(v, bool):
         return "true" if v else "false"
-    if isinstance(v, (list, tuple)) and all(isinstance(x, int) for x in v):
+    if isinstance(v, Vec):
+        return "(" + ", ".join(_text(x) for x in v) + ")"
+    if isinstance(v, (list, tuple)) and v and all(isinstance(x, int) and not isinstance(x, bool)
+                                                  for x in v):
         return "-".join(str(x) for x in v)
-    if isinstance(v, Fraction) and v.denominator != 1:
-        return repr(float(v))
-    if isinstance(v, Radical):
-        return f"{v} ~ {float(v)!r}"
-    return str(v)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_text(x, golden) for x in v) + "]"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, (Fraction, Radical)):
+        d = _digits(v)
+        return _with_exact(v, d) if golden or isinstance(v, Radical) else d
+    if isinstance(v, dict):
+        return "an object"
+    return json.dumps(v) if isinstance(v, float) else str(v)
 
 
 # ------------------------------------------------------------------------------ reading
@@ -184,49 +272,150 @@ def _loads(raw: bytes, name: str):
         raise InputError(f"{name}: invalid JSON ({e})") from None
 
 
-def _number(o, name: str, where: str):
-    """The exact value of a number of THEIRS: a JSON number, {"float": x} or {"exact", "float"}."""
+#: The words THEIRS may list in ``omitted``: each names a field THEIRS does not compute,
+#: wherever it appears; verify then neither compares it nor fails on its absence, and the
+#: report prints the list. Nothing else may be listed.
+OMITTABLE: dict[str, str] = {
+    "lengths": "candidate `lengths` (the box lengths L_i)",
+    "cone_edges": "candidate `cone_edges` (the unit friction-cone edges e_ic)",
+    "span_vectors": "candidate `span_vectors` (their `k`; their number is still compared)",
+    "hyperplanes": "candidate `hyperplanes` (then the pieces are not paired either)",
+    "inequalities": "piece `inequalities` and `equalities` (the H-representation)",
+    "vertices": "piece `vertices`",
+    "centres": "piece `inscribed_ball.center` and `stable.center` (radius still compared)",
+    "contact_points": "`stable.contact_points`",
+    "icr": "every `icr` field (piece, candidate, best)",
+    "epsilon": "every `epsilon` / `epsilon_best` field",
+    "gfpr_ball": "candidate `gfpr_ball`",
+    "ties": "`stable.ties`, `best.ties`",
+}
+
+#: Fields of THEIRS that hold one number, and fields that hold a list of numbers (a point,
+#: a vector) or a list of points: checked when read, so a malformed number is named by its
+#: JSON path rather than met later in arithmetic.
+_SCALARS = frozenset({"length", "offset", "volume", "radius", "half_width", "epsilon2",
+                      "torque_scale", "radius_gap", "icr_half_width", "from", "to",
+                      "radius_lower", "radius_upper"})
+_VECTORS = frozenset({"start", "end", "e", "k", "normal", "center", "lengths", "mu",
+                      "from_point", "to_point", "bounds", "gap_bounds"})
+_POINT_LISTS = frozenset({"vertices", "contact_points"})
+
+
+def _path_text(path: tuple) -> str:
+    """A JSON path as candidates[3].stable.radius."""
+    out = ""
+    for k in path:
+        out += f"[{k}]" if isinstance(k, int) else (f".{k}" if out else str(k))
+    return out or "the document"
+
+
+def _not_number(o) -> str:
     if isinstance(o, dict):
+        shown = "{}" if not o else "{" + ", ".join(f'"{k}"' for k in list(o)[:3]) + "}"
+        return f'{shown} has neither "exact" nor "float"' if not set(o) & {"exact", "float"} \
+            else f"{shown}: a number object has only \"exact\" and \"float\""
+    if isinstance(o, list):
+        return "a list where a number belongs"
+    if isinstance(o, str) and not isinstance(o, _Decimal):
+        return f"the string {json.dumps(o[:40])} (write the number itself, or {{\"exact\": ...}})"
+    return f"{json.dumps(o) if o is None or isinstance(o, bool) else str(o)[:40]}"
+
+
+def _number(o, name: str, path: tuple):
+    """The exact value of a number of THEIRS: a JSON number, {"float": x}, {"exact": text} or
+    {"exact": text, "float": x} (the exact text is used when given)."""
+    where = _path_text(path)
+    if isinstance(o, dict) and _is_number(o):
         if "exact" in o:
             try:
                 return parse_exact(o["exact"])
             except ValueError as e:
                 raise InputError(f"{name}: {where}: {e}") from None
-        o = o.get("float")
+        o = o["float"]
     if isinstance(o, bool) or not isinstance(o, (int, _Decimal)):
-        raise InputError(f"{name}: {where}: {str(o)[:40]!r} is not a number")
+        raise InputError(f"{name}: {where}: not a number ({_not_number(o)})")
     if isinstance(o, int):
         return o  # at most MAX_DIGITS digits (_loads)
     return exact(str(o), f"{name}: {where}", limits=THEIR_NUMBERS)
 
 
 def _is_number(o) -> bool:
-    return isinstance(o, dict) and set(o) in ({"float"}, {"exact", "float"})
+    return isinstance(o, dict) and bool(o) and set(o) <= {"exact", "float"}
 
 
-def _exactify(o, name: str, where: str = "", cache: dict | None = None):
+def _exactify(o, name: str, path: tuple = (), cache: dict | None = None):
     """THEIRS with every number object and decimal read exactly (integers stay ints: labels).
-    ``cache``: values by text (the same number recurs across pieces)."""
+    ``cache``: values by text (the same number recurs across pieces). A field that holds
+    numbers (_SCALARS, _VECTORS, _POINT_LISTS) holding something else is an InputError naming
+    its JSON path."""
     cache = {} if cache is None else cache
     if _is_number(o) or isinstance(o, _Decimal):
         key = o.get("exact", o.get("float")) if isinstance(o, dict) else o
         key = (type(key), key) if isinstance(key, str) else None
         if key is None:
-            return _number(o, name, where)
+            return _number(o, name, path)
         if key not in cache:
-            cache[key] = _number(o, name, where)
+            cache[key] = _number(o, name, path)
         return cache[key]
     if isinstance(o, dict):
-        return {k: _exactify(v, name, f"{where}/{k}", cache) for k, v in o.items()}
+        return {k: _field(v, k, name, path + (k,), cache, o) for k, v in o.items()}
     if isinstance(o, list):
-        return [_exactify(v, name, f"{where}/{i}", cache) for i, v in enumerate(o)]
+        return [_exactify(v, name, path + (i,), cache) for i, v in enumerate(o)]
     return o
 
 
+def _plain(x) -> bool:
+    """A number of THEIRS before it is read: a JSON number or a number object."""
+    return _is_number(x) or (isinstance(x, (int, _Decimal)) and not isinstance(x, bool))
+
+
+def _field(v, key, name, path, cache, parent: dict):
+    """One field of an object of THEIRS, read by what its key says it holds (null stands for
+    absent: the checks name it)."""
+    if v is None:
+        return v
+    if key in _SCALARS or (key == "epsilon" and "status" in parent):
+        if not _plain(v):
+            raise InputError(f"{name}: {_path_text(path)}: not a number ({_not_number(v)})")
+    elif key in _VECTORS or key in _POINT_LISTS:
+        if not isinstance(v, list):
+            raise InputError(f"{name}: {_path_text(path)}: not a list of numbers "
+                             f"({'an object' if isinstance(v, dict) else _not_number(v)})")
+        for i, x in enumerate(v):
+            if key in _POINT_LISTS and not isinstance(x, list):
+                raise InputError(f"{name}: {_path_text(path + (i,))}: not a point (a list of "
+                                 f"numbers)")
+            for j, y in enumerate(x if key in _POINT_LISTS else [x]):
+                if not _plain(y):
+                    at = path + ((i, j) if key in _POINT_LISTS else (i,))
+                    raise InputError(f"{name}: {_path_text(at)}: not a number ({_not_number(y)})")
+    return _exactify(v, name, path, cache)
+
+
+def _omitted(doc, name: str) -> list[str]:
+    """THEIR ``omitted`` list, checked against OMITTABLE."""
+    words = doc.get("omitted", [])
+    if not isinstance(words, list):
+        raise InputError(f"{name}: omitted: not a list of words (one of {', '.join(OMITTABLE)})")
+    for i, w in enumerate(words):
+        if w not in OMITTABLE:
+            raise InputError(f"{name}: omitted[{i}]: {json.dumps(w)[:40]} is not one of "
+                             f"{', '.join(OMITTABLE)}")
+    return words
+
+
+#: The schema names THEIRS may carry: an analysis (as exactgrasp writes it) or the
+#: implementation schema of a float implementation's file (``analyze --engine float``).
+IMPLEMENTATION_SCHEMA = "exactgrasp.implementation/2"
+THEIR_SCHEMAS = SCHEMAS + (IMPLEMENTATION_SCHEMA,)
+
+
 def _check_schema(doc, name: str) -> None:
-    if not isinstance(doc, dict) or doc.get("schema") not in SCHEMAS:
+    if not isinstance(doc, dict) or doc.get("schema") not in THEIR_SCHEMAS:
         raise InputError(f"{name}: not an analysis document (its 'schema' must be one of "
-                         f"{', '.join(SCHEMAS)})")
+                         f"{', '.join(THEIR_SCHEMAS)})")
+    if doc["schema"] == IMPLEMENTATION_SCHEMA:
+        doc["schema"] = SCHEMAS[-1]  # the same fields as analysis/2, numbers in any form
     if not isinstance(doc.get("candidates"), list):
         raise InputError(f"{name}: 'candidates' must be a list")
 
@@ -236,6 +425,7 @@ def read_theirs(path, limit: int | None = None) -> dict:
     name = source_name(path)
     doc = _loads(read_source(path, limit or MAX_FILE_BYTES), name)
     _check_schema(doc, name)
+    _omitted(doc, name)
     try:
         return upgrade(_exactify(doc, name))
     except (KeyError, TypeError, AttributeError) as e:
@@ -311,42 +501,66 @@ def _get(d, path: Sequence[str]):
     return d
 
 
-#: Metric fields of a piece: (name in reports, kind, path in the piece, required). Compared
-#: where the golden piece has them; a required field missing from THEIRS is a failure unless
-#: THEIRS' detail level leaves it out, an optional one (a feature their planner may not have,
-#: such as the independent contact regions of issue 11) is compared only when given.
-PIECE_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
-    ("volume", "volumes", ("volume",), True),
-    ("inscribed radius", "radii", ("inscribed_ball", "radius"), True),
-    ("icr half-width", "icr", ("icr", "half_width"), False),
+#: Metric fields of a piece: (name in reports, kind, path in the piece, OMITTABLE word or
+#: None). Compared where the golden piece has them; a field missing from THEIRS is a failure
+#: unless THEIRS' detail level leaves it out or THEIRS lists the word in ``omitted`` (a feature
+#: their planner does not have, such as the independent contact regions).
+Row = tuple[str, str, tuple[str, ...], "str | None"]
+PIECE_CHECKS: tuple[Row, ...] = (
+    ("volume", "volumes", ("volume",), None),
+    ("inscribed radius", "radii", ("inscribed_ball", "radius"), None),
+    ("icr half-width", "icr", ("icr", "half_width"), "icr"),
 )
 #: Metric fields of a candidate (the same rules).
-CANDIDATE_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
-    ("icr best half-width", "icr", ("icr", "best_piece", "half_width"), False),
-    ("icr stable-ball half-width", "icr", ("icr", "stable_ball", "half_width"), False),
+CANDIDATE_CHECKS: tuple[Row, ...] = (
+    ("icr best half-width", "icr", ("icr", "best_piece", "half_width"), "icr"),
+    ("icr stable-ball half-width", "icr", ("icr", "stable_ball", "half_width"), "icr"),
+    ("icr gfpr half-width", "icr", ("icr", "gfpr", "half_width"), "icr"),
+    ("gfpr ball lower radius", "radii", ("gfpr_ball", "radius_lower"), "gfpr_ball"),
+    ("gfpr ball upper radius", "radii", ("gfpr_ball", "radius_upper"), "gfpr_ball"),
 )
 #: Metric fields of the stable piece, compared with the golden piece THEIRS chose.
-STABLE_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
-    ("stable radius", "radii", ("radius",), True),
-    ("stable volume", "volumes", ("volume",), True),
+STABLE_CHECKS: tuple[Row, ...] = (
+    ("stable radius", "radii", ("radius",), None),
+    ("stable volume", "volumes", ("volume",), None),
 )
 #: Metric fields of the best candidate.
-BEST_CHECKS: tuple[tuple[str, str, tuple[str, ...], bool], ...] = (
-    ("best radius", "radii", ("radius",), True),
+BEST_CHECKS: tuple[Row, ...] = (
+    ("best radius", "radii", ("radius",), None),
+    ("best icr half-width", "icr", ("icr_half_width",), "icr"),
 )
 
 
 def _fields(res, tol, lab, table, gd, td, where, piece=None) -> None:
     """The rows of one check table: each golden value against THEIRS."""
-    for what, kind, path, required in table:
+    for what, kind, path, word in table:
         g, t = _get(gd, path), _get(td, path)
-        if g is None:
+        if g is None or res.omits(word):
             continue
         if t is None:
-            if required:
-                res.fail(lab, what, g, "none given", piece=piece)
+            res.fail(lab, what, g, "none given", piece=piece)
         elif not _scalar_close(res, tol, kind, t, g, where):
             res.fail(lab, what, g, t, piece=piece)
+
+
+def _parallel(res, tol, kind, t, g, where, positive: bool = True) -> bool:
+    """t = c g for some c > 0 (any c != 0 when not ``positive``) within the tolerance, in g's
+    scale: |t_i / c - g_i| <= atol + rtol * max|g|, with c = t_p / g_p at g's largest coordinate
+    p (a float proposes p), i.e. |t_i g_p - t_p g_i| <= |t_p| (atol + rtol * max|g|), exactly."""
+    if not isinstance(t, list) or len(t) != len(g) or not g:
+        return False
+    p = max(range(len(g)), key=lambda i: abs(float(g[i])))
+    gp, tp = g[p], t[p]
+    if gp == 0:
+        return all(x == 0 for x in t)
+    res.checks += 1
+    if tp == 0 or (positive and (tp > 0) != (gp > 0)):
+        res.errors[kind].record(float(_scale(g)), float(_scale(g)), where)
+        return False
+    diff = max(abs(x * gp - tp * y) for x, y in zip(t, g))
+    scale = _scale(g)
+    res.errors[kind].record(float(diff) / abs(float(tp)), float(scale), where)
+    return diff <= abs(tp) * tol.bound(scale)
 
 
 # ------------------------------------------------------------------------------ the centre
@@ -409,6 +623,8 @@ def _canonical(res: FileResult, x, g, where: str) -> None:
 
 
 def _name(key) -> str:
+    if not isinstance(key, tuple) or len(key) != 3:
+        return "a piece of other labels"
     q, r, side = key
     return piece_name(side, q, r)
 
@@ -417,13 +633,27 @@ def _key(p: dict):
     return (p.get("q"), p.get("r"), p.get("side"))
 
 
-def _label_map(res, tol, lab, gh: list, th: list, where: str) -> dict | None:
-    """golden hyperplane label -> THEIR label, matching the two lists as sets: float costs
-    propose the pairing, and each pair is then checked exactly (a pair outside the tolerance is
-    a failure, but the pairing still names the pieces). None when the numbers differ."""
+def _their_key(p: dict):
+    """THEIR piece key with q < r (V^1_qr = V^2_rq, as THEIRS may name it either way)."""
+    q, r, side = _key(p)
+    if isinstance(q, int) and isinstance(r, int) and side in (1, 2) and q > r:
+        return (r, q, 3 - side)
+    return (q, r, side)
+
+
+def _plane(h, prefix: str = "") -> Parts:
+    return Parts([f"{prefix}P{h['label']}: normal ", Vec(h["normal"]), ", offset ", h["offset"]])
+
+
+def _label_map(res, tol, lab, gh: list, th: list, where: str):
+    """golden hyperplane label -> THEIR label, matching the two lists as sets up to sign: float
+    costs propose the pairing, and each pair is then checked exactly (a pair outside the
+    tolerance is a failure, but the pairing still names the pieces). A plane of THEIRS that is
+    a golden one negated (normal and offset) is one failure; its golden label is in the set
+    returned beside the map. None when the numbers differ."""
     if not isinstance(th, list) or len(th) != len(gh):
         res.fail(lab, "hyperplanes", plural(len(gh), "hyperplane"),
-                 plural(len(th), "hyperplane") if isinstance(th, list) else "no hyperplanes")
+                 plural(len(th), "hyperplane") if isinstance(th, list) else "none given")
         return None
     G = np.array([[float(v) for v in h["normal"]] + [float(h["offset"])] for h in gh])
     T = np.array([[float(v) for v in h["normal"]] + [float(h["offset"])] for h in th])
@@ -431,19 +661,25 @@ def _label_map(res, tol, lab, gh: list, th: list, where: str) -> dict | None:
         res.fail(lab, "hyperplanes", f"normals of {G.shape[1] - 1} coordinates",
                  f"normals of {T.shape[1] - 1 if T.ndim == 2 else 'other'} coordinates")
         return None
-    rows, cols = linear_sum_assignment(np.max(np.abs(G[:, None, :] - T[None, :, :]), axis=2))
-    out = {}
+    same = np.max(np.abs(G[:, None, :] - T[None, :, :]), axis=2)
+    opposite = np.max(np.abs(G[:, None, :] + T[None, :, :]), axis=2)
+    rows, cols = linear_sum_assignment(np.minimum(same, opposite))
+    out, negated = {}, {}
     for i, j in zip(rows, cols):
         g, t = gh[i], th[j]
         w = f"{where} P{g['label']}"
-        good = _vector_close(res, tol, "normals", t["normal"], g["normal"], w)
-        good = _scalar_close(res, tol, "offsets", t["offset"], g["offset"], w) and good
-        if not good:
-            res.fail(lab, "hyperplane", f"P{g['label']}: normal {_point(g['normal'])}, offset "
-                     f"{float(g['offset']):.12g}", f"their P{t['label']}: normal "
-                     f"{_point(t['normal'])}, offset {float(t['offset']):.12g}")
+        flip = opposite[i, j] < same[i, j]
+        sign = -1 if flip else 1
+        good = _vector_close(res, tol, "normals", [sign * x for x in t["normal"]], g["normal"], w)
+        good = _scalar_close(res, tol, "offsets", sign * t["offset"], g["offset"], w) and good
+        if good and flip:
+            negated[g["label"]] = res.fail(
+                lab, "hyperplane", _plane(g), f"their P{t['label']}: normal and offset negated; "
+                f"sides swapped: V^1 <-> V^2")
+        elif not good:
+            res.fail(lab, "hyperplane", _plane(g), _plane(t, "their "))
         out[g["label"]] = t["label"]
-    return out
+    return out, negated
 
 
 def _mapped(key, m: dict):
@@ -471,11 +707,52 @@ def _vertices(res, tol, lab, gp, tp, where) -> None:
         return
     for i, j in zip(rows, cols):
         if not _vector_close(res, tol, "vertices", tv[j], gv[i], where):
-            res.fail(lab, "vertex", _point(gv[i]), _point(tv[j]), piece=name)
+            res.fail(lab, "vertex", Vec(gv[i]), Vec(tv[j]), piece=name)
 
 
-def _point(v) -> str:
-    return "(" + ", ".join(f"{float(c):.12g}" for c in v) + ")"
+def _halfspaces(res, tol, lab, gp, tp, where, name) -> None:
+    """The H-representation: ``inequalities`` as a set of planes each up to a positive factor,
+    ``equalities`` up to any nonzero factor (a float proposes the pairing, the exact test of
+    :func:`_parallel` decides each pair)."""
+    for key, positive in (("inequalities", True), ("equalities", False)):
+        gh, th = gp.get(key), tp.get(key)
+        if gh is None:
+            continue
+        what = "facet" if positive else "equality"
+        if not isinstance(th, list) or len(th) != len(gh):
+            res.fail(lab, key, plural(len(gh), what, what.replace("y", "ie") + "s"),
+                     "none given" if not isinstance(th, list) else
+                     plural(len(th), what, what.replace("y", "ie") + "s"), piece=name)
+            continue
+        for g, t in _pair_planes(gh, th, positive):
+            gv, tv = list(g["normal"]) + [g["offset"]], list(t["normal"]) + [t["offset"]]
+            if not _parallel(res, tol, "facets", tv, gv, f"{where} {g.get('name')}", positive):
+                res.fail(lab, what, Parts([f"{g.get('name')}: normal ", Vec(g["normal"]),
+                                           ", offset ", g["offset"]]),
+                         Parts([f"{t.get('name')}: normal ", Vec(t["normal"]), ", offset ",
+                                t["offset"]]), piece=name)
+
+
+def _pair_planes(gh, th, positive: bool):
+    """Golden and THEIR half-spaces paired by their float directions (each scaled to length 1;
+    both signs for an equality)."""
+    if not gh:
+        return []
+
+    def unit(h):
+        v = np.array([float(x) for x in list(h["normal"]) + [h["offset"]]])
+        n = np.linalg.norm(v)
+        return v / n if n > 0 else v
+
+    try:
+        G, T = np.array([unit(h) for h in gh]), np.array([unit(h) for h in th])
+        cost = np.max(np.abs(G[:, None, :] - T[None, :, :]), axis=2)
+        if not positive:
+            cost = np.minimum(cost, np.max(np.abs(G[:, None, :] + T[None, :, :]), axis=2))
+    except (TypeError, ValueError):
+        return list(zip(gh, th))  # other dimensions: every pair fails exactly
+    rows, cols = linear_sum_assignment(cost)
+    return [(gh[i], th[j]) for i, j in zip(rows, cols)]
 
 
 def _leaves_out(theirs_doc: dict, level: str) -> bool:
@@ -504,14 +781,18 @@ def _piece(res, tol, lab, gp, tp, n, theirs_doc, where) -> None:
     if tp.get("dimension") != gp["dimension"]:
         res.fail(lab, "dimension", gp["dimension"], tp.get("dimension"), piece=name)
         return
-    if "vertices" in gp:
+    full = not _leaves_out(theirs_doc, "full")
+    if "vertices" in gp and not res.omits("vertices"):
         if "vertices" in tp:
             _vertices(res, tol, lab, gp, tp, where)
-        elif not _leaves_out(theirs_doc, "full"):
+        elif full:
             res.fail(lab, "vertices", plural(len(gp["vertices"]), "vertex", "vertices"),
                      "none given", piece=name)
+    if "inequalities" in gp and not res.omits("inequalities") and (
+            full or "inequalities" in tp):
+        _halfspaces(res, tol, lab, gp, tp, where, name)
     _fields(res, tol, lab, PIECE_CHECKS, gp, tp, where, piece=name)
-    if "inscribed_ball" in gp:
+    if "inscribed_ball" in gp and not res.omits("centres"):
         x = _get(tp, ("inscribed_ball", "center"))
         if x is None:
             res.fail(lab, "centre", "an optimal centre", "none given", piece=name)
@@ -521,18 +802,42 @@ def _piece(res, tol, lab, gp, tp, n, theirs_doc, where) -> None:
 
 def _centre(res, tol, lab, gp, x, where, name) -> None:
     gball = gp["inscribed_ball"]
+    n = len(gball["center"])
+    if not isinstance(x, list) or len(x) != n:
+        res.fail(lab, "centre", plural(n, "coordinate"),
+                 plural(len(x), "coordinate") if isinstance(x, list) else x, piece=name)
+        return
     _canonical(res, x, gball["center"], where)
     if "inequalities" not in gp:
         res.notes.append(f"{_text(lab)} {name}: centre not checked (the golden file has no "
                          f"H-representation at its detail level)")
         return
     if not _optimal_centre(res, tol, x, gp, gball["radius"], where):
-        res.fail(lab, "centre", f"an optimal centre (canonical: {_point(gball['center'])})",
-                 _point(x) if isinstance(x, list) else x, piece=name)
+        res.fail(lab, "centre", Parts(["an optimal centre (canonical: ", Vec(gball["center"]),
+                                       ")"]), Parts(["", Vec(x), ""]), piece=name)
 
 
-def _pieces(res, tol, lab, gc, tc, m, n, theirs_doc, where) -> dict:
-    """Compare the pieces; returns golden key -> golden piece (for the stable check)."""
+def _listed_once(res, lab, items, key_of, what: str, name_of) -> tuple[dict, set]:
+    """THEIR items by key; a key listed more than once is one failure ("listed twice") and is
+    left out of the comparison (which copy is meant is unknown)."""
+    by, count = {}, {}
+    for it in items:
+        k = key_of(it)
+        by[k] = it
+        count[k] = count.get(k, 0) + 1
+    for k, c in count.items():
+        if c > 1:
+            times = "twice" if c == 2 else f"{c} times"
+            res.fail(lab if lab is not None else (k if what == "candidate" else None),
+                     f"{what} {name_of(k)} listed {times}", "listed once", f"listed {times}")
+            del by[k]
+    return by, {k for k, c in count.items() if c > 1}
+
+
+def _pieces(res, tol, lab, gc, tc, m, n, theirs_doc, where, negated=()) -> dict:
+    """Compare the pieces; returns golden key -> golden piece (for the stable check). Pieces
+    bounded by a plane THEIRS negated are compared apart: their differences are that plane's
+    consequences, counted in ``res.consequences``."""
     gps = {_key(p): p for p in gc.get("pieces") or []}
     if "pieces" not in gc:
         return gps
@@ -540,23 +845,42 @@ def _pieces(res, tol, lab, gc, tc, m, n, theirs_doc, where) -> dict:
         if not _leaves_out(theirs_doc, "pieces"):
             res.fail(lab, "pieces", plural(len(gps), "piece"), "none given")
         return gps
-    tps = {}
     for p in tc["pieces"] or []:
         if not isinstance(p, dict):
             raise InputError(f"{res.theirs}: candidate {_text(lab)}: a piece is not an object")
-        tps[_key(p)] = p
-    seen = set()
+    tps, twice = _listed_once(res, lab, tc["pieces"] or [], _their_key, "piece", _name)
+    seen = set(twice)
     for key, gp in gps.items():
         tk = _mapped(key, m)
+        if tk in twice:
+            continue
+        out = _Scratch(res) if set(key[:2]) & set(negated) else res
         tp = tps.get(tk)
         if tp is None:
-            res.fail(lab, "missing piece", _name(key), "none", piece=_name(key))
-            continue
-        seen.add(tk)
-        _piece(res, tol, lab, gp, tp, n, theirs_doc, f"{where} {_name(key)}")
+            out.fail(lab, "missing piece", _name(key), "none", piece=_name(key))
+        else:
+            seen.add(tk)
+            _piece(out, tol, lab, gp, tp, n, theirs_doc, f"{where} {_name(key)}")
+        out.done()
     for tk in sorted(set(tps) - seen, key=str):
         res.fail(lab, "unexpected piece", "none", _name(tk))
     return gps
+
+
+class _Scratch:
+    """A FileResult stand-in whose failures are counted into ``res.consequences`` instead of
+    listed (the differences a negated plane causes); its metric errors are not reported."""
+
+    def __init__(self, res: FileResult):
+        self.res = res
+        self.tmp = FileResult(res.golden, res.theirs, omitted=res.omitted, polygon=res.polygon)
+
+    def __getattr__(self, name):
+        return getattr(self.tmp, name)
+
+    def done(self) -> None:
+        self.res.consequences += len(self.tmp.failures)
+        self.res.checks += self.tmp.checks
 
 
 def _choice(res, tol, lab, what, mine, gold, ties, radius, name_of):
@@ -593,83 +917,332 @@ def _wide_noted(res) -> bool:
     return any(n.startswith("the tolerance is wider") for n in res.notes)
 
 
-def _stable(res, tol, lab, gc, tc, m, gps, edges, where) -> None:
+def _unmapped(tkey, inv: dict):
+    """THEIR piece key in golden labels (V^1_qr = V^2_rq), None when a label is not theirs."""
+    q, r, side = tkey
+    try:
+        q2, r2 = inv[q], inv[r]
+    except (KeyError, TypeError):
+        return None
+    return (q2, r2, side) if q2 < r2 else (r2, q2, 3 - side)
+
+
+def _stable(res, tol, lab, gc, tc, m, gps, edges, where, negated=()):
+    """THEIR stable piece against the golden one (or a recorded tie); returns THEIR choice in
+    golden labels, or None when it was not accepted."""
     gs, ts = gc.get("stable"), tc.get("stable")
     if gs is None or ts is None:
         if (gs is None) != (ts is None):
             res.fail(lab, "stable piece", None if gs is None else _name(_key(gs)),
                      None if ts is None else "given")
-        return
-    inv = {v: k for k, v in m.items()}
-    try:
-        tq, tr = inv[ts["q"]], inv[ts["r"]]
-    except (KeyError, TypeError):
+        return None
+    if not isinstance(ts, dict):
+        raise InputError(f"{res.theirs}: candidate {_text(lab)}: 'stable' is not an object")
+    mine = _unmapped(_key(ts), {v: k for k, v in m.items()})
+    if mine is None or mine[2] not in (1, 2):
         res.fail(lab, "stable piece", _name(_key(gs)), f"labels {ts.get('q')}, {ts.get('r')}")
-        return
-    mine = (tq, tr, ts["side"]) if tq < tr else (tr, tq, 3 - ts["side"])
+        return None
     gold = _key(gs)
+    if set(mine[:2] + gold[:2]) & set(negated):
+        res = _Scratch(res)  # a consequence of a negated plane
     tied = _choice(res, tol, lab, "stable piece", {"key": mine}, {"key": gold},
                    None if "ties" not in gs else
                    [{"key": _key(t), "radius_gap": t["radius_gap"]} for t in gs["ties"]],
                    gs["radius"], lambda d: _name(d["key"]))
-    if tied is False:
-        return
-    chosen = gps.get(mine)
+    if tied is not False:
+        _stable_fields(res, tol, lab, gs, ts, gps.get(mine), tied, edges, where, mine)
+        _ties(res, tol, lab, "stable ties", gs, ts, mine, gps, lambda t: _unmapped(
+            _key(t), {v: k for k, v in m.items()}), _name)
+    if isinstance(res, _Scratch):
+        res.done()
+    return None if tied is False else mine
+
+
+def _stable_fields(res, tol, lab, gs, ts, chosen, tied, edges, where, mine) -> None:
     ref = gs if tied is None else {
         "radius": gs["radius"] - tied["radius_gap"],
         "volume": None if chosen is None else chosen["volume"]}
     _fields(res, tol, lab, STABLE_CHECKS, ref, ts, where)
     x = ts.get("center")
-    if chosen is not None and "inscribed_ball" in chosen and x is not None:
+    if res.omits("centres"):
+        x = gs["center"]  # contact points are then those of the canonical centre
+    elif chosen is not None and "inscribed_ball" in chosen and x is not None:
         _centre(res, tol, lab, chosen, x, f"{where} stable", "stable " + _name(mine))
     elif x is None:
         res.fail(lab, "stable centre", "an optimal centre", "none given")
     else:
         res.notes.append(f"{where}: stable centre not checked (the golden file has no pieces)")
     pts = ts.get("contact_points")
-    if isinstance(x, list) and isinstance(pts, list):
+    if res.omits("contact_points") or "contact_points" not in gs:
+        return
+    if pts is None:
+        res.fail(lab, "contact points", plural(len(gs["contact_points"]), "point"), "none given")
+    elif isinstance(x, list) and len(x) == len(edges):
         _contacts(res, tol, lab, pts, x, edges, where)
-    elif "contact_points" in gs:
-        res.fail(lab, "contact points", f"{len(gs['contact_points'])} points", "none given")
 
 
 def _contacts(res, tol, lab, pts, x, edges, where) -> None:
     """Each contact point is r_0i + l_i t_i at THEIR centre's l_i (eq. 9), within tolerance."""
-    if len(pts) != len(edges) or len(x) != len(edges):
-        res.fail(lab, "contact points", f"{len(edges)} points", f"{len(pts)} points")
+    if not isinstance(pts, list) or len(pts) != len(edges):
+        res.fail(lab, "contact points", plural(len(edges), "point"),
+                 plural(len(pts), "point") if isinstance(pts, list) else pts)
         return
     for e, p, li in zip(edges, pts, x):
         start, end, L = e["start"], e["end"], e["length"]
         want = [s + li * (f - s) / L for s, f in zip(start, end)]
         if not _vector_close(res, tol, "contact points", p, want, f"{where} edge {e['label']}"):
-            res.fail(lab, "contact point", f"edge {e['label']} at l = {float(li):.12g}: "
-                     f"{_point(want)}", _point(p) if isinstance(p, list) else p)
+            res.fail(lab, "contact point", Parts([f"edge {e['label']} at l = ", li, ": ",
+                                                  Vec(want)]),
+                     Parts([f"edge {e['label']} at l = ", li, ": ", Vec(p)]))
+
+
+def _ties(res, tol, lab, what, gd, td, mine, gold_of, key_of, name_of) -> None:
+    """THEIR recorded ties (``ties``: the choices within NEAR_TIE of the chosen radius) against
+    the golden ones, as a set: the golden choice and its ties, less THEIR choice, each with
+    its gap to THEIR choice within the tolerance (of the radius). A golden near-tie whose gap
+    is within the tolerance of NEAR_TIE's bound may be listed or not. ``gold_of``: golden
+    choices by key (their radius decides the bound for a choice the golden file does not
+    list); ``key_of``: a tie of THEIRS -> its golden key."""
+    gt = gd.get("ties")
+    if gt is None or res.omits("ties"):
+        return
+    tt = td.get("ties")
+    if not isinstance(tt, list):
+        res.fail(lab, what, plural(len(gt), "tie"), "none given")
+        return
+    radius = gd["radius"]
+    best = "edges" in gd  # the best candidate's ties: candidates, by their edges
+
+    def gkey(t):
+        return tuple(t["edges"]) if best else _key(t)
+
+    gaps = {gkey(gd): 0}
+    gaps.update({gkey(t): t["radius_gap"] for t in gt})
+    base = gaps.get(mine, 0)
+    want = {k: g - base for k, g in gaps.items() if k != mine}
+    got = {}
+    for t in tt:
+        if not isinstance(t, dict) or t.get("radius_gap") is None:
+            raise InputError(f"{res.theirs}: {what}: a tie without 'radius_gap'")
+        got[key_of(t)] = t["radius_gap"]
+
+    def border(k) -> bool:
+        r = _get(gold_of.get(k), ("stable", "radius") if best else ("inscribed_ball", "radius"))
+        return r is not None and abs(radius - r - NEAR_TIE * radius) <= tol.bound(radius)
+
+    names = [name_of(k) for k in want if k not in got and not border(k)]
+    extra = [name_of(k) for k in got if k not in want and not border(k)]
+    if names or extra:
+        res.fail(lab, what, ", ".join(name_of(k) for k in want) or "none",
+                 ", ".join(name_of(k) for k in got) or "none")
+    for k in set(want) & set(got):
+        res.checks += 1
+        res.errors["radii"].record(float(abs(got[k] - want[k])), float(radius), what)
+        if abs(got[k] - want[k]) > tol.bound(radius):
+            res.fail(lab, f"{what} gap", Parts([f"{name_of(k)}: ", want[k]]),
+                     Parts([f"{name_of(k)}: ", got[k]]))
+
+
+# ------------------------------------------------------------------------------ epsilon
+
+
+def _epsilon_at(res, gdoc, labels, point, rho):
+    """The exact Ferrari-Canny epsilon (core.epsilon) with fingers on the edges ``labels`` at
+    THEIR arc lengths ``point``, torque scale ``rho`` (the golden one); None when ``point`` is
+    not a point of the candidate's coordinates."""
+    if not isinstance(point, list) or len(point) != len(labels):
+        return None
+    if res.polygon is None:
+        res.polygon = make_polygon([[_rational(x) for x in v] for v in gdoc["input"]["vertices"]])
+    poly = res.polygon
+    mus = [_rational(m) for m in gdoc["input"]["mu"]]
+    edges = tuple(poly.edge(i) for i in labels)
+    s = [x / e.length for x, e in zip(point, edges)]
+    rho = rho if isinstance(rho, Radical) else Radical(rho)
+    return hull_epsilon(grasp_wrenches(edges, cone_columns(edges, mus), s, centroid(poly), rho),
+                        rho)
+
+
+def _epsilon(res, tol, lab, ge, te, at, what: str, where: str):
+    """THEIR epsilon (status, epsilon2, torque scale, and the exact epsilon when given) against
+    the golden one at the golden point, else against the exact epsilon at THEIR point (``at()``:
+    a right answer at another optimal centre passes). The torque scale first: another one
+    changes every value, so it is the one failure named. Returns the epsilon^2 accepted."""
+    if not isinstance(ge, dict) or res.omits("epsilon"):
+        return None
+    if not isinstance(te, dict):
+        res.fail(lab, what, Parts([f"{ge['status']}, epsilon2 ", ge["epsilon2"]]),
+                 "none given" if te is None else _text(te))
+        return None
+    rho = te.get("torque_scale")
+    if rho is None or not _scalar_close(res, tol, "epsilon", rho, ge["torque_scale"], where):
+        res.fail(lab, f"{what} torque scale", ge["torque_scale"],
+                 "none given" if rho is None else rho)
+        return None
+    status, e2 = te.get("status"), te.get("epsilon2")
+    if e2 is None:
+        res.fail(lab, f"{what} epsilon2", ge["epsilon2"], "none given")
+        return None
+    ref = ge
+    if status != ge["status"] or not tol.close(e2, ge["epsilon2"]):
+        alt = at()
+        if alt is not None and alt.status == status and tol.close(e2, alt.epsilon2):
+            ref = {"status": alt.status, "epsilon2": alt.epsilon2, "epsilon": alt.epsilon}
+    if status != ref["status"]:
+        res.fail(lab, f"{what} status", ref["status"], status)
+        return None
+    if not _scalar_close(res, tol, "epsilon", e2, ref["epsilon2"], where):
+        res.fail(lab, f"{what} epsilon2", ref["epsilon2"], e2)
+        return None
+    if te.get("epsilon") is not None and ref.get("epsilon") is not None and not _scalar_close(
+            res, tol, "epsilon", te["epsilon"], ref["epsilon"], where):
+        res.fail(lab, f"{what} value", ref["epsilon"], te["epsilon"])
+    return ref["epsilon2"]
+
+
+# ------------------------------------------------------------------------------ a candidate
+
+
+def _graspable(res, lab, gc, tc) -> bool:
+    """``graspable`` (a JSON boolean) as the golden one; True when the rest is to compare."""
+    g = tc.get("graspable")
+    if not isinstance(g, bool):
+        res.fail(lab, "graspable", "a boolean (true or false)",
+                 "none given" if g is None else json.dumps(g if isinstance(g, (str, int))
+                                                           else _text(g)))
+        return False
+    if g != gc["graspable"]:
+        res.fail(lab, "graspable", gc["graspable"], g)
+        return False
+    return g
+
+
+def _span_vectors(res, tol, lab, gc, tc, where) -> bool:
+    """The span vectors h_1j as a set: their number, each golden one paired with THEIR one of
+    the same support, and k up to a positive factor. False when the numbers differ."""
+    gsv, tsv = gc["span_vectors"], tc.get("span_vectors")
+    if tsv is None and res.omits("span_vectors"):
+        return True
+    if not isinstance(tsv, list) or len(tsv) != len(gsv):
+        res.fail(lab, "span vectors", len(gsv), len(tsv) if isinstance(tsv, list) else "none")
+        return False
+    if res.omits("span_vectors"):
+        return True
+    by: dict = {}
+    for t in tsv:
+        if not isinstance(t, dict) or not isinstance(t.get("support"), list):
+            raise InputError(f"{res.theirs}: candidate {where}: a span vector without 'support'")
+        by.setdefault(frozenset(t["support"]), []).append(t)
+    for g in gsv:
+        same = by.get(frozenset(g["support"]), [])
+        head = f"h{g['label']} on {', '.join(g['support'])}"
+        if len(same) != 1:
+            res.fail(lab, "span vector", head, f"{len(same)} span vectors on that support")
+        elif not _parallel(res, tol, "span vectors", same[0].get("k"), g["k"],
+                           f"{where} h{g['label']}"):
+            k = same[0].get("k")
+            res.fail(lab, "span vector", Parts([f"{head}: k = ", Vec(g["k"])]),
+                     Parts([f"{head}: k = ", Vec(k) if isinstance(k, list) else k]))
+    return True
+
+
+def _cone_edges(res, tol, lab, gc, tc, where) -> None:
+    """The unit cone edges e_ic, by name (k_ic), each within the tolerance."""
+    ge, te = gc.get("cone_edges"), tc.get("cone_edges")
+    if ge is None or res.omits("cone_edges"):
+        return
+    if not isinstance(te, list):
+        res.fail(lab, "cone edges", plural(len(ge), "cone edge"), "none given")
+        return
+    names = [t.get("name") if isinstance(t, dict) else None for t in te]
+    want = [g["name"] for g in ge]
+    if sorted(names, key=str) != sorted(want):
+        res.fail(lab, "cone edges", " ".join(want), " ".join(str(n) for n in names))
+        return
+    by = dict(zip(names, te))
+    for g in ge:
+        e = by[g["name"]].get("e")
+        if not _vector_close(res, tol, "cone edges", e, g["e"], f"{where} {g['name']}"):
+            res.fail(lab, "cone edge", Parts([f"{g['name']}: ", Vec(g["e"])]),
+                     Parts([f"{g['name']}: ", Vec(e) if isinstance(e, list) else e]))
+
+
+def _lengths(res, tol, lab, gc, tc, where) -> None:
+    if "lengths" not in gc or res.omits("lengths"):
+        return
+    tl = tc.get("lengths")
+    if tl is None:
+        res.fail(lab, "lengths", Vec(gc["lengths"]), "none given")
+    elif not _vector_close(res, tol, "lengths", tl, gc["lengths"], where):
+        res.fail(lab, "lengths", Vec(gc["lengths"]), Vec(tl) if isinstance(tl, list) else tl)
+
+
+def _icr_best(res, tol, lab, gc, tc, m, gps, gdoc, where) -> None:
+    """The piece of the largest cube (any piece whose golden cube is as large, within the
+    tolerance), its volume, and the epsilon at THEIR cube's centre."""
+    gb, tb = _get(gc, ("icr", "best_piece")), _get(tc, ("icr", "best_piece"))
+    if gb is None or not isinstance(tb, dict) or res.omits("icr"):
+        return  # a missing cube is the half-width row's failure
+    mine = _unmapped(_key(tb), {v: k for k, v in m.items()})
+    gold = _key(gb)
+    if mine != gold:
+        w = _get(gps.get(mine), ("icr", "half_width"))
+        if w is None or not tol.close(w, gb["half_width"], gb["half_width"]):
+            res.fail(lab, "icr best piece", _name(gold), _name(mine) if mine else
+                     f"labels {tb.get('q')}, {tb.get('r')}")
+            return
+    vol = gb["volume"] if mine == gold else gps[mine]["volume"]
+    _fields(res, tol, lab, (("icr best-piece volume", "volumes", ("volume",), None),),
+            {"volume": vol}, tb, where)
+    _epsilon(res, tol, lab, gb.get("epsilon"), tb.get("epsilon"), lambda: _epsilon_at(
+        res, gdoc, lab, tb.get("center"), gb["epsilon"]["torque_scale"]),
+        "icr epsilon", f"{where} icr")
 
 
 def _candidate(res, tol, gc, tc, gdoc, tdoc) -> None:
     lab = tuple(gc["edges"])
     where = _text(lab)
-    if bool(tc.get("graspable")) != bool(gc["graspable"]):
-        res.fail(lab, "graspable", gc["graspable"], tc.get("graspable"))
+    if not _graspable(res, lab, gc, tc) or not _span_vectors(res, tol, lab, gc, tc, where):
         return
-    if not gc["graspable"]:
-        return
-    gsv, tsv = gc["span_vectors"], tc.get("span_vectors")
-    if not isinstance(tsv, list) or len(tsv) != len(gsv):
-        res.fail(lab, "span vectors", len(gsv), len(tsv) if isinstance(tsv, list) else "none")
-        return
-    if "lengths" in tc:
-        if not _vector_close(res, tol, "lengths", tc["lengths"], gc["lengths"], where):
-            res.fail(lab, "lengths", [str(x) for x in gc["lengths"]], tc["lengths"])
-    m = _label_map(res, tol, lab, gc["hyperplanes"], tc.get("hyperplanes"), where)
-    if m is None:
-        res.notes.append(f"{where}: pieces and stable piece not compared (the numbers of "
-                         f"hyperplanes differ)")
-        return
+    _lengths(res, tol, lab, gc, tc, where)
+    _cone_edges(res, tol, lab, gc, tc, where)
+    if res.omits("hyperplanes"):
+        m, negated = {h["label"]: h["label"] for h in gc["hyperplanes"]}, {}
+    else:
+        pair = _label_map(res, tol, lab, gc["hyperplanes"], tc.get("hyperplanes"), where)
+        if pair is None:
+            res.notes.append(f"{where}: pieces and stable piece not compared (the numbers of "
+                             f"hyperplanes differ)")
+            return
+        m, negated = pair
+    res.maps[lab] = m
     _fields(res, tol, lab, CANDIDATE_CHECKS, gc, tc, where)
     edges = [gdoc["edges"][i - 1] for i in gc["edges"]]
-    gps = _pieces(res, tol, lab, gc, tc, m, len(lab), tdoc, where)
-    _stable(res, tol, lab, gc, tc, m, gps, edges, where)
+    before = res.consequences
+    gps = _pieces(res, tol, lab, gc, tc, m, len(lab), tdoc, where, negated)
+    _icr_best(res, tol, lab, gc, tc, m, gps, gdoc, where)
+    mine = _stable(res, tol, lab, gc, tc, m, gps, edges, where, negated)
+    if mine is not None and not set(mine[:2]) & set(negated):
+        _stable_epsilon(res, tol, lab, gc, tc, gdoc, where)
+    n = res.consequences - before
+    if negated and n:
+        d = next(iter(negated.values()))
+        d["got"] += (f" ({plural(n, 'difference')} in the pieces follow from "
+                     f"{'it' if len(negated) == 1 else 'the negated planes'}, not listed)")
+
+
+def _stable_epsilon(res, tol, lab, gc, tc, gdoc, where) -> None:
+    ge, ts = _get(gc, ("stable", "epsilon")), tc.get("stable")
+    if ge is None:
+        return
+    x = ts.get("center")
+    got = _epsilon(res, tol, lab, ge, ts.get("epsilon"), lambda: _epsilon_at(
+        res, gdoc, lab, x, ge["torque_scale"]), "stable epsilon", f"{where} stable")
+    if got is not None:
+        res.epsilon_at_theirs[lab] = got
+
+
+# ------------------------------------------------------------------------------ the file
 
 
 def _best(res, tol, gdoc, tdoc) -> None:
@@ -681,22 +1254,57 @@ def _best(res, tol, gdoc, tdoc) -> None:
             res.fail(None, "best candidate", None if gb is None else gb["edges"],
                      None if tb is None else tb.get("edges"))
         return
-
-    def name_of(d):
-        return f"{_text(d['edges'])} {_name(_key(d))}"
-
-    mine = {"edges": tb.get("edges"), "q": tb.get("q"), "r": tb.get("r"), "side": tb.get("side")}
-    # the best's piece is compared as the stable piece of that candidate; here, the candidate
-    gold = {k: gb[k] for k in ("edges", "q", "r", "side")}
-    tied = _choice(res, tol, None, "best candidate", {"edges": mine["edges"]},
-                   {"edges": gold["edges"]},
+    if not isinstance(tb, dict):
+        raise InputError(f"{res.theirs}: 'best' is not an object")
+    tied = _choice(res, tol, None, "best candidate", {"edges": tb.get("edges")},
+                   {"edges": gb["edges"]},
                    None if "ties" not in gb else
                    [{"edges": t["edges"], "radius_gap": t["radius_gap"]} for t in gb["ties"]],
                    gb["radius"], lambda d: _text(d["edges"]))
     if tied is False:
         return
-    ref = gb if tied is None else {"radius": gb["radius"] - tied["radius_gap"]}
+    chosen = tuple(gb["edges"] if tied is None else tied["edges"])
+    gcs = {tuple(c["edges"]): c for c in gdoc["candidates"]}
+    gc = gcs.get(chosen) or {}
+    _best_piece(res, tol, gc, tb, chosen)
+    if gb.get("rank_by") is not None and tb.get("rank_by", "ball") != gb["rank_by"]:
+        res.fail(None, "best rank_by", gb["rank_by"], tb.get("rank_by", "ball"))
+    ref = gb if tied is None else {
+        "radius": gb["radius"] - tied["radius_gap"],
+        "icr_half_width": _get(gc, ("icr", "best_piece", "half_width"))}
     _fields(res, tol, None, BEST_CHECKS, ref, tb, "best")
+    _best_epsilon(res, tol, gb, tb, gc, chosen, tied is None)
+    _ties(res, tol, None, "best ties", gb, tb, chosen, gcs, lambda t: tuple(t.get("edges") or ()),
+          _text)
+
+
+def _best_piece(res, tol, gc, tb, chosen) -> None:
+    """The best candidate's (q, r, side): its stable piece, or a recorded tie of it."""
+    m, gs = res.maps.get(chosen), gc.get("stable")
+    if m is None or not isinstance(gs, dict):
+        return  # that candidate's pieces were not compared (its failure is named there)
+    mine = _unmapped((tb.get("q"), tb.get("r"), tb.get("side")), {v: k for k, v in m.items()})
+    allowed = {_key(gs)} | {_key(t) for t in gs.get("ties") or []
+                            if t["radius_gap"] <= tol.bound(gs["radius"])}
+    if mine not in allowed:
+        res.fail(None, "best piece", _name(_key(gs)),
+                 _name(mine) if mine else f"labels {tb.get('q')}, {tb.get('r')}")
+
+
+def _best_epsilon(res, tol, gb, tb, gc, chosen, golden_choice: bool) -> None:
+    """best.epsilon2: epsilon^2 at the best candidate's stable centre, golden or THEIRS'."""
+    g = gb.get("epsilon2") if golden_choice else _get(gc, ("stable", "epsilon", "epsilon2"))
+    if g is None or res.omits("epsilon"):
+        return
+    t = tb.get("epsilon2")
+    if t is None:
+        res.fail(None, "best epsilon2", g, "none given")
+        return
+    alt = res.epsilon_at_theirs.get(chosen)
+    if alt is not None and alt != g and tol.close(t, alt):
+        g = alt  # the exact value at THEIR stable centre, accepted there
+    if not _scalar_close(res, tol, "epsilon", t, g, "best"):
+        res.fail(None, "best epsilon2", g, t)
 
 
 def _input(res, tol, gdoc, tdoc) -> bool:
@@ -713,9 +1321,40 @@ def _input(res, tol, gdoc, tdoc) -> bool:
         res.fail(None, "input vertices", f"{len(gv)} vertices as golden", "other vertices")
         return False
     if not _vector_close(res, tol, "input", ti.get("mu"), gi["mu"], "input mu"):
-        res.fail(None, "input mu", [str(x) for x in gi["mu"]], ti.get("mu"))
+        mu = ti.get("mu")
+        res.fail(None, "input mu", Vec(gi["mu"]), Vec(mu) if isinstance(mu, list) else mu)
         return False
     return True
+
+
+def _edge_parts(e) -> Parts:
+    def v(x):
+        return Vec(x) if isinstance(x, list) else x
+
+    return Parts([f"{e.get('label')}: ", v(e.get("start")), " to ", v(e.get("end")),
+                  ", length ", e.get("length")])
+
+
+def _edges(res, tol, gdoc, tdoc) -> None:
+    """The top-level edges table, edge by edge: label, start, end and length."""
+    ge, te = gdoc.get("edges"), tdoc.get("edges")
+    if ge is None:
+        return
+    if not isinstance(te, list) or len(te) != len(ge):
+        res.fail(None, "edges", plural(len(ge), "edge"),
+                 plural(len(te), "edge") if isinstance(te, list) else "none given")
+        return
+    for g, t in zip(ge, te):
+        if not isinstance(t, dict):
+            raise InputError(f"{res.theirs}: edges: an edge is not an object")
+        w = f"edge {g['label']}"
+        ok = t.get("label") == g["label"]
+        ok = _vector_close(res, tol, "edges", t.get("start"), g["start"], w) and ok
+        ok = _vector_close(res, tol, "edges", t.get("end"), g["end"], w) and ok
+        ok = t.get("length") is not None and _scalar_close(
+            res, tol, "edges", t["length"], g["length"], w) and ok
+        if not ok:
+            res.fail(None, "edge", _edge_parts(g), _edge_parts(t))
 
 
 def verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, *, golden: str = "golden",
@@ -732,14 +1371,17 @@ def verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, *, golden: str = "g
 
 def _verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, golden: str,
                       theirs: str) -> FileResult:
-    res = FileResult(golden, theirs)
+    res = FileResult(golden, theirs, omitted=list(_omitted(tdoc, theirs)))
+    if res.omitted:
+        res.notes.append(f"omitted by THEIRS: {', '.join(res.omitted)}")
     if not _input(res, tol, gdoc, tdoc):
         return res  # another problem: nothing else is comparable
-    tcs = {}
+    _edges(res, tol, gdoc, tdoc)
     for c in tdoc["candidates"]:
         if not isinstance(c, dict) or not isinstance(c.get("edges"), list):
             raise InputError(f"{theirs}: a candidate without 'edges'")
-        tcs[tuple(c["edges"])] = c
+    tcs, twice = _listed_once(res, None, tdoc["candidates"], lambda c: tuple(c["edges"]),
+                              "candidate", _text)
     gkeys = set()
     for gc in gdoc["candidates"]:
         key = tuple(gc["edges"])
@@ -747,6 +1389,8 @@ def _verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, golden: str,
         res.candidates += 1
         res.labels.append(key)
         tc = tcs.get(key)
+        if key in twice:
+            continue
         if tc is None:
             res.fail(key, "missing candidate", "analysed", "none")
             continue
@@ -755,7 +1399,7 @@ def _verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, golden: str,
         except (KeyError, TypeError, AttributeError, IndexError, ValueError) as e:
             raise InputError(f"{theirs}: candidate {_text(key)}: malformed ({type(e).__name__}: "
                              f"{e})") from None
-    for key in sorted(set(tcs) - gkeys):
+    for key in sorted((set(tcs) | twice) - gkeys):
         res.fail(key, "unexpected candidate", "none", "analysed")
     if gdoc.get("detail") == "summary":
         res.notes.append("the golden file has no pieces (detail summary): pieces not compared")
