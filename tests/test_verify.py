@@ -75,8 +75,18 @@ def piece(c, q, r, side):
 
 def set_stable(doc, c, p) -> None:
     """Candidate ``c`` of ``doc`` chooses piece ``p`` as its stable piece: its ball, volume and
-    the contact points r_0i + l_i t_i of its centre (eq. 9)."""
+    the contact points r_0i + l_i t_i of its centre (eq. 9), and the ties seen from it (the
+    golden choice among them, each gap to the radius of ``p``)."""
     ball = p["inscribed_ball"]
+    s = c["stable"]
+    group = [{"q": s["q"], "r": s["r"], "side": s["side"], "radius_gap": {"float": 0.0}}]
+    group += s.get("ties", [])
+    key = (p["q"], p["r"], p["side"])
+    gap = next((t["radius_gap"]["float"] for t in group
+                if (t["q"], t["r"], t["side"]) == key), None)
+    if gap is not None:
+        s["ties"] = [{**t, "radius_gap": {"float": t["radius_gap"]["float"] - gap}}
+                     for t in group if (t["q"], t["r"], t["side"]) != key]
     c["stable"].update(q=p["q"], r=p["r"], side=p["side"], radius=ball["radius"],
                        volume=p["volume"], center=ball["center"])
     pts = []
@@ -141,7 +151,9 @@ def test_radius_off_by_1e_minus_6_is_named():
     assert whats(res) == {((1, 2, 4), "V^2_14", "inscribed radius")}
     d = res.failures[0]
     assert d["expected"].startswith("-48/41 + 80*sqrt(2)/41 ~ 1.5887")
-    assert abs(float(d["got"]) - (float(sqrt(2) * 80 / 41 - Fraction(48, 41)) + 1e-6)) < 1e-12
+    assert d["expected"].startswith("-48/41 + 80*sqrt(2)/41 ~ 1.5887[")  # the digits differ
+    got = d["got"].replace("[", "").replace("]", "")
+    assert abs(float(got) - (float(sqrt(2) * 80 / 41 - Fraction(48, 41)) + 1e-6)) < 1e-12
     assert res.errors["radii"].max_abs == pytest.approx(1e-6, rel=1e-6)
     assert "1-2-4 V^2_14" in res.errors["radii"].worst
     # 1e-6 is inside a looser tolerance
@@ -246,6 +258,9 @@ def test_either_best_candidate_of_a_recorded_tie_passes():
     tied = [t["edges"] for t in raw("square-3f.json")["best"]["ties"]]
     assert tied  # congruent candidates of the square: exact ties
     doc["best"]["edges"] = tied[-1]
+    # the ties as seen from that choice (all exact ties: gap 0)
+    doc["best"]["ties"] = [{**t, "edges": gold} if t["edges"] == tied[-1] else t
+                           for t in doc["best"]["ties"]]
     res = check(doc, "square-3f.json")
     assert res.passed
     assert any(t["what"] == "best candidate" and t["golden"] == "-".join(map(str, gold))
@@ -309,9 +324,10 @@ def test_hyperplanes_in_another_order_relabel_the_pieces():
     for p in c["pieces"]:
         q, r = new[p["q"]], new[p["r"]]
         p["q"], p["r"], p["side"] = (q, r, p["side"]) if q < r else (r, q, 3 - p["side"])
+    for s in [c["stable"], c["icr"]["best_piece"], *c["stable"]["ties"]]:
+        q, r = new[s["q"]], new[s["r"]]
+        s["q"], s["r"], s["side"] = (q, r, s["side"]) if q < r else (r, q, 3 - s["side"])
     s = c["stable"]
-    q, r = new[s["q"]], new[s["r"]]
-    s["q"], s["r"], s["side"] = (q, r, s["side"]) if q < r else (r, q, 3 - s["side"])
     assert (s["q"], s["r"], s["side"]) == (3, 4, 1)  # V^2_12 in their labels
     assert check(doc).passed
     c["hyperplanes"][0]["offset"]["float"] += 1e-3  # their P1 is the golden P4
@@ -331,13 +347,14 @@ def test_unknown_additive_fields_are_ignored():
 
 
 def test_the_check_tables_name_the_compared_fields():
-    # a new metric is one row: (name in reports, kind, path in the piece)
-    assert ("inscribed radius", "radii", ("inscribed_ball", "radius"), True) in verify.PIECE_CHECKS
-    assert ("volume", "volumes", ("volume",), True) in verify.PIECE_CHECKS
+    # a new metric is one row: (name in reports, kind, path in the piece, omittable word)
+    assert ("inscribed radius", "radii", ("inscribed_ball", "radius"), None) in verify.PIECE_CHECKS
+    assert ("volume", "volumes", ("volume",), None) in verify.PIECE_CHECKS
     rows = verify.PIECE_CHECKS + verify.CANDIDATE_CHECKS + verify.STABLE_CHECKS
     assert {row[1] for row in rows} <= set(verify.KINDS)
-    # the independent contact regions (issue 11) are optional rows: compared when given
-    assert ("icr half-width", "icr", ("icr", "half_width"), False) in verify.PIECE_CHECKS
+    assert {row[3] for row in rows} - {None} <= set(verify.OMITTABLE)
+    # the independent contact regions: compared unless THEIRS declares them omitted
+    assert ("icr half-width", "icr", ("icr", "half_width"), "icr") in verify.PIECE_CHECKS
 
 
 # ------------------------------------------------------------------------------ command line
@@ -524,7 +541,7 @@ def test_a_version_1_golden_file_has_no_ties_to_accept(tmp_path):
     assert any("records no ties" in n for n in res.notes)
 
 
-def test_icr_half_widths_are_compared_when_given_and_optional_otherwise():
+def test_icr_half_widths_are_compared_and_may_be_declared_omitted():
     doc = floats_only(raw("paper-3f.json"))
     c = cand(doc, (1, 2, 4))
     assert c["icr"]["best_piece"]["half_width"]["float"] == 1.25  # w = 5/4 (issue 11)
@@ -534,11 +551,19 @@ def test_icr_half_widths_are_compared_when_given_and_optional_otherwise():
     assert whats(res) == {((1, 2, 4), "V^2_14", "icr half-width"),
                           ((1, 2, 4), None, "icr stable-ball half-width")}
     assert res.errors["icr"].max_abs == pytest.approx(1e-3, rel=1e-6)
-    for x in doc["candidates"]:  # a planner without independent contact regions passes
+    for x in doc["candidates"]:  # a planner without independent contact regions
         x.pop("icr", None)
         for p in x.get("pieces", []):
             p.pop("icr", None)
-    assert check(doc).passed
+    doc["best"].pop("icr_half_width")
+    missing = check(doc)  # fails where it says nothing
+    assert {w for _, _, w in whats(missing)} == {
+        "icr half-width", "icr best half-width", "icr stable-ball half-width",
+        "best icr half-width"}
+    assert all(d["got"] == "none given" for d in missing.failures)
+    doc["omitted"] = ["icr"]  # and passes where it declares them omitted
+    res = check(doc)
+    assert res.passed and "omitted by THEIRS: icr" in res.notes
 
 
 def _malformed(kind: str) -> dict:

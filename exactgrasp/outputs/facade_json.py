@@ -3,9 +3,10 @@
 The document has the shape of ``exactgrasp.analysis/2`` (docs/design.md), with every number an
 object ``{"float": x}`` instead of ``{"exact": ..., "float": ...}``: the form in which another
 (float) implementation hands its results to ``exactgrasp verify``. Fields the facade does not
-compute are left out: the pieces' H-representations (``inequalities``, ``equalities``) and the
-recorded ``ties`` (a golden file's record, not an implementation's answer). Lists are in the
-exact path's order (facade.py keeps it), so two runs give the same bytes.
+compute are left out and declared so in ``omitted`` (FACADE_OMITS, words of verify's
+OMITTABLE): the pieces' H-representations (``inequalities``, ``equalities``), the recorded
+``ties``, the independent contact regions (``icr``) and the Ferrari-Canny ``epsilon``. Lists
+are in the exact path's order (facade.py keeps it), so two runs give the same bytes.
 
 Every value here is a float made by facade.py; this module converts nothing exact (the input's
 exact numbers become floats once, as ``exactgrasp compare`` gives them to the facade).
@@ -22,7 +23,10 @@ from exactgrasp.floating.facade import FLOAT_FAILURES, FloatAnalysis, FloatCandi
 from exactgrasp.outputs.report import DETAILS, SCHEMA, dumps, piece_fields
 
 __all__ = ["float_analysis_dict", "float_analysis_json", "float_analyze_exact",
-           "float_analyze_request"]
+           "float_analyze_request", "FACADE_OMITS"]
+
+#: What the facade does not compute (verify's OMITTABLE words), declared in its files.
+FACADE_OMITS = ("epsilon", "icr", "inequalities", "ties")
 
 
 def _f(x) -> dict:
@@ -80,6 +84,7 @@ def float_analysis_dict(a: FloatAnalysis, detail: str = "full") -> dict:
     }
     if detail != "full":
         out["detail"] = detail
+    out["omitted"] = list(FACADE_OMITS)
     b = a.best
     out["best"] = None if b is None else {
         "edges": list(b.labels), "q": b.stable.q, "r": b.stable.r, "side": b.stable.side,

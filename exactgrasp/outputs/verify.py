@@ -183,7 +183,7 @@ def _with_exact(x, digits: str) -> str:
 
 def _pair(e, g, golden_exact: bool = True) -> tuple[str, str]:
     """One golden part and THEIR part, as texts."""
-    if _is_value(e) and _is_value(g):
+    if _is_value(e) and _is_value(g) and not (type(e) is int and type(g) is int):
         de, dg = _mark(_digits(e), _digits(g))
         return (_with_exact(e, de) if golden_exact else de,
                 _with_exact(g, dg) if isinstance(g, Radical) else dg)
