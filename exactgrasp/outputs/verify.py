@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
@@ -45,7 +46,7 @@ from scipy.optimize import linear_sum_assignment
 from exactgrasp.outputs.compare import ErrorStat
 from exactgrasp.errors import InputError
 from exactgrasp.outputs.expression import parse_exact
-from exactgrasp.outputs.inputs import read_source, source_name
+from exactgrasp.outputs.inputs import STDIN, read_source, source_name
 from exactgrasp.core.epsilon import centroid, grasp_wrenches, hull_epsilon
 from exactgrasp.core.friction import cone_columns
 from exactgrasp.core.limits import Limits
@@ -516,8 +517,6 @@ CANDIDATE_CHECKS: tuple[Row, ...] = (
     ("icr best half-width", "icr", ("icr", "best_piece", "half_width"), "icr"),
     ("icr stable-ball half-width", "icr", ("icr", "stable_ball", "half_width"), "icr"),
     ("icr gfpr half-width", "icr", ("icr", "gfpr", "half_width"), "icr"),
-    ("gfpr ball lower radius", "radii", ("gfpr_ball", "radius_lower"), "gfpr_ball"),
-    ("gfpr ball upper radius", "radii", ("gfpr_ball", "radius_upper"), "gfpr_ball"),
 )
 #: Metric fields of the stable piece, compared with the golden piece THEIRS chose.
 STABLE_CHECKS: tuple[Row, ...] = (
@@ -529,6 +528,160 @@ BEST_CHECKS: tuple[Row, ...] = (
     ("best radius", "radii", ("radius",), None),
     ("best icr half-width", "icr", ("icr_half_width",), "icr"),
 )
+
+
+def _epsilon_fields(at: str) -> tuple[dict, dict]:
+    """The fields of an epsilon object at ``at``: (checked, ignored with the reason)."""
+    return ({at: "_epsilon: the torque scale first, then status and epsilon2 at the golden "
+                 "point or at THEIR point",
+             f"{at}.status": "_epsilon (exactly)", f"{at}.epsilon2": "_epsilon (tolerance)",
+             f"{at}.torque_scale": "_epsilon (tolerance)",
+             f"{at}.epsilon": "_epsilon (tolerance, when THEIRS gives it)"},
+            {f"{at}.expression": "epsilon exactly as text: epsilon2 carries the value",
+             f"{at}.bounds": "certified decimal bounds of the golden epsilon: epsilon2 carries "
+                             "the value",
+             f"{at}.facet": "which facet of the wrench hull is nearest is not unique when "
+                            "several are equally near; epsilon2 is",
+             f"{at}.facets": "the number of hull facets depends on how coplanar wrenches are "
+                             "triangulated, not on the grasp"})
+
+
+#: Every field of schemas/analysis-2.json (dotted, [] for list items) that verify compares,
+#: with the check that does (tests/test_verify_planted.py walks the schema: a field must be
+#: here or under an entry of IGNORED).
+CHECKED: dict[str, str] = {
+    "schema": "read_theirs (an analysis or implementation schema name)",
+    "detail": "_leaves_out (what THEIRS may leave out)",
+    "input": "_input", "input.vertices": "_input", "input.mu": "_input",
+    "input.fingers": "_input (exactly)",
+    "edges": "_edges", "edges[].label": "_edges (exactly)", "edges[].start": "_edges",
+    "edges[].end": "_edges", "edges[].length": "_edges",
+    "candidates": "_verify_documents (as a set; a candidate listed twice fails)",
+    "candidates[].edges": "_verify_documents (the candidate's key)",
+    "candidates[].graspable": "_graspable (a JSON boolean, exactly)",
+    "candidates[].lengths": "_lengths",
+    "candidates[].cone_edges": "_cone_edges", "candidates[].cone_edges[].name": "_cone_edges",
+    "candidates[].cone_edges[].e": "_cone_edges",
+    "candidates[].span_vectors": "_span_vectors (their number, then as a set)",
+    "candidates[].span_vectors[].support": "_span_vectors (pairs them)",
+    "candidates[].span_vectors[].k": "_span_vectors (up to a positive factor)",
+    "candidates[].hyperplanes": "_label_map (as a set, up to sign: a negated plane is named)",
+    "candidates[].hyperplanes[].label": "_label_map (renames THEIR pieces)",
+    "candidates[].hyperplanes[].normal": "_label_map", "candidates[].hyperplanes[].offset":
+        "_label_map",
+    "candidates[].pieces": "_pieces (as a set; a piece listed twice fails)",
+    "candidates[].pieces[].q": "_pieces (the key, in golden labels)",
+    "candidates[].pieces[].r": "_pieces", "candidates[].pieces[].side": "_pieces",
+    "candidates[].pieces[].empty": "_piece (the class)",
+    "candidates[].pieces[].full_dimensional": "_piece (the class)",
+    "candidates[].pieces[].dimension": "_piece (exactly)",
+    "candidates[].pieces[].vertices": "_vertices (as a set)",
+    "candidates[].pieces[].volume": "PIECE_CHECKS",
+    "candidates[].pieces[].inequalities": "_halfspaces (as a set of planes, each up to a "
+                                          "positive factor)",
+    "candidates[].pieces[].inequalities[].normal": "_halfspaces",
+    "candidates[].pieces[].inequalities[].offset": "_halfspaces",
+    "candidates[].pieces[].equalities": "_halfspaces (up to any nonzero factor)",
+    "candidates[].pieces[].equalities[].normal": "_halfspaces",
+    "candidates[].pieces[].equalities[].offset": "_halfspaces",
+    "candidates[].pieces[].inscribed_ball": "PIECE_CHECKS and _centre",
+    "candidates[].pieces[].inscribed_ball.radius": "PIECE_CHECKS",
+    "candidates[].pieces[].inscribed_ball.center": "_centre (an optimal centre)",
+    "candidates[].pieces[].icr": "PIECE_CHECKS",
+    "candidates[].pieces[].icr.half_width": "PIECE_CHECKS",
+    "candidates[].stable": "_stable (the golden piece or a recorded tie)",
+    "candidates[].stable.q": "_stable", "candidates[].stable.r": "_stable",
+    "candidates[].stable.side": "_stable",
+    "candidates[].stable.radius": "STABLE_CHECKS", "candidates[].stable.volume": "STABLE_CHECKS",
+    "candidates[].stable.center": "_stable_fields (an optimal centre)",
+    "candidates[].stable.contact_points": "_contacts (at THEIR centre)",
+    "candidates[].stable.ties": "_ties (as a set, seen from THEIR choice)",
+    "candidates[].stable.ties[].q": "_ties", "candidates[].stable.ties[].r": "_ties",
+    "candidates[].stable.ties[].side": "_ties", "candidates[].stable.ties[].radius_gap": "_ties",
+    "candidates[].gfpr_ball": "_gfpr_ball",
+    "candidates[].gfpr_ball.radius_lower": "_gfpr_ball (the two ranges meet)",
+    "candidates[].gfpr_ball.radius_upper": "_gfpr_ball (the two ranges meet)",
+    "candidates[].icr": "CANDIDATE_CHECKS", "candidates[].icr.best_piece": "_icr_best",
+    "candidates[].icr.best_piece.q": "_icr_best (a piece of as large a cube)",
+    "candidates[].icr.best_piece.r": "_icr_best", "candidates[].icr.best_piece.side":
+        "_icr_best",
+    "candidates[].icr.best_piece.volume": "_icr_best",
+    "candidates[].icr.best_piece.half_width": "CANDIDATE_CHECKS",
+    "candidates[].icr.stable_ball": "CANDIDATE_CHECKS",
+    "candidates[].icr.stable_ball.half_width": "CANDIDATE_CHECKS",
+    "candidates[].icr.gfpr": "CANDIDATE_CHECKS",
+    "candidates[].icr.gfpr.half_width": "CANDIDATE_CHECKS",
+    "best": "_best (the golden candidate or a recorded tie)", "best.edges": "_best",
+    "best.q": "_best_piece", "best.r": "_best_piece", "best.side": "_best_piece",
+    "best.radius": "BEST_CHECKS", "best.icr_half_width": "BEST_CHECKS",
+    "best.rank_by": "_best (exactly; absent in THEIRS: ball)",
+    "best.epsilon2": "_best_epsilon",
+    "best.ties": "_ties (as a set of candidates, seen from THEIR choice)",
+    "best.ties[].edges": "_ties", "best.ties[].radius_gap": "_ties",
+}
+#: Fields verify does not compare, each with the reason; a field under one is not compared
+#: either.
+IGNORED: dict[str, str] = {
+    "candidates[].span_vectors[].label": "THEIR numbering: span vectors are paired by support",
+    "candidates[].pieces[].inequalities[].name": "follows from the planes compared (and "
+                                                 "THEIR labels)",
+    "candidates[].pieces[].inequalities[].coordinate": "follows from the planes compared",
+    "candidates[].pieces[].equalities[].name": "follows from the planes compared",
+    "candidates[].pieces[].equalities[].coordinate": "follows from the planes compared",
+    "candidates[].pieces[].enumeration": "counts of the paper's enumeration method (analyze "
+                                         "--method paper), a property of the method",
+    "candidates[].pieces[].icr.center": "a largest cube's centre is not unique; its "
+                                        "half-width is compared",
+    "candidates[].gfpr_ball.center": "the largest ball of the GFPR need not be unique; its "
+                                     "radius is compared",
+    "candidates[].gfpr_ball.in_single_piece": "decided at the certified radius bounds, which "
+                                              "an implementation meets to its own precision",
+    "candidates[].icr.best_piece.center": "a largest cube's centre is not unique (its epsilon "
+                                          "is evaluated at THEIR centre when it differs)",
+    "candidates[].icr.best_piece.intervals": "follow from the cube's centre and half-width",
+    "candidates[].icr.stable_ball.center": "the stable centre, compared there",
+    "candidates[].icr.stable_ball.intervals": "follow from the stable centre and half-width",
+    "candidates[].icr.gfpr.center": "a largest cube's centre is not unique",
+    "candidates[].icr.gfpr.intervals": "follow from the cube's centre and half-width",
+    "candidates[].icr.gfpr.in_single_piece": "analyze --true-icr's record of where the cube "
+                                             "lies, not a value of the grasp",
+    "candidates[].icr.gfpr.piece": "analyze --true-icr's record of where the cube lies",
+    "candidates[].icr.gfpr.exceeds_pieces": "analyze --true-icr's record of where the cube lies",
+    "candidates[].icr.gfpr.separating": "analyze --true-icr's record of where the cube lies",
+    "candidates[].epsilon_best": "analyze --epsilon-search's result is a search's best point "
+                                 "(a lower bound, not a defined value): another search finds "
+                                 "other points",
+    "best.ties[].q": "each tied candidate's stable piece, compared in that candidate",
+    "best.ties[].r": "each tied candidate's stable piece, compared in that candidate",
+    "best.ties[].side": "each tied candidate's stable piece, compared in that candidate",
+}
+for _at in ("candidates[].stable.epsilon", "candidates[].icr.best_piece.epsilon"):
+    CHECKED.update(_epsilon_fields(_at)[0])
+    IGNORED.update(_epsilon_fields(_at)[1])
+
+
+def _gfpr_ball(res, tol, lab, gc, tc, where) -> None:
+    """The largest ball of the whole GFPR (analyze --true-ball): THEIR radius range
+    [radius_lower, radius_upper] meets the golden one, widened by the tolerance."""
+    g, t = gc.get("gfpr_ball"), tc.get("gfpr_ball")
+    if "gfpr_ball" not in gc or res.omits("gfpr_ball"):
+        return
+    if (g is None) != (t is None) or not isinstance(t, (dict, type(None))):
+        res.fail(lab, "gfpr ball", "none" if g is None else "a ball",
+                 "none given" if t is None else "a ball" if isinstance(t, dict) else t)
+        return
+    if g is None:
+        return
+    lo, hi = t.get("radius_lower"), t.get("radius_upper", t.get("radius_lower"))
+    if lo is None:
+        res.fail(lab, "gfpr ball radius", g["radius_lower"], "none given")
+        return
+    res.checks += 1
+    bound = tol.bound(g["radius_upper"])
+    if lo > g["radius_upper"] + bound or hi < g["radius_lower"] - bound:
+        res.fail(lab, "gfpr ball radius", Parts(["[", g["radius_lower"], ", ",
+                                                 g["radius_upper"], "]"]),
+                 Parts(["[", lo, ", ", hi, "]"]))
 
 
 def _fields(res, tol, lab, table, gd, td, where, piece=None) -> None:
@@ -1217,6 +1370,7 @@ def _candidate(res, tol, gc, tc, gdoc, tdoc) -> None:
         m, negated = pair
     res.maps[lab] = m
     _fields(res, tol, lab, CANDIDATE_CHECKS, gc, tc, where)
+    _gfpr_ball(res, tol, lab, gc, tc, where)
     edges = [gdoc["edges"][i - 1] for i in gc["edges"]]
     before = res.consequences
     gps = _pieces(res, tol, lab, gc, tc, m, len(lab), tdoc, where, negated)
@@ -1411,7 +1565,14 @@ def _verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, golden: str,
 
 
 def _pairs(golden, theirs) -> list[tuple[Path, Path | None]]:
+    """(golden file, THEIR file or None when THEIRS has none of that name). A name that exists
+    but cannot be read (a symlink loop, no permission) is paired, so reading it names it."""
+    if str(golden) == STDIN and str(theirs) == STDIN:
+        raise InputError("GOLDEN and THEIRS are both '-': standard input can be read only once "
+                         "(give one of them as a file)")
     g, t = Path(golden), Path(theirs)
+    if str(theirs) != STDIN and not os.path.lexists(t):
+        raise InputError(f"{theirs}: THEIRS does not exist")
     if g.is_dir():
         if not t.is_dir():
             raise InputError(f"{theirs}: GOLDEN is a directory, so THEIRS must be one too")
@@ -1421,11 +1582,11 @@ def _pairs(golden, theirs) -> list[tuple[Path, Path | None]]:
         files = sorted(p for p in g.glob("*.json") if p.name != MANIFEST)
         if not files:
             raise InputError(f"{golden}: no .json file in the directory")
-        return [(p, t / p.name if (t / p.name).exists() else None) for p in files]
-    if str(golden) != "-" and not g.exists():
+        return [(p, t / p.name if os.path.lexists(t / p.name) else None) for p in files]
+    if str(golden) != STDIN and not os.path.lexists(g):
         raise InputError(f"{golden}: no such file")
     if t.is_dir():
-        return [(g, t / g.name if (t / g.name).exists() else None)]
+        return [(g, t / g.name if os.path.lexists(t / g.name) else None)]
     return [(g, t)]
 
 
@@ -1447,11 +1608,11 @@ def verify_paths(golden, theirs, tol: Tolerance, *, limit: int | None = None,
     results = []
     many = Path(golden).is_dir()
     for g, t in _pairs(golden, theirs):
+        gdoc = read_golden(g, limit)  # a bad or unreadable golden file stops the run (exit 2)
         if t is None:
             res = FileResult(str(g), str(Path(theirs) / g.name))
             res.fail(None, "missing file", g.name, "none")
         else:
-            gdoc = read_golden(g, limit)  # a bad golden file stops the run (exit 2)
             try:
                 tdoc = read_theirs(t, limit)
                 res = verify_documents(gdoc, tdoc, tol, golden=str(g), theirs=source_name(t))

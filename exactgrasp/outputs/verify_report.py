@@ -94,12 +94,12 @@ def verification_table(v: Verification) -> str:
     out.append("  centres: the largest shortfall below the golden radius of a centre's distance to "
                "a facet; canonical centres: distance to the canonical centre (not required)")
     fails = [(f, d) for f in v.files for d in f.failures]
-    if fails:
+    if fails:  # in full: the digits where THEIRS departs are marked [like this]
         out += ["", f"Failures: {len(fails)}"]
         out.append(format_table(
             ["file", "candidate", "piece", "what", "expected", "got"],
             [[_short(f.golden), _cand(d["candidate"]), d.get("piece", ""), d["what"],
-              shorten(d["expected"], 60), shorten(d["got"], 60)] for f, d in fails]))
+              d["expected"], d["got"]] for f, d in fails]))
     ties = [(f, t) for f in v.files for t in f.ties]
     if ties:
         out += ["", f"Ties (within the tolerance either choice passes): {len(ties)}"]
