@@ -563,7 +563,6 @@ CHECKED: dict[str, str] = {
     "candidates[].cone_edges": "_cone_edges", "candidates[].cone_edges[].name": "_cone_edges",
     "candidates[].cone_edges[].e": "_cone_edges",
     "candidates[].span_vectors": "_span_vectors (their number, then as a set)",
-    "candidates[].span_vectors[].support": "_span_vectors (pairs them)",
     "candidates[].span_vectors[].k": "_span_vectors (up to a positive factor)",
     "candidates[].hyperplanes": "_label_map (as a set, up to sign: a negated plane is named)",
     "candidates[].hyperplanes[].label": "_label_map (renames THEIR pieces)",
@@ -622,7 +621,9 @@ CHECKED: dict[str, str] = {
 #: Fields verify does not compare, each with the reason; a field under one is not compared
 #: either.
 IGNORED: dict[str, str] = {
-    "candidates[].span_vectors[].label": "THEIR numbering: span vectors are paired by support",
+    "candidates[].span_vectors[].label": "THEIR numbering: span vectors are paired by k",
+    "candidates[].span_vectors[].support": "the nonzero coordinates of k, which is compared "
+                                           "(a float k may keep a coordinate of 1e-17)",
     "candidates[].pieces[].inequalities[].name": "follows from the planes compared (and "
                                                  "THEIR labels)",
     "candidates[].pieces[].inequalities[].coordinate": "follows from the planes compared",
@@ -1271,8 +1272,8 @@ def _graspable(res, lab, gc, tc) -> bool:
 
 
 def _span_vectors(res, tol, lab, gc, tc, where) -> bool:
-    """The span vectors h_1j as a set: their number, each golden one paired with THEIR one of
-    the same support, and k up to a positive factor. False when the numbers differ."""
+    """The span vectors h_1j as a set: their number, each golden one paired with THEIR nearest
+    in direction, and k up to a positive factor. False when the numbers differ."""
     gsv, tsv = gc["span_vectors"], tc.get("span_vectors")
     if tsv is None and res.omits("span_vectors"):
         return True
@@ -1281,22 +1282,31 @@ def _span_vectors(res, tol, lab, gc, tc, where) -> bool:
         return False
     if res.omits("span_vectors"):
         return True
-    by: dict = {}
     for t in tsv:
-        if not isinstance(t, dict) or not isinstance(t.get("support"), list):
-            raise InputError(f"{res.theirs}: candidate {where}: a span vector without 'support'")
-        by.setdefault(frozenset(t["support"]), []).append(t)
-    for g in gsv:
-        same = by.get(frozenset(g["support"]), [])
-        head = f"h{g['label']} on {', '.join(g['support'])}"
-        if len(same) != 1:
-            res.fail(lab, "span vector", head, f"{len(same)} span vectors on that support")
-        elif not _parallel(res, tol, "span vectors", same[0].get("k"), g["k"],
-                           f"{where} h{g['label']}"):
-            k = same[0].get("k")
-            res.fail(lab, "span vector", Parts([f"{head}: k = ", Vec(g["k"])]),
-                     Parts([f"{head}: k = ", Vec(k) if isinstance(k, list) else k]))
+        if not isinstance(t, dict) or not isinstance(t.get("k"), list):
+            raise InputError(f"{res.theirs}: candidate {where}: a span vector without 'k'")
+    for g, t in _pair_rays(gsv, tsv):
+        if not _parallel(res, tol, "span vectors", t["k"], g["k"], f"{where} h{g['label']}"):
+            res.fail(lab, "span vector", Parts([f"h{g['label']}: k = ", Vec(g["k"])]),
+                     Parts([f"their h{t.get('label')}: k = ", Vec(t["k"])]))
     return True
+
+
+def _pair_rays(gsv, tsv):
+    """Golden and THEIR span vectors paired by their float directions (k scaled to length 1):
+    the support is not used, as a float implementation may keep a coordinate of 1e-17."""
+    def unit(k):
+        v = np.array([float(x) for x in k])
+        n = np.linalg.norm(v)
+        return v / n if n > 0 else v
+
+    try:
+        G = np.array([unit(g["k"]) for g in gsv])
+        T = np.array([unit(t["k"]) for t in tsv])
+        rows, cols = linear_sum_assignment(np.max(np.abs(G[:, None, :] - T[None, :, :]), axis=2))
+    except (TypeError, ValueError):
+        return list(zip(gsv, tsv))  # k of other lengths: each pair fails exactly
+    return [(gsv[i], tsv[j]) for i, j in zip(rows, cols)]
 
 
 def _cone_edges(res, tol, lab, gc, tc, where) -> None:
