@@ -10,24 +10,35 @@ which golden vertex; the exact test then accepts or rejects each pair.
 
 Rules (docs/design.md, "exactgrasp verify"):
 
-* combinatorial answers must match exactly: the candidates and which are graspable, the number
-  of span vectors, the hyperplanes as a set (matched up to order; the matching renames the
-  piece labels q, r of THEIRS), each piece empty / lower-dimensional / full-dimensional, its
-  dimension and number of vertices, the stable piece (q, r, side) and the best candidate;
+* combinatorial answers must match exactly: the candidates and which are graspable (a JSON
+  boolean), the number of span vectors, the hyperplanes as a set (matched up to order and
+  sign; the matching renames the piece labels q, r of THEIRS, V^1_qr being V^2_rq; a plane of
+  THEIRS that is a golden one negated is one failure, and the differences it causes in the
+  pieces bounded by it are counted, not listed), each piece empty / lower-dimensional /
+  full-dimensional, its dimension and number of vertices, the stable piece (q, r, side), the
+  best candidate and its piece, the epsilon's status; a candidate or piece listed twice fails;
 * a metric value x against the exact g passes when |x - g| <= atol + rtol * |g| (for a vector,
-  per coordinate, |g| the largest coordinate of g); the largest error per kind is reported;
+  per coordinate, |g| the largest coordinate of g); the largest error per kind is reported.
+  The edges table, lengths, cone edges, hyperplanes, vertices (as a set), volumes, radii, the
+  independent contact regions' half-widths, epsilon^2 and the torque scale so; span vectors' k
+  and the pieces' facets (``inequalities``) up to a positive factor, ``equalities`` up to any
+  nonzero factor (the same test after scaling THEIRS onto the golden vector);
 * a centre passes when it is *an* optimal centre: at distance >= r - tol from every facet of the
   golden piece (its irredundant H-representation), r the golden radius; the canonical centre is
   reported beside it (kind ``canonical centres``, for reference, never required); a contact
-  point passes when it is r_0i + l_i t_i of THEIR centre's l_i, within the tolerance;
+  point passes when it is r_0i + l_i t_i of THEIR centre's l_i, within the tolerance; an
+  epsilon that differs from the golden one (at the canonical centre) passes when it is, within
+  the tolerance, the exact epsilon at THEIR centre (core.epsilon evaluates it);
 * where the golden stable piece (best candidate) has recorded ties (``stable.ties``,
   ``best.ties``) whose radius gap is within the tolerance, either choice passes and the report
-  says "tie".
+  says "tie"; THEIR own ``ties`` are compared as a set, seen from THEIR choice.
 
 Which fields are compared is the tables PIECE_CHECKS, CANDIDATE_CHECKS, STABLE_CHECKS and
-BEST_CHECKS below: a field that the tables do not name is ignored (additive fields of later
-versions pass through), so a new metric is one line in a table; an optional row (the
-independent contact regions' half-widths) is compared only when THEIRS has the field.
+BEST_CHECKS and the checks named in CHECKED; IGNORED lists, with the reason, the fields of the
+schema verify does not compare (a test walks schemas/analysis-2.json: every field is in one
+of them). A field the golden file has and THEIRS lacks fails, unless THEIRS' ``detail`` leaves
+that level out or its ``omitted`` list names the field (OMITTABLE; the report prints the
+list). Fields the schema does not know pass through (additive fields of later versions).
 """
 
 from __future__ import annotations
