@@ -400,3 +400,35 @@ def test_an_unreadable_golden_file_is_exit_2_naming_it(tmp_path):
     assert "loop.json" in err and "cannot read" in err
     rc, out, err = run_cli("verify", gdir / "loop.json", tdir)
     assert rc == 2 and "loop.json" in err and "cannot read" in err
+
+
+def test_their_ties_are_compared_as_a_set():
+    doc = doc3()
+    ties = cand(doc, C123)["stable"]["ties"]
+    assert len(ties) == 3 and all(t["radius_gap"]["float"] == 0 for t in ties)
+    ties.reverse()  # the order is not compared
+    assert check(doc).passed
+    dropped = ties.pop()
+    assert whats(check(doc)) == {(C123, None, "stable ties")}
+    ties.append({**dropped, "radius_gap": {"float": 1e-3}})
+    assert whats(check(doc)) == {(C123, None, "stable ties gap")}
+    del cand(doc, C123)["stable"]["ties"]
+    assert whats(check(doc)) == {(C123, None, "stable ties")}
+    doc["omitted"] = ["ties"]
+    assert check(doc).passed
+
+
+def test_the_implementation_schema_name_is_read():
+    doc = doc3()
+    doc["schema"] = "exactgrasp.implementation/2"
+    assert check_file(doc).passed
+
+
+def check_file(doc) -> verify.FileResult:
+    """As verify_paths reads THEIRS (read_theirs: the schema name, ``omitted``)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "paper-3f.json"
+        path.write_text(json.dumps(doc))
+        return verify.verify_paths(GOLDEN / "paper-3f.json", path, TOL).files[0]
