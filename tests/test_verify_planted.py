@@ -384,7 +384,8 @@ def test_a_short_centre_says_how_many_coordinates():
 
 def test_file_arguments_say_what_is_wrong(tmp_path):
     rc, out, err = run_cli("verify", GOLDEN, tmp_path / "nonexistent")
-    assert rc == 2 and err.strip().endswith("nonexistent: THEIRS does not exist")
+    assert rc == 2 and err.strip().endswith(
+        "nonexistent: no such file or directory (THEIRS does not exist)")
     rc, out, err = run_cli("verify", "-", "-")
     assert rc == 2 and len(err.splitlines()) == 1 and "standard input can be read only once" in err
 

@@ -1593,7 +1593,7 @@ def _pairs(golden, theirs) -> list[tuple[Path, Path | None]]:
                          "(give one of them as a file)")
     g, t = Path(golden), Path(theirs)
     if str(theirs) != STDIN and not os.path.lexists(t):
-        raise InputError(f"{theirs}: THEIRS does not exist")
+        raise InputError(f"{theirs}: no such file or directory (THEIRS does not exist)")
     if g.is_dir():
         if not t.is_dir():
             raise InputError(f"{theirs}: GOLDEN is a directory, so THEIRS must be one too")
