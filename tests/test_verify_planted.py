@@ -433,3 +433,31 @@ def check_file(doc) -> verify.FileResult:
         path = Path(d) / "paper-3f.json"
         path.write_text(json.dumps(doc))
         return verify.verify_paths(GOLDEN / "paper-3f.json", path, TOL).files[0]
+
+
+def test_the_gfpr_ball_range_must_meet_the_golden_one():
+    """analyze --true-ball's largest ball of the whole GFPR: THEIR [radius_lower, radius_upper]
+    meets the golden range (widened by the tolerance); a ball outside it, or none, fails."""
+    from exactgrasp.outputs import report, schema
+
+    poly, mus = _paper()
+    res = analysis.analyze(poly, mus, 2, (1, 3), true_ball=True)
+    gdoc = schema.upgrade(schema.parse_analysis(report.analysis_json(res)))
+    ball = cand(gdoc, (1, 3))["gfpr_ball"]
+    assert ball is not None and ball["radius_lower"] <= ball["radius_upper"]
+    theirs = floats_only(json.loads(report.analysis_json(res)))
+
+    def run(doc):
+        text = json.dumps(doc)
+        tdoc = schema.upgrade(verify._exactify(verify._loads(text.encode(), "t"), "t"))
+        return verify.verify_documents(gdoc, tdoc, TOL)
+
+    assert run(theirs).passed
+    tb = cand(theirs, (1, 3))["gfpr_ball"]
+    hi = float(ball["radius_upper"])
+    tb["radius_lower"] = tb["radius_upper"] = {"float": hi * 1.01}
+    assert whats(run(theirs)) == {((1, 3), None, "gfpr ball radius")}
+    cand(theirs, (1, 3))["gfpr_ball"] = None
+    assert whats(run(theirs)) == {((1, 3), None, "gfpr ball")}
+    theirs["omitted"] = ["gfpr_ball"]
+    assert run(theirs).passed
