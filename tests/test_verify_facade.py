@@ -111,6 +111,18 @@ def test_engine_float_cli_output(tmp_path):
     with contextlib.redirect_stdout(out):
         rc = cli.main(["verify", str(GOLDEN / "paper-2f.json"), str(tmp_path)])
     assert rc == 0 and "all passed" in out.getvalue()
+    # what the facade does not compute it declares; undeclared, each absence is a failure
+    assert doc["omitted"] == ["epsilon", "icr", "inequalities", "ties"]
+    assert "omitted by THEIRS: epsilon, icr, inequalities, ties" in out.getvalue()
+    del doc["omitted"]
+    (tmp_path / "paper-2f.json").write_text(json.dumps(doc))
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        rc = cli.main(["verify", str(GOLDEN / "paper-2f.json"), str(tmp_path), "--format",
+                       "json"])
+    whats = {d["what"] for d in json.loads(out.getvalue())["files"][0]["failures"]}
+    assert rc == 1 and {"inequalities", "stable epsilon", "icr best half-width",
+                        "stable ties"} <= whats
 
 
 @pytest.mark.parametrize("argv,needle", [
