@@ -461,3 +461,13 @@ def test_the_gfpr_ball_range_must_meet_the_golden_one():
     assert whats(run(theirs)) == {((1, 3), None, "gfpr ball")}
     theirs["omitted"] = ["gfpr_ball"]
     assert run(theirs).passed
+
+
+def test_omitted_hyperplanes_take_the_golden_labels():
+    doc = doc3()
+    for c in doc["candidates"]:
+        c.pop("hyperplanes", None)
+    assert whats(check(doc)) == {(c, None, "hyperplanes") for c in [C123, C124, (1, 3, 4),
+                                                                   (2, 3, 4)]}
+    doc["omitted"] = ["hyperplanes"]
+    assert check(doc).passed

@@ -290,8 +290,9 @@ def _loads(raw: bytes, name: str):
 OMITTABLE: dict[str, str] = {
     "lengths": "candidate `lengths` (the box lengths L_i)",
     "cone_edges": "candidate `cone_edges` (the unit friction-cone edges e_ic)",
-    "span_vectors": "candidate `span_vectors` (their `k`; their number is still compared)",
-    "hyperplanes": "candidate `hyperplanes` (then the pieces are not paired either)",
+    "span_vectors": "candidate `span_vectors` (their `k`; their number when they are given)",
+    "hyperplanes": "candidate `hyperplanes` (THEIR piece labels are then taken as the golden "
+                   "ones)",
     "inequalities": "piece `inequalities` and `equalities` (the H-representation)",
     "vertices": "piece `vertices`",
     "centres": "piece `inscribed_ball.center` and `stable.center` (radius still compared)",
