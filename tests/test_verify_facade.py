@@ -112,8 +112,8 @@ def test_engine_float_cli_output(tmp_path):
         rc = cli.main(["verify", str(GOLDEN / "paper-2f.json"), str(tmp_path)])
     assert rc == 0 and "all passed" in out.getvalue()
     # what the facade does not compute it declares; undeclared, each absence is a failure
-    assert doc["omitted"] == ["epsilon", "icr", "inequalities", "ties"]
-    assert "omitted by THEIRS: epsilon, icr, inequalities, ties" in out.getvalue()
+    assert doc["omitted"] == ["epsilon", "gfpr_ball", "icr", "inequalities", "ties"]
+    assert "omitted by THEIRS: epsilon, gfpr_ball, icr, inequalities, ties" in out.getvalue()
     del doc["omitted"]
     (tmp_path / "paper-2f.json").write_text(json.dumps(doc))
     out = io.StringIO()

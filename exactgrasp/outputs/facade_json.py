@@ -28,7 +28,7 @@ __all__ = ["float_analysis_dict", "float_analysis_json", "float_analyze_exact",
            "float_analyze_request", "OMITTED"]
 
 #: The fields the facade does not compute, in the words of the schema's "omitted".
-OMITTED = ("inequalities", "icr", "epsilon", "gfpr_ball", "ties")
+OMITTED = ("epsilon", "gfpr_ball", "icr", "inequalities", "ties")
 
 
 def _f(x) -> dict:
