@@ -29,6 +29,7 @@ import time
 from fractions import Fraction
 from pathlib import Path
 
+import dask_processes
 import jsonschema
 import pytest
 from hypothesis import given, settings
@@ -473,48 +474,12 @@ def test_progress_on_a_terminal_only(tmp_path):
 
 # ------------------------------------------------------------------------------ real processes
 
-def _dask_cli():
-    exe = Path(sys.executable).with_name("dask")
-    return str(exe) if exe.exists() else shutil.which("dask")
-
-
 @pytest.fixture
 def dask_cluster(tmp_path):
     """A real `dask scheduler` and one `dask worker` (with its nanny) on 127.0.0.1; a task on a
     worker that dies is not retried (allowed-failures 0), so the manifest must record it."""
-    dask = _dask_cli()
-    if dask is None:
-        pytest.skip("the dask command (dask.distributed) is not installed")
-    env = {**os.environ, "DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES": "0"}
-    sfile = tmp_path / "scheduler.json"
-    procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", "0",
-                               "--no-dashboard", "--scheduler-file", str(sfile)], env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
-    try:
-        deadline = time.monotonic() + 60
-        while not sfile.exists() and time.monotonic() < deadline:
-            time.sleep(0.2)
-        if not sfile.exists():
-            pytest.skip("dask scheduler did not start within 60 s")
-        address = json.loads(sfile.read_text())["address"]
-        procs.append(subprocess.Popen([dask, "worker", address, "--nworkers", "1",
-                                       "--nthreads", "1", "--host", "127.0.0.1",
-                                       "--no-dashboard"], env=env,
-                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
-        from distributed import Client
-
-        with Client(address, timeout=30) as c:
-            c.wait_for_workers(1, timeout=60)
-        yield address, procs[1]
-    finally:
-        for p in reversed(procs):
-            p.terminate()
-        for p in reversed(procs):
-            try:
-                p.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
+    with dask_processes.dask_cluster(tmp_path, 1, allowed_failures=0) as (address, nannies):
+        yield address, nannies[0]
 
 
 def _corpus_argv(*extra):
@@ -548,6 +513,8 @@ def test_real_scheduler_and_worker_same_bytes_and_a_killed_worker(reference, das
     failed = [e for e in m["tasks"] if e["status"] == "failed"]
     assert run.returncode == 1 and failed, (stdout, stderr)
     assert all("KilledWorker" in e["error"] for e in failed), failed
+    # allowed-failures 0: the task of the killed worker was not run again
+    assert m["allowed_failures"] == 0 and {e["retries"] for e in m["tasks"]} == {0}
     assert m["counts"]["done"] == 5 - len(failed) and m["counts"]["pending"] == 0
     for e in failed:
         assert not (out / e["output"]).exists()
@@ -570,6 +537,65 @@ def test_real_scheduler_and_worker_same_bytes_and_a_killed_worker(reference, das
                                                         ).read_bytes()
     assert [e["input"] for e in manifest(tmp_path / "g")["tasks"]] == [
         str(ROOT / "examples" / "triangle.json")] * 2
+
+
+def _kill_workers_of_tasks(run, nannies, times: int) -> int:
+    """Kill (SIGKILL) the worker running a task's child process, ``times`` times at most
+    (a worker once), while ``run`` runs: its nanny starts it again; returns the kills."""
+    import psutil
+
+    killed: set[int] = set()
+    deadline = time.monotonic() + 240
+    while run.poll() is None and len(killed) < times and time.monotonic() < deadline:
+        for nanny in nannies:
+            for child in dask_processes.descendants(nanny.pid):
+                try:
+                    if "golden" not in child.cmdline():
+                        continue
+                    worker = child.parent()
+                    if worker.pid in killed:
+                        continue
+                    worker.send_signal(signal.SIGKILL)
+                    child.kill()
+                    killed.add(worker.pid)
+                except psutil.NoSuchProcess:
+                    continue
+                break
+        time.sleep(0.02)
+    return len(killed)
+
+
+def test_a_task_whose_worker_dies_is_retried_then_failed_and_the_manifest_says_so(
+        reference, tmp_path):
+    """Two workers, allowed-failures 1: a task whose worker is killed once runs again on the
+    other and is done (retries 1, exit 0, the file of --jobs 1); killed on both, it fails
+    (KilledWorker, retries 1, exit 1, no file)."""
+    first = manifest(reference)["tasks"][0]
+    one = ["--count", "1", *SMALL[2:]]
+    argv = [sys.executable, "-m", "exactgrasp", "corpus", *one]
+    with dask_processes.dask_cluster(tmp_path, 2, allowed_failures=1) as (address, nannies):
+        for kills, out in ((1, tmp_path / "once"), (2, tmp_path / "twice")):
+            run = subprocess.Popen(argv + ["--scheduler", address, "--out", str(out)],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            try:
+                seen = _kill_workers_of_tasks(run, nannies, kills)
+                stdout, stderr = run.communicate(timeout=240)
+            finally:
+                if run.poll() is None:
+                    run.kill()
+                    run.wait()
+            assert seen == kills, "the task was not seen running"
+            m = manifest(out)
+            [e] = m["tasks"]
+            assert m["allowed_failures"] == 1 and e["retries"] == 1, (e, stderr)
+            if kills == 1:
+                assert run.returncode == 0 and e["status"] == "done", (stdout, stderr)
+                assert (out / e["output"]).read_bytes() == (reference / first["output"]
+                                                            ).read_bytes()
+            else:
+                assert run.returncode == 1 and e["status"] == "failed", (stdout, stderr)
+                assert "KilledWorker" in e["error"] and not (out / e["output"]).exists()
+                assert f"failed {e['output']}: KilledWorker" in stdout
 
 
 # ------------------------------------------------------------------------------ shipped corpus

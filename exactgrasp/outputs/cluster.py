@@ -15,8 +15,16 @@ rename). A child process per task, because
 
 ``manifest.json`` in ``out`` records every task: its input and the input's sha256, the finger
 count and the options of ``exactgrasp golden``, the output and its sha256, the status
-(``pending``, ``done``, ``failed``, ``timeout``), the error, the seconds and the worker, with
-the versions of this process's packages (schema ``schemas/manifest-1.json``). It is rewritten
+(``pending``, ``done``, ``failed``, ``timeout``), the error, the seconds, the worker and the
+retries, with the versions of this process's packages and the scheduler's allowed-failures
+(schema ``schemas/manifest-1.json``).
+
+A task whose worker dies (killed, out of memory, its machine lost) is given to another worker
+by the scheduler, up to the scheduler's ``allowed-failures`` times (Dask's setting
+``distributed.scheduler.allowed-failures``, 3 by default; recorded as ``allowed_failures``);
+its entry's ``retries`` counts them. A task whose worker dies once more than that is recorded
+as failed (``KilledWorker``) and the command exits 1. A task that fails otherwise (its child
+process exits with an error, or passes ``--task-timeout``) is not run again. It is rewritten
 atomically as tasks finish. Running the same command again skips every task whose manifest
 entry is ``done`` with the same input sha256, finger count and options, whose file is there
 with the recorded sha256, and whose manifest has the same versions; it runs the others. So a
@@ -26,6 +34,7 @@ were running.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import json
@@ -43,7 +52,9 @@ from typing import Callable, Sequence
 from exactgrasp.core.limits import DEFAULT_LIMITS, Limits
 from exactgrasp.errors import InputError
 
-__all__ = ["Task", "RunSummary", "run_tasks", "check_timeout", "golden_task", "golden_tasks", "versions", "MANIFEST",
+__all__ = ["Task", "RunSummary", "run_tasks", "check_timeout", "connect", "golden_task",
+           "golden_tasks", "versions", "one_line", "allowed_failures",
+           "worker_deaths", "MANIFEST",
            "MANIFEST_SCHEMA", "STATUSES"]
 
 MANIFEST = "manifest.json"
@@ -189,7 +200,7 @@ def _entry(task: Task) -> dict:
     return {"output": task.output, "input": task.input, "fingers": task.fingers,
             "options": list(task.options), "input_sha256": task.input_sha256,
             "status": "pending", "output_sha256": None, "error": None, "seconds": None,
-            "worker": None}
+            "worker": None, "retries": None}
 
 
 class _Manifest:
@@ -254,7 +265,8 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
             entries.append(_entry(t))
             todo.append(t)
     by_name = {e["output"]: e for e in entries}
-    manifest = _Manifest(out / MANIFEST, header or {}, entries)
+    # the scheduler's allowed-failures, once connected (None: no cluster, no retries)
+    manifest = _Manifest(out / MANIFEST, {**(header or {}), "allowed_failures": None}, entries)
     manifest.write(force=True)  # the plan first: a run stopped now says what is pending
 
     def record(task: Task, result: dict) -> None:
@@ -268,7 +280,8 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
             sha = _sha256(result["data"])
         e = by_name[task.output]
         e.update(status=status, error=error, output_sha256=sha,
-                 seconds=result.get("seconds"), worker=result.get("worker"))
+                 seconds=result.get("seconds"), worker=result.get("worker"),
+                 retries=result.get("retries", 0))  # here, without a cluster: never retried
         manifest.write()
         if progress is not None:
             progress(e)
@@ -280,17 +293,21 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
             for t in todo:
                 record(t, compute(t, timeout))
         else:
-            _run_dask(todo, scheduler, jobs, timeout, compute, record)
+            _run_dask(todo, scheduler, jobs, timeout, compute, record, manifest.header)
     finally:
         manifest.write(force=True)
     return RunSummary(entries, skipped, manifest.path, manifest.counts())
 
 
-def _run_dask(todo, scheduler, jobs, timeout, compute, record) -> None:
+@contextlib.contextmanager
+def connect(scheduler: str | None = None, jobs: int = 1):
+    """A dask.distributed Client of the scheduler at ``scheduler`` (an InputError naming it
+    when it cannot be reached within CONNECT_TIMEOUT seconds), or without one of a local
+    cluster of ``jobs`` worker processes of one thread each; closed (the local cluster
+    stopped) on leaving, also on an error or Ctrl-C."""
     import logging
-    import uuid
 
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import Client, LocalCluster
 
     cluster = None
     try:
@@ -311,21 +328,62 @@ def _run_dask(todo, scheduler, jobs, timeout, compute, record) -> None:
             cluster.close()
         raise
     try:
+        yield client
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def _run_dask(todo, scheduler, jobs, timeout, compute, record, header: dict) -> None:
+    """The tasks on the cluster; ``header["allowed_failures"]`` the scheduler's, and each
+    result's ``retries`` the times its task was given to another worker after one died."""
+    import uuid
+
+    from distributed import as_completed
+
+    with connect(scheduler, jobs) as client:
+        allowed = header["allowed_failures"] = allowed_failures(client)
         run = uuid.uuid4().hex[:8]  # keys unique to this run: a shared scheduler keeps others
         futures = {client.submit(compute, t, timeout, key=f"exactgrasp-{run}-{t.output}",
                                  pure=False): t for t in todo}
         for fut in as_completed(futures):
             task = futures.pop(fut)
+            deaths = worker_deaths(client, fut.key)  # before release: the scheduler forgets
             try:
                 result = fut.result()
             except Exception as exc:  # the task raised, its worker died, or it was cancelled
-                result = {"status": "failed", "error": _one_line(f"{type(exc).__name__}: {exc}")}
+                result = {"status": "failed",
+                          "error": one_line(f"{type(exc).__name__}: {exc}")}
             fut.release()
-            record(task, result)
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+            # a task the scheduler gave up on (KilledWorker) died allowed + 1 times, retried
+            # allowed times
+            retries = None if deaths is None else min(deaths, allowed) if allowed is not None \
+                else deaths
+            record(task, {**result, "retries": retries})
+
+
+def allowed_failures(client) -> int | None:
+    """The scheduler's ``allowed-failures``: how many times it gives a task to another
+    worker after the worker running it died, before it fails the task (KilledWorker); None
+    when the scheduler does not say (it runs no function sent to it)."""
+    try:
+        return client.run_on_scheduler(lambda dask_scheduler: dask_scheduler.allowed_failures)
+    except Exception:  # noqa: BLE001 - any refusal of the scheduler: not known
+        return None
+
+
+def worker_deaths(client, key) -> int | None:
+    """How many workers died while the task ``key`` was theirs (the scheduler's count), or
+    None when the scheduler does not say."""
+    def read(dask_scheduler, key=key):  # runs on the scheduler (sent by value)
+        ts = dask_scheduler.tasks.get(key)
+        return None if ts is None else ts.suspicious
+
+    try:
+        return client.run_on_scheduler(read)
+    except Exception:  # noqa: BLE001 - as allowed_failures
+        return None
 
 
 def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
@@ -351,5 +409,5 @@ def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
     return tasks, skipped
 
 
-def _one_line(text: str) -> str:
+def one_line(text: str) -> str:
     return " ".join(text.split())[:500]
