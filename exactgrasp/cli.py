@@ -1,13 +1,14 @@
 """The ``exactgrasp`` command (also ``python -m exactgrasp``).
 
     exactgrasp analyze FILE [--fingers N] [--edges 1,2,4] [--mu M] [--format table|json]
+                            [--jobs N | --scheduler ADDRESS]
                             [--method lp|paper] [--true-ball] [--true-icr]
                             [--rank-by ball|icr|epsilon] [--torque-scale RHO]
                             [--epsilon-search] [--engine exact|float [--tol T]]
                             [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
-                            [limit options]
+                            [--jobs N | --scheduler ADDRESS] [limit options]
     exactgrasp plot FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--format png|svg]
                          [limit options]
     exactgrasp html FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--true-icr]
@@ -32,7 +33,8 @@ at most that many bytes plus one are read from any source).
 Only this module prints or exits. Exit status: 0 done; 1 (corpus, golden --scheduler) some
 task failed or timed out (recorded in the manifest), (verify) something failed, (compare)
 exact and float disagree; 2 bad input, bad usage or output that
-cannot be written (one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
+cannot be written, or (analyze, compare --scheduler) a candidate that failed on the cluster
+(one line on stderr); 130 interrupted (Ctrl-C, one line); 141 the reader of
 the output went away (a closed pipe; no message, as for a tool stopped by SIGPIPE).
 """
 
@@ -105,8 +107,15 @@ exit status: 0 done; 2 bad input, bad usage or output that cannot be written
 
 _COMPARE_EXIT_HELP = """\
 exit status: 0 exact and float agree; 1 they disagree (the report lists every
-disagreement); 2 bad input, bad usage or output that cannot be written (one
-line on stderr); 130 interrupted; 141 the reader of the output went away.
+disagreement); 2 bad input, bad usage, output that cannot be written or, with
+--scheduler, a candidate that failed on the cluster (one line on stderr); 130
+interrupted; 141 the reader of the output went away.
+"""
+
+_ANALYZE_EXIT_HELP = """\
+exit status: 0 done; 2 bad input, bad usage, output that cannot be written or,
+with --scheduler, a candidate that failed on the cluster (one line on stderr,
+nothing on stdout); 130 interrupted; 141 the reader of the output went away.
 """
 
 _TOP_EXIT_HELP = """\
@@ -161,7 +170,7 @@ def _parser() -> argparse.ArgumentParser:
                 "(or the one combination chosen): graspable candidates, span vectors, boundary "
                 "hyperplanes, the pieces of the GFPR with their inscribed balls and volumes, "
                 "the Stable GFPR and the best candidate, all exact.",
-                _FILE_HELP + "\n" + _RULE_HELP + "\n" + _EXIT_HELP)
+                _FILE_HELP + "\n" + _RULE_HELP + "\n" + _ANALYZE_EXIT_HELP)
     _input_options(a)
     a.add_argument("--format", choices=["table", "json"], default="table",
                    help="a human table or the JSON schema exactgrasp.analysis/2 "
@@ -174,6 +183,7 @@ def _parser() -> argparse.ArgumentParser:
                         "H-representation; 'pieces' each piece's radius, centre and volume; "
                         "'summary' candidates, stable pieces, balls and the ranking only")
     _jobs_option(a)
+    _scheduler_option(a)
     a.add_argument("--engine", choices=["exact", "float"], default="exact",
                    help="'exact' (default), or 'float': the float facade (numpy/scipy, one "
                         "tolerance --tol) written in the same schema with {\"float\": x} "
@@ -221,6 +231,7 @@ def _parser() -> argparse.ArgumentParser:
                     help="a table or JSON (exactgrasp.compare/1, schemas/compare-1.json; "
                          "default: table)")
     _jobs_option(cp)
+    _scheduler_option(cp)
     _limit_options(cp)
     pl = command("plot", "draw the object, GFPR, pieces and balls (the paper's Figs. 7-10)",
                  "Draw one candidate (the chosen edges, or the best candidate): the object with "
@@ -360,6 +371,14 @@ def _cluster_options(a, scheduler_help: str) -> None:
     a.add_argument("--task-timeout", type=float, default=None, metavar="SECONDS",
                    help="stop a task after this many seconds and record it as timed out "
                         "(default: no limit)")
+
+
+def _scheduler_option(a) -> None:
+    a.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="a running dask scheduler, e.g. tcp://127.0.0.1:8786: the candidates "
+                        "run as tasks on its workers (a worker that dies has its tasks run "
+                        "again; the output is the same as with --jobs 1), and the CPU-time "
+                        "limit counts the cluster's threads")
 
 
 def _wrap(text: str) -> str:
@@ -601,7 +620,8 @@ def _float_engine(args, req) -> str:
                        ("--true-icr", args.true_icr), (f"--rank-by {args.rank_by}",
                                                         args.rank_by != "ball"),
                        ("--epsilon-search", getattr(args, "epsilon_search", False)),
-                       (f"--torque-scale {args.torque_scale}", args.torque_scale != "radius")):
+                       (f"--torque-scale {args.torque_scale}", args.torque_scale != "radius"),
+                       ("--scheduler", args.scheduler is not None)):
         if given:
             raise InputError(f"--engine float: {bad} is for the exact engine only")
     from exactgrasp.outputs import inputs
@@ -640,12 +660,29 @@ def _analyze(args, limits) -> str:
     if args.tol is not None:
         raise InputError("--tol: only with --engine float (the exact engine has no tolerance)")
     jobs = _jobs(args)
-    if args.format == "json" and jobs > 1:
-        return _json_in_workers(args, req, limits, jobs)
-    res = _exact_analysis(args, req, limits, jobs)
+    with _executor(args) as executor:
+        if args.format == "json" and (jobs > 1 or executor is not None):
+            return _json_in_workers(args, req, limits, jobs, executor=executor)
+        res = _exact_analysis(args, req, limits, jobs, executor=executor)
     if args.format == "json":
         return report.analysis_json_chunks(res, detail=args.detail)
     return report.analysis_table(res, name=req.problem.name)
+
+
+@contextlib.contextmanager
+def _executor(args):
+    """With --scheduler, the Dask executor of the candidates (dask_analysis), connected for
+    the command's analysis; else None (--jobs: this machine's worker processes)."""
+    if getattr(args, "scheduler", None) is None:
+        yield None
+        return
+    if args.jobs is not None:
+        raise InputError("--jobs: not with --scheduler (the cluster's workers run the "
+                         "candidates)")
+    from exactgrasp.outputs import dask_analysis
+
+    with dask_analysis.dask_executor(args.scheduler) as executor:
+        yield executor
 
 
 def _exact_analysis(args, req, limits, jobs: int, **kw):
@@ -662,7 +699,7 @@ def _exact_analysis(args, req, limits, jobs: int, **kw):
                     limits=limits, **kw)
 
 
-def _json_in_workers(args, req, limits, jobs: int):
+def _json_in_workers(args, req, limits, jobs: int, executor=None):
     """analyze --format json with worker processes: each candidate's JSON is made in its
     worker too and collected in order (in a temporary file beyond 64 MB); the JSON chunks."""
     import functools
@@ -679,6 +716,7 @@ def _json_in_workers(args, req, limits, jobs: int):
             texts.write(("  " if i == 0 else ",\n  ") + text)
 
     res = _exact_analysis(args, req, limits, jobs, sink=sink, keep_pieces=False,
+                          executor=executor,
                           render=functools.partial(report.candidate_json, detail=args.detail))
     for i, text in pending:  # made here, after every candidate, as without workers
         if text is None:
@@ -804,8 +842,10 @@ def _compare(args, limits) -> tuple[str, int]:
     """exactgrasp compare: the report, and 0 when exact and float agree, else 1 (as verify)."""
     from exactgrasp.outputs import compare
 
-    c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
-                             tol=_tol(args), limits=limits, jobs=_jobs(args))
+    tol, jobs = _tol(args), _jobs(args)
+    with _executor(args) as executor:
+        c = compare.compare_file(args.file, fingers=args.fingers, edges=args.edges, mu=args.mu,
+                                 tol=tol, limits=limits, jobs=jobs, executor=executor)
     rc = 0 if c.agree else 1
     if args.format == "json":
         return compare.comparison_json(c), rc

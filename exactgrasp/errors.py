@@ -4,7 +4,8 @@ Every error a user can cause is an :class:`InputError` whose message names the o
 vertex, edge or value; the CLI prints it as one line and exits with status 2.
 """
 
-__all__ = ["GraspError", "InputError", "InputTypeError", "DegenerateError", "LimitError", "shown"]
+__all__ = ["GraspError", "InputError", "InputTypeError", "DegenerateError", "LimitError", "TaskError",
+           "shown"]
 
 
 class GraspError(Exception):
@@ -26,6 +27,11 @@ class DegenerateError(InputError):
 
 class LimitError(InputError):
     """The input is valid but exceeds a documented work limit (raise it with an option)."""
+
+
+class TaskError(GraspError):
+    """Work sent to a Dask cluster failed for good (its workers died more often than the
+    scheduler allows, or it raised there); the message names the candidate."""
 
 
 def shown(value: object, width: int = 60, *, as_str: bool = False) -> str:

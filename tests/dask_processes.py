@@ -49,7 +49,10 @@ def dask_cluster(folder: Path, workers: int = 1, allowed_failures: int | None = 
     dask = dask_cli()
     if dask is None:
         pytest.skip("the dask command (dask.distributed) is not installed")
-    env = dict(os.environ)
+    # tests/ importable there too: a test's own task functions are sent by reference
+    here = str(Path(__file__).resolve().parent)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [p for p in (os.environ.get("PYTHONPATH"), here) if p])}
     if allowed_failures is not None:
         env["DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES"] = str(allowed_failures)
     sfile = folder / "scheduler.json"

@@ -54,13 +54,15 @@ def estimated_seconds(fingers: int, combinations: int) -> float:
 
 def check_work(edges: int, fingers: int, limits: Limits = DEFAULT_LIMITS, *,
                pieces: bool = True, polygon: Polygon | None = None,
-               mus: Sequence[Fraction] | None = None) -> None:
+               mus: Sequence[Fraction] | None = None, threads: int | None = None) -> None:
     """Raise LimitError when every combination of ``fingers`` of ``edges`` edges is more than
     ``limits.max_combinations`` (None: MAX_COMBINATIONS) or, at that default and with
     ``pieces``, estimated beyond MAX_ESTIMATED_SECONDS of CPU, or (with ``pieces``, whatever
     the combination limit) beyond ``limits.max_memory`` megabytes. With ``polygon`` and
     ``mus`` the estimate is the polygon's (workload.estimate_work: its span vectors, the size
-    of its numbers), else that of typical candidates (workload.estimate)."""
+    of its numbers), else that of typical candidates (workload.estimate). ``threads``: the
+    work runs on a cluster of that many threads in all, so the CPU-time limit is
+    MAX_ESTIMATED_SECONDS on each of them (the combination and memory limits stay)."""
     count = math.comb(edges, fingers)
     max_combinations = limits.max_combinations
     limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
@@ -71,15 +73,28 @@ def check_work(edges: int, fingers: int, limits: Limits = DEFAULT_LIMITS, *,
     else:
         work = workload.estimate(fingers, count)
     est = work.seconds if pieces else 0.0
-    if count > limit or (max_combinations is None and est > MAX_ESTIMATED_SECONDS):
-        raise LimitError(f"fingers: {plural(count, 'combination')} of {fingers} of {edges} "
-                         f"edges would take about {_duration(est)} of CPU (the limit is "
-                         f"{plural(limit, 'combination')} and "
-                         f"{_duration(MAX_ESTIMATED_SECONDS)}; raise it "
-                         f"with --max-combinations, or choose --edges)")
+    wall = est if threads is None else est / threads
+    if count > limit or (max_combinations is None and wall > MAX_ESTIMATED_SECONDS):
+        raise LimitError(_work_message(count, fingers, edges, est, limit, threads))
     if pieces:
         check_memory(work, limits, f"{plural(count, 'combination')} of {fingers} of {edges} "
                                    f"edges")
+
+
+def _work_message(count: int, fingers: int, edges: int, est: float, limit: int,
+                  threads: int | None) -> str:
+    """check_work's refusal: the estimate, on the cluster's threads when there is one; without
+    one, where the CPU-time limit is per thread (--scheduler)."""
+    what = (f"fingers: {plural(count, 'combination')} of {fingers} of {edges} edges would take "
+            f"about {_duration(est)} of CPU")
+    limits = f"the limit is {plural(limit, 'combination')} and {_duration(MAX_ESTIMATED_SECONDS)}"
+    if threads is not None:
+        return (f"{what}, {_duration(est / threads)} on the {plural(threads, 'thread')} of the "
+                f"cluster ({limits} on the cluster; raise it with --max-combinations, or "
+                f"choose --edges)")
+    return (f"{what} ({limits}; raise it with --max-combinations, choose --edges, or run it on "
+            f"a Dask cluster with --scheduler, where the time limit is "
+            f"{_duration(MAX_ESTIMATED_SECONDS)} on each thread)")
 
 
 def check_memory(work: "workload.WorkEstimate", limits: Limits, what: str) -> None:
@@ -377,7 +392,7 @@ def piece_result(piece: Piece, method: str) -> PieceResult:
 
 def _check_request(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
                    edges: Sequence[int] | None, limits: Limits, pieces: bool, rank_by: str,
-                   torque_scale: object):
+                   torque_scale: object, threads: int | None = None):
     """The combinations to analyse and the torque scale to use, after every check that can
     refuse the request before any work: rank_by, fingers (structure.check_fingers and
     ``limits.max_fingers``), the amount of work (check_work), edges, the torque scale."""
@@ -389,7 +404,8 @@ def _check_request(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
         raise LimitError(f"fingers: {fingers} exceeds the limit of {limits.max_fingers} "
                          f"(raise it with --max-fingers)")
     if edges is None:
-        check_work(N, fingers, limits, pieces=pieces, polygon=polygon, mus=mus)
+        check_work(N, fingers, limits, pieces=pieces, polygon=polygon, mus=mus,
+                   threads=threads)
     combos = edge_combinations(N, fingers, edges)
     if edges is not None and pieces:
         check_memory(workload.estimate_work(polygon, mus, fingers, combos[0]), limits,
@@ -408,7 +424,7 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             sink=None, keep_pieces: bool = True, true_icr: bool = False,
             true_ball: bool = False, gfpr_volume: bool = False,
             rank_by: str = "ball", torque_scale: object = "radius",
-            epsilon_search: bool = False) -> Analysis:
+            epsilon_search: bool = False, executor=None) -> Analysis:
     """Run the pipeline on every combination of ``fingers`` edges (or on ``edges`` only).
 
     ``limits`` bounds the fingers and the combinations (limits.Limits). ``jobs`` > 1 analyses
@@ -426,13 +442,18 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     ``true_ball`` its certified largest ball (trueball.true_ball), ``gfpr_volume`` its volume
     (volume.gfpr_volume; what the tables print); ``rank_by`` is one of RANK_BY.
     ``torque_scale`` and ``epsilon_search``: the Ferrari–Canny epsilon (analyze_candidate).
+    ``executor`` runs the candidates elsewhere instead of ``jobs`` (a Dask cluster:
+    exactgrasp.outputs.dask_analysis): ``executor(job, shared, combos, take)`` calls
+    ``take(i, job(combos[i], shared))`` for every i in order, ``job`` and ``shared`` being
+    picklable; its ``threads`` (the threads it runs on in all) set the CPU-time limit
+    (check_work).
     """
     mus = _check_arguments(polygon, mus, limits, dict(
         pieces=pieces, keep_pieces=keep_pieces, true_icr=true_icr, true_ball=true_ball,
         gfpr_volume=gfpr_volume, epsilon_search=epsilon_search), method)
-    _check_workers(jobs, progress=progress, render=render, sink=sink)
+    _check_workers(jobs, progress=progress, render=render, sink=sink, executor=executor)
     combos, scale = _check_request(polygon, mus, fingers, edges, limits, pieces, rank_by,
-                                   torque_scale)
+                                   torque_scale, getattr(executor, "threads", None))
     opts = _Options(pieces, method, true_icr, true_ball, gfpr_volume, scale, epsilon_search)
     shared = (polygon, tuple(mus), opts, render, keep_pieces)
     cands: list[Candidate] = []
@@ -445,7 +466,9 @@ def analyze(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
         if progress is not None:
             progress(cand)
 
-    if jobs > 1 and len(combos) > 1:
+    if executor is not None:
+        executor(_candidate_job, shared, combos, take)
+    elif jobs > 1 and len(combos) > 1:
         _run_pool(shared, combos, min(jobs, len(combos)), take)
     else:
         for i, labels in enumerate(combos):

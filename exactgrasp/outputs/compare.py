@@ -208,15 +208,17 @@ _FLOAT_FAILURES = (GraspError,) + FLOAT_FAILURES
 def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
             edges: Sequence[int] | None = None, *, tol: float = DEFAULT_TOL,
             limits: Limits = DEFAULT_LIMITS, exact: Analysis | None = None,
-            jobs: int = 1) -> Comparison:
+            jobs: int = 1, executor=None) -> Comparison:
     """Run the exact pipeline (within ``limits``) and the float facade (inputs converted to
     float) and compare.
 
     ``exact`` is an exact analysis of the same problem to reuse (e.g. for a sweep over tol).
+    ``jobs`` and ``executor`` (a Dask cluster: exactgrasp.outputs.dask_analysis) run the
+    exact candidates, as in analyze.
     """
     ex = exact
     if ex is None:
-        ex = analyze(polygon, mus, fingers, edges, limits=limits, jobs=jobs)
+        ex = analyze(polygon, mus, fingers, edges, limits=limits, jobs=jobs, executor=executor)
     try:
         fl = float_analyze_exact(polygon.vertices, mus, fingers, edges, tol)
     except _FLOAT_FAILURES as e:
@@ -238,7 +240,7 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
 
 
 def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = DEFAULT_TOL,
-                 limits: Limits = DEFAULT_LIMITS, jobs: int = 1) -> Comparison:
+                 limits: Limits = DEFAULT_LIMITS, jobs: int = 1, executor=None) -> Comparison:
     """:func:`compare` on an input file (``-``: standard input); ``fingers``, ``edges`` (text
     "1,2,4" or labels) and ``mu`` override it as in ``analyze`` (:func:`inputs.load_request`)."""
     from exactgrasp.outputs import inputs
@@ -246,7 +248,7 @@ def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = D
     req = inputs.load_request(path, fingers=fingers, edges=edges, mu=mu, limits=limits)
     with inputs.naming(req.source):
         return compare(req.problem.polygon, req.mus, req.fingers, req.edges, tol=tol,
-                       limits=limits, jobs=jobs)
+                       limits=limits, jobs=jobs, executor=executor)
 
 
 # --------------------------------------------------------------------------- output
