@@ -242,3 +242,16 @@ def test_batches_keep_the_scheduler_light():
     big = dask_analysis.batches(8008, 16)
     assert max(map(len, big)) == dask_analysis.MAX_BATCH and len(big) == 501
     assert [i for b in big for i in b] == list(range(8008))
+
+
+def test_a_local_cluster_gives_the_analysis_of_one_process():
+    """dask_executor without a scheduler: a LocalCluster of ``jobs`` worker processes (the
+    library's; the command line's local workers are --jobs)."""
+    from exactgrasp.outputs import report
+
+    prob = parse_problem((ROOT / "examples" / "paper.json").read_text(), "paper")
+    want = report.analysis_json(analysis.analyze(prob.polygon, prob.mus, 3))
+    with dask_analysis.dask_executor(jobs=2) as ex:
+        assert ex.threads == 2 and ex.where == "the local cluster"
+        got = analysis.analyze(prob.polygon, prob.mus, 3, executor=ex)
+    assert report.analysis_json(got) == want
