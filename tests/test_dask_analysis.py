@@ -255,3 +255,34 @@ def test_a_local_cluster_gives_the_analysis_of_one_process():
         assert ex.threads == 2 and ex.where == "the local cluster"
         got = analysis.analyze(prob.polygon, prob.mus, 3, executor=ex)
     assert report.analysis_json(got) == want
+
+
+def test_progress_on_a_terminal_as_without_a_cluster(two_workers, tmp_path):
+    """Under a pseudo-terminal, stderr shows the candidates counter (tqdm) with --scheduler
+    as with --jobs; stdout is the output of --jobs 1."""
+    import os
+    import pty
+
+    address, _ = two_workers
+    master, slave = pty.openpty()
+    result = tmp_path / "out.json"  # a file: a full pipe would block the child, not the pty
+    with result.open("wb") as stdout:
+        run = subprocess.Popen([sys.executable, "-m", "exactgrasp", "analyze", str(HEXAGON),
+                                "--fingers", "4", "--format", "json", "--scheduler", address],
+                               stdout=stdout, stderr=slave, cwd=ROOT)
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            b = os.read(master, 4096)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not b:
+            break
+        chunks.append(b)
+    os.close(master)
+    assert run.wait(timeout=TIMEOUT) == 0
+    out = result.read_bytes()
+    text = b"".join(chunks).decode(errors="replace")
+    assert "candidates" in text and "/15" in text and "pieces=" in text  # C(6, 4) = 15
+    assert out == reference(HEXAGON, 4)
