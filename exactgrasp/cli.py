@@ -199,6 +199,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="also search the GFPR of each candidate for the finger positions with "
                         "the largest epsilon (floats propose, exact evaluation decides; "
                         "about 0.3 s a 3-finger candidate, 1.2 s at 4)")
+    a.add_argument("--certificates", action="store_true",
+                   help="with --format json: add to every claim the data that proves it "
+                        "(docs/certificates.md; every other byte unchanged)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
@@ -266,6 +269,9 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP or the paper's enumeration "
                         "(default: lp)")
+    g.add_argument("--certificates", action="store_true",
+                   help="add to every claim the data that proves it (docs/certificates.md; "
+                        "every other byte unchanged)")
     _jobs_option(g)
     _cluster_options(g, "with it, one Dask task per file, OUT/manifest.json and resumable "
                         "(see 'exactgrasp corpus --help'); without it, the files are computed "
@@ -464,6 +470,8 @@ def _finger_list(args) -> list[int] | None:
 def _task_options(args) -> list[str]:
     """The options of each task's ``exactgrasp golden``: method and the limits given."""
     opts = ["--method", args.method]
+    if getattr(args, "certificates", False):  # golden only (corpus has no such option)
+        opts.append("--certificates")
     for name in ("max_vertices", "max_fingers", "max_combinations", "max_memory", "max_digits",
                  "max_exponent", "max_file_bytes"):
         v = getattr(args, name, None)
@@ -562,7 +570,8 @@ def _golden(args, limits) -> str:
     if args.task_timeout is not None:
         raise InputError("--task-timeout: only with --scheduler (tasks on a Dask cluster)")
     done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
-                               jobs=_jobs(args), limits=limits)
+                               jobs=_jobs(args), limits=limits,
+                               certificates=args.certificates)
     lines = []
     for r in done:
         if r.path is None:
@@ -634,6 +643,10 @@ def _analyze(args, limits) -> str:
         args.detail = "full"
     elif args.format != "json":  # the table has one level of detail
         raise InputError("--detail applies to --format json")
+    if args.certificates and (args.format != "json" or args.detail != "full"
+                              or args.engine != "exact"):
+        raise InputError("--certificates: only with --format json, --detail full and the "
+                         "exact engine (a certificate indexes every vertex and facet)")
     req = _problem(args, limits)
     if args.engine == "float":
         return _float_engine(args, req)
@@ -644,7 +657,8 @@ def _analyze(args, limits) -> str:
         return _json_in_workers(args, req, limits, jobs)
     res = _exact_analysis(args, req, limits, jobs)
     if args.format == "json":
-        return report.analysis_json_chunks(res, detail=args.detail)
+        return report.analysis_json_chunks(res, detail=args.detail,
+                                           certificates=args.certificates)
     return report.analysis_table(res, name=req.problem.name)
 
 
@@ -679,14 +693,17 @@ def _json_in_workers(args, req, limits, jobs: int):
             texts.write(("  " if i == 0 else ",\n  ") + text)
 
     res = _exact_analysis(args, req, limits, jobs, sink=sink, keep_pieces=False,
-                          render=functools.partial(report.candidate_json, detail=args.detail))
+                          render=functools.partial(report.candidate_json, detail=args.detail,
+                                                   certificates=args.certificates))
     for i, text in pending:  # made here, after every candidate, as without workers
         if text is None:
-            text = report.candidate_json(res.candidates[i], detail=args.detail)
+            text = report.candidate_json(res.candidates[i], detail=args.detail,
+                                         certificates=args.certificates)
         texts.write(("  " if i == 0 else ",\n  ") + text)
     texts.seek(0)
     return report.analysis_json_chunks(res, detail=args.detail,
-                                       candidates_text=iter(lambda: texts.read(1 << 20), ""))
+                                       candidates_text=iter(lambda: texts.read(1 << 20), ""),
+                                       certificates=args.certificates)
 
 
 def _plot_candidate(req, res):

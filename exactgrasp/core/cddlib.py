@@ -18,7 +18,7 @@ from typing import Iterable, Sequence
 import cdd.gmp as cddg
 
 __all__ = ["matrix_vertices", "canonical_hrep", "cdd_lp_feasible", "lp_basis_float",
-           "implicit_equalities"]
+           "implicit_equalities", "lp_point"]
 
 
 _DEVNULL: list[int] = []
@@ -99,6 +99,22 @@ def cdd_lp_feasible(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] =
     with _quiet_stderr():
         cddg.linprog_solve(lp)
     return lp.status == cddg.LPStatusType.OPTIMAL
+
+
+def lp_point(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] = ()):
+    """A point (Fractions) of {x : b + A x >= 0, equality rows = 0} from cddlib's exact LP, or
+    None when the set is empty. The point is exact; callers check what they use it for."""
+    rows = [list(r) for r in ineq]
+    ncols = len(rows[0])
+    mat = cddg.matrix_from_array(rows, lin_set=set(eq_rows), rep_type=cddg.RepType.INEQUALITY,
+                                 obj_type=cddg.LPObjType.MAX,
+                                 obj_func=[0] * ncols)
+    lp = cddg.linprog_from_matrix(mat)
+    with _quiet_stderr():
+        cddg.linprog_solve(lp)
+    if lp.status != cddg.LPStatusType.OPTIMAL:
+        return None
+    return tuple(Fraction(x) for x in lp.primal_solution)
 
 
 def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):

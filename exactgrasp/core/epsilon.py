@@ -43,6 +43,7 @@ they lie in the piece exactly), the exact evaluation decides what is reported.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 import random
@@ -58,7 +59,7 @@ from exactgrasp.core.linalg import cross
 from exactgrasp.core.numbers import Radical, exact, largest_integer, sqrt
 from exactgrasp.core.polygon import Edge, Polygon
 
-__all__ = ["Epsilon", "Wrench", "centroid", "torque_scale", "grasp_wrenches", "hull_epsilon",
+__all__ = ["Epsilon", "Wrench", "hull_facets", "centroid", "torque_scale", "grasp_wrenches", "hull_epsilon",
            "grasp_epsilon", "BestEpsilon", "best_epsilon", "TORQUE_SCALES", "float_epsilon"]
 
 #: The named torque scales (--torque-scale); any positive rational is accepted too.
@@ -105,6 +106,10 @@ class Epsilon:
     #: |N_F|^2 of the nearest facet's outward normal and its offset h_F (for an exact epsilon)
     _norm2: Radical | None = field(default=None, compare=False, repr=False)
     _offset: Radical | None = field(default=None, compare=False, repr=False)
+    #: the primitive wrenches and the torque reference c they were made with (grasp_epsilon;
+    #: certify.py writes them in the certificate)
+    wrenches: tuple[Wrench, ...] = field(default=(), compare=False, repr=False)
+    reference: tuple | None = field(default=None, compare=False, repr=False)
 
     @property
     def force_closure(self) -> bool:
@@ -215,6 +220,12 @@ def _ball_sign(x) -> int | None:
     return None
 
 
+def hull_facets(P: Sequence[tuple[Radical, ...]]):
+    """The facets of conv P in R^3 as :func:`_facets` finds them: (point indices on it, outward
+    normal N, the index of a point on it) each, or None when conv P is flat."""
+    return _facets(P)
+
+
 def _facets(P: Sequence[tuple[Radical, ...]]):
     """The facets of conv P in R^3, exactly: a list of (sorted point indices on the facet,
     outward normal N, a point index on it), or None when conv P is not 3-dimensional.
@@ -297,7 +308,9 @@ def grasp_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[in
     edges = tuple(polygon.edge(i) for i in labels)
     cols = cone_columns(edges, mus)
     rho = torque_scale(polygon, scale)
-    return hull_epsilon(grasp_wrenches(edges, cols, s, centroid(polygon), rho), rho)
+    c = centroid(polygon)
+    ws = grasp_wrenches(edges, cols, s, c, rho)
+    return dataclasses.replace(hull_epsilon(ws, rho), wrenches=tuple(ws), reference=tuple(c))
 
 
 # ------------------------------------------------------------------------------ float proposals

@@ -23,7 +23,7 @@ from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.hyperplanes import Hyperplane
 from exactgrasp.core.regions import Polytope, sign_regions, vertex_masks
 
-__all__ = ["triangulate", "volume_s", "volume_l", "simplex_volume", "gfpr_volume"]
+__all__ = ["triangulate", "face_triangulator", "volume_s", "volume_l", "simplex_volume", "gfpr_volume"]
 
 
 def simplex_volume(points: Sequence[Sequence[Fraction]]) -> Fraction:
@@ -43,7 +43,17 @@ def triangulate(piece: Polytope) -> list[tuple[int, ...]]:
     """
     if not piece.full_dimensional:
         return []
-    tight = [t for t in set(vertex_masks(piece)) if t]
+    tri = face_triangulator(vertex_masks(piece))
+    return list(tri((1 << len(piece.vertices_s)) - 1, piece.dimension))
+
+
+def face_triangulator(masks: Sequence[int]):
+    """The pulling triangulation of the faces of a polytope, given per constraint the bit mask
+    of the points where it is tight: ``tri(face, dim)`` is the tuple of simplices (tuples of
+    dim + 1 point indices) of the face ``face`` (a mask) of dimension ``dim``. A face's
+    triangulation depends on the face alone (its apex is its lowest index), so faces that
+    share a sub-face triangulate it alike."""
+    tight = [t for t in set(masks) if t]
 
     @lru_cache(maxsize=None)
     def tri(face: int, dim: int) -> tuple[tuple[int, ...], ...]:
@@ -59,7 +69,7 @@ def triangulate(piece: Polytope) -> list[tuple[int, ...]]:
             out.extend((apex,) + s for s in tri(f, dim - 1))
         return tuple(out)
 
-    return list(tri((1 << len(piece.vertices_s)) - 1, piece.dimension))
+    return tri
 
 
 def volume_s(piece: Polytope) -> Fraction:

@@ -56,19 +56,20 @@ def golden_name(input_path: str | Path, fingers: int) -> str:
 
 
 def golden_text(problem, fingers: int, *, method: str = "lp", limits: Limits = DEFAULT_LIMITS,
-                jobs: int = 1) -> str:
+                jobs: int = 1, certificates: bool = False) -> str:
     """The analysis JSON of every combination of ``fingers`` edges of ``problem`` (within
     ``limits``).
 
     ``problem`` is an :class:`~exactgrasp.outputs.inputs.Problem`; its own ``fingers`` and ``edges`` are
-    ignored (a golden file covers all combinations).
+    ignored (a golden file covers all combinations). With ``certificates`` every claim gets
+    its certificate (docs/certificates.md); every other byte is the same.
     """
     from exactgrasp.core import analysis
     from exactgrasp.outputs import report
 
     res = analysis.analyze(problem.polygon, problem.mus, fingers, None, method=method,
                            limits=limits, jobs=jobs)
-    return report.analysis_json(res)
+    return report.analysis_json(res, certificates=certificates)
 
 
 @dataclass(frozen=True)
@@ -159,7 +160,8 @@ def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = No
 
 def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
                  fingers: Sequence[int] | None = None, *, method: str = "lp",
-                 limits: Limits = DEFAULT_LIMITS, jobs: int = 1) -> list[GoldenResult]:
+                 limits: Limits = DEFAULT_LIMITS, jobs: int = 1,
+                 certificates: bool = False) -> list[GoldenResult]:
     """Write ``out_dir/<stem>-<n>f.json`` for every input and finger count (default
     DEFAULT_FINGERS).
 
@@ -182,7 +184,8 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
         for p, prob, n in plan:  # each file under a temporary name: memory stays bounded
             t0 = time.perf_counter()
             with _inputs.naming(_inputs.source_name(p)):
-                text = golden_text(prob, n, method=method, jobs=jobs, limits=limits)
+                text = golden_text(prob, n, method=method, jobs=jobs, limits=limits,
+                                   certificates=certificates)
             staged[p, n] = stage(out / golden_name(p, n), text), time.perf_counter() - t0
         results = []
         for p, prob in problems:

@@ -14,6 +14,7 @@ import math
 from fractions import Fraction
 from typing import Iterable, Sequence
 
+from exactgrasp.core import certify
 from exactgrasp.core.analysis import Analysis, Candidate
 from exactgrasp.errors import LimitError
 from exactgrasp.core.hyperplanes import paper_k
@@ -110,10 +111,12 @@ def piece_fields(p, volume, detail: str, number) -> dict:
     return d
 
 
-def _piece_dict(pr: PieceResult, detail: str = "full") -> dict:
+def _piece_dict(pr: PieceResult, detail: str = "full", certificates: bool = False) -> dict:
     p = pr.piece
     d = piece_fields(p, pr.volume, detail, num)
     if p.empty:
+        if certificates:
+            d["certificate"] = certificate_json(certify.piece_certificate(pr))
         return d
     Ls = [sqrt(L2) for L2 in p.lengths2]
 
@@ -135,12 +138,21 @@ def _piece_dict(pr: PieceResult, detail: str = "full") -> dict:
     if pr.counts is not None:
         d["enumeration"] = {"tried": pr.counts.tried, "solvable": pr.counts.solvable,
                             "inscribed": pr.counts.inscribed}
+    if certificates:
+        d["certificate"] = certificate_json(certify.piece_certificate(pr))
     return d
 
 
-def candidate_dict(c: Candidate, detail: str = "full") -> dict:
+def candidate_dict(c: Candidate, detail: str = "full", certificates: bool = False) -> dict:
+    """One candidate's JSON object; with ``certificates`` (detail "full" only) each claim gets
+    its additive ``certificate`` object (core/certify.py, docs/certificates.md)."""
     d: dict = {"edges": list(c.labels), "graspable": c.graspable}
+    if certificates and detail != "full":
+        raise ValueError("certificates: only with detail 'full' (they index the vertices and "
+                         "the H-representation)")
     if not c.graspable:
+        if certificates:
+            d["certificate"] = certificate_json(certify.candidate_certificate(c))
         return d
     d["lengths"] = [num(e.length) for e in c.edges]
     d["cone_edges"] = [{"name": col.name, "e": _vec(col.unit)} for col in c.columns]
@@ -152,7 +164,7 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
     # schema 2: always both, also for a single span vector (no pair q < r, so no piece): a
     # missing key would read as "not computed"
     if detail != "summary":
-        d["pieces"] = [_piece_dict(p, detail) for p in c.pieces]
+        d["pieces"] = [_piece_dict(p, detail, certificates) for p in c.pieces]
     s = c.stable
     if s is not None:
         d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
@@ -161,15 +173,29 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
                        "contact_points": [_vec(pt) for pt in c.contact_points()],
                        "ties": _piece_ties(c)}
         if c.epsilon is not None:
-            d["stable"]["epsilon"] = epsilon_dict(c.epsilon)
+            d["stable"]["epsilon"] = epsilon_dict(c.epsilon, certificates)
     else:
         d["stable"] = None
-    d["icr"] = _icr_dict(c)  # null without a full-dimensional piece (schema 2: always there)
+    d["icr"] = _icr_dict(c, certificates)  # null without a full-dimensional piece (schema 2: always there)
     if c.epsilon_best is not None:
         d["epsilon_best"] = _epsilon_best_dict(c)
     if c.gfpr_ball_searched:  # analyze --true-ball (trueball.py); null: an empty GFPR
         d["gfpr_ball"] = _gfpr_ball_dict(c.gfpr_ball)
+    if certificates:
+        d["certificate"] = certificate_json(certify.candidate_certificate(c))
     return d
+
+
+def certificate_json(obj):
+    """A certificate (core/certify.py's plain data) for JSON: every exact number (Fraction,
+    Radical) as its number object, indices (int), names and flags as they are."""
+    if isinstance(obj, dict):
+        return {k: certificate_json(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [certificate_json(v) for v in obj]
+    if obj is None or isinstance(obj, (bool, int, str)):
+        return obj
+    return num(obj)
 
 
 def _near(gap, radius) -> bool:
@@ -202,7 +228,7 @@ def _best_ties(a: Analysis) -> list[dict]:
     return out
 
 
-def epsilon_dict(e) -> dict:
+def epsilon_dict(e, certificates: bool = False) -> dict:
     """The Ferrari–Canny epsilon (epsilon.Epsilon): status, epsilon^2 exact, epsilon exact when
     it lies in the square-root field, ``expression`` (exact, sympy-parsable: sqrt(epsilon^2) if
     needed), certified bounds lo <= epsilon <= hi, the nearest facet's wrenches, the number of
@@ -216,6 +242,8 @@ def epsilon_dict(e) -> dict:
     d["facet"] = list(e.facet)
     d["facets"] = e.facets
     d["torque_scale"] = num(e.rho)
+    if certificates:
+        d["certificate"] = certificate_json(certify.epsilon_certificate(e))
     return d
 
 
@@ -244,7 +272,7 @@ def _cube_dict(edges, cube) -> dict:
                           for r in finger_intervals(edges, cube)]}
 
 
-def _icr_dict(c: Candidate) -> dict | None:
+def _icr_dict(c: Candidate, certificates: bool = False) -> dict | None:
     """The independent contact regions of a candidate (icr.py): the best piece's cube, the cube
     inside the stable ball, and (analyze --true-icr) the cube of the whole GFPR."""
     if c.icr is None:
@@ -254,7 +282,7 @@ def _icr_dict(c: Candidate) -> dict | None:
                         "volume": num(b.volume), **_cube_dict(c.edges, b.cube)},
          "stable_ball": _cube_dict(c.edges, c.ball_cube)}
     if c.epsilon_icr is not None:  # the Ferrari–Canny epsilon at the best cube's centre
-        d["best_piece"]["epsilon"] = epsilon_dict(c.epsilon_icr)
+        d["best_piece"]["epsilon"] = epsilon_dict(c.epsilon_icr, certificates)
     g = c.gfpr_icr
     if g is not None:
         d["gfpr"] = {**_cube_dict(c.edges, g.cube),
@@ -276,9 +304,11 @@ def _gfpr_ball_dict(tb) -> dict | None:
 
 
 def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
-                  _candidates: bool = True) -> dict:
+                  _candidates: bool = True, certificates: bool = False) -> dict:
     if detail not in DETAILS:
         raise ValueError(f"detail: {detail!r} is not one of {DETAILS}")
+    if certificates and (detail != "full" or not pieces):
+        raise ValueError("certificates: only with detail 'full' and the pieces")
     poly = a.polygon
     mu_list = list(a.mus)
     out = {
@@ -287,7 +317,8 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
                   "fingers": a.fingers},
         "edges": [{"label": e.label, "start": _vec(e.start), "end": _vec(e.end),
                    "length": num(e.length)} for e in poly.edges],
-        "candidates": [candidate_dict(c, detail) for c in a.candidates] if _candidates else None,
+        "candidates": ([candidate_dict(c, detail, certificates) for c in a.candidates]
+                       if _candidates else None),
     }
     if detail != "full":  # additive: a file without "detail" is a full one
         out["detail"] = detail
@@ -301,6 +332,10 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
             out["best"]["ties"] = _best_ties(a)
         if b is not None and b.epsilon is not None:
             out["best"]["epsilon2"] = num(b.epsilon.epsilon2)  # at its stable centre
+    if certificates:
+        out["certificates"] = {"format": certify.FORMAT,
+                               "not_certified": [{"claim": k, "reason": why}
+                                                 for k, why in certify.not_certified()]}
     return out
 
 
@@ -333,23 +368,26 @@ def dumps(obj, indent: int = 0) -> str:
     return "[\n" + ",\n".join(items) + "\n" + " " * indent + "]"
 
 
-def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full") -> str:
-    return "".join(analysis_json_chunks(a, pieces=pieces, detail=detail))
+def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full",
+                  certificates: bool = False) -> str:
+    return "".join(analysis_json_chunks(a, pieces=pieces, detail=detail,
+                                        certificates=certificates))
 
 
-def candidate_json(c: Candidate, detail: str = "full") -> str:
+def candidate_json(c: Candidate, detail: str = "full", certificates: bool = False) -> str:
     """One candidate's JSON text as it stands in the document (analyze --jobs renders it in the
     worker that made the candidate)."""
-    return dumps(candidate_dict(c, detail), 2)
+    return dumps(candidate_dict(c, detail, certificates), 2)
 
 
 def analysis_json_chunks(a: Analysis, *, pieces: bool = True, detail: str = "full",
-                         candidates_text=None):
+                         candidates_text=None, certificates: bool = False):
     """The text of :func:`analysis_json` in pieces, one candidate at a time, so that a large
     analysis is written without holding its whole JSON tree (or text) in memory.
     ``candidates_text``: the candidates' part already rendered (texts of candidate_json joined
     by ",\n  ", in pieces), as analyze --jobs makes it."""
-    top = analysis_dict(a, pieces=pieces, detail=detail, _candidates=False)
+    top = analysis_dict(a, pieces=pieces, detail=detail, _candidates=False,
+                        certificates=certificates)
     yield "{\n"
     for k, (key, v) in enumerate(top.items()):
         if k:
@@ -362,7 +400,7 @@ def analysis_json_chunks(a: Analysis, *, pieces: bool = True, detail: str = "ful
             yield from candidates_text
         else:
             for i, c in enumerate(a.candidates):
-                yield ("  " if i == 0 else ",\n  ") + candidate_json(c, detail)
+                yield ("  " if i == 0 else ",\n  ") + candidate_json(c, detail, certificates)
         yield "\n ]"
     yield "\n}\n"
 

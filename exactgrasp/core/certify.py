@@ -1,0 +1,344 @@
+"""Certificates of the claims of an analysis: the data that proves them (docs/certificates.md).
+
+Each function returns plain data -- dicts and lists of exact numbers (Fraction, Radical) and
+0-based indices (int) -- in the shape docs/certificates.md fixes; outputs/report.py writes the
+numbers as JSON number objects. Nothing here decides a claim: the certificates are built from
+what the analysis found, and a checker verifies them with its own exact arithmetic.
+
+* Piece class (eqs. 22-23, 37-38): a Farkas vector y >= 0 (sum y_j c_j = 0, sum y_j c0_j < 0)
+  for an empty piece; else the vertex centroid, which is in the relative interior, with the
+  constraints tight there (the implicit equalities) and one combination y >= 0, positive on
+  each of them, with sum y_j (c_j, c0_j) = 0.
+* Vertices: n linearly independent tight constraints each; facets: d affinely independent
+  vertices each; completeness and volume (eqs. 54-55): every facet triangulated by volume.py's
+  pulling triangulation (faces triangulate alike from both sides, so each ridge lies in two
+  simplices), each simplex oriented positively as seen from the interior point.
+* Canonical centre (eqs. 39-52; balls.py): read from the centre itself. Stage k's value r_k is
+  the k-th smallest distinct distance slack_j / col_j of a facet from the centre and F_k the
+  facets at that distance; its certificate is a rational combination, positive on F_k, of the
+  rows of F_1 ∪ ... ∪ F_k summing to 0 (the strictly complementary optimal dual of stage k,
+  found by an exact LP when the combination is not unique).
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from typing import Sequence
+
+from exactgrasp.core.cddlib import lp_point
+from exactgrasp.core.linalg import det, nullspace
+from exactgrasp.core.numbers import Radical, sqrt
+from exactgrasp.core.regions import Polytope, vertex_masks
+from exactgrasp.core.volume import face_triangulator
+
+__all__ = ["candidate_certificate", "piece_certificate", "stage_certificate",
+           "independent", "primitive"]
+
+
+# ------------------------------------------------------------------------------ helpers
+
+def primitive(v: Sequence[Fraction]) -> list[Fraction]:
+    """v scaled by a positive factor to coprime integers (a certificate's multipliers keep their
+    meaning under positive scaling; integers are shorter to write and to check)."""
+    v = [Fraction(x) for x in v]
+    den = math.lcm(*(x.denominator for x in v)) if v else 1
+    ints = [int(x * den) for x in v]
+    g = math.gcd(*ints) if any(ints) else 1
+    return [Fraction(i // g) for i in ints]
+
+
+def independent(vectors: Sequence[tuple[int, Sequence]], want: int) -> list[int]:
+    """The first ``want`` of the labelled vectors that are linearly independent, greedily in
+    the order given (their labels); fewer when they span less."""
+    basis: list[tuple[int, list]] = []  # (pivot column, row reduced to 1 there)
+    chosen = []
+    for label, v in vectors:
+        if len(chosen) == want:
+            break
+        w = [Fraction(x) if not isinstance(x, Radical) else x for x in v]
+        for col, row in basis:
+            if w[col]:
+                f = w[col]
+                w = [a - f * b for a, b in zip(w, row)]
+        col = next((i for i, x in enumerate(w) if x), None)
+        if col is None:
+            continue
+        piv = w[col]
+        basis.append((col, [x / piv for x in w]))
+        chosen.append(label)
+    return chosen
+
+
+def _positive_combination(rows: Sequence[Sequence[Fraction]], positive: Sequence[int],
+                          free: Sequence[int] = ()) -> dict[int, Fraction] | None:
+    """Rational y with y_j > 0 for j in ``positive``, y_j of any sign for j in ``free`` and
+    sum_j y_j rows_j = 0 (primitive integers), or None when there is none. The combination
+    is read off the null space when that is a line, else found by an exact LP."""
+    idx = list(positive) + list(free)
+    m = len(rows[idx[0]])
+    M = [[rows[j][i] for j in idx] for i in range(m)]
+    N = nullspace(M)
+    k = len(positive)
+    if len(N) == 1:
+        v = N[0]
+        if all(x < 0 for x in v[:k]):
+            v = [-x for x in v]
+        if all(x > 0 for x in v[:k]):
+            return dict(zip(idx, primitive(v)))
+    if not N:
+        return None
+    # LP: y_j >= 1 on ``positive`` (any positive solution scales to one), free elsewhere
+    lp_rows = [[Fraction(-1)] + [Fraction(int(a == b)) for b in range(len(idx))]
+               for a in range(k)]
+    eqs = list(range(len(lp_rows), len(lp_rows) + m))
+    lp_rows += [[Fraction(0)] + row for row in M]
+    y = lp_point(lp_rows, eqs)
+    if y is None:
+        return None
+    return dict(zip(idx, primitive(y)))
+
+
+# ------------------------------------------------------------------------------ candidates
+
+def candidate_certificate(c) -> dict:
+    """A candidate's certificate: the Gordan vector of a candidate without internal force, else
+    its hyperplanes P_j in s-coordinates (an analysis.Candidate)."""
+    if not c.graspable:
+        # y . ê_ic >= 1 for every cone edge (rational directions: positive multiples of e_ic)
+        rows = [[Fraction(-1), col.v[0], col.v[1]] for col in c.columns]
+        y = lp_point(rows)
+        if y is None:
+            raise AssertionError("a candidate without span vectors has a Gordan vector")
+        return {"no_internal_force": {"y": primitive(y)}}
+    return {"hyperplanes_s": [{"label": h.label, "c": list(h.c), "c0": h.c0}
+                              for h in c.hyperplanes]}
+
+
+# ------------------------------------------------------------------------------ pieces
+
+def _farkas(cons) -> list[Fraction]:
+    """y >= 0 with sum y_j c_j = 0 and sum y_j c0_j = -1: the defining system is infeasible."""
+    J, n = len(cons), len(cons[0].c)
+    rows = [[Fraction(0)] + [Fraction(int(a == b)) for b in range(J)] for a in range(J)]
+    eqs = list(range(J, J + n + 1))
+    rows += [[Fraction(0)] + [con.c[i] for con in cons] for i in range(n)]
+    rows.append([Fraction(1)] + [con.c0 for con in cons])
+    y = lp_point(rows, eqs)
+    if y is None:
+        raise AssertionError("an empty piece has a Farkas certificate")
+    return list(y)
+
+
+def _implicit_multipliers(cons, implicit: Sequence[int]) -> list[Fraction]:
+    """One y >= 0, positive on every implicit equality, with sum y_j (c_j, c0_j) = 0."""
+    rows = [tuple(con.c) + (con.c0,) for con in cons]
+    y = _positive_combination(rows, implicit)
+    if y is None:
+        raise AssertionError("implicit equalities have positive multipliers")
+    return [y.get(j, Fraction(0)) for j in range(len(cons))]
+
+
+def _affinely_independent(V, on: Sequence[int], d: int) -> list[int]:
+    """d affinely independent vertices among ``on`` (indices into V), the first first."""
+    v0 = V[on[0]]
+    rest = independent([(i, [a - b for a, b in zip(V[i], v0)]) for i in on[1:]], d - 1)
+    return [on[0]] + rest
+
+
+def _projection(V, d: int, n: int) -> list[int]:
+    """d coordinates onto which the affine hull of V projects injectively."""
+    if d == n:
+        return list(range(n))
+    v0 = V[0]
+    diffs = [[a - b for a, b in zip(v, v0)] for v in V[1:]]
+    basis = [diffs[i] for i in independent(list(enumerate(diffs)), d)]
+    return independent([(k, [b[k] for b in basis]) for k in range(n)], d)
+
+
+def _boundary(p: Polytope, apex, masks) -> dict:
+    """The oriented boundary triangulation of docs/certificates.md ("boundary")."""
+    d, V = p.dimension, p.vertices_s
+    K = _projection(V, d, len(p.lengths2))
+    simplices = []
+    if d >= 1:
+        tri = face_triangulator(masks)
+        for k, f in enumerate(p.facets):
+            for S in tri(masks[f], d - 1):
+                S = list(S)
+                if d >= 2 and det([[V[i][c] - apex[c] for c in K] for i in S]) < 0:
+                    S[0], S[1] = S[1], S[0]
+                simplices.append({"facet": k, "vertices": S})
+    return {"apex_s": list(apex), "coordinates": K, "simplices": simplices}
+
+
+def piece_certificate(pr) -> dict:
+    """A piece's certificate (a stable.PieceResult): its constraints, class, vertices, facets,
+    boundary triangulation, and the stages of its ball's and its cube's canonical centres."""
+    p = pr.piece
+    cons = p.constraints
+    out: dict = {"constraints": [{"name": con.name, "c": list(con.c), "c0": con.c0}
+                                 for con in cons],
+                 "facets": list(p.facets), "equalities": list(p.equalities)}
+    if p.empty:
+        out["farkas"] = _farkas(cons)
+        return out
+    V, n = p.vertices_s, len(p.lengths2)
+    point = tuple(sum((v[i] for v in V), Fraction(0)) / len(V) for i in range(n))
+    implicit = [j for j, con in enumerate(cons) if con.slack(point) == 0]
+    masks = vertex_masks(p)
+    out.update({
+        "point_s": list(point), "implicit": implicit,
+        "implicit_multipliers": _implicit_multipliers(cons, implicit) if implicit else None,
+        "vertices_s": [list(v) for v in V],
+        "vertex_tight": [independent([(j, cons[j].c) for j in range(len(cons))
+                                      if masks[j] >> i & 1], n) for i in range(len(V))],
+        "facet_vertices": [_affinely_independent(
+            V, [i for i in range(len(V)) if masks[f] >> i & 1], p.dimension)
+            for f in p.facets],
+        "boundary": _boundary(p, point, masks)})
+    if pr.ball is not None:
+        nus = [sqrt(con.nu2) for con in cons]
+        out["inscribed_ball"] = stage_certificate(p, pr.ball.center_s, nus)
+    if pr.cube is not None:
+        from exactgrasp.core.icr import l1_column
+
+        out["icr"] = stage_certificate(p, pr.cube.center_s, l1_column(cons, p.lengths2))
+    return out
+
+
+# ------------------------------------------------------------------------------ centres
+
+def _nearest(slack: dict, col: Sequence, among: Sequence[int]) -> list[int]:
+    """The facets of ``among`` with the smallest slack_j / col_j (col > 0), compared without
+    division."""
+    best = [among[0]]
+    for j in among[1:]:
+        b = best[0]
+        lhs, rhs = slack[j] * col[b], slack[b] * col[j]
+        if lhs < rhs:
+            best = [j]
+        elif lhs == rhs:
+            best.append(j)
+    return best
+
+
+def stage_certificate(p: Polytope, center: Sequence, col: Sequence) -> dict:
+    """The stages of the lexicographic max-min centre ``center`` of ``p`` for the column ``col``
+    (nu_j for the ball, m_j for the cube; balls.py): per stage its value, the facets it fixes
+    and a combination proving both (module docstring)."""
+    cons = p.constraints
+    n = len(p.lengths2)
+    rows = [con.c for con in cons]
+    slack = {j: cons[j].slack(center) for j in p.facets}
+    free, fixed, stages = list(p.facets), [], []
+    while True:
+        F = sorted(_nearest(slack, col, free))
+        value = slack[F[0]] / col[F[0]]
+        y = _positive_combination(rows, F, fixed)
+        if y is None:
+            raise AssertionError(f"{p.name}: stage {len(stages) + 1} of the centre has no "
+                                 f"certificate")
+        stages.append({"value": value, "tight": F,
+                       "multipliers": [{"constraint": j, "y": y[j]} for j in sorted(y) if y[j]]})
+        fixed += F
+        free = [j for j in free if j not in F]
+        if len(independent([(j, rows[j]) for j in fixed], n)) == n:
+            break
+        if not free:
+            raise AssertionError(f"{p.name}: the centre's stages do not end in a point")
+    return {"center_s": list(center), "stages": stages}
+
+
+# ------------------------------------------------------------------------------ epsilon
+
+def _flat_normal(P) -> tuple:
+    """N != 0 with N . w <= 0 for every w of P, when P lies in one plane (a flat hull)."""
+    from exactgrasp.core.epsilon import _cross3, _dot3, _sub
+
+    units = ((Fraction(1), Fraction(0), Fraction(0)), (Fraction(0), Fraction(1), Fraction(0)),
+             (Fraction(0), Fraction(0), Fraction(1)))
+    diffs = [_sub(w, P[0]) for w in P[1:]]
+    dirs = [d for d in diffs if any(not x.is_zero() for x in map(Radical, d))]
+    N = None
+    for a in dirs:
+        for b in dirs + list(units):
+            cand = _cross3(a, b)
+            if any(not Radical(x).is_zero() for x in cand):
+                if all(Radical(_dot3(cand, d)).is_zero() for d in dirs):
+                    N = cand
+                    break
+        if N is not None:
+            break
+    if N is None:  # every point equal: the direction towards the origin
+        N = tuple(-x for x in P[0]) if any(not Radical(x).is_zero() for x in P[0]) else units[0]
+    if Radical(_dot3(N, P[0])).sign() > 0:
+        N = tuple(-x for x in N)
+    return tuple(Radical(x) for x in N)
+
+
+def _hull_triangles(P, facets) -> list[list[int]]:
+    """The boundary of conv P (facets as epsilon.hull_facets gives them) triangulated, each
+    triangle oriented det[w_i, w_j, w_k] > 0 (the origin strictly inside)."""
+    masks = [sum(1 << t for t in on) for on, _, _ in facets]
+    tri = face_triangulator(masks)
+    out = []
+    for m in sorted(masks):
+        for T in tri(m, 2):
+            T = list(T)
+            if Radical(det([list(P[i]) for i in T])).sign() < 0:
+                T[0], T[1] = T[1], T[0]
+            out.append(T)
+    return out
+
+
+def epsilon_certificate(e) -> dict:
+    """The certificate of a Ferrari–Canny epsilon (epsilon.Epsilon made by grasp_epsilon):
+    the wrenches, and the boundary triangles of their hull with the nearest one (force
+    closure), or a normal N with N . w <= 0 for every wrench (epsilon = 0)."""
+    from exactgrasp.core.epsilon import _dot3, hull_facets
+
+    P = [w.w for w in e.wrenches]
+    out: dict = {"reference": list(e.reference), "wrenches": [list(p) for p in P]}
+    facets = hull_facets(P) if len(P) >= 4 else None
+    if e.force_closure:
+        tris = _hull_triangles(P, facets)
+        names = [w.name for w in e.wrenches]
+        on = next(f for f, _, _ in facets if tuple(sorted(names[t] for t in f)) == e.facet)
+        out["triangles"] = tris
+        out["nearest"] = next(k for k, T in enumerate(tris) if set(T) <= set(on))
+        return out
+    if facets is None:
+        out["normal"] = list(_flat_normal(P))
+        return out
+    rows = sorted((tuple(sorted(e.wrenches[t].name for t in f)), N, i) for f, N, i in facets)
+    N = next(N for _, N, i in rows if Radical(_dot3(N, P[i])).sign() <= 0)
+    out["normal"] = [Radical(x) for x in N]
+    return out
+
+
+# ------------------------------------------------------------------------------ the document
+
+#: The format of the certificates (docs/certificates.md).
+FORMAT = "exactgrasp.certificates/1"
+
+
+def not_certified() -> list[tuple[str, str]]:
+    """The claims an analysis document may make that carry no certificate, as (JSON path
+    pattern, reason), in a fixed order (the same list whichever options made the document, so
+    that it cannot depend on what a worker process kept)."""
+    return [
+        ("*.float", "a float is a convenience copy of the exact value beside it, not a claim"),
+        ("candidates[*].stable.epsilon.status, candidates[*].icr.best_piece.epsilon.status",
+         "for a grasp without force closure only epsilon = 0 is certified (a normal with every "
+         "wrench on one closed side of the origin), not which of outside, boundary or flat "
+         "the hull is"),
+        ("candidates[*].gfpr_ball", "where present (--true-ball): the largest ball of the "
+         "whole GFPR is a branch-and-bound search whose bounds carry no certificate"),
+        ("candidates[*].icr.gfpr", "where present (--true-icr): the largest cube of the whole "
+         "GFPR carries no certificate"),
+        ("candidates[*].epsilon_best", "where present (--epsilon-search): a search result, "
+         "not an optimum"),
+        ("candidates[*].pieces[*].enumeration", "where present (--method paper): work counts, "
+         "not claims about the piece"),
+    ]
