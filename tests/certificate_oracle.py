@@ -249,9 +249,11 @@ def _check_stages(out, where, p, st, rows, n, L, L2, colf) -> None:
             out.need(j in facets and j not in fixed and _row_value(rows[j], c) == col[j] * r,
                      where, f"stage {k + 1} facet {j} not at distance")
         fixed += s["tight"]
+        final = k == len(st["stages"]) - 1  # after it nothing is left to fix: feasible only
         for j in facets:
             if j not in fixed:
-                out.need(_row_value(rows[j], c) > col[j] * r, where,
+                v = _row_value(rows[j], c)
+                out.need(v >= col[j] * r if final else v > col[j] * r, where,
                          f"stage {k + 1} facet {j} not slack")
         last = r
     out.need(rank([rows[j]["c"] for j in fixed]) == n, where, "centre not a point")

@@ -70,6 +70,9 @@ class Ball:
     method: str = ""
     solves: int = field(default=0, compare=False)
     stages: int = field(default=0, compare=False)
+    #: per LP stage of the canonical centre (method "lp"), its optimum r_k and the facets it
+    #: fixes (constraint indices): what certify.py's certificate of the centre restates
+    trace: tuple = field(default=(), compare=False, repr=False)
 
 
 @dataclass
@@ -143,6 +146,8 @@ class Work:
 
     solves: int = 0
     stages: int = 0
+    #: per completed stage: (its optimum, the constraint indices of the facets it fixes)
+    trace: list = field(default_factory=list)
 
 
 def _dot(a: Sequence[Fraction], x: Sequence) -> object:
@@ -255,6 +260,7 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
             p = list(x.u)
         else:
             p = [pi + _dot(row, x.u) for pi, row in zip(p, M)]
+        work.trace.append((x.rho, tuple(sorted(free[i] for i in tight))))
         N = nullspace([A[i] for i in sorted(tight)], d)
         if not N:
             return tuple(p), r1
@@ -393,7 +399,8 @@ def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
 def _ball(piece: Piece, s, rho, method, work: Work | None = None) -> Ball:
     Ls = [sqrt(L2) for L2 in piece.lengths2]
     w = work or Work()
-    return Ball(rho, tuple(s), tuple(L * x for L, x in zip(Ls, s)), method, w.solves, w.stages)
+    return Ball(rho, tuple(s), tuple(L * x for L, x in zip(Ls, s)), method, w.solves, w.stages,
+                tuple(w.trace))
 
 
 def paper_ball(piece: Piece) -> tuple[Ball | None, EnumerationCounts]:
@@ -425,6 +432,7 @@ def lp_ball(piece: Piece) -> Ball | None:
         centre, radius = lp_stages(piece, nus, work)
         method = "lp"
     except NoCertificate:
+        work.trace.clear()  # the stages certified before the rejected proposal
         centre, radius = enumeration_centre(piece, nus, work)
         method = "lp-fallback"
     return _ball(piece, centre, radius, method, work)

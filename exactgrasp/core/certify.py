@@ -26,10 +26,12 @@ import math
 from fractions import Fraction
 from typing import Sequence
 
+import flint
+
 from exactgrasp.core.cddlib import lp_point
 from exactgrasp.core.linalg import det, nullspace
 from exactgrasp.core.numbers import Radical, sqrt
-from exactgrasp.core.regions import Polytope, vertex_masks
+from exactgrasp.core.regions import Polytope
 from exactgrasp.core.volume import face_triangulator
 
 __all__ = ["candidate_certificate", "piece_certificate", "stage_certificate",
@@ -49,25 +51,51 @@ def primitive(v: Sequence[Fraction]) -> list[Fraction]:
 
 
 def independent(vectors: Sequence[tuple[int, Sequence]], want: int) -> list[int]:
-    """The first ``want`` of the labelled vectors that are linearly independent, greedily in
-    the order given (their labels); fewer when they span less."""
-    basis: list[tuple[int, list]] = []  # (pivot column, row reduced to 1 there)
-    chosen = []
+    """The first ``want`` of the labelled rational vectors that are linearly independent,
+    greedily in the order given (their labels); fewer when they span less."""
+    vectors = list(vectors)
+    if len(vectors) == want and (want == 0 or _rank([v for _, v in vectors]) == want):
+        return [label for label, _ in vectors]  # the usual case: exactly as many as needed
+    chosen: list = []
+    rows: list = []
     for label, v in vectors:
         if len(chosen) == want:
             break
-        w = [Fraction(x) if not isinstance(x, Radical) else x for x in v]
-        for col, row in basis:
-            if w[col]:
-                f = w[col]
-                w = [a - f * b for a, b in zip(w, row)]
-        col = next((i for i, x in enumerate(w) if x), None)
-        if col is None:
-            continue
-        piv = w[col]
-        basis.append((col, [x / piv for x in w]))
-        chosen.append(label)
+        if _rank(rows + [list(v)]) > len(rows):
+            rows.append(list(v))
+            chosen.append(label)
     return chosen
+
+
+def _homogeneous(v: Sequence[Fraction]) -> list[int]:
+    """(D, D v) with D > 0 the common denominator: a rational point as integers."""
+    D = math.lcm(*(x.denominator for x in v))
+    return [D] + [int(x * D) for x in v]
+
+
+def _rank(rows) -> int:
+    return flint.fmpq_mat([[flint.fmpq(x.numerator, x.denominator) for x in r]
+                           for r in rows]).rank() if rows else 0
+
+
+def _int_rows(p: Polytope) -> tuple[list, list]:
+    """The constraints as integer rows (c0, c) and the vertices as homogeneous integer rows
+    (D, x), s = x / D, D > 0: a constraint is tight at a vertex iff their product is 0."""
+    cons = []
+    for con in p.constraints:
+        den = math.lcm(con.c0.denominator, *(x.denominator for x in con.c))
+        cons.append([int(con.c0 * den)] + [int(x * den) for x in con.c])
+    verts = list(p.vertices_h) or [_homogeneous(v) for v in p.vertices_s]
+    return cons, verts
+
+
+def _masks(p: Polytope) -> tuple[int, ...]:
+    """Per constraint the bit mask of the vertices where it is tight (integer arithmetic)."""
+    if p.tight_masks:
+        return p.tight_masks
+    cons, verts = _int_rows(p)
+    return tuple(sum(1 << i for i, v in enumerate(verts)
+                     if not sum(a * b for a, b in zip(row, v))) for row in cons)
 
 
 def _positive_combination(rows: Sequence[Sequence[Fraction]], positive: Sequence[int],
@@ -162,11 +190,15 @@ def _boundary(p: Polytope, apex, masks) -> dict:
     K = _projection(V, d, len(p.lengths2))
     simplices = []
     if d >= 1:
+        # sign det[v_i - apex] = sign det[(D, x)_apex; (D, x)_i] on the coordinates K
+        # (homogeneous integer rows, every D > 0)
+        H = [_homogeneous([v[c] for c in K]) for v in V]
+        a = _homogeneous([apex[c] for c in K])
         tri = face_triangulator(masks)
         for k, f in enumerate(p.facets):
             for S in tri(masks[f], d - 1):
                 S = list(S)
-                if d >= 2 and det([[V[i][c] - apex[c] for c in K] for i in S]) < 0:
+                if d >= 2 and flint.fmpz_mat([a] + [H[i] for i in S]).det() < 0:
                     S[0], S[1] = S[1], S[0]
                 simplices.append({"facet": k, "vertices": S})
     return {"apex_s": list(apex), "coordinates": K, "simplices": simplices}
@@ -186,7 +218,7 @@ def piece_certificate(pr) -> dict:
     V, n = p.vertices_s, len(p.lengths2)
     point = tuple(sum((v[i] for v in V), Fraction(0)) / len(V) for i in range(n))
     implicit = [j for j, con in enumerate(cons) if con.slack(point) == 0]
-    masks = vertex_masks(p)
+    masks = _masks(p)
     out.update({
         "point_s": list(point), "implicit": implicit,
         "implicit_multipliers": _implicit_multipliers(cons, implicit) if implicit else None,
@@ -199,11 +231,12 @@ def piece_certificate(pr) -> dict:
         "boundary": _boundary(p, point, masks)})
     if pr.ball is not None:
         nus = [sqrt(con.nu2) for con in cons]
-        out["inscribed_ball"] = stage_certificate(p, pr.ball.center_s, nus)
+        out["inscribed_ball"] = stage_certificate(p, pr.ball.center_s, nus, pr.ball.trace)
     if pr.cube is not None:
         from exactgrasp.core.icr import l1_column
 
-        out["icr"] = stage_certificate(p, pr.cube.center_s, l1_column(cons, p.lengths2))
+        out["icr"] = stage_certificate(p, pr.cube.center_s, l1_column(cons, p.lengths2),
+                                       pr.cube.trace)
     return out
 
 
@@ -223,31 +256,44 @@ def _nearest(slack: dict, col: Sequence, among: Sequence[int]) -> list[int]:
     return best
 
 
-def stage_certificate(p: Polytope, center: Sequence, col: Sequence) -> dict:
+def stage_certificate(p: Polytope, center: Sequence, col: Sequence, trace: Sequence = ()) -> dict:
     """The stages of the lexicographic max-min centre ``center`` of ``p`` for the column ``col``
     (nu_j for the ball, m_j for the cube; balls.py): per stage its value, the facets it fixes
-    and a combination proving both (module docstring)."""
+    and a combination proving both (module docstring). ``trace`` is the stages' (value, facets)
+    as the certified LP stages found them (balls.Work.trace); without it they are read from
+    the centre."""
     cons = p.constraints
-    n = len(p.lengths2)
     rows = [con.c for con in cons]
-    slack = {j: cons[j].slack(center) for j in p.facets}
-    free, fixed, stages = list(p.facets), [], []
-    while True:
-        F = sorted(_nearest(slack, col, free))
-        value = slack[F[0]] / col[F[0]]
+    fixed: list = []
+    stages = []
+    for value, F in trace or _stages_at(p, center, col):
         y = _positive_combination(rows, F, fixed)
         if y is None:
             raise AssertionError(f"{p.name}: stage {len(stages) + 1} of the centre has no "
                                  f"certificate")
-        stages.append({"value": value, "tight": F,
+        stages.append({"value": value, "tight": list(F),
                        "multipliers": [{"constraint": j, "y": y[j]} for j in sorted(y) if y[j]]})
         fixed += F
+    return {"center_s": list(center), "stages": stages}
+
+
+def _stages_at(p: Polytope, center: Sequence, col: Sequence) -> list[tuple]:
+    """(r_k, F_k) per stage, read from the centre: r_k the k-th smallest distinct distance
+    slack_j / col_j of a facet, F_k the facets at that distance, until the fixed facets' rows
+    have rank n (module docstring)."""
+    cons = p.constraints
+    n = len(p.lengths2)
+    slack = {j: cons[j].slack(center) for j in p.facets}
+    free, fixed, out = list(p.facets), [], []
+    while True:
+        F = sorted(_nearest(slack, col, free))
+        out.append((slack[F[0]] / col[F[0]], tuple(F)))
+        fixed += F
         free = [j for j in free if j not in F]
-        if len(independent([(j, rows[j]) for j in fixed], n)) == n:
-            break
+        if len(independent([(j, cons[j].c) for j in fixed], n)) == n:
+            return out
         if not free:
             raise AssertionError(f"{p.name}: the centre's stages do not end in a point")
-    return {"center_s": list(center), "stages": stages}
 
 
 # ------------------------------------------------------------------------------ epsilon

@@ -42,13 +42,15 @@ w in place of r.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Sequence
 
-from exactgrasp.core.balls import NoCertificate, enumeration_centre, lp_stages, stage_solutions
+from exactgrasp.core.balls import (NoCertificate, Work, enumeration_centre, lp_stages,
+                                   stage_solutions)
 from exactgrasp.core.cddlib import matrix_vertices
 from exactgrasp.core.cone import canonical_ray
 from exactgrasp.core.hyperplanes import Hyperplane
@@ -72,6 +74,9 @@ class Cube:
     center_s: tuple[Radical, ...]
     center_l: tuple[Radical, ...]
     method: str = ""
+    #: per LP stage of the canonical centre (method "lp"): its optimum and the facets it fixes
+    #: (balls.Work.trace)
+    trace: tuple = field(default=(), compare=False, repr=False)
 
 
 def _inverse_lengths(lengths2: Sequence[Fraction]) -> list[Radical]:
@@ -103,13 +108,15 @@ def piece_cube(piece: Piece) -> Cube | None:
     if not piece.full_dimensional:
         return None
     ms = l1_column(piece.constraints, piece.lengths2)
+    work = Work()
     try:
-        s, w = lp_stages(piece, ms)
+        s, w = lp_stages(piece, ms, work)
         method = "lp"
     except NoCertificate:
+        work.trace.clear()
         s, w = enumeration_centre(piece, ms)
         method = "lp-fallback"
-    return _cube(piece.lengths2, s, w, method)
+    return dataclasses.replace(_cube(piece.lengths2, s, w, method), trace=tuple(work.trace))
 
 
 def piece_cube_enumerated(piece: Piece) -> Cube | None:
