@@ -149,9 +149,28 @@ def _check_class(out, where, p, cert, rows, n) -> None:
                  and v0 == 0, where, "implicit multipliers fail")
     dim = n - (rank([rows[j]["c"] for j in sorted(imp)]) if imp else 0)
     out.need(dim == p["dimension"] and p["full_dimensional"] == (dim == n), where, "dimension")
-    eq = [rows[j]["c"] for j in cert["equalities"]]
-    out.need(set(cert["equalities"]) <= imp and (rank(eq) if eq else 0) == n - dim
-             and len(eq) == n - dim, where, "equalities")
+    out.need(set(cert["equalities"]) <= imp, where, "equalities")
+    if dim < n:
+        _check_flat_hrep(out, where, cert, rows)
+
+
+def _check_flat_hrep(out, where, cert, rows) -> None:
+    """Dropped rows implied by the listed ones; each listed row needed (a witness point)."""
+    ineq, eq = cert["facets"], cert["equalities"]
+    listed = list(ineq) + list(eq)
+    dropped = [m["constraint"] for m in cert["implied"]]
+    out.need(sorted(dropped + listed) == list(range(len(rows))), where, "implied list")
+    for m in cert["implied"]:
+        y = dict(zip(ineq, m["inequalities"])) | dict(zip(eq, m["equalities"]))
+        v, v0 = _rows_combination(rows, y)
+        j = m["constraint"]
+        out.need(all(x >= 0 for x in m["inequalities"]) and v == rows[j]["c"]
+                 and rows[j]["c0"] >= v0, where, f"constraint {j} not implied")
+    for j, x in zip(listed, cert["witnesses"]):
+        others = all((_row_value(rows[k], x) == 0) if k in eq else (_row_value(rows[k], x) >= 0)
+                     for k in listed if k != j)
+        v = _row_value(rows[j], x)
+        out.need(others and (v != 0 if j in eq else v < 0), where, f"row {j} witness")
 
 
 def _check_vertices(out, where, p, cert, rows, n, L) -> None:
@@ -163,7 +182,8 @@ def _check_vertices(out, where, p, cert, rows, n, L) -> None:
         out.need(len(T) == n and all(_row_value(rows[j], v) == 0 for j in T)
                  and rank([rows[j]["c"] for j in T]) == n, where, "vertex tight set")
     d = p["dimension"]
-    for k, vs in enumerate(cert["facet_vertices"]):
+    out.need(("facet_vertices" in cert) == p["full_dimensional"], where, "facet_vertices")
+    for k, vs in enumerate(cert.get("facet_vertices", [])):
         j = cert["facets"][k]
         out.need(len(vs) == d and all(_row_value(rows[j], V[i]) == 0 for i in vs), where,
                  f"facet {k} vertices")
@@ -184,7 +204,7 @@ def _check_boundary(out, where, p, cert, rows, n, L) -> None:
     signs = []
     for s in S:
         j = cert["facets"][s["facet"]]
-        out.need(len(s["vertices"]) == d
+        out.need(len(s["vertices"]) == d and j not in cert["implicit"]
                  and all(_row_value(rows[j], V[i]) == 0 for i in s["vertices"]), where,
                  "simplex off its facet")
         D = det([[V[i][k] - apex[k] for k in K] for i in s["vertices"]])

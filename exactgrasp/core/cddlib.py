@@ -101,14 +101,17 @@ def cdd_lp_feasible(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] =
     return lp.status == cddg.LPStatusType.OPTIMAL
 
 
-def lp_point(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] = ()):
+def lp_point(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] = (),
+             minimize: Sequence[Fraction] | None = None):
     """A point (Fractions) of {x : b + A x >= 0, equality rows = 0} from cddlib's exact LP, or
-    None when the set is empty. The point is exact; callers check what they use it for."""
+    None when the set is empty; with ``minimize`` = (f0, f) a point minimising f0 + f . x
+    (None also when that is unbounded below). The point is exact; callers check what they use
+    it for."""
     rows = [list(r) for r in ineq]
     ncols = len(rows[0])
+    obj = [0] * ncols if minimize is None else list(minimize)
     mat = cddg.matrix_from_array(rows, lin_set=set(eq_rows), rep_type=cddg.RepType.INEQUALITY,
-                                 obj_type=cddg.LPObjType.MAX,
-                                 obj_func=[0] * ncols)
+                                 obj_type=cddg.LPObjType.MIN, obj_func=obj)
     lp = cddg.linprog_from_matrix(mat)
     with _quiet_stderr():
         cddg.linprog_solve(lp)

@@ -184,6 +184,75 @@ def _projection(V, d: int, n: int) -> list[int]:
     return independent([(k, [b[k] for b in basis]) for k in range(n)], d)
 
 
+def _is_facet(V, mask: int, d: int) -> bool:
+    """Do the vertices of ``mask`` span a (d - 1)-dimensional face?"""
+    on = [i for i in range(len(V)) if mask >> i & 1]
+    return bool(on) and len(_affinely_independent(V, on, d)) == d
+
+
+def _flat_hrep(p: Polytope) -> dict:
+    """The H-representation certificate of a lower-dimensional piece (docs/certificates.md):
+    each defining constraint left out implied by the listed rows, each listed row needed."""
+    cons = p.constraints
+    listed = list(p.facets) + list(p.equalities)
+    implied = []
+    for j in range(len(cons)):
+        if j in listed:
+            continue
+        y = _implication(cons, p.facets, p.equalities, j)
+        implied.append({"constraint": j, "inequalities": y[:len(p.facets)],
+                        "equalities": y[len(p.facets):]})
+    witnesses = [_witness(cons, p.facets, p.equalities, j) for j in listed]
+    return {"implied": implied, "witnesses": witnesses}
+
+
+def _implication(cons, ineq: Sequence[int], eq: Sequence[int], j: int) -> list[Fraction]:
+    """lambda >= 0 (on ``ineq``), mu (on ``eq``) with c_j = sum lambda c + sum mu c and
+    c0_j >= sum lambda c0 + sum mu c0: row j >= 0 wherever the listed rows hold."""
+    idx = list(ineq) + list(eq)
+    n = len(cons[0].c)
+    rows = [[Fraction(0)] + [Fraction(int(a == b)) for b in range(len(idx))]
+            for a in range(len(ineq))]
+    first_eq = len(rows)
+    rows += [[-cons[j].c[i]] + [cons[k].c[i] for k in idx] for i in range(n)]
+    rows.append([cons[j].c0] + [-cons[k].c0 for k in idx])
+    y = lp_point(rows, range(first_eq, first_eq + n))
+    if y is None:
+        raise AssertionError(f"{p_name(cons)}: constraint {j} is not implied by the listed rows")
+    return list(y)
+
+
+def _witness(cons, ineq: Sequence[int], eq: Sequence[int], j: int) -> list[Fraction]:
+    """A point satisfying every listed row but row j, where row j fails (< 0 for an
+    inequality, != 0 for an equality): row j is needed."""
+    def rows_without(extra):
+        rows, eqs = [], []
+        for k in list(ineq) + list(eq):
+            if k == j:
+                continue
+            if k in eq:
+                eqs.append(len(rows))
+            rows.append([cons[k].c0] + list(cons[k].c))
+        return rows + [extra], eqs
+
+    c, c0 = cons[j].c, cons[j].c0
+    # row j <= -1 if the others allow it, else the smallest row j over the others (bounded)
+    for sign in ((1, -1) if j in eq else (1,)):
+        row = [sign * c0] + [sign * x for x in c]
+        rows, eqs = rows_without([-row[0] - 1] + [-x for x in row[1:]])
+        x = lp_point(rows, eqs)
+        if x is None:
+            rows, eqs = rows_without(None)
+            x = lp_point(rows[:-1], eqs, minimize=row)
+        if x is not None and row[0] + sum(a * b for a, b in zip(row[1:], x)) < 0:
+            return list(x)
+    raise AssertionError(f"{p_name(cons)}: listed row {j} is redundant")
+
+
+def p_name(cons) -> str:
+    return "piece with " + ", ".join(con.name for con in cons[:2])
+
+
 def _boundary(p: Polytope, apex, masks) -> dict:
     """The oriented boundary triangulation of docs/certificates.md ("boundary")."""
     d, V = p.dimension, p.vertices_s
@@ -195,7 +264,10 @@ def _boundary(p: Polytope, apex, masks) -> dict:
         H = [_homogeneous([v[c] for c in K]) for v in V]
         a = _homogeneous([apex[c] for c in K])
         tri = face_triangulator(masks)
+        full = (1 << len(V)) - 1
         for k, f in enumerate(p.facets):
+            if masks[f] == full or not _is_facet(V, masks[f], d):
+                continue  # an implicit equality listed as an inequality (flat pieces only)
             for S in tri(masks[f], d - 1):
                 S = list(S)
                 if d >= 2 and flint.fmpz_mat([a] + [H[i] for i in S]).det() < 0:
@@ -225,10 +297,12 @@ def piece_certificate(pr) -> dict:
         "vertices_s": [list(v) for v in V],
         "vertex_tight": [independent([(j, cons[j].c) for j in range(len(cons))
                                       if masks[j] >> i & 1], n) for i in range(len(V))],
-        "facet_vertices": [_affinely_independent(
-            V, [i for i in range(len(V)) if masks[f] >> i & 1], p.dimension)
-            for f in p.facets],
         "boundary": _boundary(p, point, masks)})
+    if p.full_dimensional:
+        out["facet_vertices"] = [_affinely_independent(
+            V, [i for i in range(len(V)) if masks[f] >> i & 1], n) for f in p.facets]
+    else:
+        out.update(_flat_hrep(p))
     if pr.ball is not None:
         nus = [sqrt(con.nu2) for con in cons]
         out["inscribed_ball"] = stage_certificate(p, pr.ball.center_s, nus, pr.ball.trace)
