@@ -105,18 +105,8 @@ def _check_candidate(out, where, c) -> None:
 
 def _check_piece(out, where, p, hs, L, L2) -> None:
     cert = p["certificate"]
-    rows = cert["constraints"]
+    rows = defining_rows(p, hs, len(L))
     n = len(L)
-    sq, sr = (1, -1) if p["side"] == 1 else (-1, 1)
-    for k, (lab, sg) in enumerate(((p["q"], sq), (p["r"], sr))):
-        h = hs[lab]
-        out.need(rows[k]["c"] == [sg * x for x in h["c"]] and rows[k]["c0"] == sg * h["c0"],
-                 where, f"constraint {k} is not ±P{lab}")
-    for i in range(n):
-        e = [Fraction(int(j == i)) for j in range(n)]
-        out.need(rows[2 + 2 * i]["c"] == e and rows[2 + 2 * i]["c0"] == 0, where, "box row")
-        out.need(rows[3 + 2 * i]["c"] == [-x for x in e] and rows[3 + 2 * i]["c0"] == 1,
-                 where, "box row")
     if p["empty"]:
         y = cert["farkas"]
         v, v0 = _rows_combination(rows, dict(enumerate(y)))
@@ -134,6 +124,18 @@ def _check_piece(out, where, p, hs, L, L2) -> None:
     for key, col in (("inscribed_ball", _nu), ("icr", _l1)):
         if key in p:
             _check_stages(out, f"{where} {key}", p, cert[key], rows, n, L, L2, col)
+
+
+def defining_rows(p, hs, n) -> list[dict]:
+    """The J = 2n + 2 defining constraints of piece V^side_qr in their documented order:
+    ±P_q, ±P_r (side 1: P_q^+, P_r^-), then s_1 >= 0, 1 - s_1 >= 0, s_2 >= 0, ..."""
+    sq, sr = (1, -1) if p["side"] == 1 else (-1, 1)
+    rows = [{"c": [sg * x for x in hs[lab]["c"]], "c0": sg * hs[lab]["c0"]}
+            for lab, sg in ((p["q"], sq), (p["r"], sr))]
+    for i in range(n):
+        e = [Fraction(int(j == i)) for j in range(n)]
+        rows += [{"c": e, "c0": Fraction(0)}, {"c": [-x for x in e], "c0": Fraction(1)}]
+    return rows
 
 
 def _check_class(out, where, p, cert, rows, n) -> None:

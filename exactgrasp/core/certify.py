@@ -277,13 +277,13 @@ def _boundary(p: Polytope, apex, masks) -> dict:
 
 
 def piece_certificate(pr) -> dict:
-    """A piece's certificate (a stable.PieceResult): its constraints, class, vertices, facets,
+    """A piece's certificate (a stable.PieceResult): its class, vertices, facets,
     boundary triangulation, and the stages of its ball's and its cube's canonical centres."""
     p = pr.piece
     cons = p.constraints
-    out: dict = {"constraints": [{"name": con.name, "c": list(con.c), "c0": con.c0}
-                                 for con in cons],
-                 "facets": list(p.facets), "equalities": list(p.equalities)}
+    # the defining constraints are not written: they follow from the candidate's
+    # hyperplanes_s and the box in the documented order (regions.Piece)
+    out: dict = {"facets": list(p.facets), "equalities": list(p.equalities)}
     if p.empty:
         out["farkas"] = _farkas(cons)
         return out
