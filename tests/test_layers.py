@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 #: ("limits" first: the size limits, integers only, read by the parsers and the analysis.)
 CORE_ORDER = ["limits", "numbers", "linalg", "cddlib", "cone", "polygon", "friction",
               "hyperplanes", "regions", "volume", "balls", "stable", "ballsearch", "ballcert",
-              "trueball", "icr", "epsilon", "workload", "analysis"]
+              "trueball", "icr", "epsilon", "workload", "analysis", "certify"]
 #: The one core module allowed numpy (its floats only propose candidates, checked exactly).
 FLOAT_GUESS = "exactgrasp.core.ballsearch"
 #: The only importer of pycddlib.

@@ -29,6 +29,8 @@ from typing import Sequence
 import flint
 
 from exactgrasp.core.cddlib import lp_point
+from exactgrasp.core.epsilon import hull_facets
+from exactgrasp.core.icr import l1_column
 from exactgrasp.core.linalg import det, nullspace
 from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.regions import Polytope
@@ -307,8 +309,6 @@ def piece_certificate(pr) -> dict:
         nus = [sqrt(con.nu2) for con in cons]
         out["inscribed_ball"] = stage_certificate(p, pr.ball.center_s, nus, pr.ball.trace)
     if pr.cube is not None:
-        from exactgrasp.core.icr import l1_column
-
         out["icr"] = stage_certificate(p, pr.cube.center_s, l1_column(cons, p.lengths2),
                                        pr.cube.trace)
     return out
@@ -372,10 +372,20 @@ def _stages_at(p: Polytope, center: Sequence, col: Sequence) -> list[tuple]:
 
 # ------------------------------------------------------------------------------ epsilon
 
+def _sub(a, b):
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def _cross3(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _dot3(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
 def _flat_normal(P) -> tuple:
     """N != 0 with N . w <= 0 for every w of P, when P lies in one plane (a flat hull)."""
-    from exactgrasp.core.epsilon import _cross3, _dot3, _sub
-
     units = ((Fraction(1), Fraction(0), Fraction(0)), (Fraction(0), Fraction(1), Fraction(0)),
              (Fraction(0), Fraction(0), Fraction(1)))
     diffs = [_sub(w, P[0]) for w in P[1:]]
@@ -416,8 +426,6 @@ def epsilon_certificate(e) -> dict:
     """The certificate of a Ferrari–Canny epsilon (epsilon.Epsilon made by grasp_epsilon):
     the wrenches, and the boundary triangles of their hull with the nearest one (force
     closure), or a normal N with N . w <= 0 for every wrench (epsilon = 0)."""
-    from exactgrasp.core.epsilon import _dot3, hull_facets
-
     P = [w.w for w in e.wrenches]
     out: dict = {"reference": list(e.reference), "wrenches": [list(p) for p in P]}
     facets = hull_facets(P) if len(P) >= 4 else None
