@@ -198,7 +198,7 @@ def _check_boundary(out, where, p, cert, rows, n, L) -> None:
     b = cert["boundary"]
     V, apex, K, d = cert["vertices_s"], b["apex_s"], b["coordinates"], p["dimension"]
     out.need(apex == cert["point_s"] and len(K) == d, where, "boundary apex / coordinates")
-    S = b["simplices"]
+    S = [{"facet": g["facet"], "vertices": vs} for g in b["facets"] for vs in g["simplices"]]
     if d == 0:
         out.need(not S and len(V) == 1 and V[0] == apex, where, "a point piece")
         return

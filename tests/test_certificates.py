@@ -169,7 +169,7 @@ def _planted():
 
     def hole(d):
         _, p = _first(d, lambda p: p["full_dimensional"])
-        del p["certificate"]["boundary"]["simplices"][0]
+        del p["certificate"]["boundary"]["facets"][0]["simplices"][0]
 
     def farkas(d):
         _, p = _first(d, lambda p: p["empty"])
@@ -228,9 +228,9 @@ def test_flat_piece_certificates():
             if not p["empty"]}
     assert {0, 1, 3} <= dims
     _, p = _first(d, lambda p: not p["empty"] and p["dimension"] == 1)
-    assert len(p["certificate"]["boundary"]["simplices"]) == 2
-    p["certificate"]["boundary"]["simplices"][1] = dict(p["certificate"]["boundary"]
-                                                        ["simplices"][0])
+    ends = p["certificate"]["boundary"]["facets"]
+    assert [len(g["simplices"]) for g in ends] == [1, 1]
+    ends[1]["simplices"] = ends[0]["simplices"]
     assert oracle.check_document(d) != []
 
 

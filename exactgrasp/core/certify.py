@@ -69,10 +69,24 @@ def independent(vectors: Sequence[tuple[int, Sequence]], want: int) -> list[int]
     return chosen
 
 
+def greedy_rows(rows: Sequence[Sequence[int]], want: int) -> list[int]:
+    """Indices of the first ``want`` integer rows that are linearly independent, greedily in
+    their order: the pivot columns of the reduced row echelon form of the transpose."""
+    if len(rows) <= want:  # no choice (a vertex with n tight constraints, a simplex facet):
+        return list(range(len(rows)))  # the checker tests their independence
+    R, _, rk = flint.fmpz_mat([list(r) for r in rows]).transpose().rref()
+    out = []
+    for i in range(rk):
+        out.append(next(j for j in range(R.ncols()) if R[i, j] != 0))
+        if len(out) == want:
+            break
+    return out
+
+
 def _homogeneous(v: Sequence[Fraction]) -> list[int]:
     """(D, D v) with D > 0 the common denominator: a rational point as integers."""
     D = math.lcm(*(x.denominator for x in v))
-    return [D] + [int(x * D) for x in v]
+    return [D] + [x.numerator * (D // x.denominator) for x in v]
 
 
 def _rank(rows) -> int:
@@ -83,19 +97,14 @@ def _rank(rows) -> int:
 def _int_rows(p: Polytope) -> tuple[list, list]:
     """The constraints as integer rows (c0, c) and the vertices as homogeneous integer rows
     (D, x), s = x / D, D > 0: a constraint is tight at a vertex iff their product is 0."""
-    cons = []
-    for con in p.constraints:
-        den = math.lcm(con.c0.denominator, *(x.denominator for x in con.c))
-        cons.append([int(con.c0 * den)] + [int(x * den) for x in con.c])
+    cons = [_homogeneous((con.c0,) + tuple(con.c))[1:] for con in p.constraints]
     verts = list(p.vertices_h) or [_homogeneous(v) for v in p.vertices_s]
     return cons, verts
 
 
-def _masks(p: Polytope) -> tuple[int, ...]:
-    """Per constraint the bit mask of the vertices where it is tight (integer arithmetic)."""
-    if p.tight_masks:
-        return p.tight_masks
-    cons, verts = _int_rows(p)
+def _masks(cons: Sequence[Sequence[int]], verts: Sequence[Sequence[int]]) -> tuple[int, ...]:
+    """Per constraint the bit mask of the vertices where it is tight (integer rows of
+    _int_rows)."""
     return tuple(sum(1 << i for i, v in enumerate(verts)
                      if not sum(a * b for a, b in zip(row, v))) for row in cons)
 
@@ -169,11 +178,17 @@ def _implicit_multipliers(cons, implicit: Sequence[int]) -> list[Fraction]:
     return [y.get(j, Fraction(0)) for j in range(len(cons))]
 
 
-def _affinely_independent(V, on: Sequence[int], d: int) -> list[int]:
-    """d affinely independent vertices among ``on`` (indices into V), the first first."""
-    v0 = V[on[0]]
-    rest = independent([(i, [a - b for a, b in zip(V[i], v0)]) for i in on[1:]], d - 1)
-    return [on[0]] + rest
+def _affinely_independent(H, on: Sequence[int], d: int) -> list[int]:
+    """d affinely independent vertices among ``on`` (indices into the homogeneous integer
+    vertex rows H, every D > 0): points are affinely independent iff their rows (D, x) are
+    linearly independent."""
+    return [on[k] for k in greedy_rows([H[i] for i in on], d)]
+
+
+def _tight_basis(C, masks, i: int, n: int) -> list[int]:
+    """n constraints tight at vertex i with linearly independent normals (integer rows)."""
+    tight = [j for j in range(len(C)) if masks[j] >> i & 1]
+    return [tight[k] for k in greedy_rows([C[j][1:] for j in tight], n)]
 
 
 def _projection(V, d: int, n: int) -> list[int]:
@@ -186,10 +201,10 @@ def _projection(V, d: int, n: int) -> list[int]:
     return independent([(k, [b[k] for b in basis]) for k in range(n)], d)
 
 
-def _is_facet(V, mask: int, d: int) -> bool:
+def _is_facet(H, mask: int, d: int) -> bool:
     """Do the vertices of ``mask`` span a (d - 1)-dimensional face?"""
-    on = [i for i in range(len(V)) if mask >> i & 1]
-    return bool(on) and len(_affinely_independent(V, on, d)) == d
+    on = [i for i in range(len(H)) if mask >> i & 1]
+    return bool(on) and flint.fmpz_mat([H[i] for i in on]).rank() == d
 
 
 def _flat_hrep(p: Polytope) -> dict:
@@ -255,27 +270,30 @@ def p_name(cons) -> str:
     return "piece with " + ", ".join(con.name for con in cons[:2])
 
 
-def _boundary(p: Polytope, apex, masks) -> dict:
-    """The oriented boundary triangulation of docs/certificates.md ("boundary")."""
+def _boundary(p: Polytope, apex, masks, H) -> dict:
+    """The oriented boundary triangulation of docs/certificates.md ("boundary"); H the
+    homogeneous integer vertex rows."""
     d, V = p.dimension, p.vertices_s
     K = _projection(V, d, len(p.lengths2))
     simplices = []
     if d >= 1:
         # sign det[v_i - apex] = sign det[(D, x)_apex; (D, x)_i] on the coordinates K
         # (homogeneous integer rows, every D > 0)
-        H = [_homogeneous([v[c] for c in K]) for v in V]
+        HK = H if d == len(p.lengths2) else [_homogeneous([v[c] for c in K]) for v in V]
         a = _homogeneous([apex[c] for c in K])
         tri = face_triangulator(masks)
         full = (1 << len(V)) - 1
         for k, f in enumerate(p.facets):
-            if masks[f] == full or not _is_facet(V, masks[f], d):
+            if d < len(p.lengths2) and (masks[f] == full or not _is_facet(H, masks[f], d)):
                 continue  # an implicit equality listed as an inequality (flat pieces only)
+            on = []
             for S in tri(masks[f], d - 1):
                 S = list(S)
-                if d >= 2 and flint.fmpz_mat([a] + [H[i] for i in S]).det() < 0:
+                if d >= 2 and flint.fmpz_mat([a] + [HK[i] for i in S]).det() < 0:
                     S[0], S[1] = S[1], S[0]
-                simplices.append({"facet": k, "vertices": S})
-    return {"apex_s": list(apex), "coordinates": K, "simplices": simplices}
+                on.append(S)
+            simplices.append({"facet": k, "simplices": on})
+    return {"apex_s": list(apex), "coordinates": K, "facets": simplices}
 
 
 def piece_certificate(pr) -> dict:
@@ -291,18 +309,19 @@ def piece_certificate(pr) -> dict:
         return out
     V, n = p.vertices_s, len(p.lengths2)
     point = tuple(sum((v[i] for v in V), Fraction(0)) / len(V) for i in range(n))
-    implicit = [j for j, con in enumerate(cons) if con.slack(point) == 0]
-    masks = _masks(p)
+    C, H = _int_rows(p)
+    hp = _homogeneous(point)
+    implicit = [j for j, row in enumerate(C) if not sum(a * b for a, b in zip(row, hp))]
+    masks = p.tight_masks or _masks(C, H)
     out.update({
         "point_s": list(point), "implicit": implicit,
         "implicit_multipliers": _implicit_multipliers(cons, implicit) if implicit else None,
         "vertices_s": [list(v) for v in V],
-        "vertex_tight": [independent([(j, cons[j].c) for j in range(len(cons))
-                                      if masks[j] >> i & 1], n) for i in range(len(V))],
-        "boundary": _boundary(p, point, masks)})
+        "vertex_tight": [_tight_basis(C, masks, i, n) for i in range(len(V))],
+        "boundary": _boundary(p, point, masks, H)})
     if p.full_dimensional:
         out["facet_vertices"] = [_affinely_independent(
-            V, [i for i in range(len(V)) if masks[f] >> i & 1], n) for f in p.facets]
+            H, [i for i in range(len(V)) if masks[f] >> i & 1], n) for f in p.facets]
     else:
         out.update(_flat_hrep(p))
     if pr.ball is not None:

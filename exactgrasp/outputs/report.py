@@ -192,6 +192,8 @@ def certificate_json(obj):
     if isinstance(obj, dict):
         return {k: certificate_json(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
+        if all(type(v) is int for v in obj):  # indices (most of a certificate): as they are
+            return list(obj)
         return [certificate_json(v) for v in obj]
     if obj is None or isinstance(obj, (bool, int, str)):
         return obj
