@@ -252,3 +252,23 @@ def test_epsilon_zero_by_a_normal(stem, labels, s, status):
     assert oracle.check_epsilon(d, contact, cone_edges) == []
     d["certificate"]["normal"] = list(d["certificate"]["wrenches"][0])  # N . w_0 > 0
     assert oracle.check_epsilon(d, contact, cone_edges) != []
+
+
+def test_flat_pieces_listing_an_implicit_equality_as_an_inequality():
+    """coords-1e-9 at 3 fingers, candidate 1-2-4: cddlib's H-representation of some flat pieces
+    keeps an implicit equality among the inequalities; the certificate then proves the listed
+    rows irredundant by implication multipliers and witness points, and a wrong witness
+    fails."""
+    rc, out, err = run_cli("analyze", ROOT / "examples" / "coords-1e-9.json", "--edges",
+                           "1,2,4", "--format", "json", "--certificates")
+    assert (rc, err) == (0, "")
+    d = parse_analysis(out)
+    assert oracle.check_document(d) == []
+    odd = [p for p in d["candidates"][0]["pieces"] if not p["empty"]
+           and set(p["certificate"]["facets"]) & set(p["certificate"]["implicit"])]
+    assert odd, "no flat piece lists an implicit equality as an inequality"
+    cert = odd[0]["certificate"]
+    assert "facet_vertices" not in cert and len(cert["witnesses"]) == (
+        len(cert["facets"]) + len(cert["equalities"]))
+    cert["witnesses"][0] = cert["point_s"]  # satisfies every row: proves nothing
+    assert any("witness" in f for f in oracle.check_document(d))
