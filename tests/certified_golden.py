@@ -25,7 +25,7 @@ CERTIFIED: tuple[tuple[str, tuple[int, ...]], ...] = (
     ("paper", (2,)),
     ("triangle", (2,)),
     ("square", (3,)),
-    ("frictionless", (3,)),
+    ("frictionless", (3, 4)),
     ("rectangle-mu0", (2, 3, 4)),
     ("redundant-facets", (2,)),
 )
