@@ -272,3 +272,32 @@ def test_flat_pieces_listing_an_implicit_equality_as_an_inequality():
         len(cert["facets"]) + len(cert["equalities"]))
     cert["witnesses"][0] = cert["point_s"]  # satisfies every row: proves nothing
     assert any("witness" in f for f in oracle.check_document(d))
+
+
+def test_centre_stages_read_from_the_centre_agree_with_the_lp_stages():
+    """Without the LP stages' record (a centre the enumeration found) the stages are read from
+    the centre itself: the same values and fixed facets (the last stage's may hold more facets
+    at the same distance), for the ball and the cube of every full-dimensional piece."""
+    from exactgrasp.core import analysis
+    from exactgrasp.core.icr import l1_column
+    from exactgrasp.core.numbers import sqrt
+
+    prob = load_problem(str(ROOT / "examples" / "paper.json"))
+    res = analysis.analyze(prob.polygon, prob.mus, 3, None)
+    checked = 0
+    for c in res.candidates:
+        for pr in c.pieces:
+            if pr.ball is None:
+                continue
+            p = pr.piece
+            for centre, col, trace in (
+                    (pr.ball.center_s, [sqrt(k.nu2) for k in p.constraints], pr.ball.trace),
+                    (pr.cube.center_s, l1_column(p.constraints, p.lengths2), pr.cube.trace)):
+                assert trace, "the LP stages recorded nothing"
+                a = certify.stage_certificate(p, centre, col, trace)["stages"]
+                b = certify.stage_certificate(p, centre, col)["stages"]
+                assert [s["value"] for s in a] == [s["value"] for s in b]
+                assert [s["tight"] for s in a[:-1]] == [s["tight"] for s in b[:-1]]
+                assert set(a[-1]["tight"]) <= set(b[-1]["tight"])
+                checked += 1
+    assert checked == 2 * 71
