@@ -9,15 +9,20 @@ what the analysis found, and a checker verifies them with its own exact arithmet
   for an empty piece; else the vertex centroid, which is in the relative interior, with the
   constraints tight there (the implicit equalities) and one combination y >= 0, positive on
   each of them, with sum y_j (c_j, c0_j) = 0.
-* Vertices: n linearly independent tight constraints each; facets: d affinely independent
-  vertices each; completeness and volume (eqs. 54-55): every facet triangulated by volume.py's
-  pulling triangulation (faces triangulate alike from both sides, so each ridge lies in two
-  simplices), each simplex oriented positively as seen from the interior point.
-* Canonical centre (eqs. 39-52; balls.py): read from the centre itself. Stage k's value r_k is
-  the k-th smallest distinct distance slack_j / col_j of a facet from the centre and F_k the
-  facets at that distance; its certificate is a rational combination, positive on F_k, of the
-  rows of F_1 ∪ ... ∪ F_k summing to 0 (the strictly complementary optimal dual of stage k,
-  found by an exact LP when the combination is not unique).
+* Vertices: n linearly independent tight constraints each; facets of a full-dimensional
+  piece: n affinely independent vertices each; completeness and volume (eqs. 54-55): every
+  facet triangulated by volume.py's pulling triangulation (faces triangulate alike from both
+  sides, so each ridge lies in two simplices), each simplex oriented positively as seen from
+  the interior point. A flat piece's H-representation: each dropped defining constraint as a
+  combination of the listed rows, and a witness point per listed row (exact LPs).
+* Canonical centre (eqs. 39-52; balls.py): stage k's value r_k and the facets F_k it fixes,
+  as the certified LP stages recorded them (balls.Work.trace), or else read from the centre
+  itself (r_k the k-th smallest distinct distance slack_j / col_j of a facet, F_k the facets
+  at that distance); its certificate is a rational combination, positive on F_k, of the rows
+  of F_1 ∪ ... ∪ F_k summing to 0 (the strictly complementary optimal dual of stage k, found
+  by an exact LP when the combination is not unique).
+* Epsilon (epsilon.py): the wrenches and their hull's boundary triangulated (force closure),
+  or a normal with every wrench on one closed side of the origin (epsilon = 0).
 """
 
 from __future__ import annotations
@@ -36,8 +41,8 @@ from exactgrasp.core.numbers import Radical, sqrt
 from exactgrasp.core.regions import Polytope
 from exactgrasp.core.volume import face_triangulator
 
-__all__ = ["candidate_certificate", "piece_certificate", "stage_certificate",
-           "independent", "primitive"]
+__all__ = ["FORMAT", "candidate_certificate", "piece_certificate", "stage_certificate",
+           "epsilon_certificate", "not_certified", "independent", "greedy_rows", "primitive"]
 
 
 # ------------------------------------------------------------------------------ helpers
