@@ -175,11 +175,21 @@ def _check_flat_hrep(out, where, cert, rows) -> None:
         out.need(others and (v != 0 if j in eq else v < 0), where, f"row {j} witness")
 
 
+def to_s(point_l, L) -> list:
+    """s_i = l_i / L_i (rational when it is, as a Fraction)."""
+    out = []
+    for li, Li in zip(point_l, L):
+        x = Radical(li) / Radical(Li)
+        out.append(x.as_fraction() if x.is_rational() else x)
+    return out
+
+
 def _check_vertices(out, where, p, cert, rows, n, L) -> None:
-    V = cert["vertices_s"]
-    out.need(len(V) == len(p["vertices"]), where, "vertex count")
-    for v, vl, T in zip(V, p["vertices"], cert["vertex_tight"]):
-        out.need(all(a == Li * b for a, Li, b in zip(vl, L, v)), where, "vertex l != L s")
+    V = [to_s(v, L) for v in p["vertices"]]
+    cert["_vertices_s"] = V  # for the boundary check
+    out.need(len(V) == len(cert["vertex_tight"]), where, "vertex count")
+    out.need(all(isinstance(x, Fraction) for v in V for x in v), where, "vertex not rational")
+    for v, T in zip(V, cert["vertex_tight"]):
         out.need(all(_row_value(r, v) >= 0 for r in rows), where, "vertex infeasible")
         out.need(len(T) == n and all(_row_value(rows[j], v) == 0 for j in T)
                  and rank([rows[j]["c"] for j in T]) == n, where, "vertex tight set")
@@ -196,7 +206,7 @@ def _check_vertices(out, where, p, cert, rows, n, L) -> None:
 
 def _check_boundary(out, where, p, cert, rows, n, L) -> None:
     b = cert["boundary"]
-    V, apex, K, d = cert["vertices_s"], b["apex_s"], b["coordinates"], p["dimension"]
+    V, apex, K, d = cert["_vertices_s"], b["apex_s"], b["coordinates"], p["dimension"]
     out.need(apex == cert["point_s"] and len(K) == d, where, "boundary apex / coordinates")
     S = [{"facet": g["facet"], "vertices": vs} for g in b["facets"] for vs in g["simplices"]]
     if d == 0:
@@ -251,9 +261,8 @@ def _l1(row, L2):
 
 
 def _check_stages(out, where, p, st, rows, n, L, L2, colf) -> None:
-    c = st["center_s"]
     doc = p[where.rsplit(" ", 1)[1]]
-    out.need(all(a == Li * b for a, Li, b in zip(doc["center"], L, c)), where, "centre l != L s")
+    c = to_s(doc["center"], L)
     value_key = "radius" if "radius" in doc else "half_width"
     out.need(st["stages"][0]["value"] == doc[value_key], where, "stage 1 value")
     facets = p["certificate"]["facets"]

@@ -165,7 +165,7 @@ def _planted():
 
     def vertex_moved(d):
         _, p = _first(d, lambda p: p["full_dimensional"])
-        p["certificate"]["vertices_s"][0][0] += Fraction(1, 7)
+        p["vertices"][0][0] += Fraction(1, 7)
 
     def hole(d):
         _, p = _first(d, lambda p: p["full_dimensional"])

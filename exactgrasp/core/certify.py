@@ -74,11 +74,16 @@ def independent(vectors: Sequence[tuple[int, Sequence]], want: int) -> list[int]
     return chosen
 
 
-def greedy_rows(rows: Sequence[Sequence[int]], want: int) -> list[int]:
+def greedy_rows(rows: Sequence[Sequence[int]], want: int, *, trusted: bool = False) -> list[int]:
     """Indices of the first ``want`` integer rows that are linearly independent, greedily in
-    their order: the pivot columns of the reduced row echelon form of the transpose."""
-    if len(rows) <= want:  # no choice (a vertex with n tight constraints, a simplex facet):
-        return list(range(len(rows)))  # the checker tests their independence
+    their order: the pivot columns of the reduced row echelon form of the transpose.
+    ``trusted``: the rows are known to have rank ``want`` when there are no more of them
+    (a vertex's n tight constraints, a facet's n vertices): then they are taken as they are,
+    and the checker tests their independence."""
+    if not rows:
+        return []
+    if trusted and len(rows) <= want:
+        return list(range(len(rows)))
     R, _, rk = flint.fmpz_mat([list(r) for r in rows]).transpose().rref()
     out = []
     for i in range(rk):
@@ -117,30 +122,73 @@ def _masks(cons: Sequence[Sequence[int]], verts: Sequence[Sequence[int]]) -> tup
 def _positive_combination(rows: Sequence[Sequence[Fraction]], positive: Sequence[int],
                           free: Sequence[int] = ()) -> dict[int, Fraction] | None:
     """Rational y with y_j > 0 for j in ``positive``, y_j of any sign for j in ``free`` and
-    sum_j y_j rows_j = 0 (primitive integers), or None when there is none. The combination
-    is read off the null space when that is a line, else found by an exact LP."""
-    idx = list(positive) + list(free)
-    m = len(rows[idx[0]])
-    M = [[rows[j][i] for j in idx] for i in range(m)]
-    N = nullspace(M)
-    k = len(positive)
-    if len(N) == 1:
-        v = N[0]
-        if all(x < 0 for x in v[:k]):
-            v = [-x for x in v]
-        if all(x > 0 for x in v[:k]):
-            return dict(zip(idx, primitive(v)))
-    if not N:
-        return None
-    # LP: y_j >= 1 on ``positive`` (any positive solution scales to one), free elsewhere
-    lp_rows = [[Fraction(-1)] + [Fraction(int(a == b)) for b in range(len(idx))]
-               for a in range(k)]
-    eqs = list(range(len(lp_rows), len(lp_rows) + m))
-    lp_rows += [[Fraction(0)] + row for row in M]
-    y = lp_point(lp_rows, eqs)
+    sum_j y_j rows_j = 0 (primitive integers), or None when there is none.
+
+    In integers (each row scaled by a positive factor, undone at the end): the positive part
+    is a y with sum_{positive} y_j rows_j in the span of the free rows, i.e. y^T (P N) = 0 for
+    a basis N of the free rows' null space -- read off when that leaves a line, else found by
+    an exact LP over the positive part alone; the free part then solves a linear system."""
+    scale = {}
+    ints = {}
+    for j in list(positive) + list(free):
+        h = _homogeneous(list(rows[j]) + [Fraction(1)])  # D rows_j in integers, D > 0
+        scale[j], ints[j] = h[0], h[1:-1]
+    m = len(ints[positive[0]])
+    P = flint.fmpz_mat([ints[j] for j in positive])
+    if free:
+        N, nul = flint.fmpz_mat([ints[j] for j in free]).nullspace()
+        cols = [[int(N[i, c]) for i in range(m)] for c in range(nul)]
+    else:
+        cols = [[int(i == c) for i in range(m)] for c in range(m)]
+    if cols:
+        A = P * flint.fmpz_mat([list(x) for x in zip(*cols)])
+        y = _positive_left_null(A)
+    else:
+        y = [1] * len(positive)
     if y is None:
         return None
-    return dict(zip(idx, primitive(y)))
+    mu = _solve_in_span([ints[j] for j in free], y, P) if free else []
+    if mu is None:
+        return None
+    out = [Fraction(v) * scale[j] for v, j in zip(list(y) + list(mu), list(positive) + list(free))]
+    return dict(zip(list(positive) + list(free), primitive(out)))
+
+
+def _positive_left_null(A: "flint.fmpz_mat") -> list | None:
+    """Integers y > 0 with y^T A = 0, or None."""
+    k, d = A.nrows(), A.ncols()
+    L, nul = A.transpose().nullspace()
+    if nul == 1:
+        v = [int(L[i, 0]) for i in range(k)]
+        if all(x < 0 for x in v):
+            v = [-x for x in v]
+        if all(x > 0 for x in v):
+            return v
+    if nul == 0:
+        return None
+    lp_rows = [[Fraction(-1)] + [Fraction(int(a == b)) for b in range(k)] for a in range(k)]
+    eqs = list(range(k, k + d))
+    lp_rows += [[Fraction(0)] + [Fraction(int(A[j, i])) for j in range(k)] for i in range(d)]
+    y = lp_point(lp_rows, eqs)
+    return None if y is None else list(y)
+
+
+def _solve_in_span(free_rows, y, P: "flint.fmpz_mat"):
+    """mu with sum_j mu_j free_rows_j = -y^T P (exact; zero off a greedy basis of the free
+    rows), or None when that is not in their span."""
+    t = flint.fmpq_mat([[-x for x in (flint.fmpq_mat([[flint.fmpq(v.numerator, v.denominator)
+                                                       if isinstance(v, Fraction) else v
+                                                       for v in y]]) * P).entries()]])
+    basis = greedy_rows(free_rows, len(free_rows[0]))
+    B = flint.fmpq_mat([free_rows[j] for j in basis])
+    sol = (B * B.transpose()).solve(B * t.transpose())
+    if B.transpose() * sol != t.transpose():
+        return None
+    mu = [Fraction(0)] * len(free_rows)
+    for k, j in enumerate(basis):
+        x = sol[k, 0]
+        mu[j] = Fraction(int(x.p), int(x.q))
+    return mu
 
 
 # ------------------------------------------------------------------------------ candidates
@@ -187,13 +235,13 @@ def _affinely_independent(H, on: Sequence[int], d: int) -> list[int]:
     """d affinely independent vertices among ``on`` (indices into the homogeneous integer
     vertex rows H, every D > 0): points are affinely independent iff their rows (D, x) are
     linearly independent."""
-    return [on[k] for k in greedy_rows([H[i] for i in on], d)]
+    return [on[k] for k in greedy_rows([H[i] for i in on], d, trusted=True)]
 
 
 def _tight_basis(C, masks, i: int, n: int) -> list[int]:
     """n constraints tight at vertex i with linearly independent normals (integer rows)."""
     tight = [j for j in range(len(C)) if masks[j] >> i & 1]
-    return [tight[k] for k in greedy_rows([C[j][1:] for j in tight], n)]
+    return [tight[k] for k in greedy_rows([C[j][1:] for j in tight], n, trusted=True)]
 
 
 def _projection(V, d: int, n: int) -> list[int]:
@@ -321,7 +369,6 @@ def piece_certificate(pr) -> dict:
     out.update({
         "point_s": list(point), "implicit": implicit,
         "implicit_multipliers": _implicit_multipliers(cons, implicit) if implicit else None,
-        "vertices_s": [list(v) for v in V],
         "vertex_tight": [_tight_basis(C, masks, i, n) for i in range(len(V))],
         "boundary": _boundary(p, point, masks, H)})
     if p.full_dimensional:
@@ -372,7 +419,7 @@ def stage_certificate(p: Polytope, center: Sequence, col: Sequence, trace: Seque
         stages.append({"value": value, "tight": list(F),
                        "multipliers": [{"constraint": j, "y": y[j]} for j in sorted(y) if y[j]]})
         fixed += F
-    return {"center_s": list(center), "stages": stages}
+    return {"stages": stages}
 
 
 def _stages_at(p: Polytope, center: Sequence, col: Sequence) -> list[tuple]:
