@@ -100,7 +100,10 @@ def _check_candidate(out, where, c) -> None:
                  and h["offset"] == t * row["c0"], where, f"P{h['label']} not its s-form")
     for p in c["pieces"]:
         pw = f"{where} piece V^{p['side']}_{p['q']}{p['r']}"
-        _check_piece(out, pw, p, hs, L, L2)
+        try:
+            _check_piece(out, pw, p, hs, L, L2)
+        except (IndexError, KeyError, TypeError, ZeroDivisionError) as e:
+            out.append(f"{pw}: malformed certificate ({type(e).__name__}: {e})")
 
 
 def _check_piece(out, where, p, hs, L, L2) -> None:
