@@ -353,6 +353,8 @@ def _leaf(obj) -> str:
     """json.dumps(obj, ensure_ascii=True) of a leaf, reusing the number objects' texts."""
     if type(obj) is _Num:
         return obj.json()
+    if type(obj) is int:  # json.dumps's text of an int (indices: most of a certificate)
+        return str(obj)
     if isinstance(obj, list):
         return "[" + ", ".join(_leaf(x) for x in obj) + "]"
     return json.dumps(obj, ensure_ascii=True)
