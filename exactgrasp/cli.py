@@ -5,7 +5,7 @@
                             [--method lp|paper] [--true-ball] [--true-icr]
                             [--rank-by ball|icr|epsilon] [--torque-scale RHO]
                             [--epsilon-search] [--engine exact|float [--tol T]]
-                            [limit options]
+                            [--certificates] [limit options]
     exactgrasp paper [--format table|json]
     exactgrasp compare FILE [--fingers N] [--edges 1,2,4] [--mu M] [--tol T] [--format table|json]
                             [--jobs N | --scheduler ADDRESS] [limit options]
@@ -14,7 +14,8 @@
     exactgrasp html FILE [--fingers N] [--edges 1,2,4] [--mu M] --out DIR [--true-icr]
                          [limit options]
     exactgrasp golden INPUT... --out DIR [--fingers 2,3,4] [--method lp|paper] [--jobs N]
-                              [--scheduler ADDRESS] [--task-timeout S] [limit options]
+                              [--certificates] [--scheduler ADDRESS] [--task-timeout S]
+                              [limit options]
     exactgrasp corpus --count N --seed S --out DIR [--fingers 2,3,4] [--kinds K,...]
                       [--max-pieces P] [--jobs N | --scheduler ADDRESS] [--task-timeout S]
                       [limit options]
@@ -212,6 +213,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="also search the GFPR of each candidate for the finger positions with "
                         "the largest epsilon (floats propose, exact evaluation decides; "
                         "about 0.3 s a 3-finger candidate, 1.2 s at 4)")
+    a.add_argument("--certificates", action="store_true",
+                   help="with --format json: add to every claim the data that proves it "
+                        "(docs/certificates.md; every other byte unchanged)")
     _limit_options(a)
     pp = command("paper", "the paper's section 5, printed numbers beside exact ones",
                  "Every number printed in the paper's section 5 (its example: the trapezoid "
@@ -280,6 +284,9 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--method", choices=["lp", "paper"], default="lp",
                    help="inscribed balls by the certified LP or the paper's enumeration "
                         "(default: lp)")
+    g.add_argument("--certificates", action="store_true",
+                   help="add to every claim the data that proves it (docs/certificates.md; "
+                        "every other byte unchanged)")
     _jobs_option(g)
     _cluster_options(g, "with it, one Dask task per file, OUT/manifest.json and resumable "
                         "(see 'exactgrasp corpus --help'); without it, the files are computed "
@@ -500,6 +507,8 @@ def _finger_list(args) -> list[int] | None:
 def _task_options(args) -> list[str]:
     """The options of each task's ``exactgrasp golden``: method and the limits given."""
     opts = ["--method", args.method]
+    if getattr(args, "certificates", False):  # golden only (corpus has no such option)
+        opts.append("--certificates")
     for name in ("max_vertices", "max_fingers", "max_combinations", "max_memory", "max_digits",
                  "max_exponent", "max_file_bytes"):
         v = getattr(args, name, None)
@@ -598,7 +607,8 @@ def _golden(args, limits) -> str:
     if args.task_timeout is not None:
         raise InputError("--task-timeout: only with --scheduler (tasks on a Dask cluster)")
     done = golden.write_golden(args.inputs, args.out, fingers, method=args.method,
-                               jobs=_jobs(args), limits=limits)
+                               jobs=_jobs(args), limits=limits,
+                               certificates=args.certificates)
     lines = []
     for r in done:
         if r.path is None:
@@ -671,6 +681,10 @@ def _analyze(args, limits) -> str:
         args.detail = "full"
     elif args.format != "json":  # the table has one level of detail
         raise InputError("--detail applies to --format json")
+    if args.certificates and (args.format != "json" or args.detail != "full"
+                              or args.engine != "exact"):
+        raise InputError("--certificates: only with --format json, --detail full and the "
+                         "exact engine (a certificate indexes every vertex and facet)")
     req = _problem(args, limits)
     if args.engine == "float":
         return _float_engine(args, req)
@@ -682,7 +696,8 @@ def _analyze(args, limits) -> str:
             return _json_in_workers(args, req, limits, jobs, executor=executor)
         res = _exact_analysis(args, req, limits, jobs, executor=executor)
     if args.format == "json":
-        return report.analysis_json_chunks(res, detail=args.detail)
+        return report.analysis_json_chunks(res, detail=args.detail,
+                                           certificates=args.certificates)
     return report.analysis_table(res, name=req.problem.name)
 
 
@@ -734,14 +749,17 @@ def _json_in_workers(args, req, limits, jobs: int, executor=None):
 
     res = _exact_analysis(args, req, limits, jobs, sink=sink, keep_pieces=False,
                           executor=executor,
-                          render=functools.partial(report.candidate_json, detail=args.detail))
+                          render=functools.partial(report.candidate_json, detail=args.detail,
+                                                   certificates=args.certificates))
     for i, text in pending:  # made here, after every candidate, as without workers
         if text is None:
-            text = report.candidate_json(res.candidates[i], detail=args.detail)
+            text = report.candidate_json(res.candidates[i], detail=args.detail,
+                                         certificates=args.certificates)
         texts.write(("  " if i == 0 else ",\n  ") + text)
     texts.seek(0)
     return report.analysis_json_chunks(res, detail=args.detail,
-                                       candidates_text=iter(lambda: texts.read(1 << 20), ""))
+                                       candidates_text=iter(lambda: texts.read(1 << 20), ""),
+                                       certificates=args.certificates)
 
 
 def _plot_candidate(req, res):
