@@ -46,12 +46,19 @@ def cube_weights(rows, lens, lens2) -> list:
 def check_stages(ctx: Ctx, claim: str, block, cert, rows, facets, weights, lens, n: int) -> list:
     """Claim `<claim>` (`inscribed_ball` or `icr`): the document's value (radius r_c of eq. 52,
     resp. cube half-width) is the optimum and its centre the canonical centre (module
-    docstring). `block` is the document's {"radius"|"half_width", "center"}. Returns center_s."""
+    docstring). `block` is the document's {"radius"|"half_width", "center"}. Returns the centre
+    in s-coordinates."""
     key = "radius" if claim == "inscribed_ball" else "half_width"
     value, center = num(get(block, key, claim), claim), vec(get(block, "center", claim), claim)
-    cs = vec(get(cert, "center_s", claim), claim + ".center_s")
     stages = get(cert, "stages", claim, list)
-    ok = len(cs) == n == len(center) and all(a == L * b for a, L, b in zip(center, lens, cs)) and stages
+    try:  # the centre in s-coordinates: c_i / L_i (it may hold square roots)
+        cs = [x.over(L) for x, L in zip(center, lens)]
+    except ValueError:
+        cs = [Num() for _ in center]
+        ok = False
+    else:
+        ok = True
+    ok = ok and len(cs) == n == len(center) and bool(stages)
     fixed: list[int] = []
     vals = []
     slacks = {j: slack(rows[j], cs) for j in facets}

@@ -50,7 +50,8 @@ def _pull_squares(m: int) -> tuple[int, int]:
 
 
 class Num:
-    """An exact number sum q_i sqrt(m_i); immutable; supports +, -, * and exact sign()."""
+    """An exact number sum q_i sqrt(m_i); immutable; supports +, -, *, division by one term
+    (:meth:`over`) and exact sign()."""
 
     __slots__ = ("t",)
 
@@ -121,6 +122,15 @@ class Num:
         return Num(t)
 
     __rmul__ = __mul__
+
+    def over(self, L: "Num") -> "Num":
+        """self / L for an L of one term q*sqrt(m), q != 0, as an edge length L_i = sqrt(L_i^2)
+        is: self * sqrt(m) / (q m). Raises ValueError for any other L."""
+        c = L.canonical()
+        if len(c.t) != 1:
+            raise ValueError(f"{L} is not a rational multiple of one square root")
+        (m, q), = c.t.items()
+        return self * Num({m: Fraction(1)}) * Fraction(1, q * m)
 
     def canonical(self) -> "Num":
         """The same number over the coprime base of its radicands (module docstring)."""

@@ -137,22 +137,24 @@ def check_class(ctx: Ctx, piece, cert, rows, n: int) -> tuple[list, int]:
 def check_vertices(ctx: Ctx, piece, cert, rows, lens, n: int) -> list:
     """Claim `vertices` (each one, eq. 28): a point of the piece with n tight rows whose
     normals are linearly independent, hence a vertex (the only solution of those equations).
-    The document's vertex is the certificate's s-point times L_i. Completeness is the
-    boundary check's. Returns the vertices in s."""
-    vs = get(cert, "vertices_s", "certificate", list)
+    In s-coordinates the document's vertex v is s_i = vertices[v][i] / L_i, which must be
+    rational. Completeness is the boundary check's. Returns the vertices in s."""
     tight = get(cert, "vertex_tight", "certificate", list)
     doc = get(piece, "vertices", "piece", list)
-    ctx.ok(len(vs) == len(doc) == len(tight), "vertices", "vertex lists of different lengths")
+    ctx.ok(len(doc) == len(tight), "vertices", "vertex lists of different lengths")
     out = []
-    for v, (vsv, dv, tv) in enumerate(zip(vs, doc, tight)):
-        s = rats(vsv, f"vertices_s[{v}]", n)
-        out.append(s)
-        tv = indices(tv, f"vertex_tight[{v}]", len(rows))
+    for v, (dv, tv) in enumerate(zip(doc, tight)):
         lv = vec(dv, f"vertices[{v}]")
-        good = len(s) == n == len(lv) and all(a == L * b for a, L, b in zip(lv, lens, s)) and \
+        tv = indices(tv, f"vertex_tight[{v}]", len(rows))
+        try:
+            s = [x.over(L).rational() for x, L in zip(lv, lens)]
+        except ValueError:
+            s = None
+        good = s is not None and len(s) == n == len(lv) and \
             all(slack(r, s) >= 0 for r in rows) and len(tv) == n and \
             all(slack(rows[j], s) == 0 for j in tv) and det([rows[j][0] for j in tv]) != 0
         ctx.ok(good, "vertices", f"vertex {v} is not a vertex of the piece (feasible, n independent tight rows)")
+        out.append(s if s is not None else [Fraction(0)] * n)
     # listed once each, in lexicographic order (in l as in s, since every L_i > 0)
     ctx.ok(all(a < b for a, b in zip(out, out[1:])), "vertices", "vertices repeated or not in lexicographic order")
     return out

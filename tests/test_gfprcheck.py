@@ -185,7 +185,7 @@ def _renumber(cert, drop):
 def vertex_dropped(doc):
     p = _piece(doc, lambda p: _full(p) and len(p["vertices"]) > 4)
     cert = p["certificate"]
-    for key, lst in (("vertices", p), ("vertices_s", cert), ("vertex_tight", cert)):
+    for key, lst in (("vertices", p), ("vertex_tight", cert)):
         del lst[key][-1]
     _renumber(cert, len(p["vertices"]))
     return p, "boundary"
@@ -194,10 +194,9 @@ def vertex_dropped(doc):
 def vertex_moved(doc):
     p = _piece(doc, _full)
     cert = p["certificate"]
-    s = [parse(x["exact"]) for x in cert["vertices_s"][0]]
-    s[0] = s[0] * Fraction(1, 2) + Fraction(1, 4)
-    cert["vertices_s"][0] = [_x(v) for v in s]
     lens = [parse(x["exact"]) for x in _cand(doc)["lengths"]]
+    s = [parse(x["exact"]).over(L) for x, L in zip(p["vertices"][0], lens)]  # s_i = l_i / L_i
+    s[0] = s[0] * Fraction(1, 2) + Fraction(1, 4)
     p["vertices"][0] = [_x(L * v) for L, v in zip(lens, s)]
     return p, "vertices"
 
@@ -218,7 +217,7 @@ def simplex_doubled(doc):
 def projection_not_injective(doc):
     # a segment projected on a coordinate that is constant along it: its ends collapse
     p = _piece(doc, lambda p: not p["empty"] and p["dimension"] == 1)
-    a, b = p["certificate"]["vertices_s"]
+    a, b = ([parse(x["exact"]) for x in v] for v in p["vertices"])  # equal in l iff in s
     p["certificate"]["boundary"]["coordinates"] = [next(i for i in range(3) if a[i] == b[i])]
     return p, "boundary"
 
@@ -479,3 +478,31 @@ def test_parse_prints_back_and_normalises():
     for bad in ["1/0", "sqrt(-2)", "1 +2", "2*sqrt(3)*2", "0.5", ""]:
         with pytest.raises(ValueError):
             parse(bad)
+
+
+def _certified_copies(out: Path, golden_files) -> list[Path]:
+    """`exactgrasp golden --certificates` of each golden file's input (examples/ for
+    tests/golden, the corpus's inputs/) and finger count, written into out under its name."""
+    from exactgrasp.outputs import golden, inputs
+
+    written = []
+    for g in golden_files:
+        stem, n = g.stem.rsplit("-", 1)  # <stem>-<n>f.json
+        source = ROOT / "examples" if g.parent.name == "golden" else g.parent / "inputs"
+        problem = inputs.load_problem(str(source / f"{stem}.json"))
+        f = out / g.name
+        f.write_text(golden.golden_text(problem, int(n[:-1]), certificates=True))
+        written.append(f)
+    return written
+
+
+@pytest.mark.slow
+def test_every_shipped_golden_file_with_certificates_is_certified(tmp_path):
+    """tests/golden (30 files) and every tenth file of tests/corpus, written again with
+    certificates: the checker certifies every claim of every file."""
+    corpus = sorted((ROOT / "tests" / "corpus").glob("s*.json"))[::10]
+    files = _certified_copies(tmp_path, sorted((ROOT / "tests" / "golden").glob("*.json")) + corpus)
+    r = _run(*files)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr
+    assert f"{len(files)} file(s)" in r.stdout and " 0 failed" in r.stdout
+    assert len(files) == 30 + len(corpus) and len(corpus) >= 19
