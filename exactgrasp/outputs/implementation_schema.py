@@ -34,8 +34,9 @@ __all__ = ["SCHEMA_FILES", "SCHEMA_DIR", "MAX_LINES", "load_schema", "omittable_
 SCHEMA_FILES = {IMPLEMENTATION_SCHEMA: "implementation-2.json",
                 "exactgrasp.analysis/2": "analysis-2.json",
                 "exactgrasp.analysis/1": "analysis-1.json"}
-#: Where the JSON Schemas are: schemas/ of the source tree.
-SCHEMA_DIR = Path(__file__).resolve().parents[2] / "schemas"
+#: Where the JSON Schemas are: package data (exactgrasp/schemas; the source tree's schemas/
+#: is a link to it), so an installed exactgrasp has them too.
+SCHEMA_DIR = Path(__file__).resolve().parents[1] / "schemas"
 #: Error lines printed per file (the rest are counted).
 MAX_LINES = 100
 #: Largest file read (bytes), as verify.
@@ -69,7 +70,7 @@ def load_schema(name: str) -> dict:
         return json.loads(path.read_text(encoding="utf-8"))
     except OSError as e:
         raise InputError(f"{path}: cannot read the JSON Schema ({e.strerror or e}); "
-                         f"--schema-only needs the schemas/ folder of the source tree") from None
+                         f"the installation of exactgrasp is incomplete") from None
 
 
 def omittable_words() -> list[str]:

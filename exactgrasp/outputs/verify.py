@@ -636,7 +636,15 @@ CHECKED: dict[str, str] = {
 }
 #: Fields verify does not compare, each with the reason; a field under one is not compared
 #: either.
+#: Why verify leaves certificates alone (their fields are in IGNORED).
+_CERTIFICATE = ("the proof of a claim (docs/certificates.md), checked by python -m gfprcheck; "
+                "an implementation has none to give")
 IGNORED: dict[str, str] = {
+    "certificates": _CERTIFICATE,
+    "candidates[].certificate": _CERTIFICATE,
+    "candidates[].pieces[].certificate": _CERTIFICATE,
+    "candidates[].stable.epsilon.certificate": _CERTIFICATE,
+    "candidates[].icr.best_piece.epsilon.certificate": _CERTIFICATE,
     "candidates[].span_vectors[].label": "THEIR numbering: span vectors are paired by k",
     "candidates[].span_vectors[].support": "the nonzero coordinates of k, which is compared "
                                            "(a float k may keep a coordinate of 1e-17)",
