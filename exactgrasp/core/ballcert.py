@@ -46,6 +46,12 @@ class Projection:
 
     ``active`` rows are tight with multipliers ``multipliers`` >= 0 (the KKT certificate);
     ``dist2`` = |point - v|^2 in arc length, exact.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> p = Projection((Fraction(1, 2),), (0,), (Fraction(1, 4),), Fraction(9, 4))
+        >>> p.active, p.dist2
+        ((0,), Fraction(9, 4))
     """
 
     point: tuple
@@ -79,6 +85,27 @@ def project(K: SignRegion, L2: Sequence[Fraction], v: Sequence,
 
     v may have Fraction or Radical coordinates. Raises AssertionError if K is empty (the
     obstacles used here are nonempty whenever this is called).
+
+    Args:
+        K: a nonempty closed sign region (K+ or K- of regions.sign_regions).
+        L2: the squared edge lengths L_i^2 (the metric diag(L_i^2) of the s-coordinates).
+        v: the point to project, in s-coordinates (l_i = L_i s_i).
+        guess: an active set (row indices of K) to try before all the others, or None.
+
+    Returns:
+        The Projection: nearest point, active rows, their multipliers mu >= 0 and the exact
+        squared arc-length distance.
+
+    Example:
+        >>> from exactgrasp.core.regions import sign_regions
+        >>> from fractions import Fraction
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> hs = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> Kp, Km = sign_regions(hs)
+        >>> p = project(Km, hs[0].lengths2, [Fraction(1, 2), Fraction(3, 11), Fraction(1, 2)])
+        >>> p.point, p.active, p.dist2
+        ((Fraction(1, 2), Fraction(7, 44), Fraction(7, 24)), (1,), Fraction(25, 8))
     """
     if K.contains(v):
         return Projection(tuple(v), (), (), Fraction(0))
@@ -100,14 +127,38 @@ def project(K: SignRegion, L2: Sequence[Fraction], v: Sequence,
 
 
 def sqrt_lower(q, D: int = SQRT_DENOMINATOR) -> Fraction:
-    """A rational a/D <= sqrt(q) (q >= 0 rational), within 1/D."""
+    """A rational a/D <= sqrt(q) (q >= 0 rational), within 1/D.
+
+    Args:
+        q: a nonnegative rational (int, Fraction or a string such as "2/9").
+        D: the denominator of the bound (default SQRT_DENOMINATOR = 2^40).
+
+    Returns:
+        The Fraction floor(sqrt(q) * D) / D.
+
+    Example:
+        >>> sqrt_lower(2, 1000), sqrt_lower(4), sqrt_lower("1/4", 10)
+        (Fraction(707, 500), Fraction(2, 1), Fraction(1, 2))
+    """
     q = Fraction(q)
     N = (q.numerator * D * D) // q.denominator
     return Fraction(math.isqrt(N), D)
 
 
 def sqrt_upper(q, D: int = SQRT_DENOMINATOR) -> Fraction:
-    """A rational a/D >= sqrt(q) (q >= 0 rational), within 1/D."""
+    """A rational a/D >= sqrt(q) (q >= 0 rational), within 1/D.
+
+    Args:
+        q: a nonnegative rational (int, Fraction or a string such as "2/9").
+        D: the denominator of the bound (default SQRT_DENOMINATOR = 2^40).
+
+    Returns:
+        The Fraction ceil(sqrt(q) * D) / D.
+
+    Example:
+        >>> sqrt_upper(2, 1000), sqrt_upper(4), sqrt_upper("1/4", 10)
+        (Fraction(283, 200), Fraction(2, 1), Fraction(1, 2))
+    """
     q = Fraction(q)
     N = -((-q.numerator * D * D) // q.denominator)
     a = math.isqrt(N)
@@ -122,6 +173,13 @@ class BallCertificate:
 
     ``box2`` are the squared distances to the faces l_1 = 0, l_1 = L_1, l_2 = 0, ...;
     ``plus`` / ``minus`` the projections onto K+ / K- (None when C+ / C- is empty).
+
+    Example:
+        >>> from fractions import Fraction
+        >>> b = BallCertificate(Fraction(1, 10), (Fraction(1, 4), Fraction(1, 4)), None, None,
+        ...                     True)
+        >>> b.inside, b.radius
+        (True, Fraction(1, 10))
     """
 
     radius: object
@@ -136,7 +194,28 @@ def certify_ball(hyperplanes: Sequence[Hyperplane], center_s: Sequence, radius,
                  guesses: tuple | None = None) -> BallCertificate:
     """Exact test of B(center, radius) ⊂ GFPR by (i)-(iii) of the module docstring;
     ``obst`` are regions.sign_regions(hyperplanes) when already known, ``guesses`` active sets
-    to try first for the projections onto K+ and K-."""
+    to try first for the projections onto K+ and K-.
+
+    Args:
+        hyperplanes: a candidate's boundary hyperplanes (``Candidate.hyperplanes``, m >= 1).
+        center_s: the ball's centre in s-coordinates (l_i = L_i s_i), exact.
+        radius: the ball's radius in arc length, exact (Fraction or Radical).
+        obst: (K+, K-) from regions.sign_regions(hyperplanes), or None to compute them.
+        guesses: a pair of active sets to try first for the projections, or None.
+
+    Returns:
+        The BallCertificate; its ``inside`` says whether B(center, radius) lies in the GFPR.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> hs = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> centre = [Fraction(1, 2), Fraction(3, 11), Fraction(1, 2)]
+        >>> cert = certify_ball(hs, centre, Fraction(1, 10))
+        >>> cert.inside, cert.plus.dist2, certify_ball(hs, [Fraction(1, 2)] * 3, centre[1]).inside
+        (True, Fraction(25, 8), False)
+    """
     L2 = hyperplanes[0].lengths2
     Kp, Km = obst if obst is not None else sign_regions(hyperplanes)
     r = radius
@@ -159,7 +238,26 @@ def certify_ball(hyperplanes: Sequence[Hyperplane], center_s: Sequence, radius,
 
 
 def ball_in_piece(piece: Piece, center_s: Sequence, radius) -> bool:
-    """Exact test of B(center, radius) ⊂ piece: every constraint has slack >= nu * radius."""
+    """Exact test of B(center, radius) ⊂ piece: every constraint has slack >= nu * radius.
+
+    Args:
+        piece: one piece of a candidate's GFPR (regions.make_pieces).
+        center_s: the ball's centre in s-coordinates, exact.
+        radius: the ball's radius in arc length, exact.
+
+    Returns:
+        Whether the closed ball lies in the piece; False for an empty piece.
+
+    Example:
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> from fractions import Fraction
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> hs = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> centre = [Fraction(1, 2), Fraction(3, 11), Fraction(1, 2)]
+        >>> [i for i, P in enumerate(make_pieces(hs)) if ball_in_piece(P, centre, Fraction(1, 10))]
+        [1, 5, 6, 11]
+    """
     if piece.empty:
         return False
     return all(con.slack(center_s) >= con.nu * radius for con in piece.constraints)
