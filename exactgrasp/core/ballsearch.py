@@ -68,7 +68,21 @@ CENTER_DENOMINATOR = 10 ** 6
 
 
 class FloatModel:
-    """Float copies of the box and K± in arc length, for proposing (never deciding)."""
+    """Float copies of the box and K± in arc length, for proposing (never deciding).
+
+    Args:
+        hyperplanes: a candidate's boundary hyperplanes (``Candidate.hyperplanes``).
+        obst: (K+, K-), the closed sign regions from regions.sign_regions(hyperplanes).
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import sign_regions
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> hs = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> model = FloatModel(hs, sign_regions(hs))
+        >>> round(float(model.radius([[2.5, 3.0, 3.0]])[0]), 6), model.active_set(1, [2.5, 3, 3])
+        (1.767767, (1,))
+    """
 
     def __init__(self, hyperplanes, obst: tuple[SignRegion, SignRegion]):
         L2 = hyperplanes[0].lengths2
