@@ -61,6 +61,21 @@ def matrix_vertices(ineq: Sequence[Sequence[Fraction]], eq_rows: Iterable[int] =
     """V-representation of {x : b + A x >= 0} (rows [b, A]); equality rows in ``eq_rows``.
 
     Returns (vertices, rays, lines) as tuples of Fractions, exact (cddlib gmp).
+
+    Args:
+        ineq: rows [b, a_1, ..., a_n] of exact rationals, each meaning b + a . x >= 0.
+        eq_rows: indices of the rows that hold with equality (b + a . x = 0).
+
+    Returns:
+        (vertices, rays, lines): three lists of tuples of Fractions, in cddlib's order.
+
+    Example:
+        >>> square = [[0, 1, 0], [0, 0, 1], [1, -1, 0], [1, 0, -1]]  # 0 <= x, y <= 1
+        >>> verts, rays, lines = matrix_vertices(square)
+        >>> sorted(tuple(map(str, v)) for v in verts), rays, lines
+        ([('0', '0'), ('0', '1'), ('1', '0'), ('1', '1')], [], [])
+        >>> sorted(tuple(map(str, v)) for v in matrix_vertices(square, eq_rows=[0])[0])  # x = 0
+        [('0', '0'), ('0', '1')]
     """
     mat = cddg.matrix_from_array([list(r) for r in ineq], lin_set=set(eq_rows),
                                  rep_type=cddg.RepType.INEQUALITY)
@@ -78,7 +93,21 @@ def matrix_vertices(ineq: Sequence[Sequence[Fraction]], eq_rows: Iterable[int] =
 
 
 def canonical_hrep(ineq: Sequence[Sequence[Fraction]]):
-    """Irredundant H-representation: (rows, implicit equality row indices, kept row indices)."""
+    """Irredundant H-representation: (rows, implicit equality row indices, kept row indices).
+
+    Args:
+        ineq: rows [b, a_1, ..., a_n] of exact rationals, each meaning b + a . x >= 0.
+
+    Returns:
+        (rows, lin, kept): the irredundant rows (tuples of Fractions), the indices among them
+        that are implicit equalities, and for each of them the index of the input row it came
+        from.
+
+    Example:
+        >>> rows, lin, kept = canonical_hrep([[0, 1, 0], [0, -1, 0], [0, 0, 1], [1, 0, 1]])
+        >>> [tuple(map(str, r)) for r in rows], lin, kept  # x >= 0 and -x >= 0 make x = 0
+        ([('0', '1', '0'), ('0', '0', '1')], {0}, [0, 2])
+    """
     mat = cddg.matrix_from_array([list(r) for r in ineq], rep_type=cddg.RepType.INEQUALITY)
     with _quiet_stderr():  # the float pre-pass of cddlib's exact LPs may print, see there
         lin, removed, newpos = cddg.matrix_canonicalize(mat)
@@ -89,7 +118,20 @@ def canonical_hrep(ineq: Sequence[Sequence[Fraction]]):
 
 
 def cdd_lp_feasible(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] = ()) -> bool:
-    """Is {x : b + A x >= 0, equality rows = 0} nonempty? (cddlib's exact LP)."""
+    """Is {x : b + A x >= 0, equality rows = 0} nonempty? (cddlib's exact LP).
+
+    Args:
+        ineq: rows [b, a_1, ..., a_n] of exact rationals, each meaning b + a . x >= 0.
+        eq_rows: indices of the rows that hold with equality.
+
+    Returns:
+        Whether the polyhedron has a point (decided exactly).
+
+    Example:
+        >>> square = [[0, 1, 0], [0, 0, 1], [1, -1, 0], [1, 0, -1]]  # 0 <= x, y <= 1
+        >>> cdd_lp_feasible(square), cdd_lp_feasible(square + [[-2, 1, 0]])  # x >= 2 too
+        (True, False)
+    """
     rows = [list(r) for r in ineq]
     ncols = len(rows[0])
     mat = cddg.matrix_from_array(rows, lin_set=set(eq_rows), rep_type=cddg.RepType.INEQUALITY,
@@ -106,7 +148,23 @@ def lp_point(ineq: Sequence[Sequence[Fraction]], eq_rows: Sequence[int] = (),
     """A point (Fractions) of {x : b + A x >= 0, equality rows = 0} from cddlib's exact LP, or
     None when the set is empty; with ``minimize`` = (f0, f) a point minimising f0 + f . x
     (None also when that is unbounded below). The point is exact; callers check what they use
-    it for."""
+    it for.
+
+    Args:
+        ineq: rows [b, a_1, ..., a_n] of exact rationals, each meaning b + a . x >= 0.
+        eq_rows: indices of the rows that hold with equality.
+        minimize: the objective (f0, f_1, ..., f_n), or None for any feasible point.
+
+    Returns:
+        A tuple of Fractions, or None (empty set, or objective unbounded below).
+
+    Example:
+        >>> square = [[0, 1, 0], [0, 0, 1], [1, -1, 0], [1, 0, -1]]  # 0 <= x, y <= 1
+        >>> [str(x) for x in lp_point(square, minimize=[0, -1, -2])]  # min -x - 2y
+        ['1', '1']
+        >>> lp_point(square + [[-2, 1, 0]]) is None
+        True
+    """
     rows = [list(r) for r in ineq]
     ncols = len(rows[0])
     obj = [0] * ncols if minimize is None else list(minimize)
@@ -125,6 +183,19 @@ def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
 
     Returns the indices of the rows active in cddlib's optimal dual solution, or None. Callers
     must certify the guess exactly; a float never decides anything here.
+
+    Args:
+        ineq: rows [b, a_1, ..., a_n], each meaning b + a . x >= 0 (converted to floats).
+        objective: the vector c of the objective to maximise.
+
+    Returns:
+        The sorted list of row indices of the guessed optimal basis, or None when cddlib's
+        float LP finds no optimum (or cycles).
+
+    Example:
+        >>> square = [[0, 1, 0], [0, 0, 1], [1, -1, 0], [1, 0, -1]]  # 0 <= x, y <= 1
+        >>> lp_basis_float(square, [1, 2])  # max x + 2y: the rows x <= 1 and y <= 1
+        [2, 3]
     """
     import cdd  # the float build, used only for this guess
 
@@ -143,7 +214,19 @@ def lp_basis_float(ineq: Sequence[Sequence[float]], objective: Sequence[float]):
 def implicit_equalities(rows: Sequence[Sequence[Fraction]], lin: set[int] = frozenset()) -> set[int]:
     """Implicit equalities of the rational cone {d : a_j . d >= 0 (j not in lin), a_j . d = 0
     (j in lin)}: the rows j not in ``lin`` with a_j . d = 0 for every d of the cone (exact,
-    cddlib's ``implicit_linearity_rows``). A zero row is always one."""
+    cddlib's ``implicit_linearity_rows``). A zero row is always one.
+
+    Args:
+        rows: the rows a_j (exact rationals, no offset column).
+        lin: indices of the rows given as equalities already (never returned).
+
+    Returns:
+        The set of indices j not in ``lin`` whose inequality holds with equality on the cone.
+
+    Example:
+        >>> implicit_equalities([[1, 0], [-1, 0], [0, 1]]), implicit_equalities([[1, 0], [0, 0]])
+        ({0, 1}, {1})
+    """
     zero = {j for j, a in enumerate(rows) if j not in lin and not any(a)}
     keep = [j for j in range(len(rows)) if j not in zero]
     if not keep:
