@@ -49,7 +49,19 @@ __all__ = ["FORMAT", "candidate_certificate", "piece_certificate", "stage_certif
 
 def primitive(v: Sequence[Fraction]) -> list[Fraction]:
     """v scaled by a positive factor to coprime integers (a certificate's multipliers keep their
-    meaning under positive scaling; integers are shorter to write and to check)."""
+    meaning under positive scaling; integers are shorter to write and to check).
+
+    Args:
+        v: exact rationals (ints, Fractions or strings such as "3/4").
+
+    Returns:
+        The list of Fractions with integer values, coprime, each a positive multiple of v's
+        entry (v itself when every entry is 0).
+
+    Example:
+        >>> [str(x) for x in primitive(["1/2", "-3/4", 0])]
+        ['2', '-3', '0']
+    """
     v = [Fraction(x) for x in v]
     den = math.lcm(*(x.denominator for x in v)) if v else 1
     ints = [int(x * den) for x in v]
@@ -59,7 +71,19 @@ def primitive(v: Sequence[Fraction]) -> list[Fraction]:
 
 def independent(vectors: Sequence[tuple[int, Sequence]], want: int) -> list[int]:
     """The first ``want`` of the labelled rational vectors that are linearly independent,
-    greedily in the order given (their labels); fewer when they span less."""
+    greedily in the order given (their labels); fewer when they span less.
+
+    Args:
+        vectors: (label, vector) pairs of exact rational vectors.
+        want: how many independent vectors to pick.
+
+    Returns:
+        The labels of the chosen vectors, in the order given.
+
+    Example:
+        >>> independent([("a", [1, 0]), ("b", [2, 0]), ("c", [0, 1])], 2)
+        ['a', 'c']
+    """
     vectors = list(vectors)
     if len(vectors) == want and (want == 0 or _rank([v for _, v in vectors]) == want):
         return [label for label, _ in vectors]  # the usual case: exactly as many as needed
@@ -79,7 +103,22 @@ def greedy_rows(rows: Sequence[Sequence[int]], want: int, *, trusted: bool = Fal
     their order: the pivot columns of the reduced row echelon form of the transpose.
     ``trusted``: the rows are known to have rank ``want`` when there are no more of them
     (a vertex's n tight constraints, a facet's n vertices): then they are taken as they are,
-    and the checker tests their independence."""
+    and the checker tests their independence.
+
+    Args:
+        rows: integer rows, all of one length.
+        want: how many independent rows to pick.
+        trusted: take the rows as they are when there are no more than ``want`` of them.
+
+    Returns:
+        The indices of the chosen rows, increasing.
+
+    Example:
+        >>> greedy_rows([[1, 0], [2, 0], [0, 1]], 2)
+        [0, 2]
+        >>> greedy_rows([[1, 0], [2, 0]], 2, trusted=True)  # taken as they are
+        [0, 1]
+    """
     if not rows:
         return []
     if trusted and len(rows) <= want:
@@ -195,7 +234,27 @@ def _solve_in_span(free_rows, y, P: "flint.fmpz_mat"):
 
 def candidate_certificate(c) -> dict:
     """A candidate's certificate: the Gordan vector of a candidate without internal force, else
-    its hyperplanes P_j in s-coordinates (an analysis.Candidate)."""
+    its hyperplanes P_j in s-coordinates (an analysis.Candidate).
+
+    Args:
+        c: the analysed candidate (analysis.analyze_candidate).
+
+    Returns:
+        ``{"no_internal_force": {"y": [...]}}`` with y . e_ic >= 1 on every cone edge (a Gordan
+        vector, in coprime integers), or ``{"hyperplanes_s": [{"label", "c", "c0"}, ...]}``.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> h = candidate_certificate(c)["hyperplanes_s"][0]
+        >>> h["label"], [str(x) for x in h["c"]], str(h["c0"])
+        (1, ['0', '726', '396'], '-561')
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> two = analyze_candidate(square, friction_coefficients("1/2", 4), (1, 2))
+        >>> candidate_certificate(two)
+        {'no_internal_force': {'y': [Fraction(-1, 1), Fraction(1, 1)]}}
+    """
     if not c.graspable:
         # y . ê_ic >= 1 for every cone edge (rational directions: positive multiples of e_ic)
         rows = [[Fraction(-1), col.v[0], col.v[1]] for col in c.columns]
@@ -351,7 +410,26 @@ def _boundary(p: Polytope, apex, masks, H) -> dict:
 
 def piece_certificate(pr) -> dict:
     """A piece's certificate (a stable.PieceResult): its class, vertices, facets,
-    boundary triangulation, and the stages of its ball's and its cube's canonical centres."""
+    boundary triangulation, and the stages of its ball's and its cube's canonical centres.
+
+    Args:
+        pr: the analysed piece (a stable.PieceResult, one of ``Candidate.pieces``).
+
+    Returns:
+        The piece's certificate dict in the shape docs/certificates.md fixes: ``farkas`` for
+        an empty piece, else ``point_s``, ``implicit``, ``vertex_tight``, ``boundary``,
+        ``facet_vertices`` (or the flat H-representation) and the centres' stages.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> cert = piece_certificate(c.pieces[1])
+        >>> cert["point_s"], len(cert["inscribed_ball"]["stages"])
+        ([Fraction(1, 2), Fraction(29, 110), Fraction(31, 60)], 3)
+        >>> piece_certificate(c.pieces[0])["farkas"] != []  # an empty piece
+        True
+    """
     p = pr.piece
     cons = p.constraints
     # the defining constraints are not written: they follow from the candidate's
@@ -406,7 +484,28 @@ def stage_certificate(p: Polytope, center: Sequence, col: Sequence, trace: Seque
     (nu_j for the ball, m_j for the cube; balls.py): per stage its value, the facets it fixes
     and a combination proving both (module docstring). ``trace`` is the stages' (value, facets)
     as the certified LP stages found them (balls.Work.trace); without it they are read from
-    the centre."""
+    the centre.
+
+    Args:
+        p: a nonempty piece (regions.Polytope).
+        center: its canonical centre in s-coordinates (exact).
+        col: the column per constraint (nu_j = sqrt(nu2_j) for the ball, m_j for the cube).
+        trace: the (value, facets) of the certified LP stages, or empty to read them off.
+
+    Returns:
+        ``{"stages": [{"value", "tight", "multipliers"}, ...]}``, one entry per stage.
+
+    Example:
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> pr = c.pieces[1]
+        >>> nus = [sqrt(con.nu2) for con in pr.piece.constraints]
+        >>> stages = stage_certificate(pr.piece, pr.ball.center_s, nus)["stages"]
+        >>> [(st["value"], st["tight"]) for st in stages]
+        [(Radical('5*sqrt(2)/4'), [0, 1]), (Radical('5/2'), [2, 3]), (Radical('3'), [4, 6, 7])]
+    """
     cons = p.constraints
     rows = [con.c for con in cons]
     fixed: list = []
@@ -496,7 +595,23 @@ def _hull_triangles(P, facets) -> list[list[int]]:
 def epsilon_certificate(e) -> dict:
     """The certificate of a Ferrari–Canny epsilon (epsilon.Epsilon made by grasp_epsilon):
     the wrenches, and the boundary triangles of their hull with the nearest one (force
-    closure), or a normal N with N . w <= 0 for every wrench (epsilon = 0)."""
+    closure), or a normal N with N . w <= 0 for every wrench (epsilon = 0).
+
+    Args:
+        e: the grasp's epsilon (an epsilon.Epsilon, such as ``Candidate.epsilon``).
+
+    Returns:
+        A dict with ``reference`` and ``wrenches``, and ``triangles`` and ``nearest`` (force
+        closure) or ``normal`` (epsilon = 0).
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> cert = epsilon_certificate(c.epsilon)
+        >>> cert["reference"], len(cert["wrenches"]), len(cert["triangles"]), cert["nearest"]
+        ([Fraction(325, 51), Fraction(217, 51)], 6, 8, 7)
+    """
     P = [w.w for w in e.wrenches]
     out: dict = {"reference": list(e.reference), "wrenches": [list(p) for p in P]}
     facets = hull_facets(P) if len(P) >= 4 else None
@@ -525,7 +640,15 @@ FORMAT = "exactgrasp.certificates/1"
 def not_certified() -> list[tuple[str, str]]:
     """The claims an analysis document may make that carry no certificate, as (JSON path
     pattern, reason), in a fixed order (the same list whichever options made the document, so
-    that it cannot depend on what a worker process kept)."""
+    that it cannot depend on what a worker process kept).
+
+    Returns:
+        The list of (pattern, reason) pairs.
+
+    Example:
+        >>> not_certified()[0][0], len(not_certified())
+        ('*.float', 6)
+    """
     return [
         ("*.float", "a float is a convenience copy of the exact value beside it, not a claim"),
         ("candidates[*].stable.epsilon.status, candidates[*].icr.best_piece.epsilon.status",
