@@ -31,7 +31,18 @@ Ray = tuple[Fraction, ...]
 
 
 def canonical_ray(k: Sequence[Fraction]) -> Ray:
-    """Scale a nonnegative nonzero vector to the primitive integer vector (gcd 1)."""
+    """Scale a nonnegative nonzero vector to the primitive integer vector (gcd 1).
+
+    Args:
+        k: exact rationals (ints, Fractions or strings such as "3/4"), not all zero.
+
+    Returns:
+        The positive multiple of k with coprime integer entries, as a tuple of Fractions.
+
+    Example:
+        >>> [str(x) for x in canonical_ray(["1/2", 0, "3/4"])]
+        ['2', '0', '3']
+    """
     qs = [Fraction(x) for x in k]
     den = math.lcm(*(q.denominator for q in qs))
     ints = [int(q * den) for q in qs]
@@ -55,7 +66,24 @@ def _order(rays: Sequence[Ray]) -> list[Ray]:
 
 
 def extreme_rays_cdd(E1: Sequence[Sequence[Fraction]]) -> list[Ray]:
-    """Extreme rays of {k >= 0 : E1 k = 0} with cddlib's exact double description."""
+    """Extreme rays of {k >= 0 : E1 k = 0} with cddlib's exact double description.
+
+    Args:
+        E1: the 2 x n matrix of the cone edges' directions ê_ic (its columns), exact rationals.
+
+    Returns:
+        The span vectors h_1j (eqs. 4-8) in canonical form and order (module docstring).
+
+    Example:
+        >>> [[str(x) for x in r] for r in extreme_rays_cdd([[1, -1, 0, 0], [1, 0, -1, -1]])]
+        [['1', '1', '1', '0'], ['1', '1', '0', '1']]
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> E1 = [[col.v[0] for col in c.columns], [col.v[1] for col in c.columns]]
+        >>> [[str(x) for x in r] for r in extreme_rays_cdd(E1)][2]  # eq. (56)
+        ['264', '0', '90', '0', '0', '275']
+    """
     ncols = len(E1[0])
     rows = [[0] + list(r) for r in E1]
     rows += [[0] + [int(i == j) for i in range(ncols)] for j in range(ncols)]
@@ -66,7 +94,24 @@ def extreme_rays_cdd(E1: Sequence[Sequence[Fraction]]) -> list[Ray]:
 
 
 def extreme_rays_supports(E1: Sequence[Sequence[Fraction]]) -> list[Ray]:
-    """Extreme rays by enumerating supports of size 2 and 3 (independent of cddlib)."""
+    """Extreme rays by enumerating supports of size 2 and 3 (independent of cddlib).
+
+    Args:
+        E1: the 2 x n matrix of the cone edges' directions ê_ic (its columns), exact rationals.
+
+    Returns:
+        The span vectors h_1j (eqs. 4-8) in canonical form and order, as
+        :func:`extreme_rays_cdd` gives them.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> E1 = [[col.v[0] for col in c.columns], [col.v[1] for col in c.columns]]
+        >>> rays = extreme_rays_supports(E1)
+        >>> len(rays), [support(r) for r in rays], rays == extreme_rays_cdd(E1)
+        (4, [(2, 4), (3, 5), (0, 2, 5), (1, 2, 5)], True)
+    """
     ncols = len(E1[0])
     found = set()
     for size in (2, 3):
