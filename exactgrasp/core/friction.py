@@ -30,7 +30,16 @@ MAX_EDGES = 1 << 20
 
 @dataclass(frozen=True)
 class ConeEdge:
-    """Cone edge e_ic of edge ``edge`` (c = 1 or 2): rational direction ``v`` = ê_ic."""
+    """Cone edge e_ic of edge ``edge`` (c = 1 or 2): rational direction ``v`` = ê_ic.
+
+    Example:
+        >>> from exactgrasp import cone_edges, make_polygon
+        >>> e11 = cone_edges(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]).edges[0], "1/2")[0]
+        >>> e11.name, e11.v, e11.norm
+        ('k11', (Fraction(5, 1), Fraction(5, 2)), Radical('5*sqrt(5)/2'))
+        >>> e11.unit  # the paper's e_11 of section 5
+        (Radical('2*sqrt(5)/5'), Radical('sqrt(5)/5'))
+    """
 
     edge: int
     c: int
@@ -146,7 +155,24 @@ def _cone_edges(edge: Edge, mu: Fraction) -> tuple[ConeEdge, ...]:
 
 
 def cone_columns(edges: Sequence[Edge], mus: Sequence[Fraction]) -> list[ConeEdge]:
-    """The columns of E1 (eq. 5) for a candidate: e_11, e_12, e_21, ... in finger order."""
+    """The columns of E1 (eq. 5) for a candidate: e_11, e_12, e_21, ... in finger order.
+
+    Args:
+        edges: the candidate's edges, one per finger (``Polygon.edges``).
+        mus: the friction coefficient of every edge of the polygon (friction_coefficients),
+            indexed by edge label - 1.
+
+    Returns:
+        The ConeEdges, two per finger (one for a frictionless edge).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> cols = cone_columns([poly.edges[i - 1] for i in (1, 2, 4)], mus)
+        >>> [col.name for col in cols], cols[2].v
+        (['k11', 'k12', 'k21', 'k22', 'k41', 'k42'], (Fraction(-11, 2), Fraction(11, 1)))
+    """
     cols: list[ConeEdge] = []
     for e in edges:
         cols.extend(_cone_edges(e, mus[e.label - 1]))
