@@ -32,6 +32,12 @@ class Hyperplane:
     """P_j = {g_j = 0} with g_j(s) = c . s + c0 (rational, s-coordinates).
 
     ``lengths2`` are the L_i^2 of the candidate's edges, giving the arc-length form.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> h = Hyperplane(1, (Fraction(2), Fraction(-1)), Fraction(-1), (Fraction(4), 1))
+        >>> h.g_s([1, 1]), h.g_l([2, 1]), h.norm2_l, h.is_degenerate()
+        (Fraction(0, 1), Radical('0'), Fraction(2, 1), False)
     """
 
     label: int
@@ -81,7 +87,29 @@ class Hyperplane:
 
 def boundary_hyperplane(label: int, edges: Sequence[Edge], cols: Sequence[ConeEdge],
                         ray: Sequence[Fraction]) -> Hyperplane:
-    """P_label for the ray ``ray`` over columns ``cols`` (eq. 19), in s-coordinates."""
+    """P_label for the ray ``ray`` over columns ``cols`` (eq. 19), in s-coordinates.
+
+    Args:
+        label: the index j of the span vector h_1j (the hyperplane's label).
+        edges: the candidate's edges, one per finger.
+        cols: the columns of E1 (friction.cone_columns of ``edges``).
+        ray: the span vector in the rational basis ê_ic (cone.py), one entry per column.
+
+    Returns:
+        The Hyperplane g_j(s) = c . s + c0 (eqs. 13, 19).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> from exactgrasp.core.friction import cone_columns
+        >>> edges = [poly.edges[i - 1] for i in (1, 2, 4)]
+        >>> cols = cone_columns(edges, mus)
+        >>> ray = (264, 0, 90, 0, 0, 275)  # h_13 of candidate 1-2-4 (cone.py)
+        >>> h = boundary_hyperplane(3, edges, cols, ray)
+        >>> [str(x) for x in h.c], str(h.c0), h.unit_form()[1]
+        (['6600', '10890', '9900'], '-12375', Radical('-15*sqrt(2)/4'))
+    """
     c, c0 = [], Fraction(0)
     for e in edges:
         fx = sum((k * col.v[0] for k, col in zip(ray, cols) if col.edge == e.label), Fraction(0))
@@ -93,7 +121,26 @@ def boundary_hyperplane(label: int, edges: Sequence[Edge], cols: Sequence[ConeEd
 
 
 def paper_k(ray: Sequence[Fraction], cols: Sequence[ConeEdge]) -> tuple[Radical, ...]:
-    """The ray in the paper's basis (unit cone edges e_ic), scaled to unit length (eq. 56)."""
+    """The ray in the paper's basis (unit cone edges e_ic), scaled to unit length (eq. 56).
+
+    Args:
+        ray: the span vector in the rational basis ê_ic (cone.py).
+        cols: the columns of E1 it is expressed over (friction.cone_columns).
+
+    Returns:
+        The unit vector k of the paper, exact (Radicals).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> from exactgrasp.core.friction import cone_columns
+        >>> edges = [poly.edges[i - 1] for i in (1, 2, 4)]
+        >>> cols = cone_columns(edges, mus)
+        >>> ray = (264, 0, 90, 0, 0, 275)  # h_13 of candidate 1-2-4 (cone.py)
+        >>> [str(x) for x in paper_k(ray, cols)]
+        ['2*sqrt(2)/5', '0', '3*sqrt(2)/10', '0', '0', 'sqrt(2)/2']
+    """
     k = [r * col.norm for r, col in zip(ray, cols)]
     n2 = sum((r * r * col.length2 for r, col in zip(ray, cols)), Fraction(0))
     nrm = sqrt(n2)
@@ -104,6 +151,26 @@ def moment_matrices(edges: Sequence[Edge], cols: Sequence[ConeEdge]):
     """A (n x 2n, eq. 14) and b (1 x 2n, eq. 16) in the paper's unit basis, exact.
 
     Columns follow ``cols``; row i of A holds [t_i (x)] e_ic in the columns of finger i.
+
+    Args:
+        edges: the candidate's edges, one per finger.
+        cols: the columns of E1 (friction.cone_columns of ``edges``).
+
+    Returns:
+        (A, b): A as a list of n rows of 2n Radicals, b as a list of 2n Radicals.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> from exactgrasp.core.friction import cone_columns
+        >>> edges = [poly.edges[i - 1] for i in (1, 2, 4)]
+        >>> cols = cone_columns(edges, mus)
+        >>> A, b = moment_matrices(edges, cols)
+        >>> [str(x) for x in A[0]]
+        ['2*sqrt(5)/5', '2*sqrt(5)/5', '0', '0', '0', '0']
+        >>> [str(x) for x in b[:2]]
+        ['-12*sqrt(5)/5', '-16*sqrt(5)/5']
     """
     A = []
     for e in edges:
