@@ -80,7 +80,14 @@ _PIECE_SLACK = 1e-9
 
 @dataclass(frozen=True)
 class Wrench:
-    """Primitive wrench w_ic = (e_ic, (r_i - c) (x) e_ic / rho) of cone edge ``name`` (k_ic)."""
+    """Primitive wrench w_ic = (e_ic, (r_i - c) (x) e_ic / rho) of cone edge ``name`` (k_ic).
+
+    Example:
+        >>> from exactgrasp.core.numbers import Radical
+        >>> w = Wrench("k11", (Radical(1), Radical(0), Radical("1/2")))
+        >>> w.name, [str(x) for x in w.w]
+        ('k11', ['1', '0', '1/2'])
+    """
 
     name: str
     w: tuple[Radical, Radical, Radical]
@@ -96,6 +103,14 @@ class Epsilon:
     ``facet`` names the wrenches on the nearest facet (the first in the order of sorted names
     when several are equally near); ``facets`` counts the hull's facets (0 when flat);
     ``rho`` is the torque scale used.
+
+    Example:
+        >>> from exactgrasp.core.numbers import Radical
+        >>> cube = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+        >>> ws = [Wrench(f"w{i}", tuple(map(Radical, p))) for i, p in enumerate(cube)]
+        >>> e = hull_epsilon(ws)  # the cube [-1, 1]^3: every facet at distance 1
+        >>> e.status, e.epsilon, e.facets, e.force_closure
+        ('force closure', Radical('1'), 6, True)
     """
 
     status: str
@@ -164,7 +179,19 @@ def sqrt_bounds(x: Radical, places: int = PLACES) -> tuple[Fraction, Fraction]:
 
 def centroid(polygon: Polygon) -> tuple[Fraction, Fraction]:
     """The area centroid of the polygon (shoelace formula), exact: the torque reference c
-    (Polygon.centroid, computed once per polygon)."""
+    (Polygon.centroid, computed once per polygon).
+
+    Args:
+        polygon: the object.
+
+    Returns:
+        The centroid (x, y) as Fractions.
+
+    Example:
+        >>> from exactgrasp import make_polygon
+        >>> centroid(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]))
+        (Fraction(325, 51), Fraction(217, 51))
+    """
     return polygon.centroid
 
 
@@ -201,7 +228,30 @@ def torque_scale(polygon: Polygon, scale: object = "radius") -> Radical:
 def grasp_wrenches(edges: Sequence[Edge], columns: Sequence[ConeEdge], s: Sequence,
                    c: Sequence, rho: Radical) -> list[Wrench]:
     """The primitive wrenches of the grasp with fingers at s (fractions of the edges): one per
-    cone edge (column of E1, eq. 5), in the order of ``columns``."""
+    cone edge (column of E1, eq. 5), in the order of ``columns``.
+
+    Args:
+        edges: the candidate's edges, one per finger.
+        columns: the columns of E1 (friction.cone_columns of ``edges``).
+        s: each finger's position as a fraction of its edge (exact).
+        c: the torque reference point (:func:`centroid`).
+        rho: the torque scale (:func:`torque_scale`).
+
+    Returns:
+        One Wrench per column, exact.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.friction import cone_columns
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> edges = [poly.edges[i - 1] for i in (1, 2, 4)]
+        >>> cols = cone_columns(edges, friction_coefficients("1/2", 4))
+        >>> s = [Fraction(1, 2), Fraction(3, 11), Fraction(1, 2)]
+        >>> ws = grasp_wrenches(edges, cols, s, centroid(poly), 1)
+        >>> len(ws), ws[0].name, [str(x) for x in ws[0].w]
+        (6, 'k11', ['2*sqrt(5)/5', 'sqrt(5)/5', '-248*sqrt(5)/255'])
+    """
     pos = {e.label: e.point(x) for e, x in zip(edges, s)}
     inv_rho = 1 / Radical(rho)
     out = []
@@ -240,7 +290,22 @@ def _ball_sign(x) -> int | None:
 
 def hull_facets(P: Sequence[tuple[Radical, ...]]):
     """The facets of conv P in R^3 as :func:`_facets` finds them: (point indices on it, outward
-    normal N, the index of a point on it) each, or None when conv P is flat."""
+    normal N, the index of a point on it) each, or None when conv P is flat.
+
+    Args:
+        P: points of R^3 with exact coordinates (Radicals).
+
+    Returns:
+        The list of facets, or None when the points span no 3-dimensional hull.
+
+    Example:
+        >>> from exactgrasp.core.numbers import Radical
+        >>> cube = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+        >>> facets = hull_facets([tuple(map(Radical, p)) for p in cube])
+        >>> len(facets), sorted(on for on, _, _ in facets)[0]
+        (6, (0, 1, 2, 3))
+        >>> hull_facets([tuple(map(Radical, p)) for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0)]])
+    """
     return _facets(P)
 
 
@@ -293,7 +358,27 @@ def _facets(P: Sequence[tuple[Radical, ...]]):
 
 
 def hull_epsilon(wrenches: Sequence[Wrench], rho: Radical = Radical(1)) -> Epsilon:
-    """epsilon of the wrench hull conv{w} (module docstring), every decision exact."""
+    """epsilon of the wrench hull conv{w} (module docstring), every decision exact.
+
+    Args:
+        wrenches: the primitive wrenches (:func:`grasp_wrenches`).
+        rho: the torque scale they were made with (recorded in the result).
+
+    Returns:
+        The Epsilon (its status, epsilon^2, nearest facet and facet count).
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.friction import cone_columns
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> edges = [poly.edges[i - 1] for i in (1, 2, 4)]
+        >>> cols = cone_columns(edges, friction_coefficients("1/2", 4))
+        >>> s = [Fraction(1, 2), Fraction(3, 11), Fraction(1, 2)]
+        >>> e = hull_epsilon(grasp_wrenches(edges, cols, s, centroid(poly), 1))
+        >>> e.status, e.facet, round(float(e), 6), e.bounds(6)[0]
+        ('force closure', ('k21', 'k41', 'k42'), 0.284778, Fraction(142389, 500000))
+    """
     P = [w.w for w in wrenches]
     names = [w.name for w in wrenches]
     facets = _facets(P)
@@ -362,7 +447,19 @@ def grasp_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[in
 
 def float_epsilon(points: Sequence[Sequence[float]]) -> float:
     """epsilon of conv(points) in floats by the same brute force (0 when the origin is not
-    clearly inside): only to *propose* search points, never to report a value."""
+    clearly inside): only to *propose* search points, never to report a value.
+
+    Args:
+        points: points of R^3 as floats (the wrenches' float copies).
+
+    Returns:
+        The float distance from the origin to the nearest facet plane, or 0.0.
+
+    Example:
+        >>> cube = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+        >>> float_epsilon(cube), float_epsilon([(x + 2, y, z) for x, y, z in cube])
+        (1.0, 0.0)
+    """
     m = len(points)
     best = math.inf
     any_facet = False
@@ -395,7 +492,17 @@ def float_epsilon(points: Sequence[Sequence[float]]) -> float:
 class BestEpsilon:
     """The largest epsilon found over the GFPR: at ``s`` (fractions of the edges), in ``piece``
     (the first full-dimensional piece containing s), decided exactly among ``proposals``
-    float-proposed points (``evaluations`` float ones) and the start point."""
+    float-proposed points (``evaluations`` float ones) and the start point.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> c = analyze_candidate(poly, mus, (1, 2, 4))
+        >>> b = best_epsilon(poly, mus, (1, 2, 4), c.pieces, budget=20, keep=1)
+        >>> b.epsilon.status, b.piece.full_dimensional, len(b.s)
+        ('force closure', True, 3)
+    """
 
     epsilon: Epsilon
     piece: object
@@ -468,6 +575,34 @@ def best_epsilon(polygon: Polygon, mus: Sequence[Fraction], labels: Sequence[int
     A lower bound on the supremum over the GFPR, not a certified maximum. Deterministic for a given ``seed``. ``start`` (e.g. the
     stable centre, fractions s, possibly irrational) is evaluated exactly too and wins ties, so
     the result is never below it.
+
+    Args:
+        polygon: the object.
+        mus: one exact friction coefficient per edge.
+        labels: the edges that carry a finger.
+        pieces: the candidate's pieces (``Candidate.pieces``); only full-dimensional ones count.
+        scale: the torque scale rho (:func:`torque_scale`).
+        budget: about how many seeds to score in all.
+        keep: how many of the best seeds the compass search refines.
+        seed: the seed of the random weights (the result is deterministic for it).
+        min_step: the smallest compass step.
+        start: a point (fractions s) evaluated exactly too, which wins ties; or None.
+
+    Returns:
+        The BestEpsilon, or None when no piece is full-dimensional.
+
+    Raises:
+        InputError: a ``scale`` that is neither ``"radius"`` nor a positive exact number.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> c = analyze_candidate(poly, mus, (1, 2, 4))
+        >>> centre = c.stable.ball.center_s
+        >>> b = best_epsilon(poly, mus, (1, 2, 4), c.pieces, budget=20, keep=1, start=centre)
+        >>> b.epsilon.epsilon2 >= grasp_epsilon(poly, mus, (1, 2, 4), centre).epsilon2
+        True
     """
     full = [getattr(p, "piece", p) for p in pieces]
     full = [p for p in full if p.full_dimensional]
