@@ -24,7 +24,22 @@ _QTYPES = (int, Fraction)
 
 
 def is_rational_matrix(M: Sequence[Sequence]) -> bool:
-    """True when every entry is an int or a Fraction (bools excluded)."""
+    """True when every entry is an int or a Fraction (bools excluded).
+
+    Such a matrix takes the fast ``fmpq_mat`` path.
+
+    Args:
+        M: a matrix (a sequence of rows).
+
+    Returns:
+        Whether every entry's type is exactly int or Fraction.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp.core.linalg import is_rational_matrix
+        >>> is_rational_matrix([[1, Fraction(1, 2)]]), is_rational_matrix([[1, 0.5]])
+        (True, False)
+    """
     return all(type(x) in _QTYPES for row in M for x in row)
 
 
@@ -74,13 +89,40 @@ def _q_nullspace(M: Sequence[Sequence]) -> list[list[Fraction]]:
 
 
 def q_matmul(A: Sequence[Sequence], B: Sequence[Sequence]) -> list[tuple[Fraction, ...]]:
-    """The product A B of rational matrices (rows of Fractions), in C."""
+    """The product A B of rational matrices (rows of Fractions), in C.
+
+    Args:
+        A: an m x n rational matrix (ints or Fractions).
+        B: an n x p rational matrix.
+
+    Returns:
+        The m x p product as a list of row tuples of Fractions.
+
+    Example:
+        >>> from exactgrasp.core.linalg import q_matmul
+        >>> q_matmul([[1, 2]], [[3], [4]])
+        [(Fraction(11, 1),)]
+    """
     P = _qmat(A) * _qmat(B)
     return [tuple(_frac(P[i, k]) for k in range(P.ncols())) for i in range(P.nrows())]
 
 
 def q_inverse(M: Sequence[Sequence]) -> list[list[Fraction]] | None:
-    """The inverse of a square rational matrix (Fractions), or None when it is singular."""
+    """The inverse of a square rational matrix (Fractions), or None when it is singular.
+
+    Args:
+        M: a square rational matrix (ints or Fractions).
+
+    Returns:
+        The inverse as rows of Fractions, or None when M is singular.
+
+    Example:
+        >>> from exactgrasp.core.linalg import q_inverse
+        >>> q_inverse([[2, 0], [0, 4]])
+        [[Fraction(1, 2), Fraction(0, 1)], [Fraction(0, 1), Fraction(1, 4)]]
+        >>> q_inverse([[1, 2], [2, 4]]) is None
+        True
+    """
     try:
         inv = _qmat(M).inv()
     except ZeroDivisionError:
@@ -92,7 +134,19 @@ def q_inverse(M: Sequence[Sequence]) -> list[list[Fraction]] | None:
 def q_left_null_vector(M: Sequence[Sequence]) -> list[Fraction] | None:
     """For a rational (k+1) x k matrix M of rank k: the y != 0 with y^T M = 0 (unique up to
     scale; the null-space basis vector of nullspace(M^T), its free entry 1). None when
-    rank M < k."""
+    rank M < k.
+
+    Args:
+        M: a (k+1) x k rational matrix.
+
+    Returns:
+        The left null vector as a list of Fractions, or None.
+
+    Example:
+        >>> from exactgrasp.core.linalg import q_left_null_vector
+        >>> q_left_null_vector([[1, 0], [0, 1], [1, 1]])
+        [Fraction(-1, 1), Fraction(-1, 1), Fraction(1, 1)]
+    """
     ns = nullspace([list(col) for col in zip(*M)]) if M and M[0] else None
     if ns is None or len(ns) != 1:
         return None
@@ -104,7 +158,20 @@ def _copy(M: Sequence[Sequence]) -> list[list]:
 
 
 def rref(M: Sequence[Sequence]) -> tuple[list[list], list[int]]:
-    """Reduced row echelon form and the pivot columns (Gauss-Jordan, exact)."""
+    """Reduced row echelon form and the pivot columns (Gauss-Jordan, exact).
+
+    Args:
+        M: a matrix of exact numbers (ints, Fractions or Radicals).
+
+    Returns:
+        The pair (R, pivots): the reduced matrix and its pivot column indices.
+
+    Example:
+        >>> from exactgrasp.core.linalg import rref
+        >>> R, pivots = rref([[1, 2, 3], [2, 4, 7]])
+        >>> [[str(x) for x in row] for row in R], pivots
+        ([['1', '2', '0'], ['0', '0', '1']], [0, 2])
+    """
     if M and M[0] and is_rational_matrix(M):
         return _q_rref(M)
     A = _copy(M)
@@ -210,7 +277,21 @@ def solve(M: Sequence[Sequence], b: Sequence):
 
 
 def nullspace(M: Sequence[Sequence], ncols: int | None = None) -> list[list]:
-    """A basis of {x : M x = 0}: one vector per free column, that column's entry = 1."""
+    """A basis of {x : M x = 0}: one vector per free column, that column's entry = 1.
+
+    Args:
+        M: a matrix of exact numbers (ints, Fractions or Radicals).
+        ncols: the number of columns, used only when M has no rows (then the basis is the
+            identity of that size).
+
+    Returns:
+        The basis vectors, each a list of exact numbers.
+
+    Example:
+        >>> from exactgrasp.core.linalg import nullspace
+        >>> nullspace([[1, 1, 0], [0, 0, 1]])
+        [[Fraction(-1, 1), Fraction(1, 1), Fraction(0, 1)]]
+    """
     if not M:
         return [[Fraction(int(i == j)) for i in range(ncols or 0)] for j in range(ncols or 0)]
     cols = len(M[0])
@@ -229,5 +310,19 @@ def nullspace(M: Sequence[Sequence], ncols: int | None = None) -> list[list]:
 
 
 def cross(a: Sequence, b: Sequence):
-    """The paper's planar cross product a (x) b = a_x b_y - a_y b_x (eqs. 17-18)."""
+    """The paper's planar cross product a (x) b = a_x b_y - a_y b_x (eqs. 17-18).
+
+    Args:
+        a: a planar vector (x, y) of exact numbers.
+        b: a planar vector (x, y) of exact numbers.
+
+    Returns:
+        The scalar a_x b_y - a_y b_x.
+
+    Example:
+        >>> from exactgrasp.core.linalg import cross
+        >>> cross((1, 2), (3, 4))
+        -2
+    """
+
     return a[0] * b[1] - a[1] * b[0]
