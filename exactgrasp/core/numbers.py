@@ -392,7 +392,19 @@ def printing_is_canonical() -> bool:
     word-size factoring): then each value prints the same whatever else the process computed.
     After an unsplit integer of 2^64 or more, a radicand may keep a square factor p^2 hidden
     until p turns up elsewhere, so a printed form can depend on what the process met before
-    (equality, hashing and signs never do)."""
+    (equality, hashing and signs never do).
+
+    Returns:
+        False once such an unsplit integer has been met, True before.
+
+    Example:
+        In a fresh process (tests that feed huge radicands may have turned it False, so the
+        flag itself is not printed here):
+
+        >>> from exactgrasp.core.numbers import printing_is_canonical, sqrt
+        >>> str(sqrt(12)), type(printing_is_canonical()).__name__
+        ('2*sqrt(3)', 'bool')
+    """
     return not _UNSPLIT
 
 
@@ -1016,7 +1028,23 @@ def _sqrt_cached(value) -> Radical:
 
 
 def to_exact(value: object) -> Radical:
-    """Any exact number (int, Fraction, Radical) as a Radical; floats are refused."""
+    """Any exact number (int, Fraction, Radical) as a Radical; floats are refused.
+
+    Args:
+        value: an int, Fraction or Radical.
+
+    Returns:
+        The same value as a :class:`Radical` (a Radical is returned unchanged).
+
+    Raises:
+        TypeError: ``value`` is a float.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp.core.numbers import to_exact
+        >>> to_exact(Fraction(1, 2))
+        Radical('1/2')
+    """
     if isinstance(value, Radical):
         return value
     if isinstance(value, float):
@@ -1025,7 +1053,20 @@ def to_exact(value: object) -> Radical:
 
 
 def is_exact(value: object) -> bool:
-    """True for int, Fraction and Radical values (never for float)."""
+    """True for int, Fraction and Radical values (never for float).
+
+    Args:
+        value: any object.
+
+    Returns:
+        Whether ``value`` is an int (not a bool), a Fraction or a Radical.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp.core.numbers import is_exact, sqrt
+        >>> is_exact(Fraction(1, 3)), is_exact(sqrt(2)), is_exact(0.5), is_exact(True)
+        (True, True, False, False)
+    """
     return isinstance(value, (int, Fraction, Radical)) and not isinstance(value, bool)
 
 
@@ -1034,7 +1075,22 @@ def largest_integer(holds, guess: int, step: int = 1) -> int:
     fails beyond it, each answer decided exactly by the caller (e.g. ``n * n <= x`` for a
     Radical x). ``guess`` and ``step`` (a float's proposal and its error) only start the
     search: the bracket lo, hi with holds(lo) and not holds(hi) grows by doubling, then bisects.
+
+    Args:
+        holds: a predicate on integers, true up to the answer and false beyond it.
+        guess: a starting estimate of the answer (e.g. from a float).
+        step: the half-width of the first bracket around ``guess``.
+
+    Returns:
+        The largest n with ``holds(n)``, whatever the quality of ``guess``.
+
+    Example:
+        >>> from exactgrasp.core.numbers import largest_integer, sqrt
+        >>> x = 10 * sqrt(2)
+        >>> largest_integer(lambda n: n * n <= x, 4)
+        3
     """
+
     lo, hi = guess - step, guess + step
     while not holds(lo):
         lo -= 2 * (hi - lo)
