@@ -33,6 +33,13 @@ class Edge:
     """Edge ``label`` from ``start`` (r_0i) to ``end``.
 
     ``d`` = end - start = L_i t_i and ``inward`` = L_i n_i are rational; ``length2`` = L_i^2.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import make_polygon
+        >>> e = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]).edge(3)
+        >>> str(e.length), [str(x) for x in e.n], e.point(Fraction(1, 2))
+        ('5*sqrt(2)', ['-sqrt(2)/2', '-sqrt(2)/2'], (Fraction(21, 2), Fraction(9, 2)))
     """
 
     label: int
@@ -100,7 +107,19 @@ class Polygon:
 
 
 def area_centroid(vs: Sequence[Vec]) -> Vec:
-    """The area centroid of the closed polygon through ``vs`` (shoelace formula), exact."""
+    """The area centroid of the closed polygon through ``vs`` (shoelace formula), exact.
+
+    Args:
+        vs: the vertices (x, y) of a polygon with nonzero area, in either orientation.
+
+    Returns:
+        The centroid (c_x, c_y) as Fractions.
+
+    Example:
+        >>> from exactgrasp.core.polygon import area_centroid
+        >>> area_centroid([(2, 7), (2, 2), (13, 2), (8, 7)])
+        (Fraction(325, 51), Fraction(217, 51))
+    """
     vs = tuple(vs)
     ks = [(x0 * y1 - x1 * y0, x0 + x1, y0 + y1)
           for (x0, y0), (x1, y1) in zip(vs, vs[1:] + vs[:1])]
@@ -251,7 +270,21 @@ def _conflict(segs: Sequence[tuple[Vec, Vec]], i: int, j: int) -> str | None:
 def first_conflict_quadratic(segs: Sequence[tuple[Vec, Vec]],
                              rows: int | None = None) -> tuple[int, int] | None:
     """The first pair of edges (i < j, 0-based, in that order) in conflict (_conflict), every
-    pair compared: O(n^2). Only the first ``rows`` values of i when given."""
+    pair compared: O(n^2). Only the first ``rows`` values of i when given.
+
+    Args:
+        segs: the edges of the closed polyline, each a pair (start, end) of exact points.
+        rows: when given, only i < rows is tried.
+
+    Returns:
+        The pair (i, j), or None when no pair conflicts.
+
+    Example:
+        >>> from exactgrasp.core.polygon import first_conflict_quadratic
+        >>> bow = [(0, 0), (1, 1), (1, 0), (0, 1)]          # a bow tie: edges 0 and 2 cross
+        >>> first_conflict_quadratic(list(zip(bow, bow[1:] + bow[:1])))
+        (0, 2)
+    """
     N = len(segs)
     for i in range(N if rows is None else min(rows, N)):
         for j in range(i + 1, N):
@@ -270,7 +303,22 @@ def first_conflict(segs: Sequence[tuple[Vec, Vec]]) -> tuple[int, int] | None:
     """A pair of edges (i < j, 0-based) in conflict (_conflict), or None when the closed
     polyline is simple: a Shamos-Hoey sweep, O(n log n) exact predicates. The pair is the
     first in label order (as :func:`first_conflict_quadratic` finds) when that takes at most
-    NAME_BUDGET comparisons, else the first pair the sweep meets."""
+    NAME_BUDGET comparisons, else the first pair the sweep meets.
+
+    Args:
+        segs: the edges of the closed polyline, each a pair (start, end) of exact points.
+
+    Returns:
+        The pair (i, j), or None when the polyline is simple.
+
+    Example:
+        >>> from exactgrasp.core.polygon import first_conflict
+        >>> bow = [(0, 0), (1, 1), (1, 0), (0, 1)]
+        >>> square = [(0, 0), (1, 0), (1, 1), (0, 1)]
+        >>> [first_conflict(list(zip(v, v[1:] + v[:1]))) for v in (bow, square)]
+        [(0, 2), None]
+    """
+
     segs = _integral(segs)
     found = _sweep(segs)
     if found is None:
