@@ -27,7 +27,17 @@ __all__ = ["PieceResult", "choose_stable", "contact_points", "rank_key_compare",
 @dataclass(frozen=True)
 class PieceResult:
     """A piece with its exact volume (arc length), largest inscribed ball and largest cube
-    (icr.Cube: the independent contact regions), both None if the piece is flat."""
+    (icr.Cube: the independent contact regions), both None if the piece is flat.
+
+    ``radius`` is the ball's radius (eq. 53), 0 for a flat piece.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> best = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)).stable
+        >>> best.piece.key, str(best.radius), str(best.volume)
+        ((1, 2, 2), '5*sqrt(2)/4', '1075/8')
+    """
 
     piece: Piece
     volume: Radical
@@ -56,7 +66,25 @@ def _compare(x: PieceResult, y: PieceResult) -> int:
 
 
 def choose_stable(pieces: Sequence[PieceResult]) -> PieceResult | None:
-    """The Stable GFPR among the pieces, or None when no piece is full-dimensional."""
+    """The Stable GFPR among the pieces, or None when no piece is full-dimensional.
+
+    The largest inscribed radius wins (eq. 53), then the larger volume, then the smaller
+    (q, r, side).
+
+    Args:
+        pieces: a candidate's pieces with their balls and volumes.
+
+    Returns:
+        The most stable full-dimensional piece, or None.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.stable import choose_stable
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> choose_stable(c.pieces).piece.key, choose_stable([]) is None
+        ((1, 2, 2), True)
+    """
     full = [p for p in pieces if p.ball is not None]
     if not full:
         return None
@@ -64,7 +92,22 @@ def choose_stable(pieces: Sequence[PieceResult]) -> PieceResult | None:
 
 
 def tie_ranked(pieces: Sequence[PieceResult]) -> list[PieceResult]:
-    """Full-dimensional pieces from most to least stable (the order of the table)."""
+    """Full-dimensional pieces from most to least stable (the order of the table).
+
+    Args:
+        pieces: a candidate's pieces with their balls and volumes.
+
+    Returns:
+        The full-dimensional pieces, sorted as :func:`choose_stable` ranks them.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.stable import tie_ranked
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> [p.piece.key for p in tie_ranked(c.pieces)][:3], len(c.pieces)
+        ([(1, 2, 2), (1, 4, 2), (2, 3, 1)], 12)
+    """
     return sorted((p for p in pieces if p.ball is not None), key=functools.cmp_to_key(_compare))
 
 
@@ -95,7 +138,28 @@ def contact_points(edges: Sequence[Edge], center_s: Sequence[Radical]) -> list[t
 def rank_key_compare(a: tuple, b: tuple, metric=lambda p: p.radius) -> int:
     """Compare (stable PieceResult or None, edges) pairs for the ranking of candidates: the
     larger ``metric`` (the radius; icr ranks by the cube's half-width), then the larger volume,
-    then the smaller edge labels."""
+    then the smaller edge labels.
+
+    Args:
+        a: a pair (stable PieceResult or None, edge labels).
+        b: a pair (stable PieceResult or None, edge labels).
+        metric: the quantity compared first, larger first (default: the radius).
+
+    Returns:
+        Negative when ``a`` ranks first, positive when ``b`` does, 0 for equal pairs; a
+        candidate with no stable piece ranks after every one that has one.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.stable import rank_key_compare
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> s = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)).stable
+        >>> rank_key_compare((s, (1, 2, 4)), (None, (1, 2, 3)))
+        -1
+        >>> rank_key_compare((None, (1, 2, 4)), (None, (1, 2, 3)))
+        1
+    """
+
     (pa, ea), (pb, eb) = a, b
     if pa is None or pb is None:
         if pa is None and pb is None:
