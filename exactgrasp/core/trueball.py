@@ -192,6 +192,15 @@ class TrueBall:
     ``in_single_piece``: that ball lies in one piece (``piece``, the first such (q, r, side));
     ``best_piece_radius`` is the paper's answer (eq. 53). ``source`` is "piece" when the ball is
     the largest piece ball, "search" when the search found a strictly larger one.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.trueball import candidate_true_ball
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> tb = candidate_true_ball(c)
+        >>> str(tb.radius_lower), str(tb.radius_upper), tb.piece, tb.exceeds_pieces
+        ('5*sqrt(2)/4', '5*sqrt(2)/4', (1, 2, 2), False)
     """
 
     radius_lower: object
@@ -245,6 +254,29 @@ def true_ball(hyperplanes: Sequence[Hyperplane], pieces: Sequence, *, rel_tol=RE
 
     ``pieces`` are the candidate's PieceResults (stable.py: piece, ball). The result's
     radius_lower is certified exactly; radius_upper is a rigorous bound (module docstring).
+
+    Args:
+        hyperplanes: the candidate's hyperplanes (eqs. 41-44), at least two.
+        pieces: the candidate's PieceResults.
+        rel_tol: the relative gap above the lower bound at which the cell search stops.
+        max_cells: the largest number of cells the upper-bound search evaluates.
+        search: whether a float local search looks for a ball larger than the best piece's
+            (its ball is certified exactly before it is used).
+
+    Returns:
+        The :class:`TrueBall`, or None when the GFPR is empty.
+
+    Example:
+        For the paper's candidate the largest piece ball (eq. 53) is proved the largest ball
+        of the whole GFPR (the upper bound meets it):
+
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.trueball import true_ball
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> tb = true_ball(c.hyperplanes, c.pieces, search=False)
+        >>> tb.radius_upper == tb.radius_lower == c.stable.radius, tb.source
+        (True, 'piece')
     """
     nonempty = [p for p in pieces if not p.piece.empty]
     if len(hyperplanes) < 2 or not nonempty:
@@ -278,7 +310,24 @@ def true_ball(hyperplanes: Sequence[Hyperplane], pieces: Sequence, *, rel_tol=RE
 
 
 def candidate_true_ball(candidate, **kw) -> TrueBall | None:
-    """:func:`true_ball` for an analysis.Candidate (with its pieces)."""
+    """:func:`true_ball` for an analysis.Candidate (with its pieces).
+
+    Args:
+        candidate: an analysis.Candidate that kept its pieces.
+        **kw: passed on to :func:`true_ball` (rel_tol, max_cells, search).
+
+    Returns:
+        The :class:`TrueBall`, or None when the candidate is not graspable or has no pieces.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.trueball import candidate_true_ball
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> mus = friction_coefficients("1/2", 4)
+        >>> str(candidate_true_ball(analyze_candidate(poly, mus, (1, 2, 4))).radius_lower)
+        '5*sqrt(2)/4'
+    """
+
     if not candidate.graspable or not candidate.pieces:
         return None
     return true_ball(candidate.hyperplanes, candidate.pieces, **kw)
