@@ -27,7 +27,19 @@ __all__ = ["triangulate", "face_triangulator", "volume_s", "volume_l", "simplex_
 
 
 def simplex_volume(points: Sequence[Sequence[Fraction]]) -> Fraction:
-    """|det[1 ... 1; v_1 ... v_(n+1)]| / n! for n+1 points of R^n (eq. 54)."""
+    """|det[1 ... 1; v_1 ... v_(n+1)]| / n! for n+1 points of R^n (eq. 54).
+
+    Args:
+        points: the n+1 vertices of a simplex in R^n, exact rationals.
+
+    Returns:
+        Its volume, a Fraction (0 for a degenerate simplex).
+
+    Example:
+        >>> from exactgrasp.core.volume import simplex_volume
+        >>> simplex_volume([(0, 0), (1, 0), (0, 1)]), simplex_volume([(0, 0), (2, 0), (0, 3)])
+        (Fraction(1, 2), Fraction(3, 1))
+    """
     n = len(points) - 1
     M = [[Fraction(1)] * (n + 1)] + [[p[i] for p in points] for i in range(n)]
     return abs(det(M)) / math.factorial(n)
@@ -40,6 +52,22 @@ def triangulate(piece: Polytope) -> list[tuple[int, ...]]:
     nonempty sets F ∩ T_j (T_j: the vertices where constraint j is tight): every proper face of
     F lies in a facet of F, and each facet of F is F ∩ T_j for a constraint j tight on it and
     not on F. So the face lattice needs no rank computation.
+
+    Args:
+        piece: a bounded polytope in s-coordinates.
+
+    Returns:
+        The simplices, each a tuple of dimension + 1 vertex indices; [] unless the piece is
+        full-dimensional.
+
+    Example:
+        The unit box of two fingers (edges of length 2 and 3), cut into two triangles:
+
+        >>> from exactgrasp.core.regions import box_constraints, make_polytope
+        >>> from exactgrasp.core.volume import triangulate
+        >>> box = make_polytope(box_constraints([4, 9]), [4, 9])
+        >>> box.vertices_s[3], triangulate(box)
+        ((Fraction(1, 1), Fraction(1, 1)), [(0, 1, 3), (0, 2, 3)])
     """
     if not piece.full_dimensional:
         return []
@@ -52,7 +80,23 @@ def face_triangulator(masks: Sequence[int]):
     of the points where it is tight: ``tri(face, dim)`` is the tuple of simplices (tuples of
     dim + 1 point indices) of the face ``face`` (a mask) of dimension ``dim``. A face's
     triangulation depends on the face alone (its apex is its lowest index), so faces that
-    share a sub-face triangulate it alike."""
+    share a sub-face triangulate it alike.
+
+    Args:
+        masks: per constraint, the bit mask of the point indices where it is tight.
+
+    Returns:
+        The function ``tri(face, dim)`` (cached).
+
+    Example:
+        The square with corners 0: (0, 0), 1: (1, 0), 2: (1, 1), 3: (0, 1) and its four sides
+        x = 0 (points 0, 3), x = 1 (1, 2), y = 0 (0, 1), y = 1 (2, 3):
+
+        >>> from exactgrasp.core.volume import face_triangulator
+        >>> tri = face_triangulator([0b1001, 0b0110, 0b0011, 0b1100])
+        >>> tri(0b1111, 2), tri(0b0110, 1)
+        (((0, 1, 2), (0, 2, 3)), ((1, 2),))
+    """
     tight = [t for t in set(masks) if t]
 
     @lru_cache(maxsize=None)
@@ -73,7 +117,22 @@ def face_triangulator(masks: Sequence[int]):
 
 
 def volume_s(piece: Polytope) -> Fraction:
-    """Volume of the piece in s-coordinates (rational); 0 unless full-dimensional."""
+    """Volume of the piece in s-coordinates (rational); 0 unless full-dimensional.
+
+    The sum of the simplex volumes (eqs. 54-55) of its :func:`triangulate` simplices.
+
+    Args:
+        piece: a bounded polytope in s-coordinates.
+
+    Returns:
+        The exact volume, a Fraction.
+
+    Example:
+        >>> from exactgrasp.core.regions import box_constraints, make_polytope
+        >>> from exactgrasp.core.volume import volume_s
+        >>> volume_s(make_polytope(box_constraints([4, 9]), [4, 9]))
+        Fraction(1, 1)
+    """
     simplices = triangulate(piece)
     if not simplices:
         return Fraction(0)
@@ -97,7 +156,27 @@ def _homogeneous(v: Sequence[Fraction]) -> list[int]:
 
 
 def volume_l(piece: Polytope) -> Radical:
-    """Volume in arc-length coordinates: vol_s * prod L_i (exact)."""
+    """Volume in arc-length coordinates: vol_s * prod L_i (exact).
+
+    Args:
+        piece: a bounded polytope in s-coordinates.
+
+    Returns:
+        The exact volume in arc length (eq. 55), a Radical.
+
+    Example:
+        The box of edges of length 2 and 3, and the paper's Stable GFPR piece:
+
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import box_constraints, make_polytope
+        >>> from exactgrasp.core.volume import volume_l
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> box = make_polytope(box_constraints([4, 9]), [4, 9])
+        >>> str(volume_l(box)), str(volume_l(c.stable.piece))
+        ('6', '1075/8')
+    """
+
     return volume_s(piece) * sqrt(math.prod(piece.lengths2))
 
 
