@@ -81,7 +81,16 @@ MEMORY_EXPONENT = 0.85
 class WorkEstimate:
     """The estimate for one analysis: ``combinations``, the expected ``graspable`` candidates
     and ``pieces``, the largest input number's ``bits``, CPU ``seconds`` and peak
-    ``megabytes``."""
+    ``megabytes``.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.workload import estimate_work
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> w = estimate_work(poly, friction_coefficients("1/2", 4), 3)
+        >>> w.combinations, w.graspable, w.pieces, round(w.megabytes, 6)
+        (4, 4.0, 100.0, 51.2)
+    """
 
     combinations: int
     graspable: float
@@ -99,14 +108,43 @@ def _table(table: dict, n: int, growth: float = FINGER_GROWTH) -> float:
 
 
 def number_bits(polygon: Polygon, mus: Sequence[Fraction]) -> int:
-    """The largest bit length of a numerator or denominator of the vertices and the mus."""
+    """The largest bit length of a numerator or denominator of the vertices and the mus.
+
+    Args:
+        polygon: the polygon.
+        mus: the friction coefficients.
+
+    Returns:
+        The bit length (13 = 0b1101 has 4 bits).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.workload import number_bits
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> number_bits(poly, friction_coefficients("1/2", 4))
+        4
+    """
     nums = [c for v in polygon.vertices for c in v] + [Fraction(m) for m in mus]
     return max(max(abs(q.numerator).bit_length(), q.denominator.bit_length()) for q in nums)
 
 
 def size_factor(radicand_bits: int, fingers: int, exponent: float = SIZE_EXPONENT) -> float:
     """How much more a piece costs with squared edge lengths of ``radicand_bits`` bits than
-    with small ones, at ``fingers`` fingers (see SIZE_FLOOR)."""
+    with small ones, at ``fingers`` fingers (see SIZE_FLOOR).
+
+    Args:
+        radicand_bits: the bit length of the largest irrational L_i^2 (:func:`radicand_bits`).
+        fingers: the number of fingers.
+        exponent: the growth exponent (SIZE_EXPONENT for time, MEMORY_EXPONENT for memory).
+
+    Returns:
+        A factor >= 1.0 (exactly 1.0 at 2 fingers and up to SIZE_FLOOR bits).
+
+    Example:
+        >>> from exactgrasp.core.workload import size_factor
+        >>> size_factor(12, 4), size_factor(36, 2), round(size_factor(36, 4), 6)
+        (1.0, 1.0, 3.104925)
+    """
     grow = ((max(0, radicand_bits - SIZE_FLOOR) / SIZE_BITS) ** exponent
             * {2: 0.0, 3: 0.4}.get(fingers, 1.0))
     return 1.0 + grow
@@ -114,7 +152,24 @@ def size_factor(radicand_bits: int, fingers: int, exponent: float = SIZE_EXPONEN
 
 def radicand_bits(polygon: Polygon) -> int:
     """The largest bit length of the numerator or denominator of an irrational L_i^2 (0 when
-    every edge length is rational)."""
+    every edge length is rational).
+
+    Args:
+        polygon: the polygon.
+
+    Returns:
+        The bit length.
+
+    Example:
+        The trapezoid's squared edge lengths are 25, 121, 50 and 36; only 50 is not a square:
+
+        >>> from exactgrasp import make_polygon
+        >>> from exactgrasp.core.workload import radicand_bits
+        >>> radicand_bits(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]))
+        6
+        >>> radicand_bits(make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]]))
+        0
+    """
     def square(q: Fraction) -> bool:
         return all(math.isqrt(v) ** 2 == v for v in (q.numerator, q.denominator))
 
@@ -123,7 +178,22 @@ def radicand_bits(polygon: Polygon) -> int:
 
 
 def centroid_bits(polygon: Polygon) -> int:
-    """The largest bit length of a numerator or denominator of the polygon's centroid."""
+    """The largest bit length of a numerator or denominator of the polygon's centroid.
+
+    Args:
+        polygon: the polygon.
+
+    Returns:
+        The bit length.
+
+    Example:
+        The trapezoid's centroid is (325/51, 217/51):
+
+        >>> from exactgrasp import make_polygon
+        >>> from exactgrasp.core.workload import centroid_bits
+        >>> centroid_bits(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]))
+        9
+    """
     return max(max(abs(q.numerator).bit_length(), q.denominator.bit_length())
                for q in polygon.centroid)
 
@@ -159,7 +229,28 @@ def estimate(fingers: int, combinations: int, graspable: float | None = None,
     """The estimate from counts: ``graspable`` candidates and ``pieces`` in all (default: every
     combination graspable with the typical span vectors), input numbers of ``bits`` bits (for
     the record), a centroid of ``centroid`` bits and squared edge lengths of ``radicand``
-    bits (radicand_bits)."""
+    bits (radicand_bits).
+
+    Args:
+        fingers: the number of fingers.
+        combinations: the number of edge combinations analysed.
+        graspable: the expected graspable candidates (default: all of them).
+        pieces: the expected pieces in all (default: TYPICAL_SPAN_VECTORS per candidate).
+        bits: the largest input number's bit length, recorded only.
+        centroid: the centroid's bit length (:func:`centroid_bits`).
+        radicand: the largest irrational L_i^2's bit length (:func:`radicand_bits`).
+
+    Returns:
+        The :class:`WorkEstimate` (floats: an estimate only).
+
+    Example:
+        Fifteen combinations at 4 fingers, 11 span vectors each, so 110 pieces each:
+
+        >>> from exactgrasp.core.workload import estimate
+        >>> e = estimate(4, 15)
+        >>> e.pieces, round(e.seconds, 6), round(e.megabytes, 6)
+        (1650.0, 5.445, 74.75)
+    """
     if graspable is None:
         graspable = float(combinations)
     if pieces is None:
@@ -178,7 +269,28 @@ def estimate(fingers: int, combinations: int, graspable: float | None = None,
 def estimate_work(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
                   edges: Sequence[int] | None = None) -> WorkEstimate:
     """The estimate for every combination of ``fingers`` edges of the polygon (or only
-    ``edges``), from the span vectors of a sample of them."""
+    ``edges``), from the span vectors of a sample of them.
+
+    Args:
+        polygon: the polygon.
+        mus: the friction coefficients, one per edge.
+        fingers: the number of fingers.
+        edges: one combination of edge labels to estimate alone.
+
+    Returns:
+        The :class:`WorkEstimate`.
+
+    Example:
+        Candidate (1, 2, 4) has 4 span vectors, so 4 * 3 = 12 pieces:
+
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.workload import estimate_work
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> w = estimate_work(poly, friction_coefficients("1/2", 4), 3, (1, 2, 4))
+        >>> w.combinations, w.graspable, w.pieces, w.radicand_bits
+        (1, 1.0, 12.0, 6)
+    """
+
     N = len(polygon.edges)
     if edges is not None:
         count, sample = 1, [tuple(edges)]
