@@ -38,7 +38,16 @@ class InputError(GraspError, ValueError):
 
 class InputTypeError(InputError, TypeError):
     """An argument of a type that cannot be taken (a float or None where an exact number is
-    needed): an InputError that is also the TypeError Python's own functions raise."""
+    needed): an InputError that is also the TypeError Python's own functions raise.
+
+    Example:
+        >>> from exactgrasp import InputError, parse_problem
+        >>> try:
+        ...     parse_problem(None)
+        ... except TypeError as e:
+        ...     print(type(e).__name__, isinstance(e, InputError), e)
+        InputTypeError True input: the text None is not a string
+    """
 
 
 class DegenerateError(InputError):
@@ -71,13 +80,36 @@ class LimitError(InputError):
 
 class TaskError(GraspError):
     """Work sent to a Dask cluster failed for good (its workers died more often than the
-    scheduler allows, or it raised there); the message names the candidate."""
+    scheduler allows, or it raised there); the message names the candidate.
+
+    It is not an InputError: the input was fine, the cluster was not.
+
+    Example:
+        >>> from exactgrasp.errors import GraspError, InputError, TaskError
+        >>> issubclass(TaskError, GraspError), issubclass(TaskError, InputError)
+        (True, False)
+    """
 
 
 def shown(value: object, width: int = 60, *, as_str: bool = False) -> str:
     """``repr(value)`` (``str`` with ``as_str``) for a message, at most ``width`` characters;
     an integer beyond Python's int-to-str limit (which would raise ValueError) by its size, a
-    structure nested too deeply to print by its type."""
+    structure nested too deeply to print by its type.
+
+    Args:
+        value: the value a message quotes.
+        width: the most characters returned; a longer text is cut and ends in "...".
+        as_str: quote ``str(value)`` instead of ``repr(value)``.
+
+    Returns:
+        The text for the message.
+
+    Example:
+        >>> from exactgrasp.errors import shown
+        >>> shown("one half"), shown("one half", as_str=True), shown(list(range(50)), 20)
+        ("'one half'", 'one half', '[0, 1, 2, 3, 4, 5...')
+    """
+
     try:
         text = str(value) if as_str else repr(value)
     except ValueError:
