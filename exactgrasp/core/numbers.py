@@ -398,8 +398,7 @@ def printing_is_canonical() -> bool:
         False once such an unsplit integer has been met, True before.
 
     Example:
-        In a fresh process (tests that feed huge radicands may have turned it False, so the
-        flag itself is not printed here):
+        The flag depends on what the process met before, so only its type is shown here:
 
         >>> from exactgrasp.core.numbers import printing_is_canonical, sqrt
         >>> str(sqrt(12)), type(printing_is_canonical()).__name__
