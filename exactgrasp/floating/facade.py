@@ -81,7 +81,14 @@ def _cross(a, b) -> float:
 
 @dataclass(frozen=True)
 class FloatEdge:
-    """Edge ``label`` from r_0i = ``start``: unit direction t, inward unit normal n, length L."""
+    """Edge ``label`` from r_0i = ``start``: unit direction t, inward unit normal n, length L.
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_polygon
+        >>> e = float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]).edge(1)
+        >>> e.label, e.length, e.t.tolist(), e.n.tolist()
+        (1, 5.0, [0.0, -1.0], [1.0, 0.0])
+    """
 
     label: int
     start: np.ndarray
@@ -93,7 +100,14 @@ class FloatEdge:
 
 @dataclass(frozen=True)
 class FloatPolygon:
-    """The polygon in floats: vertices, edges, orientation (the facade's :class:`Polygon`)."""
+    """The polygon in floats: vertices, edges, orientation (the facade's :class:`Polygon`).
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_polygon
+        >>> p = float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> p.orientation, p.area, len(p.edges), p.edge(2).length
+        (1, 42.5, 4, 11.0)
+    """
 
     vertices: tuple[tuple[float, float], ...]
     edges: tuple[FloatEdge, ...]
@@ -101,11 +115,30 @@ class FloatPolygon:
     area: float
 
     def edge(self, label: int) -> FloatEdge:
+        """The edge labelled ``label`` (1-based, as in the paper)."""
         return self.edges[label - 1]
 
 
 def float_polygon(vertices: Sequence[Sequence[object]]) -> FloatPolygon:
-    """Edges of the polygon in the order given (edge i from vertex i to vertex i+1, eq. 9)."""
+    """Edges of the polygon in the order given (edge i from vertex i to vertex i+1, eq. 9).
+
+    Args:
+        vertices: at least three [x, y] pairs (floats, ints, Fractions or strings such as
+            "1/3"), in either orientation.
+
+    Returns:
+        The :class:`FloatPolygon` with its edges, orientation (1 counter-clockwise, -1
+        clockwise) and area.
+
+    Raises:
+        InputError: fewer than three vertices, a vertex that is not a pair of finite numbers,
+            zero area or an edge of zero length.
+
+    Example:
+        >>> p = float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> p.vertices[0], p.orientation, p.area
+        ((2.0, 7.0), 1, 42.5)
+    """
     if not isinstance(vertices, (list, tuple)) or len(vertices) < 3:
         raise InputError("polygon: a polygon needs at least 3 vertices")
     pts = []
@@ -137,7 +170,14 @@ def float_polygon(vertices: Sequence[Sequence[object]]) -> FloatPolygon:
 
 @dataclass(frozen=True)
 class FloatColumn:
-    """Unit cone edge e_ic of edge ``edge`` (eq. 1): (n -/+ mu t) / sqrt(1 + mu^2)."""
+    """Unit cone edge e_ic of edge ``edge`` (eq. 1): (n -/+ mu t) / sqrt(1 + mu^2).
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_columns, float_polygon
+        >>> col = float_columns([float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]).edge(1)], [0.5])[0]
+        >>> col.name, col.e.round(6).tolist()
+        ('k11', [0.894427, 0.447214])
+    """
 
     edge: int
     c: int
@@ -145,11 +185,27 @@ class FloatColumn:
 
     @property
     def name(self) -> str:
+        """The column's name k_ic, e.g. "k12" for edge 1, c = 2."""
         return f"k{self.edge}{self.c}"
 
 
 def float_columns(edges: Sequence[FloatEdge], mus: Sequence[float]) -> list[FloatColumn]:
-    """Columns of E1 (eq. 5), finger by finger; a frictionless edge gives only its normal."""
+    """Columns of E1 (eq. 5), finger by finger; a frictionless edge gives only its normal.
+
+    Args:
+        edges: the candidate's edges (:class:`FloatEdge`), one per finger.
+        mus: one friction coefficient per edge of the polygon, indexed by edge label - 1.
+
+    Returns:
+        The :class:`FloatColumn` list: e_i1, e_i2 for each edge in turn (eq. 1), or its
+        normal alone when its mu is 0.
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_polygon
+        >>> p = float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> [c.name for c in float_columns([p.edge(1), p.edge(2)], [0.5, 0, 0.5, 0.5])]
+        ['k11', 'k12', 'k21']
+    """
     cols = []
     for e in edges:
         mu = mus[e.label - 1]
@@ -168,6 +224,19 @@ def float_span_vectors(E1: np.ndarray, tol: float) -> list[tuple[tuple[int, ...]
     A support S is kept when E1_S has a one-dimensional null space (singular values above tol
     count as rank) spanned by a vector whose entries all exceed tol in absolute value and share
     one sign. Order: support size, then support (the exact path's canonical order).
+
+    Args:
+        E1: the 2 x m matrix of unit cone edges (eq. 5), one column per :class:`FloatColumn`.
+        tol: the absolute tolerance for rank and for the sign of entries.
+
+    Returns:
+        (support, k) pairs: the column indices of the support and the unit span vector h_1j.
+
+    Example:
+        >>> import numpy as np
+        >>> E1 = np.array([[1.0, -1.0, 0.0], [0.0, 0.0, 1.0]])
+        >>> [(S, k.round(6).tolist()) for S, k in float_span_vectors(E1, 1e-9)]
+        [((0, 1), [0.707107, 0.707107, 0.0])]
     """
     ncols = E1.shape[1]
     out = []
@@ -194,7 +263,15 @@ def float_span_vectors(E1: np.ndarray, tol: float) -> list[tuple[tuple[int, ...]
 
 @dataclass(frozen=True)
 class FloatHyperplane:
-    """P_j = {l : normal . l + offset = 0}, normal = A h_1j and offset = b h_1j (eqs. 13-19)."""
+    """P_j = {l : normal . l + offset = 0}, normal = A h_1j and offset = b h_1j (eqs. 13-19).
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_analyze_candidate, float_polygon
+        >>> c = float_analyze_candidate(float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]), [0.5] * 4, (1, 2, 4), 1e-9)
+        >>> h = c.hyperplanes[0]
+        >>> h.label, h.normal.round(6).tolist(), round(h.offset, 6)
+        (1, [0.0, 0.632456, 0.632456], -5.375872)
+    """
 
     label: int
     normal: np.ndarray
@@ -228,6 +305,13 @@ class FloatPiece(PieceLabel):
     ``dimension`` is -1 when empty; ``radius`` and ``center_l`` are the canonical largest
     inscribed ball (0.0 and None unless full-dimensional); ``volume`` 0.0 unless
     full-dimensional.
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_analyze_candidate, float_polygon
+        >>> c = float_analyze_candidate(float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]), [0.5] * 4, (1, 2, 4), 1e-9)
+        >>> p = c.stable
+        >>> p.key, p.dimension, round(p.radius, 6), [round(x, 6) for x in p.center_l]
+        ((1, 2, 2), 3, 1.767767, [2.5, 3.0, 3.0])
     """
 
     q: int
@@ -243,10 +327,12 @@ class FloatPiece(PieceLabel):
 
     @property
     def empty(self) -> bool:
+        """Whether the piece has no point (``dimension`` -1)."""
         return self.dimension < 0
 
     @property
     def full_dimensional(self) -> bool:
+        """Whether the piece has the dimension of the arc-length space (one per finger)."""
         return self.dimension == self.a.shape[1]
 
 
@@ -406,7 +492,16 @@ def _choose(items: Sequence, radius, volume, key, tol: float):
 
 @dataclass
 class FloatCandidate(CandidateStructure):
-    """One combination of edges and what the facade computed for it, in floats."""
+    """One combination of edges and what the facade computed for it, in floats.
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_analyze_candidate, float_polygon
+        >>> c = float_analyze_candidate(float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]), [0.5] * 4, (1, 2, 4), 1e-9)
+        >>> c.labels, c.supports, len(c.pieces), c.tie
+        ((1, 2, 4), [(2, 4), (3, 5), (0, 2, 5), (1, 2, 5)], 12, False)
+        >>> c.contact_points(), c.epsilon[0]
+        ([(2.0, 4.5), (5.0, 2.0), (5.0, 7.0)], 'force closure')
+    """
 
     edges: tuple[FloatEdge, ...]
     columns: list[FloatColumn]
@@ -424,7 +519,7 @@ class FloatCandidate(CandidateStructure):
         return self.tied > 1
 
     def contact_points(self):
-        """r_i = r_0i + l_i t_i at the stable centre (eq. 9)."""
+        """r_i = r_0i + l_i t_i at the stable centre (eq. 9); None without a Stable GFPR."""
         if self.stable is None:
             return None
         return [tuple(float(x) for x in e.start + l * e.t)
@@ -433,7 +528,14 @@ class FloatCandidate(CandidateStructure):
 
 @dataclass
 class FloatAnalysis:
-    """Every candidate of one polygon as the facade computed it, in floats."""
+    """Every candidate of one polygon as the facade computed it, in floats.
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_analyze
+        >>> a = float_analyze([[2, 7], [2, 2], [13, 2], [8, 7]], "1/2", 3)
+        >>> a.best.labels, [c.labels for c in a.ranking]
+        ((2, 3, 4), [(2, 3, 4), (1, 2, 3), (1, 2, 4), (1, 3, 4)])
+    """
 
     polygon: FloatPolygon
     mus: tuple[float, ...]
@@ -455,6 +557,7 @@ class FloatAnalysis:
 
     @property
     def best(self) -> FloatCandidate | None:
+        """The first of :attr:`ranking`, or None when no candidate has a Stable GFPR."""
         have = [c for c in self.candidates if c.stable is not None]
         return _choose(have, lambda c: c.stable.radius, lambda c: c.stable.volume,
                        lambda c: c.labels, self.tol)[0]
@@ -462,7 +565,26 @@ class FloatAnalysis:
 
 def float_analyze_candidate(polygon: FloatPolygon, mus: Sequence[float], labels: Sequence[int],
                             tol: float) -> FloatCandidate:
-    """Everything for one combination of edge labels, in floats."""
+    """Everything for one combination of edge labels, in floats.
+
+    Span vectors (eqs. 4-8), hyperplanes (eqs. 13-21), pieces V^1_qr, V^2_qr (eqs. 25-26),
+    the Stable GFPR (eq. 53) and the epsilon quality at its centre.
+
+    Args:
+        polygon: the polygon (:func:`float_polygon`).
+        mus: one friction coefficient per edge of the polygon.
+        labels: the candidate's edge labels, one per finger.
+        tol: the one absolute tolerance (module docstring).
+
+    Returns:
+        The :class:`FloatCandidate`; without span vectors it has no hyperplanes or pieces.
+
+    Example:
+        >>> p = float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = float_analyze_candidate(p, [0.5] * 4, (1, 2, 4), 1e-9)
+        >>> c.stable.key, round(c.stable.radius, 6)
+        ((1, 2, 2), 1.767767)
+    """
     edges = tuple(polygon.edge(i) for i in labels)
     cols = float_columns(edges, mus)
     E1 = np.array([[c.e[0] for c in cols], [c.e[1] for c in cols]])
@@ -490,6 +612,26 @@ def float_analyze(vertices: Sequence[Sequence[object]], mu: object, fingers: int
 
     ``mu`` is one friction coefficient or a list with one per edge; ``tol`` is the one
     absolute tolerance (module docstring).
+
+    Args:
+        vertices: the polygon's [x, y] vertices (:func:`float_polygon`).
+        mu: one friction coefficient for every edge, or a list with one per edge (numbers or
+            strings such as "1/2").
+        fingers: how many edges each candidate combines.
+        edges: only this combination of edge labels, if given.
+        tol: the absolute tolerance, not negative.
+
+    Returns:
+        The :class:`FloatAnalysis` of every candidate.
+
+    Raises:
+        InputError: a bad polygon, ``mu`` of the wrong length or negative, ``tol`` negative
+            or not a number, or ``fingers`` / ``edges`` that name no valid combination.
+
+    Example:
+        >>> a = float_analyze([[2, 7], [2, 2], [13, 2], [8, 7]], "1/2", 3, edges=[1, 2, 4])
+        >>> [c.labels for c in a.candidates], round(a.best.stable.radius, 6)
+        ([(1, 2, 4)], 1.767767)
     """
     tol = _to_float(tol, "tol")
     if tol < 0:
@@ -513,7 +655,19 @@ def float_analyze(vertices: Sequence[Sequence[object]], mu: object, fingers: int
 
 
 def float_centroid(polygon: FloatPolygon) -> np.ndarray:
-    """The area centroid (shoelace formula): the torque reference of epsilon."""
+    """The area centroid (shoelace formula): the torque reference of epsilon.
+
+    Args:
+        polygon: the polygon (:func:`float_polygon`).
+
+    Returns:
+        The centroid as a numpy array [x, y].
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_polygon
+        >>> float_centroid(float_polygon([[0, 0], [2, 0], [2, 2], [0, 2]])).tolist()
+        [1.0, 1.0]
+    """
     v = np.array(polygon.vertices)
     w = np.roll(v, -1, axis=0)
     k = v[:, 0] * w[:, 1] - w[:, 0] * v[:, 1]
@@ -523,7 +677,24 @@ def float_centroid(polygon: FloatPolygon) -> np.ndarray:
 
 def float_torque_scale(polygon: FloatPolygon, scale: object = "radius") -> float:
     """rho: "radius" (the largest distance from the centroid to a vertex, GraspIt!'s maxRadius)
-    or a positive number (Dex-Net's torque_scaling is 1/rho)."""
+    or a positive number (Dex-Net's torque_scaling is 1/rho).
+
+    Args:
+        polygon: the polygon (:func:`float_polygon`).
+        scale: "radius" or a positive number (or a string such as "1/2").
+
+    Returns:
+        rho, the length that divides torques in :func:`float_wrenches`.
+
+    Raises:
+        InputError: ``scale`` is not "radius" and not a positive number.
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_polygon
+        >>> square = float_polygon([[0, 0], [2, 0], [2, 2], [0, 2]])
+        >>> round(float_torque_scale(square), 6), float_torque_scale(square, "1/2")
+        (1.414214, 0.5)
+    """
     if scale == "radius":
         c = float_centroid(polygon)
         return float(max(math.hypot(x - c[0], y - c[1]) for x, y in polygon.vertices))
@@ -536,7 +707,27 @@ def float_torque_scale(polygon: FloatPolygon, scale: object = "radius") -> float
 def float_wrenches(polygon: FloatPolygon, mus: Sequence[float], labels: Sequence[int],
                    l: Sequence[float], scale: object = "radius") -> np.ndarray:
     """The primitive wrenches (e_ic, (r_i - c) x e_ic / rho), one row per unit cone edge, for
-    fingers at arc lengths l (eq. 9)."""
+    fingers at arc lengths l (eq. 9).
+
+    Args:
+        polygon: the polygon (:func:`float_polygon`).
+        mus: one friction coefficient per edge of the polygon.
+        labels: the candidate's edge labels, one per finger.
+        l: one arc length per finger.
+        scale: the torque scale (:func:`float_torque_scale`).
+
+    Returns:
+        A numpy array with one row (f_x, f_y, torque) per unit cone edge.
+
+    Raises:
+        InputError: a bad ``scale``.
+
+    Example:
+        >>> from exactgrasp.floating.facade import float_polygon
+        >>> p = float_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> float_wrenches(p, [0.5] * 4, (1, 2, 4), [2.5, 3.0, 3.0]).shape
+        (6, 3)
+    """
     edges = tuple(polygon.edge(i) for i in labels)
     c = float_centroid(polygon)
     rho = float_torque_scale(polygon, scale)
@@ -552,7 +743,21 @@ def float_epsilon(wrenches: np.ndarray, tol: float) -> tuple[str, float]:
     """(status, epsilon) of conv(wrenches) with scipy's qhull, as GraspIt! and Dex-Net do it:
     each facet's equation n . x + d <= 0 (n unit, outward) puts the origin at distance -d; the
     grasp is force closure when the smallest -d exceeds ``tol``. A hull qhull cannot build
-    (coplanar wrenches) is "flat"; -d within ``tol`` of 0 is "boundary"."""
+    (coplanar wrenches) is "flat"; -d within ``tol`` of 0 is "boundary".
+
+    Args:
+        wrenches: the primitive wrenches, one per row (:func:`float_wrenches`).
+        tol: the absolute tolerance on the distance.
+
+    Returns:
+        ("force closure", epsilon) or ("boundary" | "outside" | "flat", 0.0).
+
+    Example:
+        >>> import numpy as np
+        >>> cube = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+        >>> float_epsilon(cube, 1e-9), float_epsilon(cube + 1.0, 1e-9)
+        (('force closure', 1.0), ('boundary', 0.0))
+    """
     try:
         hull = ConvexHull(wrenches)
     except (QhullError, ValueError):
