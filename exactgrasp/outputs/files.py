@@ -30,7 +30,27 @@ def stage(target: str | Path, data: Data) -> Path:
     """Write ``data`` completely under a temporary name beside ``target`` (a dot file ending
     in ``.partial``) and return that name; :func:`commit` gives it the name ``target``.
     Whatever fails on the way (an OSError, which becomes an InputError naming ``target``, or
-    any other exception, re-raised) removes the temporary file."""
+    any other exception, re-raised) removes the temporary file.
+
+    Args:
+        target: the file's final name; its directory must exist.
+        data: text (written as UTF-8), bytes, or a function writing into the open binary
+            file.
+
+    Returns:
+        The temporary file's path, for :func:`commit`.
+
+    Raises:
+        InputError: the file cannot be written (its message names ``target``).
+
+    Example:
+        >>> import os, tempfile
+        >>> from pathlib import Path
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     part = stage(Path(tmp, "a.txt"), b"xy")
+        ...     print(part.name.endswith(".partial"), os.listdir(tmp) == [part.name])
+        True True
+    """
     target = Path(target)
     part = target.with_name(f".{target.name}.{os.getpid()}.partial")
     try:
@@ -59,7 +79,26 @@ def stage(target: str | Path, data: Data) -> Path:
 
 def commit(part: Path, target: str | Path) -> Path:
     """Rename the staged file ``part`` (from :func:`stage`) to ``target``, replacing any file
-    of that name in one step; the temporary file is removed if that fails."""
+    of that name in one step; the temporary file is removed if that fails.
+
+    Args:
+        part: the temporary file :func:`stage` returned.
+        target: the final name.
+
+    Returns:
+        ``target`` as a Path.
+
+    Raises:
+        InputError: the rename fails (its message names ``target``).
+
+    Example:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     target = Path(tmp, "a.txt")
+        ...     print(commit(stage(target, "hello\\n"), target).read_text(), end="")
+        hello
+    """
     target = Path(target)
     try:
         os.replace(part, target)
@@ -72,5 +111,23 @@ def commit(part: Path, target: str | Path) -> Path:
 def write_atomic(target: str | Path, data: Data) -> Path:
     """Write ``data`` to ``target`` under a temporary name in the same directory, then rename
     it: the old file or the whole new one, never a part. Text is written as UTF-8 with its
-    ``\\n`` line ends as they are. An OSError becomes an InputError naming ``target``."""
+    ``\\n`` line ends as they are. An OSError becomes an InputError naming ``target``.
+
+    Args:
+        target: the file to write; its directory must exist.
+        data: text, bytes, or a function writing into the open binary file.
+
+    Returns:
+        ``target`` as a Path.
+
+    Raises:
+        InputError: the file cannot be written, e.g. its directory does not exist.
+
+    Example:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     print(write_atomic(Path(tmp, "a.txt"), "hello\\n").read_text(), end="")
+        hello
+    """
     return commit(stage(target, data), target)
