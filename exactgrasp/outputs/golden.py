@@ -49,7 +49,19 @@ CORPUS: tuple[tuple[str, tuple[int, ...]], ...] = (
 
 def golden_name(input_path: str | Path, fingers: int) -> str:
     """The golden file name of ``input_path`` at ``fingers`` fingers: ``<stem>-<n>f.json``
-    (``stdin-<n>f.json`` for ``-``, standard input)."""
+    (``stdin-<n>f.json`` for ``-``, standard input).
+
+    Args:
+        input_path: the input file's path, or ``-`` for standard input.
+        fingers: the finger count.
+
+    Returns:
+        The file name, without a directory.
+
+    Example:
+        >>> golden_name("examples/paper.json", 3), golden_name("-", 2)
+        ('paper-3f.json', 'stdin-2f.json')
+    """
     from exactgrasp.outputs.inputs import source_stem
 
     return f"{source_stem(input_path)}-{fingers}f.json"
@@ -63,6 +75,29 @@ def golden_text(problem, fingers: int, *, method: str = "lp", limits: Limits = D
     ``problem`` is an :class:`~exactgrasp.outputs.inputs.Problem`; its own ``fingers`` and ``edges`` are
     ignored (a golden file covers all combinations). With ``certificates`` every claim gets
     its certificate (docs/certificates.md); every other byte is the same.
+
+    Args:
+        problem: the parsed input.
+        fingers: the finger count.
+        method: the inscribed-ball method (as ``exactgrasp.analyze``).
+        limits: the work limits.
+        jobs: worker processes for the analysis.
+        certificates: whether every claim carries its certificate.
+
+    Returns:
+        The ``exactgrasp.analysis/2`` JSON text, ending in a newline.
+
+    Raises:
+        InputError: ``fingers`` is not a finger count for the polygon.
+        LimitError: a work limit is exceeded.
+
+    Example:
+        >>> import json
+        >>> from exactgrasp.outputs.inputs import parse_problem
+        >>> square = parse_problem('{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/2"}')
+        >>> d = json.loads(golden_text(square, 2))
+        >>> d["schema"], len(d["candidates"]), d["best"]["radius"]["exact"]
+        ('exactgrasp.analysis/2', 6, 'sqrt(2)/4')
     """
     from exactgrasp.core import analysis
     from exactgrasp.outputs import report
@@ -74,7 +109,13 @@ def golden_text(problem, fingers: int, *, method: str = "lp", limits: Limits = D
 
 @dataclass(frozen=True)
 class GoldenResult:
-    """One (input, finger count): the file written, or why it was skipped, and the time taken."""
+    """One (input, finger count): the file written, or why it was skipped, and the time taken.
+
+    Example:
+        >>> r = GoldenResult("triangle.json", 4, None, 0.0, "4 fingers > 3 edges")
+        >>> r.path is None, r.skipped
+        (True, '4 fingers > 3 edges')
+    """
 
     input: str
     fingers: int
@@ -85,7 +126,18 @@ class GoldenResult:
 
 def finger_counts(fingers: Sequence[int] | None) -> tuple[int, ...]:
     """The finger counts to write: ``fingers`` in their order with repeats dropped (``2,2``
-    asks for one file), DEFAULT_FINGERS when None."""
+    asks for one file), DEFAULT_FINGERS when None.
+
+    Args:
+        fingers: the finger counts asked for, or None.
+
+    Returns:
+        The finger counts as a tuple.
+
+    Example:
+        >>> finger_counts([3, 2, 3]), finger_counts(None)
+        ((3, 2), (2, 3, 4))
+    """
     return tuple(dict.fromkeys(DEFAULT_FINGERS if fingers is None else fingers))
 
 
@@ -135,6 +187,25 @@ def plan_golden(inputs: Iterable[str | Path], fingers: Sequence[int] | None = No
     planned once (:func:`finger_counts`). Raises InputError (naming the input) for a bad
     input, two different inputs with the same stem, a finger count above every input's
     edges, or a work limit exceeded: all before anything is computed.
+
+    Args:
+        inputs: the input files (``-`` for standard input).
+        fingers: the finger counts, or None for DEFAULT_FINGERS.
+        limits: the work limits.
+
+    Raises:
+        InputError: see above.
+        LimitError: a work limit is exceeded.
+
+    Example:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     f = Path(tmp, "square.json")
+        ...     _ = f.write_text('{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/2"}')
+        ...     problems, plan, limits = plan_golden([f, f], [2, 3])
+        ...     print(len(problems), [n for _, _, n in plan])
+        1 [2, 3]
     """
     from exactgrasp.core import analysis
     from exactgrasp.outputs import inputs as _inputs
@@ -173,6 +244,32 @@ def write_golden(inputs: Iterable[str | Path], out_dir: str | Path,
     read and checked before anything is computed, and every file is computed (under a
     temporary name in ``out_dir``) before the first one takes its name: an error or an
     interruption leaves no partial output.
+
+    Args:
+        inputs: the input files (``-`` for standard input).
+        out_dir: the directory to write into.
+        fingers: the finger counts, or None for DEFAULT_FINGERS.
+        method: the inscribed-ball method (as ``exactgrasp.analyze``).
+        limits: the work limits.
+        jobs: worker processes for each analysis.
+        certificates: whether every claim carries its certificate.
+
+    Returns:
+        One :class:`GoldenResult` per input and finger count, in order.
+
+    Raises:
+        InputError: a bad input or ``out_dir``, inputs with the same stem, or a finger count
+            above every input's edges.
+        LimitError: a work limit is exceeded.
+
+    Example:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     f = Path(tmp, "square.json")
+        ...     _ = f.write_text('{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/2"}')
+        ...     print([(r.fingers, r.path.name) for r in write_golden([f], tmp, [2])])
+        [(2, 'square-2f.json')]
     """
     from exactgrasp.outputs import inputs as _inputs
 
