@@ -73,7 +73,27 @@ def _candidate(c: FloatCandidate, detail: str) -> dict:
 
 def float_analysis_dict(a: FloatAnalysis, detail: str = "full") -> dict:
     """The facade's analysis as an ``exactgrasp.implementation/2`` document of
-    ``{"float": x}`` numbers."""
+    ``{"float": x}`` numbers.
+
+    Args:
+        a: the facade's analysis (:func:`~exactgrasp.floating.facade.float_analyze`).
+        detail: "full", or a shorter level of the exact analysis files (``--detail``);
+            "summary" leaves the pieces out.
+
+    Returns:
+        The document as a dict of lists, ints, bools and ``{"float": x}`` objects.
+
+    Raises:
+        ValueError: ``detail`` is not a known level.
+        InputError: the facade produced a NaN or an infinity.
+
+    Example:
+        >>> from exactgrasp.outputs.facade_json import float_analyze_exact
+        >>> a = float_analyze_exact([[0, 0], [1, 0], [1, 1], [0, 1]], [0.5] * 4, 2, None, 1e-9)
+        >>> d = float_analysis_dict(a, "summary")
+        >>> d["schema"], d["best"]["edges"], round(d["best"]["radius"]["float"], 6)
+        ('exactgrasp.implementation/2', [1, 3], 0.353553)
+    """
     if detail not in DETAILS:
         raise ValueError(f"detail: {detail!r} is not one of {DETAILS}")
     poly = a.polygon
@@ -96,14 +116,53 @@ def float_analysis_dict(a: FloatAnalysis, detail: str = "full") -> dict:
 
 
 def float_analysis_json(a: FloatAnalysis, detail: str = "full") -> str:
-    """The text of :func:`float_analysis_dict`, laid out as the exact analysis files are."""
+    """The text of :func:`float_analysis_dict`, laid out as the exact analysis files are.
+
+    Args:
+        a: the facade's analysis.
+        detail: the level of detail (:func:`float_analysis_dict`).
+
+    Returns:
+        The JSON text, ending in a newline.
+
+    Raises:
+        ValueError: ``detail`` is not a known level.
+        InputError: the facade produced a NaN or an infinity.
+
+    Example:
+        >>> from exactgrasp.outputs.facade_json import float_analyze_exact
+        >>> a = float_analyze_exact([[0, 0], [1, 0], [1, 1], [0, 1]], [0.5] * 4, 2, None, 1e-9)
+        >>> float_analysis_json(a).splitlines()[1]
+        ' "schema": "exactgrasp.implementation/2",'
+    """
     return dumps(float_analysis_dict(a, detail)) + "\n"
 
 
 def float_analyze_exact(vertices: Sequence, mus: Sequence, fingers: int,
                         edges: Sequence[int] | None, tol: float) -> FloatAnalysis:
     """The facade on exact inputs: vertices and mu converted to float once, here (the one
-    place where exact inputs become the facade's floats; compare and --engine float use it)."""
+    place where exact inputs become the facade's floats; compare and --engine float use it).
+
+    Args:
+        vertices: the polygon's exact [x, y] vertices (ints, Fractions, Radicals).
+        mus: one exact friction coefficient per edge.
+        fingers: how many edges each candidate combines.
+        edges: only this combination of edge labels, or None for all.
+        tol: the facade's absolute tolerance.
+
+    Returns:
+        The :class:`~exactgrasp.floating.facade.FloatAnalysis`.
+
+    Raises:
+        InputError: as :func:`~exactgrasp.floating.facade.float_analyze`.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> square, half = [[0, 0], [1, 0], [1, 1], [0, 1]], [Fraction(1, 2)] * 4
+        >>> a = float_analyze_exact(square, half, 2, None, 1e-9)
+        >>> a.best.labels, round(a.best.stable.radius, 6)
+        ((1, 3), 0.353553)
+    """
     return float_analyze([[float(x), float(y)] for x, y in vertices],
                          [float(m) for m in mus], fingers, edges, tol=tol)
 
@@ -111,7 +170,32 @@ def float_analyze_exact(vertices: Sequence, mus: Sequence, fingers: int,
 def float_analyze_request(vertices: Sequence, mus: Sequence, fingers: int,
                           edges: Sequence[int] | None, tol: float) -> FloatAnalysis:
     """:func:`float_analyze_exact`; a failure of the float pipeline on a valid input is an
-    InputError saying so (the CLI's one line)."""
+    InputError saying so (the CLI's one line).
+
+    Args:
+        vertices: the polygon's exact [x, y] vertices.
+        mus: one exact friction coefficient per edge.
+        fingers: how many edges each candidate combines.
+        edges: only this combination of edge labels, or None for all.
+        tol: the facade's absolute tolerance.
+
+    Returns:
+        The :class:`~exactgrasp.floating.facade.FloatAnalysis`.
+
+    Raises:
+        InputError: the float pipeline failed (the message says how).
+
+    Example:
+        >>> from fractions import Fraction
+        >>> square, half = [[0, 0], [1, 0], [1, 1], [0, 1]], [Fraction(1, 2)] * 4
+        >>> float_analyze_request(square, half, 2, None, 1e-9).best.labels
+        (1, 3)
+        >>> try:
+        ...     float_analyze_request(square, half, 5, None, 1e-9)
+        ... except Exception as e:
+        ...     print(type(e).__name__, str(e).split(" (")[0])
+        InputError the float engine failed
+    """
     try:
         return float_analyze_exact(vertices, mus, fingers, edges, tol)
     except FLOAT_FAILURES as e:
