@@ -66,7 +66,14 @@ DEFAULT_TOL = 1e-9
 
 @dataclass
 class _Err:
-    """The largest absolute and relative error of one kind of quantity (ErrorStat), and where."""
+    """The largest absolute and relative error of one kind of quantity (ErrorStat), and where.
+
+    Example:
+        >>> e = ErrorStat()
+        >>> e.add([1.0, 2.0], [1.0, 2.5], "1-3 h1")
+        >>> e.max_abs, e.max_rel, e.count, e.worst
+        (0.5, 0.25, 1, '1-3 h1')
+    """
 
     max_abs: float | None = None
     max_rel: float | None = None
@@ -74,6 +81,7 @@ class _Err:
     worst: str = ""
 
     def add(self, exact: Sequence[float], flt: Sequence[float], where: str) -> None:
+        """One more vector error: largest coordinate difference over largest exact coordinate."""
         e, f = np.asarray(exact, dtype=float), np.asarray(flt, dtype=float)
         self.record(float(np.max(np.abs(f - e))), float(np.max(np.abs(e))), where)
 
@@ -95,7 +103,15 @@ ErrorStat = _Err
 @dataclass
 class Comparison:
     """Both analyses, the errors per kind and the list of disagreements (``float`` is None when
-    the float pipeline failed)."""
+    the float pipeline failed).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = compare(square, friction_coefficients("1/2", 4), 2)
+        >>> c.agree, c.errors["radii"].count, c.float.best.labels
+        (True, 2, (1, 3))
+    """
 
     exact: Analysis
     float: FloatAnalysis | None
@@ -105,6 +121,7 @@ class Comparison:
 
     @property
     def agree(self) -> bool:
+        """Whether exact and float make every decision alike (no disagreement)."""
         return not self.disagreements
 
     def _dis(self, cand, what, exact, flt, piece=None):
@@ -217,6 +234,31 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
     ``exact`` is an exact analysis of the same problem to reuse (e.g. for a sweep over tol).
     ``jobs`` and ``executor`` (a Dask cluster: exactgrasp.outputs.dask_analysis) run the
     exact candidates, as in analyze.
+
+    Args:
+        polygon: the exact polygon (:func:`exactgrasp.make_polygon`).
+        mus: one exact friction coefficient per edge.
+        fingers: how many edges each candidate combines.
+        edges: only this combination of edge labels, or None for all.
+        tol: the float facade's absolute tolerance.
+        limits: the exact pipeline's work limits.
+        exact: an exact analysis of the same problem to reuse, or None.
+        jobs: worker processes for the exact candidates.
+        executor: a Dask executor for the exact candidates, or None.
+
+    Returns:
+        The :class:`Comparison`; a float pipeline that fails is one of its disagreements.
+
+    Raises:
+        InputError: ``fingers`` or ``edges`` name no valid combination.
+        LimitError: a work limit is exceeded.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = compare(square, friction_coefficients("1/2", 4), 2)
+        >>> c.agree, all(c.errors[k].max_abs < 1e-12 for k in KINDS)
+        (True, True)
     """
     ex = exact
     if ex is None:
@@ -244,7 +286,35 @@ def compare(polygon: Polygon, mus: Sequence[Fraction], fingers: int,
 def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = DEFAULT_TOL,
                  limits: Limits = DEFAULT_LIMITS, jobs: int = 1, executor=None) -> Comparison:
     """:func:`compare` on an input file (``-``: standard input); ``fingers``, ``edges`` (text
-    "1,2,4" or labels) and ``mu`` override it as in ``analyze`` (:func:`inputs.load_request`)."""
+    "1,2,4" or labels) and ``mu`` override it as in ``analyze`` (:func:`inputs.load_request`).
+
+    Args:
+        path: the input file, or ``-`` for standard input.
+        fingers: the finger count, overriding the file's.
+        edges: one combination of edge labels, overriding the file's.
+        mu: the friction coefficient(s), overriding the file's.
+        tol: the float facade's absolute tolerance.
+        limits: the work limits.
+        jobs: worker processes for the exact candidates.
+        executor: a Dask executor for the exact candidates, or None.
+
+    Returns:
+        The :class:`Comparison`.
+
+    Raises:
+        InputError: a bad input file or override (the message names the file).
+        LimitError: a work limit is exceeded.
+
+    Example:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     f = Path(tmp, "square.json")
+        ...     _ = f.write_text('{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/2"}')
+        ...     c = compare_file(str(f), fingers=3)
+        >>> c.agree, c.exact.fingers, len(c.exact.candidates)
+        (True, 3, 4)
+    """
     from exactgrasp.outputs import inputs
 
     req = inputs.load_request(path, fingers=fingers, edges=edges, mu=mu, limits=limits)
@@ -258,7 +328,22 @@ def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = D
 
 def comparison_dict(c: Comparison) -> dict:
     """``{"schema": "exactgrasp.compare/1", "errors": {kind: {"max_abs", "max_rel"}},
-    "disagreements": [...]}`` (JSON Schema ``schemas/compare-1.json``)."""
+    "disagreements": [...]}`` (JSON Schema ``schemas/compare-1.json``).
+
+    Args:
+        c: the comparison.
+
+    Returns:
+        The dict; an error of a kind with nothing compared is None.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = compare(square, friction_coefficients("1/2", 4), 2)
+        >>> d = comparison_dict(c)
+        >>> d["schema"], list(d["errors"])[:2], d["disagreements"]
+        ('exactgrasp.compare/1', ['span_vectors', 'hyperplanes'], [])
+    """
     return {"schema": SCHEMA,
             "errors": {k: {"max_abs": c.errors[k].max_abs, "max_rel": c.errors[k].max_rel}
                        for k in KINDS},
@@ -266,7 +351,24 @@ def comparison_dict(c: Comparison) -> dict:
 
 
 def comparison_json(c: Comparison) -> str:
-    """:func:`comparison_dict` as JSON text: one line per kind and per disagreement."""
+    """:func:`comparison_dict` as JSON text: one line per kind and per disagreement.
+
+    Args:
+        c: the comparison.
+
+    Returns:
+        The JSON text, ending in a newline.
+
+    Raises:
+        ValueError: an error is NaN or infinite (JSON cannot hold it).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = compare(square, friction_coefficients("1/2", 4), 2)
+        >>> comparison_json(c).splitlines()[-2:]
+        [' "disagreements": []', '}']
+    """
     d = comparison_dict(c)
     lines = ["{", f' "schema": {json.dumps(d["schema"])},', ' "errors": {']
     lines.append(",\n".join(f"  {json.dumps(k)}: {json.dumps(v, allow_nan=False)}"
@@ -296,7 +398,22 @@ def _show(v) -> str:
 
 
 def comparison_table(c: Comparison, source: str = "") -> str:
-    """The text of ``exactgrasp compare``: errors per kind and the disagreements of ``c``."""
+    """The text of ``exactgrasp compare``: errors per kind and the disagreements of ``c``.
+
+    Args:
+        c: the comparison.
+        source: the input's name for the heading, or "".
+
+    Returns:
+        The text, ending in a newline.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = compare(square, friction_coefficients("1/2", 4), 2)
+        >>> comparison_table(c, "square").splitlines()[0]
+        'exactgrasp compare: square, 2 fingers, 6 candidates, float tol = 1e-09'
+    """
     from exactgrasp.outputs.report import format_table, shorten
 
     fl = c.float
