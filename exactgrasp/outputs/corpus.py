@@ -82,7 +82,13 @@ _MUS = ("1/4", "1/3", "1/2", "2/3", "1", "3/10")
 
 @dataclass(frozen=True)
 class CorpusInput:
-    """One generated input: its file stem, kind, finger count and the exact JSON text."""
+    """One generated input: its file stem, kind, finger count and the exact JSON text.
+
+    Example:
+        >>> c = generate(1, 7, [2])[0]
+        >>> c.stem, c.kind, c.fingers, c.golden_name
+        ('s7-0000-convex', 'convex', 2, 's7-0000-convex-2f.json')
+    """
 
     stem: str
     kind: str
@@ -91,6 +97,7 @@ class CorpusInput:
 
     @property
     def golden_name(self) -> str:
+        """The name of its golden file, ``<stem>-<n>f.json``."""
         return f"{self.stem}-{self.fingers}f.json"
 
 
@@ -104,6 +111,29 @@ def generate(count: int, seed: int, fingers=None, kinds: Sequence[str] | None = 
     Input ``i`` depends only on ``seed``, ``i``, its kind and ``fingers``: a corpus of 200
     starts with the corpus of 100 when both have the same kinds and finger counts. Each input
     is checked against ``limits``, as ``analyze`` would.
+
+    Args:
+        count: how many inputs, at least 1.
+        seed: the corpus's seed, a whole number >= 0.
+        fingers: finger counts or ``(count, weight)`` pairs; None for DEFAULT_FINGERS.
+        kinds: the kinds that take turns (:data:`KINDS`); None for :func:`corpus_kinds`'s
+            default.
+        max_pieces: refuse inputs with a candidate of more pieces than this, if given.
+        limits: the work limits each input must keep.
+
+    Returns:
+        The :class:`CorpusInput` list, input 0 first.
+
+    Raises:
+        InputError: a bad ``count``, ``seed``, ``fingers`` or ``kinds``, or no valid draw
+            in MAX_ATTEMPTS for an input.
+
+    Example:
+        >>> inputs = generate(2, 7, [2])
+        >>> [(c.stem, c.fingers) for c in inputs]
+        [('s7-0000-convex', 2), ('s7-0001-star', 2)]
+        >>> json.loads(inputs[0].text)["vertices"]
+        [[9, 10], [10, 0], [0, 11], [5, 12]]
     """
     weights = finger_weights(DEFAULT_FINGERS if fingers is None else fingers,
                              limits.max_fingers)
@@ -122,7 +152,24 @@ def corpus_kinds(kinds: Sequence[str] | None, fingers: tuple[tuple[int, int], ..
                  ) -> tuple[str, ...]:
     """The kinds that take turns: ``kinds``, or when None every kind, many-fingers only when
     ``fingers`` (:func:`finger_weights` pairs) has a count of 4 or more. many-fingers given in
-    ``kinds`` without such a count is an InputError: it has 4 to 6 fingers, one per edge."""
+    ``kinds`` without such a count is an InputError: it has 4 to 6 fingers, one per edge.
+
+    Args:
+        kinds: the kinds asked for, or None.
+        fingers: the ``(count, weight)`` pairs of :func:`finger_weights`.
+
+    Returns:
+        The kinds as a tuple, in their order.
+
+    Raises:
+        InputError: no kind, an unknown kind, or many-fingers without a count of 4 or more.
+
+    Example:
+        >>> corpus_kinds(["star", "convex"], ((2, 1),))
+        ('star', 'convex')
+        >>> ["many-fingers" in corpus_kinds(None, ((n, 1),)) for n in (2, 4)]
+        [False, True]
+    """
     many = any(n >= 4 for n, _ in fingers)
     if kinds is None:
         return tuple(k for k in KINDS if many or k != "many-fingers")
@@ -142,7 +189,23 @@ def corpus_kinds(kinds: Sequence[str] | None, fingers: tuple[tuple[int, int], ..
 
 def finger_weights(fingers, top: int) -> tuple[tuple[int, int], ...]:
     """``(count, weight)`` pairs of finger counts given as counts or as pairs (see
-    :func:`generate`); weights of plain counts fall by 4 per finger (4^(largest - n))."""
+    :func:`generate`); weights of plain counts fall by 4 per finger (4^(largest - n)).
+
+    Args:
+        fingers: finger counts, ``(count, weight)`` pairs, or both.
+        top: the largest finger count allowed (the limits' ``max_fingers``).
+
+    Returns:
+        The ``(count, weight)`` pairs in the order given.
+
+    Raises:
+        InputError: none given, a count outside 2..top or given twice, or a weight that is
+            not a positive whole number.
+
+    Example:
+        >>> finger_weights([2, 3, 4], 6), finger_weights([(2, 8), (3, 1)], 6)
+        (((2, 16), (3, 4), (4, 1)), ((2, 8), (3, 1)))
+    """
     items = list(fingers)
     if not items:
         raise InputError("--fingers: no finger count given")
@@ -416,7 +479,26 @@ def _zonogon(rng: random.Random, v: int) -> list[tuple[Fraction, Fraction]]:
 
 def write_inputs(inputs: Sequence[CorpusInput], out_dir, options: Sequence[str] = ()):
     """Write each input to ``out_dir/inputs/<stem>.json`` (atomically) and return the tasks
-    (:class:`exactgrasp.outputs.cluster.Task`) of their golden files ``out_dir/<stem>-<n>f.json``."""
+    (:class:`exactgrasp.outputs.cluster.Task`) of their golden files ``out_dir/<stem>-<n>f.json``.
+
+    Args:
+        inputs: the generated inputs (:func:`generate`).
+        out_dir: the output directory (created if missing).
+        options: extra options of ``exactgrasp golden`` for every task.
+
+    Returns:
+        One Task per input; an input whose file already holds its text is not rewritten.
+
+    Raises:
+        InputError: ``out_dir`` or a file in it cannot be written.
+
+    Example:
+        >>> import os, tempfile
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     tasks = write_inputs(generate(1, 7, [2]), tmp)
+        ...     print(tasks[0].output, tasks[0].input, os.listdir(os.path.join(tmp, INPUTS)))
+        s7-0000-convex-2f.json inputs/s7-0000-convex.json ['s7-0000-convex.json']
+    """
     from exactgrasp.outputs.cluster import Task
     from exactgrasp.outputs.files import write_atomic
     from exactgrasp.outputs.inputs import output_dir
@@ -466,7 +548,30 @@ def remove_stale(inputs: Sequence[CorpusInput], out_dir) -> int:
     (inputs and golden files) that ``inputs`` does not list: a run with other parameters (a
     smaller count, other kinds or seed) leaves only its own files beside its manifest. Files
     the old manifest does not list are not touched; a run with the same parameters removes
-    nothing (it completes what is missing). Returns the number of files removed."""
+    nothing (it completes what is missing). Returns the number of files removed.
+
+    Args:
+        inputs: the inputs of this run.
+        out_dir: the output directory, with the earlier run's ``manifest.json`` if any.
+
+    Returns:
+        The number of files removed (0 without a corpus manifest).
+
+    Raises:
+        InputError: a file of the earlier run cannot be removed.
+
+    Example:
+        >>> import json, tempfile
+        >>> from pathlib import Path
+        >>> from exactgrasp.outputs.cluster import MANIFEST, MANIFEST_SCHEMA
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     old = {"schema": MANIFEST_SCHEMA, "command": "corpus",
+        ...            "tasks": [{"output": "old-2f.json", "input": "inputs/old.json"}]}
+        ...     _ = Path(tmp, MANIFEST).write_text(json.dumps(old))
+        ...     _ = Path(tmp, "old-2f.json").write_text("{}")
+        ...     print(remove_stale(generate(1, 7, [2]), tmp), Path(tmp, "old-2f.json").exists())
+        1 False
+    """
     from pathlib import Path
 
     from exactgrasp.outputs.cluster import MANIFEST, MANIFEST_SCHEMA
