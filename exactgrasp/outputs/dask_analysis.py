@@ -39,7 +39,21 @@ WORKER_TIMEOUT = 60
 
 def batches(count: int, threads: int) -> list[range]:
     """The indices 0..count-1 in consecutive batches: about BATCHES_PER_THREAD per thread, at
-    most MAX_BATCH each."""
+    most MAX_BATCH each.
+
+    Args:
+        count: the number of combinations.
+        threads: the cluster's threads in all (at least 1 is assumed).
+
+    Returns:
+        Consecutive ranges covering 0..count-1, in order.
+
+    Example:
+        >>> batches(10, 1)
+        [range(0, 3), range(3, 6), range(6, 9), range(9, 10)]
+        >>> len(batches(1000, 2)), max(len(b) for b in batches(1000, 2)) == MAX_BATCH
+        (63, True)
+    """
     size = max(1, min(MAX_BATCH, math.ceil(count / (BATCHES_PER_THREAD * max(1, threads)))))
     return [range(i, min(i + size, count)) for i in range(0, count, size)]
 
@@ -63,7 +77,25 @@ def run_batch(job: Callable, shared: tuple, combos: Sequence, int_max_str_digits
 
     The client's limit on int <-> str conversions (the command lifts it) is taken unless this
     worker's is already as high: a worker's tasks may share its process, and the limit only
-    guards Python's own conversions, never an input of ours (they are checked when read)."""
+    guards Python's own conversions, never an input of ours (they are checked when read).
+
+    Args:
+        job: the analysis's candidate job, called as ``job(labels, shared)``.
+        shared: what every candidate of the analysis shares (polygon, mus, options).
+        combos: the batch's combinations of edge labels.
+        int_max_str_digits: the client's ``sys.get_int_max_str_digits()``.
+
+    Returns:
+        ``(version, results)`` in the order of ``combos``, or None when cancelled.
+
+    Example:
+        >>> import sys
+        >>> from exactgrasp import __version__
+        >>> job = lambda labels, shared: sum(labels) + shared[0]
+        >>> version, results = run_batch(job, (10,), [(1, 2, 4)], sys.get_int_max_str_digits())
+        >>> version == __version__, results
+        (True, [17])
+    """
     from exactgrasp import __version__
 
     current = sys.get_int_max_str_digits()
@@ -83,7 +115,26 @@ def _labels(labels) -> str:
 
 class DaskExecutor:
     """Runs an analysis's candidates on the cluster of ``client`` (see the module docstring);
-    ``threads``: the cluster's threads in all, when it was connected."""
+    ``threads``: the cluster's threads in all, when it was connected.
+
+    Calling it with ``(job, shared, combos, take)`` runs ``job`` on every combination in
+    :func:`batches` and calls ``take(i, result)`` in the order of ``combos``.
+
+    Raises:
+        TaskError: a candidate failed for good alone, or a worker runs another exactgrasp.
+
+    Example:
+        >>> from types import SimpleNamespace
+        >>> class StubClient:  # stands in for a dask.distributed Client: no cluster is started
+        ...     def nthreads(self):
+        ...         return {"tcp://10.0.0.1:4001": 2, "tcp://10.0.0.2:4001": 2}
+        ...     def run_on_scheduler(self, fn):
+        ...         return fn(dask_scheduler=SimpleNamespace(
+        ...             allowed_failures=3, tasks={"t": SimpleNamespace(suspicious=1)}))
+        >>> ex = DaskExecutor(StubClient(), "tcp://10.0.0.1:8786")
+        >>> ex.threads, len(batches(100, ex.threads))
+        (4, 15)
+    """
 
     def __init__(self, client, where: str):
         self.client, self.where = client, where
@@ -144,7 +195,29 @@ class DaskExecutor:
 def dask_executor(scheduler: str | None = None, jobs: int = 1):
     """A :class:`DaskExecutor` on the scheduler at ``scheduler`` (or a local cluster of ``jobs``
     worker processes), its client closed on leaving. A scheduler with no worker is waited for
-    WORKER_TIMEOUT seconds, then an InputError."""
+    WORKER_TIMEOUT seconds, then an InputError.
+
+    Args:
+        scheduler: a scheduler's address (``tcp://host:8786``), or None for a local cluster.
+        jobs: the local cluster's worker processes.
+
+    Returns:
+        A context manager giving the :class:`DaskExecutor`.
+
+    Raises:
+        InputError: the scheduler cannot be reached or has no worker in time.
+
+    Example:
+        The call itself starts or joins a cluster, so it is shown, not run here; the
+        executor splits the candidates as :func:`batches` does:
+
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> with dask_executor(None, jobs=2) as ex:  # doctest: +SKIP
+        ...     res = analyze(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                   friction_coefficients("1/2", 4), 3, executor=ex)
+        >>> WORKER_TIMEOUT, batches(4, 2)
+        (60, [range(0, 1), range(1, 2), range(2, 3), range(3, 4)])
+    """
     from exactgrasp.outputs import cluster
 
     with cluster.connect(scheduler, jobs) as client:
