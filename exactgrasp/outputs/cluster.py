@@ -70,7 +70,13 @@ MANIFEST_EVERY = 2.0
 class Task:
     """One golden file: ``output`` (a file name in the output directory) of the input
     ``text`` (named ``input`` in the manifest) at ``fingers`` fingers; ``options`` are
-    extra options of ``exactgrasp golden`` (method, limits)."""
+    extra options of ``exactgrasp golden`` (method, limits).
+
+    Example:
+        >>> t = Task("square-2f.json", "square.json", "{}", 2, ("--method", "lp"))
+        >>> t.output, t.fingers, t.input_sha256[:12]
+        ('square-2f.json', 2, '44136fa355b3')
+    """
 
     output: str
     input: str
@@ -80,13 +86,21 @@ class Task:
 
     @property
     def input_sha256(self) -> str:
+        """The sha256 (hex) of the input's text as UTF-8, recorded in the manifest."""
         return _sha256(self.text.encode("utf-8"))
 
 
 @dataclass
 class RunSummary:
     """What a run did: the manifest's entries in task order, and how many tasks it skipped
-    because an earlier run had done them."""
+    because an earlier run had done them.
+
+    Example:
+        >>> from pathlib import Path
+        >>> s = RunSummary([{"status": "done"}, {"status": "failed"}], 1, Path("manifest.json"))
+        >>> s.ok, s.skipped
+        (False, 1)
+    """
 
     entries: list[dict]
     skipped: int
@@ -95,6 +109,7 @@ class RunSummary:
 
     @property
     def ok(self) -> bool:
+        """Whether every task is done."""
         return all(e["status"] == "done" for e in self.entries)
 
 
@@ -119,7 +134,15 @@ def _versions() -> tuple[tuple[str, str | None], ...]:
 
 
 def versions() -> dict[str, str | None]:
-    """Versions of Python and of the packages that decide a golden file's bytes (read once)."""
+    """Versions of Python and of the packages that decide a golden file's bytes (read once).
+
+    Returns:
+        Package name to version (None for a package that is not installed).
+
+    Example:
+        >>> list(versions())
+        ['exactgrasp', 'python', 'python-flint', 'pycddlib', 'sympy', 'dask', 'distributed']
+    """
     return dict(_versions())
 
 
@@ -140,6 +163,24 @@ def golden_task(task: Task, timeout: float | None = None) -> dict:
     Returns ``{"status": "done", "data": bytes, ...}`` or ``{"status": "failed" | "timeout",
     "error": one line, ...}``, with ``seconds``, ``worker`` (host and process id) and the
     worker's exactgrasp ``version``.
+
+    Args:
+        task: the golden file to compute.
+        timeout: seconds before the child process is killed, or None.
+
+    Returns:
+        The result dict; a failure is a result, not an exception.
+
+    Example:
+        The call runs ``python -m exactgrasp golden`` as a child process, so it is shown,
+        not run here; what it sends to the child is the task's input text:
+
+        >>> text = '{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/2"}'
+        >>> t = Task("square-2f.json", "square.json", text, 2)
+        >>> golden_task(t)["status"]  # doctest: +SKIP
+        'done'
+        >>> t.fingers, t.options
+        (2, ())
     """
     import socket
 
@@ -230,7 +271,23 @@ class _Manifest:
 # ------------------------------------------------------------------------------ the run
 
 def check_timeout(timeout: float | None) -> None:
-    """Refuse a ``--task-timeout`` that is not a positive finite number of seconds."""
+    """Refuse a ``--task-timeout`` that is not a positive finite number of seconds.
+
+    Args:
+        timeout: the seconds, or None (no timeout).
+
+    Raises:
+        InputError: ``timeout`` is not a positive finite number.
+
+    Example:
+        >>> check_timeout(None), check_timeout(2.5)
+        (None, None)
+        >>> try:
+        ...     check_timeout(0)
+        ... except Exception as e:
+        ...     print(type(e).__name__, e)
+        InputError --task-timeout: 0 is not a positive number of seconds
+    """
     if timeout is not None and not 0 < timeout < math.inf:
         raise InputError(f"--task-timeout: {timeout} is not a positive number of seconds")
 
@@ -246,6 +303,37 @@ def run_tasks(tasks: Sequence[Task], out_dir: str | Path, *, scheduler: str | No
     process, no cluster). A task that fails, passes ``timeout`` seconds or whose worker dies is
     recorded and the run goes on. ``progress`` is called with each finished entry.
     ``compute(task, timeout)`` computes one task (default :func:`golden_task`).
+
+    Args:
+        tasks: the tasks, with distinct outputs.
+        out_dir: the output directory (created if missing), holding ``manifest.json``.
+        scheduler: a scheduler's address, or None.
+        jobs: the local cluster's worker processes (1: no cluster).
+        timeout: seconds per task, or None.
+        header: extra fields of the manifest (the command and its options).
+        progress: called with each finished manifest entry, or None.
+        compute: computes one task: ``compute(task, timeout)`` gives a result dict.
+
+    Returns:
+        The :class:`RunSummary`.
+
+    Raises:
+        InputError: a bad ``timeout`` or ``out_dir``, two tasks with one output, or a
+            scheduler that cannot be reached.
+
+    Example:
+        A ``compute`` that copies the input stands in for :func:`golden_task` (which
+        starts a child process); the second run finds the task done and skips it:
+
+        >>> import tempfile
+        >>> from exactgrasp import __version__
+        >>> def copy(task, timeout):
+        ...     return {"status": "done", "data": task.text.encode(), "version": __version__}
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     t = Task("a-2f.json", "a.json", "{}\\n", 2)
+        ...     first, again = run_tasks([t], tmp, compute=copy), run_tasks([t], tmp, compute=copy)
+        >>> first.ok, first.counts["done"], again.skipped, again.manifest.name
+        (True, 1, 1, 'manifest.json')
     """
     from exactgrasp.outputs.files import write_atomic
     from exactgrasp.outputs.inputs import output_dir
@@ -304,7 +392,27 @@ def connect(scheduler: str | None = None, jobs: int = 1):
     """A dask.distributed Client of the scheduler at ``scheduler`` (an InputError naming it
     when it cannot be reached within CONNECT_TIMEOUT seconds), or without one of a local
     cluster of ``jobs`` worker processes of one thread each; closed (the local cluster
-    stopped) on leaving, also on an error or Ctrl-C."""
+    stopped) on leaving, also on an error or Ctrl-C.
+
+    Args:
+        scheduler: a scheduler's address (``tcp://host:8786``), or None for a local cluster.
+        jobs: the local cluster's worker processes.
+
+    Returns:
+        A context manager giving the Client.
+
+    Raises:
+        InputError: the scheduler cannot be reached.
+
+    Example:
+        Connecting starts or joins a cluster, so it is shown, not run here:
+
+        >>> with connect(None, jobs=2) as client:  # doctest: +SKIP
+        ...     print(len(client.nthreads()))
+        2
+        >>> CONNECT_TIMEOUT
+        30
+    """
     import logging
 
     from distributed import Client, LocalCluster
@@ -366,7 +474,23 @@ def _run_dask(todo, scheduler, jobs, timeout, compute, record, header: dict) -> 
 def allowed_failures(client) -> int | None:
     """The scheduler's ``allowed-failures``: how many times it gives a task to another
     worker after the worker running it died, before it fails the task (KilledWorker); None
-    when the scheduler does not say (it runs no function sent to it)."""
+    when the scheduler does not say (it runs no function sent to it).
+
+    Args:
+        client: a dask.distributed Client.
+
+    Returns:
+        The scheduler's allowed-failures, or None.
+
+    Example:
+        >>> from types import SimpleNamespace
+        >>> class StubClient:  # stands in for a dask.distributed Client: no cluster is started
+        ...     def run_on_scheduler(self, fn):
+        ...         return fn(dask_scheduler=SimpleNamespace(
+        ...             allowed_failures=3, tasks={"t": SimpleNamespace(suspicious=1)}))
+        >>> allowed_failures(StubClient()), allowed_failures(object())
+        (3, None)
+    """
     try:
         return client.run_on_scheduler(lambda dask_scheduler: dask_scheduler.allowed_failures)
     except Exception:  # noqa: BLE001 - any refusal of the scheduler: not known
@@ -375,7 +499,24 @@ def allowed_failures(client) -> int | None:
 
 def worker_deaths(client, key) -> int | None:
     """How many workers died while the task ``key`` was theirs (the scheduler's count), or
-    None when the scheduler does not say."""
+    None when the scheduler does not say.
+
+    Args:
+        client: a dask.distributed Client.
+        key: the task's key.
+
+    Returns:
+        The number of worker deaths, or None (also for a key the scheduler does not hold).
+
+    Example:
+        >>> from types import SimpleNamespace
+        >>> class StubClient:  # stands in for a dask.distributed Client: no cluster is started
+        ...     def run_on_scheduler(self, fn):
+        ...         return fn(dask_scheduler=SimpleNamespace(
+        ...             allowed_failures=3, tasks={"t": SimpleNamespace(suspicious=1)}))
+        >>> worker_deaths(StubClient(), "t"), worker_deaths(StubClient(), "other")
+        (1, None)
+    """
     def read(dask_scheduler, key=key):  # runs on the scheduler (sent by value)
         ts = dask_scheduler.tasks.get(key)
         return None if ts is None else ts.suspicious
@@ -391,7 +532,32 @@ def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
                  ) -> tuple[list[Task], list[tuple[str, int, str]]]:
     """The tasks of ``exactgrasp golden INPUT... --scheduler``: every input read and checked
     first (:func:`exactgrasp.outputs.golden.plan_golden`, within ``limits``), one task per input and finger count, and the
-    (input, n, why) of the finger counts skipped because the input has fewer edges."""
+    (input, n, why) of the finger counts skipped because the input has fewer edges.
+
+    Args:
+        inputs: the input files (not ``-``).
+        fingers: the finger counts, or None for the default 2, 3, 4.
+        options: extra options of ``exactgrasp golden`` for every task.
+        limits: the work limits.
+
+    Returns:
+        ``(tasks, skipped)``.
+
+    Raises:
+        InputError: standard input among ``inputs``, or as
+            :func:`exactgrasp.outputs.golden.plan_golden`.
+        LimitError: a work limit is exceeded.
+
+    Example:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     f = Path(tmp, "triangle.json")
+        ...     _ = f.write_text('{"vertices": [[0, 0], [1, 0], [0, 1]], "mu": "1/2"}')
+        ...     tasks, skipped = golden_tasks([str(f)])
+        >>> [(t.output, t.fingers) for t in tasks], [(n, why) for _, n, why in skipped]
+        ([('triangle-2f.json', 2), ('triangle-3f.json', 3)], [(4, '4 fingers > 3 edges')])
+    """
     from exactgrasp.outputs import golden
     from exactgrasp.outputs.inputs import STDIN, read_source
 
@@ -410,4 +576,19 @@ def golden_tasks(inputs: Sequence[str], fingers: Sequence[int] | None = None, *,
 
 
 def one_line(text: str) -> str:
+    """``text`` on one line: runs of white space (newlines too) as one space, at most 500
+    characters (a manifest entry's or the command's error).
+
+    Args:
+        text: any text.
+
+    Returns:
+        The one line.
+
+    Example:
+        >>> one_line("ZeroDivisionError:\\n  division   by zero")
+        'ZeroDivisionError: division by zero'
+        >>> len(one_line("x" * 1000))
+        500
+    """
     return " ".join(text.split())[:500]
