@@ -532,9 +532,9 @@ class FloatAnalysis:
 
     Example:
         >>> from exactgrasp.floating.facade import float_analyze
-        >>> a = float_analyze([[2, 7], [2, 2], [13, 2], [8, 7]], "1/2", 3)
+        >>> a = float_analyze([[2, 7], [2, 2], [13, 2], [8, 7]], "1/2", 2)
         >>> a.best.labels, [c.labels for c in a.ranking]
-        ((2, 3, 4), [(2, 3, 4), (1, 2, 3), (1, 2, 4), (1, 3, 4)])
+        ((2, 4), [(2, 4), (1, 3), (2, 3)])
     """
 
     polygon: FloatPolygon

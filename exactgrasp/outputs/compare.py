@@ -311,9 +311,9 @@ def compare_file(path: str, *, fingers=None, edges=None, mu=None, tol: float = D
         >>> with tempfile.TemporaryDirectory() as tmp:
         ...     f = Path(tmp, "square.json")
         ...     _ = f.write_text('{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/2"}')
-        ...     c = compare_file(str(f), fingers=3)
-        >>> c.agree, c.exact.fingers, len(c.exact.candidates)
-        (True, 3, 4)
+        ...     c = compare_file(str(f), fingers=2, edges="1,3")
+        >>> c.agree, c.exact.fingers, [x.labels for x in c.exact.candidates]
+        (True, 2, [(1, 3)])
     """
     from exactgrasp.outputs import inputs
 
