@@ -81,7 +81,22 @@ def _unfold64() -> list[tuple[str, str, str]]:
 
 
 def paper_analysis():
-    """The exact analysis of the paper's object with 3 fingers (all 4 candidates)."""
+    """The exact analysis of the paper's object with 3 fingers (all 4 candidates).
+
+    The object of section 5: vertices (2,7), (2,2), (13,2), (8,7), mu = 1/2 on every edge.
+
+    Returns:
+        The :class:`~exactgrasp.core.analysis.Analysis` (:func:`exactgrasp.analyze`), with the
+        pieces, every candidate of 3 edges.
+
+    Example:
+        >>> from exactgrasp.outputs.paper import paper_analysis
+        >>> a = paper_analysis()
+        >>> [c.labels for c in a.candidates]
+        [(1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4)]
+        >>> print(a.candidates[1].stable.radius)  # eq. (66): 1.768
+        5*sqrt(2)/4
+    """
     poly = make_polygon(PAPER_VERTICES)
     return analyze(poly, friction_coefficients(PAPER_MU, 4), 3)
 
@@ -202,7 +217,18 @@ def paper_rows() -> list[dict]:
 
 
 def paper_json() -> str:
-    """The JSON text of ``exactgrasp paper --format json``: every row of the paper's comparison."""
+    """The JSON text of ``exactgrasp paper --format json``: every row of the paper's comparison.
+
+    Returns:
+        The text of ``{"rows": [...]}``, the rows of :func:`paper_rows`, ending in a newline.
+
+    Example:
+        >>> from exactgrasp.outputs.paper import paper_json
+        >>> import json
+        >>> rows = json.loads(paper_json())["rows"]
+        >>> rows[-1]["quantity"], rows[-1]["exact"], rows[-1]["verdict"]
+        ('Stable GFPR of 1-2-4', 'V^2_12', 'agrees')
+    """
     return dumps({"rows": paper_rows()}) + "\n"
 
 
@@ -227,7 +253,17 @@ def _approx(r: dict) -> str:
 def paper_table() -> str:
     """The side-by-side report for people: one table per step of section 5, decimal columns
     first (the paper's number, ours), the verdict, then the exact value (shortened with the
-    report's CUT only if a line would pass report.WIDTH)."""
+    report's CUT only if a line would pass report.WIDTH).
+
+    Returns:
+        The text of ``exactgrasp paper`` (eqs. 56-68 and section 5.2), ending in a count of
+        the numbers compared and of those that differ.
+
+    Example:
+        >>> from exactgrasp.outputs.paper import paper_table
+        >>> paper_table().splitlines()[-1]
+        '57 numbers compared, 5 differ.'
+    """
     rows = paper_rows()
     n_diff = sum(r["verdict"] == "differs" for r in rows)
     mapping = ", ".join(f"paper {r['quantity'].split()[0]} = exactgrasp {r['note'].split()[-1]}"
