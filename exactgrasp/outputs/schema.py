@@ -33,6 +33,32 @@ def parse_analysis(doc, *, source: str = "analysis", check_floats: bool = False)
     Every ``{"exact": s, "float": f}`` becomes the exact value of ``s``; everything else is kept
     as it is. With ``check_floats``, each ``f`` must agree with the exact value to 1e-12
     (relative), else InputError.
+
+    Args:
+        doc: the document, a dict or its JSON text (str or bytes).
+        source: the name the error messages give the document (e.g. its file name).
+        check_floats: also check that every float copy agrees with its exact value.
+
+    Returns:
+        The document as nested dicts and lists, each number object replaced by a
+        :class:`fractions.Fraction` or a :class:`~exactgrasp.core.numbers.Radical`.
+
+    Raises:
+        InputError: invalid JSON, no ``schema`` of an analysis document, an exact text that is
+            not a number, or (with ``check_floats``) a float that is not its exact value; the
+            message names ``source`` and the number's place.
+
+    Example:
+        >>> from exactgrasp.outputs.schema import parse_analysis
+        >>> doc = parse_analysis('{"schema": "exactgrasp.analysis/2", '
+        ...                      '"mu": {"exact": "1/2", "float": 0.5}, '
+        ...                      '"r": {"exact": "sqrt(8)/4", "float": 0.7071067811865476}}')
+        >>> doc["mu"], doc["r"]
+        (Fraction(1, 2), Radical('sqrt(2)/2'))
+        >>> parse_analysis('{"schema": "x"}', source="a.json")
+        Traceback (most recent call last):
+        ...
+        exactgrasp.errors.InputError: a.json: not an exactgrasp.analysis/1 or /2 document (no matching 'schema' field)
     """
     if isinstance(doc, (str, bytes)):
         try:
@@ -77,7 +103,27 @@ def upgrade(doc: dict) -> dict:
     candidate's ``lengths`` or of the ``coordinate`` a box side bounds, and recorded no ties
     (``ties`` stays absent: version 1 does not know them). A document of another
     implementation (``exactgrasp.implementation/2``) has version 2's fields already, or leaves
-    them out on purpose: it is unchanged too."""
+    them out on purpose: it is unchanged too.
+
+    Args:
+        doc: the document, as :func:`parse_analysis` returns it; changed in place.
+
+    Returns:
+        ``doc`` itself, its ``schema`` now ``exactgrasp.analysis/2`` (or the implementation
+        schema it had).
+
+    Example:
+        >>> from exactgrasp.outputs.schema import upgrade
+        >>> doc = {"schema": "exactgrasp.analysis/1",
+        ...        "edges": [{"label": 1, "length": 1}, {"label": 3, "length": 1}],
+        ...        "candidates": [{"edges": [1, 3], "graspable": True, "pieces": [
+        ...            {"empty": False, "dimension": 2, "inequalities": [{"name": "l1>=0"}]}]}]}
+        >>> c = upgrade(doc)["candidates"][0]
+        >>> doc["schema"], c["lengths"], c["stable"], c["pieces"][0]["full_dimensional"]
+        ('exactgrasp.analysis/2', [1, 1], None, True)
+        >>> c["pieces"][0]["inequalities"]
+        [{'name': 'l1>=0', 'coordinate': 1}]
+    """
     from exactgrasp.outputs.report import IMPLEMENTATION_SCHEMA, SCHEMA
 
     if doc.get("schema") in (SCHEMA, IMPLEMENTATION_SCHEMA):
