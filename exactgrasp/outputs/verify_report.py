@@ -58,7 +58,29 @@ def _file_dict(f: FileResult) -> dict:
 
 
 def verification_dict(v: Verification) -> dict:
-    """The verification ``v`` as the JSON tree of schema ``exactgrasp.verify/1``."""
+    """The verification ``v`` as the JSON tree of schema ``exactgrasp.verify/1``.
+
+    Args:
+        v: the verification (:func:`~exactgrasp.outputs.verify.verify_paths`).
+
+    Returns:
+        A dict: ``schema``, the tolerances ``rtol`` and ``atol`` (exact text), ``passed``,
+        one entry per file (its failures, ties, notes and largest errors per kind) and the
+        largest errors per kind over all files.
+
+    Example:
+        >>> from exactgrasp.outputs.verify_report import verification_dict
+        >>> from fractions import Fraction
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp.outputs.verify import FileResult, Tolerance, Verification
+        >>> res = FileResult("golden/square.json", "theirs/square.json", candidates=1,
+        ...                  checks=3, labels=[(1, 3)])
+        >>> _ = res.fail((1, 3), "stable radius", sqrt(2) / 6, Fraction(2357, 10000))
+        >>> v = Verification(Tolerance(Fraction(1, 10**9), Fraction(1, 10**12)), [res])
+        >>> d = verification_dict(v)
+        >>> d["passed"], d["rtol"], d["files"][0]["failures"][0]["got"]
+        (False, '1/1000000000', '0.235[69999999999999]')
+    """
     return {"schema": VERIFY_SCHEMA, "rtol": str(v.tolerance.rtol), "atol": str(v.tolerance.atol),
             "passed": v.passed, "files": [_file_dict(f) for f in v.files],
             "errors": _total(v)}
@@ -66,7 +88,28 @@ def verification_dict(v: Verification) -> dict:
 
 def verification_json(v: Verification) -> str:
     """The JSON report (schema ``exactgrasp.verify/1``, JSON Schema ``schemas/verify-1.json``),
-    laid out as the analysis files are (one key a line, short lists on one line)."""
+    laid out as the analysis files are (one key a line, short lists on one line).
+
+    Args:
+        v: the verification (:func:`~exactgrasp.outputs.verify.verify_paths`).
+
+    Returns:
+        The text of :func:`verification_dict`, ending in a newline; the same bytes run to run.
+
+    Example:
+        >>> import json
+        >>> from exactgrasp.outputs.verify_report import verification_json
+        >>> from fractions import Fraction
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp.outputs.verify import FileResult, Tolerance, Verification
+        >>> res = FileResult("golden/square.json", "theirs/square.json", candidates=1,
+        ...                  checks=3, labels=[(1, 3)])
+        >>> _ = res.fail((1, 3), "stable radius", sqrt(2) / 6, Fraction(2357, 10000))
+        >>> v = Verification(Tolerance(Fraction(1, 10**9), Fraction(1, 10**12)), [res])
+        >>> doc = json.loads(verification_json(v))
+        >>> doc["schema"], doc["files"][0]["failures"][0]["candidate"]
+        ('exactgrasp.verify/1', [1, 3])
+    """
     return dumps(verification_dict(v)) + "\n"
 
 
@@ -75,7 +118,28 @@ def _cand(c) -> str:
 
 
 def verification_table(v: Verification) -> str:
-    """The text of ``exactgrasp verify``: a row per file, the largest errors, failures and ties."""
+    """The text of ``exactgrasp verify``: a row per file, the largest errors, failures and ties.
+
+    Args:
+        v: the verification (:func:`~exactgrasp.outputs.verify.verify_paths`).
+
+    Returns:
+        The table text, ending in a newline; the digits where THEIRS departs from the golden
+        value are marked ``[like this]``.
+
+    Example:
+        >>> from exactgrasp.outputs.verify_report import verification_table
+        >>> from fractions import Fraction
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp.outputs.verify import FileResult, Tolerance, Verification
+        >>> res = FileResult("golden/square.json", "theirs/square.json", candidates=1,
+        ...                  checks=3, labels=[(1, 3)])
+        >>> _ = res.fail((1, 3), "stable radius", sqrt(2) / 6, Fraction(2357, 10000))
+        >>> v = Verification(Tolerance(Fraction(1, 10**9), Fraction(1, 10**12)), [res])
+        >>> lines = verification_table(v).splitlines()
+        >>> lines[0].split(": ")[-1], lines[-1].split()[-2:]
+        ('0 passed, 1 failed', ['0.235[70226039551584]', '0.235[69999999999999]'])
+    """
     tol = v.tolerance
     nf = sum(1 for f in v.files if not f.passed)
     out = [f"exactgrasp verify: {plural(len(v.files), 'file')}, "
@@ -118,7 +182,29 @@ def verification_table(v: Verification) -> str:
 
 def verification_junit(v: Verification) -> str:
     """JUnit XML: one test suite per golden file, one test case per candidate and one for the
-    file as a whole (input, candidate set, best candidate); a failure per failed check."""
+    file as a whole (input, candidate set, best candidate); a failure per failed check.
+
+    A tie (either choice passes within the tolerance) is a passing case with the tie in its
+    ``system-out``.
+
+    Args:
+        v: the verification (:func:`~exactgrasp.outputs.verify.verify_paths`).
+
+    Returns:
+        The XML text (UTF-8 declaration, indented), the same bytes run to run.
+
+    Example:
+        >>> from exactgrasp.outputs.verify_report import verification_junit
+        >>> from fractions import Fraction
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp.outputs.verify import FileResult, Tolerance, Verification
+        >>> res = FileResult("golden/square.json", "theirs/square.json", candidates=1,
+        ...                  checks=3, labels=[(1, 3)])
+        >>> _ = res.fail((1, 3), "stable radius", sqrt(2) / 6, Fraction(2357, 10000))
+        >>> v = Verification(Tolerance(Fraction(1, 10**9), Fraction(1, 10**12)), [res])
+        >>> print(verification_junit(v).splitlines()[1])
+        <testsuites name="exactgrasp verify" tests="2" failures="1" errors="0">
+    """
     root = ET.Element("testsuites", name="exactgrasp verify")
     total = failed = 0
     for f in v.files:
