@@ -89,7 +89,19 @@ REFERENCE = ("canonical centres",)
 @dataclass(frozen=True)
 class Tolerance:
     """The tolerance of metric values: x passes against g when |x - g| <= atol + rtol * |g|
-    (exact rationals)."""
+    (exact rationals).
+
+    ``rtol`` is the relative tolerance (``--rtol``, default 1e-9) and ``atol`` the absolute
+    one (``--atol``, default 1e-12), both Fractions.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp.outputs.verify import Tolerance
+        >>> tol = Tolerance(Fraction(1, 10**9), Fraction(1, 10**12))
+        >>> tol.bound(2), tol.close(Fraction(2357, 10000), sqrt(2) / 6)
+        (Fraction(2001, 1000000000000), False)
+    """
 
     rtol: Fraction
     atol: Fraction
@@ -110,7 +122,22 @@ KindError = ErrorStat
 
 @dataclass
 class FileResult:
-    """One golden file against one file of THEIRS: failures, ties, notes and errors per kind."""
+    """One golden file against one file of THEIRS: failures, ties, notes and errors per kind.
+
+    ``golden`` and ``theirs`` are the two files' names; ``failures`` holds one dict per failed
+    check (``candidate``, ``what``, ``piece`` where there is one, ``expected``, ``got``),
+    ``ties`` the choices that pass because the golden file records a tie within the
+    tolerance, ``notes`` the remarks the report prints, ``errors`` the largest error per kind
+    (KINDS); ``candidates`` counts the golden candidates and ``checks`` the comparisons made.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp.outputs.verify import FileResult
+        >>> res = FileResult("golden/square.json", "theirs/square.json")
+        >>> _ = res.fail((1, 3), "stable radius", Fraction(1, 4), Fraction(1, 5))
+        >>> res.passed, res.failures[0]["candidate"], res.failures[0]["what"]
+        (False, [1, 3], 'stable radius')
+    """
 
     golden: str
     theirs: str
@@ -155,7 +182,18 @@ class FileResult:
 
 @dataclass
 class Verification:
-    """The result of ``exactgrasp verify``: the tolerance and one FileResult per golden file."""
+    """The result of ``exactgrasp verify``: the tolerance and one FileResult per golden file.
+
+    ``tolerance`` is the :class:`Tolerance` of the run, ``files`` one :class:`FileResult` per
+    golden file in the order verified; ``passed``: no file has a failure.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp.outputs.verify import FileResult, Tolerance, Verification
+        >>> tol = Tolerance(Fraction(1, 10**9), Fraction(1, 10**12))
+        >>> Verification(tol, [FileResult("g.json", "t.json")]).passed  # nothing failed
+        True
+    """
 
     tolerance: Tolerance
     files: list[FileResult]
@@ -438,7 +476,33 @@ def _check_schema(doc, name: str) -> None:
 
 
 def read_theirs(path, limit: int | None = None) -> dict:
-    """THEIRS: an analysis document of plain numbers or number objects, read exactly."""
+    """THEIRS: an analysis document of plain numbers or number objects, read exactly.
+
+    Every number is read exactly from its decimal text (``0.1`` is 1/10): a plain JSON number,
+    ``{"float": x}`` or ``{"exact": s, "float": x}`` (then ``s``). A version-1 document is
+    upgraded (:func:`~exactgrasp.outputs.schema.upgrade`).
+
+    Args:
+        path: the file's name (``-``: standard input).
+        limit: the largest size read, in bytes (default MAX_FILE_BYTES).
+
+    Returns:
+        The document as nested dicts and lists, numbers as Fractions or Radicals.
+
+    Raises:
+        InputError: the file cannot be read, is too large, is not JSON, not an analysis
+            document, or a number is not a number; the message names the file and the place.
+
+    Example:
+        >>> import os, tempfile
+        >>> from exactgrasp.outputs.verify import read_theirs
+        >>> path = os.path.join(tempfile.mkdtemp(), "theirs.json")
+        >>> with open(path, "w") as f:
+        ...     _ = f.write('{"schema": "exactgrasp.analysis/2", "candidates": [], "r": '
+        ...                 '[0.5, {"float": 0.1}, {"exact": "sqrt(8)", "float": 2.83}]}')
+        >>> read_theirs(path)["r"]
+        [Fraction(1, 2), Fraction(1, 10), Radical('2*sqrt(2)')]
+    """
     name = source_name(path)
     doc = _loads(read_source(path, limit or MAX_FILE_BYTES), name)
     _check_schema(doc, name)
@@ -450,7 +514,31 @@ def read_theirs(path, limit: int | None = None) -> dict:
 
 
 def read_golden(path, limit: int | None = None) -> dict:
-    """A golden file (every number {"exact", "float"}), read exactly (schema.parse_analysis)."""
+    """A golden file (every number {"exact", "float"}), read exactly (schema.parse_analysis).
+
+    Args:
+        path: the file's name (``-``: standard input).
+        limit: the largest size read, in bytes (default MAX_FILE_BYTES).
+
+    Returns:
+        The document (upgraded to version 2), every number a Fraction or a Radical.
+
+    Raises:
+        InputError: the file cannot be read, is not UTF-8 or not an analysis, or a number has
+            no exact value (a file of THEIRS given as GOLDEN); the message names the file.
+
+    Example:
+        >>> import os, tempfile
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.report import analysis_json
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> golden = os.path.join(tempfile.mkdtemp(), "square.json")
+        >>> with open(golden, "w") as f:
+        ...     _ = f.write(analysis_json(analyze(square, friction_coefficients("1/3", 4), 2)))
+        >>> from exactgrasp.outputs.verify import read_golden
+        >>> read_golden(golden)["candidates"][1]["stable"]["radius"]
+        Radical('sqrt(2)/6')
+    """
     name = source_name(path)
     raw = read_source(path, limit or MAX_FILE_BYTES)
     try:
@@ -1550,7 +1638,37 @@ def verify_documents(gdoc: dict, tdoc: dict, tol: Tolerance, *, golden: str = "g
     """One golden document (exact, upgraded) against one of THEIRS (read exactly, upgraded).
     A document whose parts are not what the schema says (a number object with other keys, a
     list where a label belongs, a vector of words) is an InputError naming THEIRS, never a
-    traceback: only the golden side has been validated as an analysis before."""
+    traceback: only the golden side has been validated as an analysis before.
+
+    Args:
+        gdoc: the golden document (:func:`read_golden`).
+        tdoc: THEIR document (:func:`read_theirs`).
+        tol: the tolerance of metric values.
+        golden: the golden file's name, for the report.
+        theirs: THEIR file's name, for the report and the error messages.
+
+    Returns:
+        The :class:`FileResult`: failures, ties, notes and the largest error per kind.
+
+    Raises:
+        InputError: THEIR document is malformed (the message names ``theirs``).
+
+    Example:
+        >>> import os, tempfile
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.report import analysis_json
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> golden = os.path.join(tempfile.mkdtemp(), "square.json")
+        >>> with open(golden, "w") as f:
+        ...     _ = f.write(analysis_json(analyze(square, friction_coefficients("1/3", 4), 2)))
+        >>> from fractions import Fraction
+        >>> from exactgrasp.outputs.verify import Tolerance, read_golden, verify_documents
+        >>> tol = Tolerance(Fraction(1, 10**9), Fraction(1, 10**12))  # the defaults
+        >>> gdoc = read_golden(golden)
+        >>> res = verify_documents(gdoc, gdoc, tol)  # the golden file against itself
+        >>> res.passed, res.candidates, res.checks
+        (True, 6, 103)
+    """
     try:
         return _verify_documents(gdoc, tdoc, tol, golden, theirs)
     except (KeyError, TypeError, AttributeError, IndexError, ValueError) as e:
@@ -1638,7 +1756,44 @@ def parse_tolerance(rtol: str | None, atol: str | None) -> Tolerance:
 def verify_paths(golden, theirs, tol: Tolerance, *, limit: int | None = None,
                  progress: Callable[[FileResult], None] | None = None) -> Verification:
     """Every golden file (a file, or the .json files of a directory) against THEIR file of the
-    same name; a missing file of THEIRS is a failure of that golden file."""
+    same name; a missing file of THEIRS is a failure of that golden file.
+
+    Args:
+        golden: the golden file, or a directory of them.
+        theirs: THEIR file, or a directory (then THEIR file of the golden file's name).
+        tol: the tolerance of metric values.
+        limit: the largest file read, in bytes (default MAX_FILE_BYTES).
+        progress: called with each FileResult as it is made.
+
+    Returns:
+        The :class:`Verification`, one FileResult per golden file.
+
+    Raises:
+        InputError: a golden file cannot be read or is not a golden file; GOLDEN or THEIRS
+            does not exist; with one golden file, THEIR file cannot be read (in a directory,
+            that file fails alone).
+
+    Example:
+        >>> import os, tempfile
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.report import analysis_json
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> golden = os.path.join(tempfile.mkdtemp(), "square.json")
+        >>> with open(golden, "w") as f:
+        ...     _ = f.write(analysis_json(analyze(square, friction_coefficients("1/3", 4), 2)))
+        >>> import json
+        >>> doc = json.loads(open(golden).read())
+        >>> doc["candidates"][1]["stable"]["radius"] = 0.2357  # a plain float, 4 digits
+        >>> theirs = os.path.join(tempfile.mkdtemp(), "square.json")
+        >>> with open(theirs, "w") as f:
+        ...     json.dump(doc, f)
+        >>> from fractions import Fraction
+        >>> from exactgrasp.outputs.verify import Tolerance, verify_paths
+        >>> tol = Tolerance(Fraction(1, 10**9), Fraction(1, 10**12))  # the defaults
+        >>> v = verify_paths(golden, theirs, tol)
+        >>> v.passed, [(d["candidate"], d["what"]) for d in v.files[0].failures]
+        (False, [([1, 3], 'stable radius')])
+    """
     results = []
     many = Path(golden).is_dir()
     for g, t in _pairs(golden, theirs):
