@@ -1782,7 +1782,8 @@ def verify_paths(golden, theirs, tol: Tolerance, *, limit: int | None = None,
         >>> with open(golden, "w") as f:
         ...     _ = f.write(analysis_json(analyze(square, friction_coefficients("1/3", 4), 2)))
         >>> import json
-        >>> doc = json.loads(open(golden).read())
+        >>> with open(golden) as f:
+        ...     doc = json.load(f)
         >>> doc["candidates"][1]["stable"]["radius"] = 0.2357  # a plain float, 4 digits
         >>> theirs = os.path.join(tempfile.mkdtemp(), "square.json")
         >>> with open(theirs, "w") as f:
