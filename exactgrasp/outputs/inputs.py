@@ -49,7 +49,19 @@ _FIELDS = {"vertices", "mu", "fingers", "edges", "name"}
 @dataclass(frozen=True)
 class Problem:
     """An input file, read: the polygon, one mu per edge, and the file's fingers, edges and name
-    (None where it has none)."""
+    (None where it has none).
+
+    ``polygon`` is the :class:`~exactgrasp.core.polygon.Polygon`, ``mus`` one exact friction
+    coefficient per edge, ``fingers`` and ``edges`` what the file says (the command line may
+    override them: :func:`resolve`), ``name`` the file's ``name`` field.
+
+    Example:
+        >>> from exactgrasp.outputs.inputs import parse_problem
+        >>> p = parse_problem('{"vertices": [[2, 7], [2, 2], [13, 2], [8, 7]], "mu": 0.5, '
+        ...                   '"edges": [1, 2, 4]}', "paper.json")
+        >>> p.mus[0], p.fingers, p.edges, p.name
+        (Fraction(1, 2), None, (1, 2, 4), None)
+    """
 
     polygon: Polygon
     mus: tuple[Fraction, ...]
@@ -163,12 +175,36 @@ def _whole(v, what: str, limits: Limits) -> int:
 
 
 def source_name(path) -> str:
-    """How an input is named in messages: its path, or ``<stdin>`` for ``-``."""
+    """How an input is named in messages: its path, or ``<stdin>`` for ``-``.
+
+    Args:
+        path: the input's name as given (a str or a Path).
+
+    Returns:
+        The name, a str.
+
+    Example:
+        >>> from exactgrasp.outputs.inputs import source_name
+        >>> source_name("-"), source_name("examples/paper.json")
+        ('<stdin>', 'examples/paper.json')
+    """
     return "<stdin>" if str(path) == STDIN else str(path)
 
 
 def source_stem(path) -> str:
-    """The stem of an input for names of written files: ``stdin`` for ``-``."""
+    """The stem of an input for names of written files: ``stdin`` for ``-``.
+
+    Args:
+        path: the input's name as given (a str or a Path).
+
+    Returns:
+        The file name without its folder and suffix.
+
+    Example:
+        >>> from exactgrasp.outputs.inputs import source_stem
+        >>> source_stem("-"), source_stem("examples/paper.json")
+        ('stdin', 'paper')
+    """
     return "stdin" if str(path) == STDIN else Path(path).stem
 
 
@@ -177,6 +213,26 @@ def read_source(path, limit: int | None = None) -> bytes:
 
     At most ``limit + 1`` bytes are read from any source, so a device such as /dev/zero or an
     endless pipe costs no more than a file at the limit.
+
+    Args:
+        path: the file's name (``-``: standard input).
+        limit: the largest size read, in bytes (None: MAX_FILE_BYTES).
+
+    Returns:
+        The bytes.
+
+    Raises:
+        InputError: no such file, a directory, no permission, another read error, or more
+            than ``limit`` bytes; the message names the file.
+
+    Example:
+        >>> import os, tempfile
+        >>> path = os.path.join(tempfile.mkdtemp(), "square.json")
+        >>> with open(path, "w") as f:
+        ...     _ = f.write('{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/3"}')
+        >>> from exactgrasp.outputs.inputs import read_source
+        >>> read_source(path)[:14]
+        b'{"vertices": ['
     """
     limit = MAX_FILE_BYTES if limit is None else limit
     name = source_name(path)
@@ -249,7 +305,22 @@ def load_problem(path: str, *, limits: Limits = DEFAULT_LIMITS) -> Problem:
 
 @dataclass(frozen=True)
 class Request:
-    """What to analyse: a problem with the command line applied (see :func:`resolve`)."""
+    """What to analyse: a problem with the command line applied (see :func:`resolve`).
+
+    ``problem`` is the file as read, ``source`` its name in messages, ``mus`` the friction
+    coefficients (``--mu`` or the file's), ``fingers`` the number of fingers, and ``edges``
+    the one combination to analyse in label order (None: every combination of ``fingers``
+    edges).
+
+    Example:
+        >>> from exactgrasp.outputs.inputs import parse_problem
+        >>> p = parse_problem('{"vertices": [[2, 7], [2, 2], [13, 2], [8, 7]], "mu": 0.5, '
+        ...                   '"edges": [1, 2, 4]}', "paper.json")
+        >>> from exactgrasp.outputs.inputs import resolve
+        >>> r = resolve(p, "paper.json")
+        >>> r.fingers, r.edges, r.source
+        (3, (1, 2, 4), 'paper.json')
+    """
 
     problem: Problem
     source: str
@@ -266,7 +337,27 @@ _WHOLE = re.compile(r"[+-]?[0-9]+", re.ASCII)
 def parse_whole(text: str, what: str = "value") -> int:
     """The whole number written in ``text`` (an option's value): an optional sign and the
     ASCII digits 0-9, blanks around it allowed; else InputError (a ValueError) naming ``what``.
-    At most 4000 digits, below Python's own int-str limit."""
+    At most 4000 digits, below Python's own int-str limit.
+
+    Args:
+        text: the text typed.
+        what: what the text is called in the message (the option, e.g. ``--fingers``).
+
+    Returns:
+        The int.
+
+    Raises:
+        InputError: not a whole number of ASCII digits, or more than 4000 of them.
+
+    Example:
+        >>> from exactgrasp.outputs.inputs import parse_whole
+        >>> parse_whole(" +42 ", "--fingers")
+        42
+        >>> parse_whole("1_0", "--fingers")
+        Traceback (most recent call last):
+        ...
+        exactgrasp.errors.InputError: --fingers: '1_0' is not a whole number (digits 0-9)
+    """
     s = text.strip() if isinstance(text, str) else None
     if s is None or not _WHOLE.fullmatch(s) or len(s.lstrip("+-").lstrip("0")) > 4000:
         raise InputError(f"{what}: {shown(text)} is not a whole number (digits 0-9)")
@@ -275,7 +366,23 @@ def parse_whole(text: str, what: str = "value") -> int:
 
 def parse_edges(text: str) -> tuple[int, ...]:
     """The labels of ``--edges 1,2,4`` as typed (resolve puts them in label order; range and
-    repetition are checked by the analysis)."""
+    repetition are checked by the analysis).
+
+    Args:
+        text: the option's value, labels separated by commas (blanks allowed).
+
+    Returns:
+        The labels, in the order typed.
+
+    Raises:
+        InputError: no label, or a part that is not a whole number (the message names
+            ``--edges``).
+
+    Example:
+        >>> from exactgrasp.outputs.inputs import parse_edges
+        >>> parse_edges("4, 2,1")
+        (4, 2, 1)
+    """
     parts = [p.strip() for p in text.split(",")]
     if not any(parts):
         raise InputError(f"--edges: {text!r} names no edge (e.g. --edges 1,2,4)")
@@ -310,6 +417,33 @@ def resolve(problem: Problem, source: str, *, fingers=None, edges=None, mu=None,
     are exact
     numbers or their text (within ``limits``). Labels and finger counts are range-checked by
     the analysis; run it inside :func:`naming` so that its errors name the file.
+
+    Args:
+        problem: the input file, read (:func:`parse_problem`, :func:`load_problem`).
+        source: the file's name, for the messages and the Request.
+        fingers: ``--fingers`` (None: not given).
+        edges: ``--edges`` (None: not given).
+        mu: ``--mu`` (None: not given), one coefficient for every edge.
+        limits: the size limits.
+
+    Returns:
+        The :class:`Request`.
+
+    Raises:
+        InputError: a value that is not a whole number or an exact mu, or ``--edges`` and
+            ``--fingers`` (or the file's ``edges`` and ``fingers``) that disagree; the message
+            names ``source``.
+
+    Example:
+        >>> from exactgrasp.outputs.inputs import parse_problem
+        >>> p = parse_problem('{"vertices": [[2, 7], [2, 2], [13, 2], [8, 7]], "mu": 0.5, '
+        ...                   '"edges": [1, 2, 4]}', "paper.json")
+        >>> from exactgrasp.outputs.inputs import resolve
+        >>> r = resolve(p, "paper.json", edges="4,2,1", mu="1/3")
+        >>> r.fingers, r.edges, r.mus[0]
+        (3, (1, 2, 4), Fraction(1, 3))
+        >>> resolve(p, "paper.json", fingers=3, edges="all").edges is None  # every combination
+        True
     """
     with naming(source):
         return _resolve(problem, source, fingers, edges, mu, limits)
@@ -319,7 +453,32 @@ def load_request(path, *, fingers=None, edges=None, mu=None,
                  limits: Limits = DEFAULT_LIMITS) -> Request:
     """The input file ``path`` (``-``: standard input) with the command line's ``fingers``,
     ``edges`` and ``mu`` applied: :func:`load_problem`, then :func:`resolve`. The one way a
-    command (analyze, compare, plot, html) turns its input and options into a Request."""
+    command (analyze, compare, plot, html) turns its input and options into a Request.
+
+    Args:
+        path: the input file's name (``-``: standard input).
+        fingers: ``--fingers`` (None: not given).
+        edges: ``--edges`` (None: not given).
+        mu: ``--mu`` (None: not given).
+        limits: the size limits.
+
+    Returns:
+        The :class:`Request`, its ``source`` the file's name.
+
+    Raises:
+        InputError: the file cannot be read or is not a valid input, or the options do not
+            fit it (the message names the file).
+
+    Example:
+        >>> import os, tempfile
+        >>> path = os.path.join(tempfile.mkdtemp(), "square.json")
+        >>> with open(path, "w") as f:
+        ...     _ = f.write('{"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "mu": "1/3"}')
+        >>> from exactgrasp.outputs.inputs import load_request
+        >>> r = load_request(path, edges="3,1")
+        >>> r.fingers, r.edges, r.mus[0]
+        (2, (1, 3), Fraction(1, 3))
+    """
     problem = load_problem(path, limits=limits)
     return resolve(problem, source_name(path), fingers=fingers, edges=edges, mu=mu,
                    limits=limits)
@@ -360,7 +519,25 @@ def _resolve(problem: Problem, source: str, fingers, edges, mu, limits: Limits) 
 
 @contextlib.contextmanager
 def naming(source: str):
-    """Let every InputError raised inside name ``source`` (prefixed unless it already does)."""
+    """Let every InputError raised inside name ``source`` (prefixed unless it already does).
+
+    Args:
+        source: the name to put in front of the message (a file name).
+
+    Returns:
+        A context manager.
+
+    Raises:
+        InputError: the one raised inside, of the same class, its message naming ``source``.
+
+    Example:
+        >>> from exactgrasp.outputs.inputs import naming, parse_whole
+        >>> with naming("paper.json"):
+        ...     parse_whole("x", "--fingers")
+        Traceback (most recent call last):
+        ...
+        exactgrasp.errors.InputError: paper.json: --fingers: 'x' is not a whole number (digits 0-9)
+    """
     try:
         yield
     except InputError as e:
@@ -370,7 +547,25 @@ def naming(source: str):
 
 
 def output_dir(path) -> Path:
-    """The directory ``path`` for written files (``--out``), created if needed."""
+    """The directory ``path`` for written files (``--out``), created if needed.
+
+    Args:
+        path: the directory's name; missing parents are created too.
+
+    Returns:
+        The directory as a :class:`~pathlib.Path`.
+
+    Raises:
+        InputError: ``path`` exists and is not a directory, or cannot be created (the
+            message names ``--out``).
+
+    Example:
+        >>> import os, tempfile
+        >>> from exactgrasp.outputs.inputs import output_dir
+        >>> out = output_dir(os.path.join(tempfile.mkdtemp(), "plots", "square"))
+        >>> out.name, out.is_dir()
+        ('square', True)
+    """
     out = Path(path)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out: {out} exists and is not a directory")
