@@ -64,7 +64,22 @@ _TYPES = {"boolean": "a boolean", "integer": "an integer", "number": "a number",
 
 @functools.lru_cache(maxsize=None)
 def load_schema(name: str) -> dict:
-    """The JSON Schema of a document name of SCHEMA_FILES (read once)."""
+    """The JSON Schema of a document name of SCHEMA_FILES (read once).
+
+    Args:
+        name: a key of SCHEMA_FILES, e.g. ``exactgrasp.implementation/2``.
+
+    Returns:
+        The JSON Schema, as a dict (shared between calls: do not change it).
+
+    Raises:
+        InputError: the schema file cannot be read (an incomplete installation).
+
+    Example:
+        >>> from exactgrasp.outputs.implementation_schema import load_schema
+        >>> load_schema("exactgrasp.analysis/2")["type"]
+        'object'
+    """
     path = SCHEMA_DIR / SCHEMA_FILES[name]
     try:
         return json.loads(path.read_text(encoding="utf-8"))
@@ -74,7 +89,16 @@ def load_schema(name: str) -> dict:
 
 
 def omittable_words() -> list[str]:
-    """The words 'omitted' may list (the schema's enum), in its order."""
+    """The words 'omitted' may list (the schema's enum), in its order.
+
+    Returns:
+        The words of ``schemas/implementation-2.json`` (``omitted``'s items), a new list.
+
+    Example:
+        >>> from exactgrasp.outputs.implementation_schema import omittable_words
+        >>> omittable_words()[:4]
+        ['lengths', 'cone_edges', 'span_vectors', 'hyperplanes']
+    """
     return list(load_schema(IMPLEMENTATION_SCHEMA)["properties"]["omitted"]["items"]["enum"])
 
 
@@ -257,7 +281,24 @@ def _sort_key(item):
 
 
 def document_errors(doc) -> list[str]:
-    """The errors of a parsed document, each 'path: message', in path order."""
+    """The errors of a parsed document, each 'path: message', in path order.
+
+    The document is checked against the JSON Schema its ``schema`` names (SCHEMA_FILES), or
+    against implementation-2 when it names none of them.
+
+    Args:
+        doc: the document as parsed from JSON (dict, list or a plain value).
+
+    Returns:
+        One line per error (its JSON path, then the message); empty: the document is valid.
+
+    Example:
+        >>> from exactgrasp.outputs.implementation_schema import document_errors
+        >>> doc = {"schema": "exactgrasp.implementation/2",
+        ...        "candidates": [{"edges": [1, 2], "graspable": "yes"}]}
+        >>> document_errors(doc)[-2:]
+        ['candidates[0]: "stable" is missing', 'candidates[0].graspable: "yes" is not a boolean']
+    """
     name = doc.get("schema") if isinstance(doc, dict) else None
     validator = _validator(name if name in SCHEMA_FILES else IMPLEMENTATION_SCHEMA)
     found = [m for err in validator.iter_errors(doc) for m in _messages(err)]
@@ -292,7 +333,30 @@ def _file_lines(path, limit) -> tuple[list[str], bool]:
 def check_paths(theirs, limit: int | None = None) -> tuple[str, int]:
     """The report of ``verify --schema-only THEIRS`` (a file, ``-`` or a directory of .json
     files) and its exit status: 0 every file valid, 1 some invalid, 2 some unreadable (one
-    file that cannot be read is an InputError: one line, exit 2)."""
+    file that cannot be read is an InputError: one line, exit 2).
+
+    Args:
+        theirs: a file's name, ``-`` (standard input) or a directory.
+        limit: the largest file read, in bytes (None: MAX_FILE_BYTES).
+
+    Returns:
+        The report's text (each line starts with the file's name; for a directory, a last line
+        counts the valid files) and the exit status.
+
+    Raises:
+        InputError: one file that cannot be read or is not JSON, or a directory without a
+            .json file.
+
+    Example:
+        >>> import os, tempfile
+        >>> from exactgrasp.outputs.implementation_schema import check_paths
+        >>> folder = tempfile.mkdtemp()
+        >>> with open(os.path.join(folder, "square.json"), "w") as f:
+        ...     _ = f.write('{"schema": "exactgrasp.implementation/2", "candidates": []}')
+        >>> text, status = check_paths(folder)
+        >>> text.splitlines()[-2].split(": ", 1)[1], text.splitlines()[-1], status
+        ('candidates: 0 items, at least 1 wanted', '0 of 1 files valid', 1)
+    """
     p = Path(theirs)
     if str(theirs) == "-" or not p.is_dir():
         lines, ok = _file_lines(theirs, limit)
