@@ -54,7 +54,18 @@ class Verdict:
     """The verdict at one point (module docstring): ``kind`` one of VERDICTS, ``reasons`` the
     codes of a zero margin (boundary) or of a failure (not-held: ``box``, ``all:+``,
     ``all:-``), ``pieces`` the names of the nonempty pieces containing l in the pipeline's
-    order, ``signs`` the sign of every g_j(l)."""
+    order, ``signs`` the sign of every g_j(l).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> trapezoid = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(trapezoid, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> from exactgrasp.outputs.html_exact import verdict
+        >>> v = verdict(trapezoid, c, ["0", "3", "3"])  # finger 1 at the vertex (2, 7)
+        >>> v.kind, v.reasons, v.signs, v.epsilon_status
+        ('boundary', ('end:1',), (-1, 1, -1, -1), 'force closure')
+    """
 
     kind: str
     reasons: tuple[str, ...]
@@ -69,7 +80,34 @@ def _in_box(l: Sequence[Radical], lengths2: Sequence[Fraction]) -> bool:
 
 
 def verdict(polygon: Polygon, c: Candidate, l: Sequence) -> Verdict:
-    """The three-valued verdict at arc lengths ``l`` (exact numbers), every decision exact."""
+    """The three-valued verdict at arc lengths ``l`` (exact numbers), every decision exact.
+
+    In the GFPR (eqs. 22-23, regions.in_gfpr), strictly inside the box, off every bounding
+    P_j (eqs. 13-21) and in force closure: ``held``; in the GFPR otherwise: ``boundary``;
+    outside it: ``not-held`` (module docstring).
+
+    Args:
+        polygon: the object.
+        c: the candidate (:func:`~exactgrasp.core.analysis.analyze_candidate`), with pieces.
+        l: one arc length per finger, exact numbers or their text.
+
+    Returns:
+        The :class:`Verdict`.
+
+    Raises:
+        ValueError: ``l`` has not one coordinate per finger.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> trapezoid = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(trapezoid, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> from exactgrasp.outputs.html_exact import verdict
+        >>> [verdict(trapezoid, c, l).kind for l in (["5/2", 3, 3], [0, 0, 0], [20, 0, 0])]
+        ['held', 'not-held', 'not-held']
+        >>> verdict(trapezoid, c, [0, 0, 0]).reasons, verdict(trapezoid, c, [20, 0, 0]).reasons
+        (('all:-',), ('box',))
+    """
     l = tuple(to_exact(x) for x in l)
     L2s = [e.length2 for e in c.edges]
     if len(l) != len(L2s):
@@ -100,7 +138,25 @@ def anchors(c: Candidate) -> list[tuple[str, str, tuple[Radical, ...]]]:
     each corner of the ICR cube (report.icr_cube), the ball's extreme points c +- r e_i along
     each axis, each corner of the cube inside the ball (c_i +- r/sqrt(n), icr.ball_cube) and
     each corner of the box c_i +- r (every finger moved by r at once: outside the ball, at
-    distance r sqrt(n)). Without a Stable GFPR: the middle of every edge."""
+    distance r sqrt(n)). Without a Stable GFPR: the middle of every edge.
+
+    Args:
+        c: the candidate, with pieces.
+
+    Returns:
+        (key, text, l) per anchor: 1 + 2^n + 2n + 2^n + 2^n of them for n fingers with a
+        Stable GFPR.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> trapezoid = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(trapezoid, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> from exactgrasp.outputs.html_exact import anchors
+        >>> points = anchors(c)
+        >>> len(points), points[0][:2], [str(x) for x in points[0][2]]  # eq. (66)'s centre
+        (31, ('centre', 'the stable centre c'), ['5/2', '3', '3'])
+    """
     n = len(c.edges)
     if c.stable is None:
         return [("middle", "the middle of every edge", tuple(e.length / 2 for e in c.edges))]
@@ -130,7 +186,20 @@ def _key(signs: Sequence[int]) -> str:
 # ---------------------------------------------------------------------------- export
 
 def terms(x) -> list[list[str]]:
-    """An exact number as the page's terms [[m, "p/q"], ...] (module docstring)."""
+    """An exact number as the page's terms [[m, "p/q"], ...] (module docstring).
+
+    Args:
+        x: an exact number (int, Fraction, Radical, or their text).
+
+    Returns:
+        One ``[m, "p/q"]`` per term p/q sqrt(m) (m written as a decimal string); ``[]`` is 0.
+
+    Example:
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp.outputs.html_exact import terms
+        >>> terms(3 + sqrt(8) / 2), terms("1/3"), terms(0)
+        ([['1', '3/1'], ['2', '1/1']], [['1', '1/3']], [])
+    """
     return [[str(m), f"{q.numerator}/{q.denominator}"] for m, q in to_exact(x).terms()]
 
 
@@ -150,7 +219,28 @@ def _anchor_entry(polygon: Polygon, c: Candidate, key: str, text: str, l) -> dic
 
 def exact_data(polygon: Polygon, c: Candidate) -> dict:
     """What the page's exact script needs, every number as terms (computed first, then all
-    converted in one pass, so that they share one version of the coprime base)."""
+    converted in one pass, so that they share one version of the coprime base).
+
+    Args:
+        polygon: the object.
+        c: the candidate, with pieces.
+
+    Returns:
+        A dict: ``fingers`` (each edge's length, start and direction), ``columns`` (the cone
+        edges, eqs. 4-8), ``hyperplanes`` (P_j, eqs. 13-21, with the span vector's support),
+        ``pieces``, ``anchors`` (each with its :func:`verdict`) and ``stable`` (the centre,
+        the squared radius and the ICR cube; None without a Stable GFPR).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> from exactgrasp.outputs.html_exact import exact_data
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = analyze_candidate(square, friction_coefficients("1/3", 4), (1, 3))
+        >>> data = exact_data(square, c)
+        >>> data["stable"]["radius2"], data["anchors"][0]["verdict"]  # r = sqrt(2)/6
+        ([['1', '1/18']], 'held')
+    """
     edges = c.edges
     fingers = [{"label": e.label, "length": e.length, "inv_length": 1 / e.length,
                 "length2": e.length2, "start": list(e.start), "d": list(e.d)} for e in edges]
