@@ -102,7 +102,19 @@ def _abbr(term: str, shown: str | None = None) -> str:
 
 
 def group_of(name: str) -> str:
-    """The story group of a trace, from its name (html.py's figure functions)."""
+    """The story group of a trace, from its name (html.py's figure functions).
+
+    Args:
+        name: the trace's name as the figure's legend shows it.
+
+    Returns:
+        One of GROUPS; ``always`` for a name no rule knows.
+
+    Example:
+        >>> from exactgrasp.outputs.html_story import group_of
+        >>> group_of("P1"), group_of("friction cones"), group_of("V^2_12 the Stable GFPR")
+        ('planes', 'cones', 'stable')
+    """
     rules = (("friction cones", "cones"), ("current", "always"), ("lines through", "always"),
              ("box", "always"), ("object", "always"), ("l\u1d62 = 0", "always"),
              ("lines of action", "forces"), ("finger forces", "forces"),
@@ -120,7 +132,28 @@ def group_of(name: str) -> str:
 
 def steps(c: Candidate) -> list[dict]:
     """The story's steps for candidate ``c``: key, title, the groups and panel elements shown,
-    the explanation (HTML), the question and its answer (HTML)."""
+    the explanation (HTML), the question and its answer (HTML).
+
+    Step 0 shows everything; steps 1-8 introduce the friction cones, the span vectors
+    (eqs. 4-8), the moments g_j and planes P_j (eqs. 13-21), the pieces (eqs. 22-30), the
+    GFPR (eq. 31), the stable ball (eqs. 39-53), the ICR and epsilon.
+
+    Args:
+        c: the candidate shown, with pieces.
+
+    Returns:
+        One dict per step: ``key``, ``title``, ``groups``, ``panel``, ``text``, ``question``
+        and ``answer``.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> trapezoid = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(trapezoid, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> from exactgrasp.outputs.html_story import steps
+        >>> [s["key"] for s in steps(c)]
+        ['all', 'cones', 'span', 'moments', 'pieces', 'gfpr', 'ball', 'joint', 'epsilon']
+    """
     st = c.stable
     piece = _piece_html(st.piece.name) if st is not None else None
     free = _free_fingers(c)
@@ -231,7 +264,26 @@ def _free_fingers(c: Candidate) -> list[int]:
 
 def story_html(c: Candidate, intro: str) -> str:
     """The step buttons and one text box per step (only the chosen one shown); step 0's text
-    is ``intro`` (HTML) and the invitation to walk through the steps."""
+    is ``intro`` (HTML) and the invitation to walk through the steps.
+
+    Args:
+        c: the candidate shown, with pieces.
+        intro: HTML put in front of step 0's text (not escaped).
+
+    Returns:
+        The HTML: a ``<nav>`` of one button per step, then one text box per step, all but
+        step 0's hidden.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> trapezoid = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(trapezoid, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> from exactgrasp.outputs.html_story import story_html
+        >>> page = story_html(c, "The paper's trapezoid.")
+        >>> page.count("<button"), page.count(" hidden>"), page.splitlines()[1]
+        (9, 8, '<button type="button" data-step="all" aria-pressed="true">everything</button>')
+    """
     all_steps = steps(c)
     all_steps[0]["text"] = intro + " " + all_steps[0]["text"]
     parts = ['<nav id="story" aria-label="the guided story">']
