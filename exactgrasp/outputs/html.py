@@ -105,7 +105,24 @@ def _hex(colour) -> str:
 # ---------------------------------------------------------------------------- the data
 
 def icr_name(c: Candidate) -> str:
-    """What the ICR intervals drawn on the page are: the cube of report.icr_cube."""
+    """What the ICR intervals drawn on the page are: the cube of report.icr_cube.
+
+    Args:
+        c: the candidate, with its ICR.
+
+    Returns:
+        The words the page shows: the whole GFPR's cube (analyze's --true-icr) or the cube of
+        the piece named.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = analyze_candidate(square, friction_coefficients("1/3", 4), (1, 3))
+        >>> from exactgrasp.outputs.html import icr_name
+        >>> icr_name(c)
+        'the largest cube of a piece (V^2_12)'
+    """
     if c.gfpr_icr is not None:
         return "the largest cube of the whole GFPR"
     return f"the largest cube of a piece ({c.icr.piece.name})"
@@ -117,7 +134,30 @@ def _cube_data(c: Candidate, cube) -> dict:
 
 
 def page_data(polygon: Polygon, c: Candidate, name: str | None = None) -> dict:
-    """What the page's script needs, every number the float copy of an exact result."""
+    """What the page's script needs, every number the float copy of an exact result.
+
+    Args:
+        polygon: the object.
+        c: the candidate, with pieces.
+        name: the input's ``name`` (None: none), shown on the page.
+
+    Returns:
+        A dict of the polygon, the fingers (edge, cone edges, stable centre), the unit
+        hyperplanes (eqs. 58-61's form), the full-dimensional pieces, the stable ball, the ICR
+        and the ball's cube, and the mechanics of the balancing forces.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = analyze_candidate(square, friction_coefficients("1/3", 4), (1, 3))
+        >>> from exactgrasp.outputs.html import page_data
+        >>> data = page_data(square, c, "square")
+        >>> data["edges"], data["stable"]["name"], round(data["stable"]["radius"], 6)
+        ([1, 3], 'V^2_12', 0.235702)
+        >>> [[round(x, 6) for x in i] for i in data["icr"]["intervals"]]
+        [[0.333333, 0.666667], [0.333333, 0.666667]]
+    """
     cols: dict[int, list] = {}
     for col in c.columns:
         cols.setdefault(col.edge, []).append(col)
@@ -706,7 +746,29 @@ tr.here td { background: #fff2b3; }
 
 
 def page(polygon: Polygon, c: Candidate, name: str | None = None) -> str:
-    """The page of one graspable candidate, as HTML text (self-contained, deterministic)."""
+    """The page of one graspable candidate, as HTML text (self-contained, deterministic).
+
+    Args:
+        polygon: the object.
+        c: the candidate, with pieces.
+        name: the input's ``name`` (None: none), in the title (escaped).
+
+    Returns:
+        The HTML text, plotly's JavaScript inlined; the same bytes for the same input.
+
+    Raises:
+        InputError: the candidate is not graspable (there is no GFPR to show).
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = analyze_candidate(square, friction_coefficients("1/3", 4), (1, 3))
+        >>> import re
+        >>> from exactgrasp.outputs.html import page
+        >>> re.search("<title>.*</title>", page(square, c, "square")).group(0)
+        '<title>exactgrasp: candidate 1-3 (square)</title>'
+    """
     if not c.graspable:
         raise InputError(f"candidate {'-'.join(map(str, c.labels))} is not graspable: it has no "
                          f"GFPR to show")
@@ -922,6 +984,34 @@ columns (~) are rounded copies of the exact values beside them.</p>
 
 def write_page(polygon: Polygon, c: Candidate, out_dir: str | Path, stem: str,
                name: str | None = None) -> Path:
-    """Write :func:`page` as ``out_dir/<stem>.html`` (``out_dir`` created if needed)."""
+    """Write :func:`page` as ``out_dir/<stem>.html`` (``out_dir`` created if needed).
+
+    The file is written whole or not at all (a temporary file renamed).
+
+    Args:
+        polygon: the object.
+        c: the candidate, with pieces.
+        out_dir: the directory (``--out``).
+        stem: the file's name without ``.html``.
+        name: the input's ``name`` (None: none).
+
+    Returns:
+        The path of the file written.
+
+    Raises:
+        InputError: the candidate is not graspable, or ``out_dir`` cannot be made or the
+            file written.
+
+    Example:
+        >>> from exactgrasp import friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import analyze_candidate
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = analyze_candidate(square, friction_coefficients("1/3", 4), (1, 3))
+        >>> import os, tempfile
+        >>> from exactgrasp.outputs.html import write_page
+        >>> path = write_page(square, c, os.path.join(tempfile.mkdtemp(), "pages"), "square-1-3")
+        >>> path.name, path.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+        ('square-1-3.html', True)
+    """
     text = page(polygon, c, name)
     return write_atomic(output_dir(out_dir) / f"{stem}.html", text)
