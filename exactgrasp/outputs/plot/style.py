@@ -59,7 +59,17 @@ FINGER_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab0
 
 
 def mpl():
-    """(matplotlib, Figure, FigureCanvasAgg), imported on first use."""
+    """(matplotlib, Figure, FigureCanvasAgg), imported on first use.
+
+    Returns:
+        The matplotlib module, its Figure class and its Agg canvas class.
+
+    Example:
+        >>> from exactgrasp.outputs.plot.style import mpl
+        >>> matplotlib, Figure, FigureCanvasAgg = mpl()
+        >>> Figure.__name__, FigureCanvasAgg.__name__
+        ('Figure', 'FigureCanvasAgg')
+    """
     import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -68,7 +78,19 @@ def mpl():
 
 
 def pieces_grid(k: int) -> tuple[int, int]:
-    """(rows, columns) of the small panels of the pieces figure for k full-dimensional pieces."""
+    """(rows, columns) of the small panels of the pieces figure for k full-dimensional pieces.
+
+    Args:
+        k: How many full-dimensional pieces the candidate has (at most MAX_PANELS get a panel).
+
+    Returns:
+        The rows (2, or 3 above 10 panels) and the columns of the grid.
+
+    Example:
+        >>> from exactgrasp.outputs.plot.style import pieces_grid
+        >>> pieces_grid(9), pieces_grid(12), pieces_grid(40)
+        ((2, 5), (3, 4), (3, 5))
+    """
     shown = min(k, MAX_PANELS)
     rows = 2 if shown <= 10 else 3
     return rows, max(1, math.ceil(shown / rows))
@@ -76,7 +98,26 @@ def pieces_grid(k: int) -> tuple[int, int]:
 
 def figure_size(name: str, candidate: Candidate | None = None) -> tuple[float, float]:
     """Size in inches of figure ``name`` (pixels = inches * DPI); the pieces figure grows with
-    the number of full-dimensional pieces."""
+    the number of full-dimensional pieces.
+
+    Args:
+        name: The figure's name, a key of FIGURE_SIZES.
+        candidate: The candidate drawn (only the pieces figure's size depends on it), or None.
+
+    Returns:
+        (width, height) in inches.
+
+    Raises:
+        KeyError: ``name`` is not a figure's name.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.style import figure_size
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> figure_size("object"), figure_size("pieces", c)
+        ((10.0, 5.6), (17.0, 7.5))
+    """
     if name == "pieces" and candidate is not None:
         rows, cols = pieces_grid(sum(pr.piece.full_dimensional for pr in candidate.pieces))
         return (6.5 + 2.1 * max(cols, 2), 7.5 if rows == 2 else 10.0)
@@ -84,7 +125,22 @@ def figure_size(name: str, candidate: Candidate | None = None) -> tuple[float, f
 
 
 def new_figure(name: str, candidate: Candidate | None = None):
-    """An empty Figure of figure ``name``'s size on an Agg canvas, with the constrained layout."""
+    """An empty Figure of figure ``name``'s size on an Agg canvas, with the constrained layout.
+
+    Args:
+        name: The figure's name (:func:`figure_size`).
+        candidate: The candidate drawn, for the pieces figure's size, or None.
+
+    Returns:
+        The matplotlib Figure, at DPI dots per inch.
+
+    Example:
+        >>> from exactgrasp.outputs.plot.style import new_figure
+        >>> fig = new_figure("object")
+        >>> fig.get_size_inches().tolist(), fig.dpi, type(fig.canvas).__name__
+        ([10.0, 5.6], 100, 'FigureCanvasAgg')
+        >>> fig.clear()  # no pyplot: nothing else holds the figure
+    """
     _, Figure, FigureCanvasAgg = mpl()
     fig = Figure(figsize=figure_size(name, candidate), dpi=DPI, layout="constrained")
     FigureCanvasAgg(fig)
@@ -93,7 +149,23 @@ def new_figure(name: str, candidate: Candidate | None = None):
 
 def piece_colours(c: Candidate) -> dict:
     """One colour per full-dimensional piece in (q, r, side) order, the same in every figure;
-    lower-dimensional pieces are black."""
+    lower-dimensional pieces are black.
+
+    Args:
+        c: The candidate (its pieces, analysed).
+
+    Returns:
+        A dict from piece key to matplotlib colour, for every nonempty piece.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.style import piece_colours
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> colours = piece_colours(c)
+        >>> len(colours), sum(colour == "black" for colour in colours.values())
+        (11, 2)
+    """
     from matplotlib import colormaps
 
     tab20 = colormaps["tab20"].colors
@@ -107,7 +179,29 @@ def piece_colours(c: Candidate) -> dict:
 
 
 def require(c: Candidate, n: int, what: str) -> None:
-    """InputError unless the candidate has ``n`` fingers and is graspable (figure ``what``)."""
+    """InputError unless the candidate has ``n`` fingers and is graspable (figure ``what``).
+
+    Args:
+        c: The candidate.
+        n: The number of fingers the figure needs.
+        what: The figure's name, for the message.
+
+    Returns:
+        None.
+
+    Raises:
+        InputError: the candidate has another number of fingers, or is not graspable.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.style import require
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> require(c, 2, "region")
+        Traceback (most recent call last):
+        ...
+        exactgrasp.errors.InputError: the region figure needs 2 fingers; candidate 1-2-4 has 3
+    """
     if len(c.edges) != n:
         raise InputError(f"the {what} figure needs {n} fingers; candidate {candidate_label(c)} "
                          f"has {len(c.edges)}")
