@@ -22,17 +22,62 @@ __all__ = ["lengths", "section", "sort_planar", "vertices_l", "facet_polygons", 
 
 
 def lengths(c: Candidate) -> list[float]:
-    """The fingers' edge lengths L_i (floats: the box 0 <= l_i <= L_i drawn)."""
+    """The fingers' edge lengths L_i (floats: the box 0 <= l_i <= L_i drawn).
+
+    Args:
+        c: The candidate.
+
+    Returns:
+        L_i of each finger's edge, in finger order.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.geometry import lengths
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> lengths(analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)))
+        [5.0, 11.0, 6.0]
+    """
     return [float(e.length) for e in c.edges]
 
 
 def section(h: Hyperplane) -> list[tuple[float, ...]]:
-    """Vertices (arc length, floats) of P_j ∩ box; exact (regions.section), then converted."""
+    """Vertices (arc length, floats) of P_j ∩ box; exact (regions.section), then converted.
+
+    Args:
+        h: The boundary hyperplane P_j (eqs. 58-61).
+
+    Returns:
+        The vertices of its section of the box 0 <= l_i <= L_i; fewer than n when it does not cut
+        the box's interior.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.geometry import section
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> section(c.hyperplanes[0])
+        [(0.0, 2.5, 6.0), (0.0, 8.5, 0.0), (5.0, 2.5, 6.0), (5.0, 8.5, 0.0)]
+    """
     return [tuple(float(x) for x in v) for v in regions.section(h)]
 
 
 def sort_planar(points: Sequence[Sequence[float]], normal: Sequence[float] | None = None):
-    """Points of a convex polygon (in 2D or on a plane in 3D) in angular order around their mean."""
+    """Points of a convex polygon (in 2D or on a plane in 3D) in angular order around their mean.
+
+    Args:
+        points: The polygon's vertices (floats), in any order.
+        normal: In 3D, the normal of the polygon's plane (None: fitted to the points).
+
+    Returns:
+        The points as tuples in angular order (counter-clockwise in 2D); fewer than 3 points, or
+        points that coincide as floats, as they come.
+
+    Example:
+        >>> from exactgrasp.outputs.plot.geometry import sort_planar
+        >>> square = sort_planar([(1, 1), (0, 0), (1, 0), (0, 1)])
+        >>> [(float(x), float(y)) for x, y in square]
+        [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
+    """
     import numpy as np
 
     P = np.asarray(points, dtype=float)
@@ -62,13 +107,43 @@ def sort_planar(points: Sequence[Sequence[float]], normal: Sequence[float] | Non
 
 
 def vertices_l(p: Piece) -> list[tuple[float, ...]]:
-    """The piece's vertices in arc length l, as floats."""
+    """The piece's vertices in arc length l, as floats.
+
+    Args:
+        p: The piece.
+
+    Returns:
+        Its vertices (the exact ``p.vertices_l``) converted to float.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.geometry import vertices_l
+        >>> poly = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/3", 4), (1, 3))
+        >>> [tuple(round(x, 6) for x in v) for v in vertices_l(c.stable.piece)]
+        [(0.0, 0.666667), (0.0, 1.0), (0.333333, 1.0), (0.666667, 0.0), (1.0, 0.0), (1.0, 0.333333)]
+    """
     return [tuple(float(x) for x in v) for v in p.vertices_l]
 
 
 def facet_polygons(p: Piece) -> list[list[tuple[float, ...]] | None]:
     """Per facet of a full-dimensional 3D piece (in the order of p.facets) its polygon (vertex
-    set exact, order by angle), None where the facet has fewer than 3 vertices."""
+    set exact, order by angle), None where the facet has fewer than 3 vertices.
+
+    Args:
+        p: A full-dimensional piece of a 3-finger candidate.
+
+    Returns:
+        One entry per facet: its polygon's vertices (floats), or None.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.geometry import facet_polygons
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> [len(f) for f in facet_polygons(c.stable.piece)]
+        [4, 4, 5, 5, 4, 4, 4]
+    """
     Ls = [math.sqrt(float(L2)) for L2 in p.lengths2]
     vl = vertices_l(p)
     out: list[list[tuple[float, ...]] | None] = []
@@ -82,7 +157,22 @@ def facet_polygons(p: Piece) -> list[list[tuple[float, ...]] | None]:
 
 
 def faces(p: Piece) -> list[list[tuple[float, ...]]]:
-    """The facets of a full-dimensional 3D piece as polygons (vertex sets exact, order by angle)."""
+    """The facets of a full-dimensional 3D piece as polygons (vertex sets exact, order by angle).
+
+    Args:
+        p: A full-dimensional piece of a 3-finger candidate.
+
+    Returns:
+        The polygons of :func:`facet_polygons` that are not None.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.geometry import faces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> [len(f) for f in faces(c.stable.piece)]
+        [4, 4, 5, 5, 4, 4, 4]
+    """
     return [f for f in facet_polygons(p) if f is not None]
 
 
@@ -90,7 +180,20 @@ def scaled_floats(values: Sequence) -> list[float]:
     """The floats of exact ``values`` (Fractions or Radicals) times one power of two that brings
     the largest near 1: a direction, safe from overflow (the normals reach 1e301 for
     mu = 1e-150, and a float norm squares them). A power of two keeps the floats' digits:
-    where nothing overflows, the direction's bits are those of the unscaled floats."""
+    where nothing overflows, the direction's bits are those of the unscaled floats.
+
+    Args:
+        values: The exact values (zeros allowed).
+
+    Returns:
+        The scaled floats, in the order of ``values``.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp.outputs.plot.geometry import scaled_floats
+        >>> scaled_floats([Fraction(3), Fraction(5)]), scaled_floats([Fraction(2) ** 1100, 0])
+        ([0.75, 1.25], [1.0, 0.0])
+    """
     k = max((_log2(v) for v in values if v), default=0)
     scale = Fraction(2) ** k
     return [float(v / scale) for v in values]
@@ -105,7 +208,23 @@ def _log2(v) -> int:
 
 
 def inside(p: Piece, l: Sequence[float]) -> bool:
-    """Float membership of a point (arc length) in a piece: only to place a label."""
+    """Float membership of a point (arc length) in a piece: only to place a label.
+
+    Args:
+        p: The piece.
+        l: The point, in arc length, as floats.
+
+    Returns:
+        True when the point satisfies every constraint of the piece in floats.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.geometry import inside
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> inside(c.stable.piece, [2.5, 3.0, 3.0]), inside(c.stable.piece, [0.0, 0.0, 0.0])
+        (True, False)
+    """
     s = [x / math.sqrt(float(L2)) for x, L2 in zip(l, p.lengths2)]
     return all(float(con.c0) + sum(float(c) * x for c, x in zip(con.c, s)) >= 0
                for con in p.constraints)
