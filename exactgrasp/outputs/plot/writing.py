@@ -26,6 +26,27 @@ def figures(polygon: Polygon, candidate: Candidate,
     The object always; with 2 fingers the region; with 3 fingers hyperplanes, pieces, balls and
     cube (balls and cube only when some piece is full-dimensional). More fingers: the object
     only.
+
+    Args:
+        polygon: The object.
+        candidate: The candidate of ``polygon`` to draw.
+        name: The input's name, heading the object figure's title, or None.
+
+    Returns:
+        (figure name, matplotlib Figure) pairs, in drawing order.
+
+    Raises:
+        InputError: a figure cannot be drawn for this candidate (raised by the figure's function).
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.writing import figures
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> c = analyze_candidate(square, friction_coefficients("1/3", 4), (1, 3))
+        >>> drawn = figures(square, c, "square")
+        >>> [(what, len(fig.axes)) for what, fig in drawn]
+        [('object', 1), ('region', 1)]
+        >>> for _, fig in drawn: fig.clear()  # no pyplot: nothing else holds the figures
     """
     out = [("object", object_figure(polygon, candidate, name))]
     if not candidate.graspable:
@@ -43,7 +64,23 @@ def figures(polygon: Polygon, candidate: Candidate,
 
 
 def file_stem(source: str | Path, candidate: Candidate) -> str:
-    """'paper_1-2-4' for examples/paper.json and candidate 1-2-4."""
+    """'paper_1-2-4' for examples/paper.json and candidate 1-2-4.
+
+    Args:
+        source: The input file's path.
+        candidate: The candidate drawn.
+
+    Returns:
+        The input's stem, '_' and the candidate's label.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.writing import file_stem
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> file_stem("examples/paper.json", c)
+        'paper_1-2-4'
+    """
     return f"{Path(source).stem}_{candidate_label(candidate)}"
 
 
@@ -52,6 +89,31 @@ def write_figures(polygon: Polygon, candidate: Candidate, out_dir: str | Path, s
     """Draw :func:`figures` and write them as ``out_dir/<stem>_<name>.<fmt>``.
 
     Returns (path, description) per file, in drawing order. Creates ``out_dir`` if needed.
+
+    Args:
+        polygon: The object.
+        candidate: The candidate of ``polygon`` to draw.
+        out_dir: The directory the files go to.
+        stem: The start of every file name (:func:`file_stem`).
+        fmt: The file format, one of FORMATS ('png' or 'svg').
+        name: The input's name, heading the object figure's title, or None.
+
+    Returns:
+        (path written, what the figure shows) per file.
+
+    Raises:
+        InputError: ``fmt`` is not one of FORMATS, ``out_dir`` cannot be a directory, or a figure
+            cannot be drawn for this candidate.
+
+    Example:
+        >>> import tempfile
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.writing import write_figures
+        >>> sq = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     c = analyze_candidate(sq, friction_coefficients("1/3", 4), (1, 3))
+        ...     [p.name for p, _ in write_figures(sq, c, d, "square", "svg")]
+        ['square_object.svg', 'square_region.svg']
     """
     if fmt not in FORMATS:
         raise InputError(f"--format: {fmt!r} is not one of {', '.join(FORMATS)}")
