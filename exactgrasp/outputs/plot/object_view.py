@@ -27,6 +27,23 @@ def object_figure(polygon: Polygon, candidate: Candidate | None = None, name: st
     anywhere in its bar, independently, and the object is held), and as a thin line inside the
     stable ball's cube [l_i - r/sqrt(n), l_i + r/sqrt(n)] (all the ball guarantees each finger
     on its own). ``name`` (the input's name field) heads the title.
+
+    Args:
+        polygon: The object.
+        candidate: The candidate whose fingers are drawn, or None (the object alone).
+        name: The input's name, heading the title, or None.
+
+    Returns:
+        The matplotlib Figure (on an Agg canvas, no pyplot), with one axes.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.object_view import object_figure
+        >>> sq = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> fig = object_figure(sq, analyze_candidate(sq, friction_coefficients("1/3", 4), (1, 3)))
+        >>> len(fig.axes), fig.axes[0].get_title().splitlines()[1]
+        (1, 'Stable GFPR $V^{2}_{12}$, radius r = sqrt(2)/6 ≈ 0.236')
+        >>> fig.clear()  # no pyplot: nothing else holds the figure
     """
     fig = new_figure("object")
     # the layout leaves the y label no margin when the equal aspect narrows the axes' height
