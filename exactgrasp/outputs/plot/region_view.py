@@ -23,6 +23,24 @@ def region_figure(candidate: Candidate):
     P_1 ∩ P_2: their outlines are the outline of the GFPR. Each boundary line P_j carries an arrow
     into P_j^+; the circle is the largest inscribed disc of the Stable GFPR, the square the
     largest square of a piece (icr.best_piece: both fingers anywhere within ± w, independently).
+
+    Args:
+        candidate: A graspable 2-finger candidate, analysed with its pieces.
+
+    Returns:
+        The matplotlib Figure (on an Agg canvas, no pyplot), with one axes.
+
+    Raises:
+        InputError: the candidate does not have 2 fingers or is not graspable.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.region_view import region_figure
+        >>> sq = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> fig = region_figure(analyze_candidate(sq, friction_coefficients("1/3", 4), (1, 3)))
+        >>> len(fig.axes), fig.legends[0].get_texts()[1].get_text()
+        (1, 'piece $V^{2}_{12}$: area 5/9 ≈ 0.556')
+        >>> fig.clear()  # no pyplot: nothing else holds the figure
     """
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
