@@ -25,7 +25,27 @@ __all__ = ["hyperplanes_figure", "pieces_figure", "balls_figure"]
 # ---------------------------------------------------------------------------- hyperplanes
 
 def hyperplanes_figure(candidate: Candidate):
-    """The box 0 <= l_i <= L_i and each boundary plane P_j clipped to it (Fig. 8)."""
+    """The box 0 <= l_i <= L_i and each boundary plane P_j clipped to it (Fig. 8).
+
+    Args:
+        candidate: A graspable 3-finger candidate.
+
+    Returns:
+        The matplotlib Figure (on an Agg canvas, no pyplot), with one 3-D axes.
+
+    Raises:
+        InputError: the candidate does not have 3 fingers or is not graspable.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.box_views import hyperplanes_figure
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> fig = hyperplanes_figure(c)
+        >>> len(fig.axes), fig.legends[0].get_texts()[0].get_text()
+        (1, '$P_{1}$: [0, sqrt(2)/2, sqrt(2)/2]·l - 17*sqrt(2)/4 = 0')
+        >>> fig.clear()  # no pyplot: nothing else holds the figure
+    """
     from matplotlib.patches import Patch
 
     require(candidate, 3, "hyperplanes")
@@ -94,6 +114,25 @@ def pieces_figure(candidate: Candidate):
 
     Each piece is drawn by its facets: the vertices on a facet are those where the facet's
     constraint is tight (exact). Lower-dimensional pieces are drawn in the union panel only.
+
+    Args:
+        candidate: A graspable 3-finger candidate, analysed with its pieces.
+
+    Returns:
+        The matplotlib Figure (on an Agg canvas, no pyplot): the union's 3-D axes, then one per
+        piece drawn on its own.
+
+    Raises:
+        InputError: the candidate does not have 3 fingers or is not graspable.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.box_views import pieces_figure
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> fig = pieces_figure(analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)))
+        >>> len(fig.axes), fig.axes[0].get_title().splitlines()[0]
+        (10, 'GFPR of candidate 1-2-4: the union of the 9 full-dimensional')
+        >>> fig.clear()  # no pyplot: nothing else holds the figure
     """
     from matplotlib.patches import Patch
 
@@ -192,6 +231,26 @@ def balls_figure(candidate: Candidate, count: int = 3):
 
     Pieces are ranked as in stable.py (radius, then volume, then (q, r, side)); the first is the
     Stable GFPR.
+
+    Args:
+        candidate: A graspable 3-finger candidate, analysed with its pieces.
+        count: How many pieces to draw, at most (one 3-D axes each).
+
+    Returns:
+        The matplotlib Figure (on an Agg canvas, no pyplot).
+
+    Raises:
+        InputError: the candidate does not have 3 fingers, is not graspable or has no
+            full-dimensional piece.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.box_views import balls_figure
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> fig = balls_figure(analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)))
+        >>> len(fig.axes), fig.axes[0].get_title().splitlines()[:2]
+        (3, ['$V^{2}_{12}$ (Stable GFPR)', 'r = 5*sqrt(2)/4 ≈ 1.768'])
+        >>> fig.clear()  # no pyplot: nothing else holds the figure
     """
     require(candidate, 3, "balls")
     ranked = tie_ranked(candidate.pieces)[:count]
