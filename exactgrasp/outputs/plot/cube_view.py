@@ -19,6 +19,25 @@ def cube_figure(candidate: Candidate):
 
     The cube is the independent contact regions: each finger anywhere in [c_i - w, c_i + w] of
     its edge, whatever the others do. Orthographic views of the same box: drawn sizes compare.
+
+    Args:
+        candidate: A graspable 3-finger candidate, analysed with its pieces.
+
+    Returns:
+        The matplotlib Figure (on an Agg canvas, no pyplot), with two 3-D axes.
+
+    Raises:
+        InputError: the candidate does not have 3 fingers, is not graspable or has no
+            full-dimensional piece.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.cube_view import cube_figure
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> fig = cube_figure(analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)))
+        >>> len(fig.axes), fig.axes[0].get_title().splitlines()
+        (2, ['largest cube, in $V^{2}_{12}$', 'w = 5/4 ≈ 1.250', 'centre ≈ (2.500, 3.000, 3.000)'])
+        >>> fig.clear()  # no pyplot: nothing else holds the figure
     """
     require(candidate, 3, "cube")
     b, st = candidate.icr, candidate.stable
