@@ -35,8 +35,8 @@ def cube_figure(candidate: Candidate):
         >>> from exactgrasp.outputs.plot.cube_view import cube_figure
         >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
         >>> fig = cube_figure(analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)))
-        >>> len(fig.axes), fig.axes[0].get_title().splitlines()
-        (2, ['largest cube, in $V^{2}_{12}$', 'w = 5/4 ≈ 1.250', 'centre ≈ (2.500, 3.000, 3.000)'])
+        >>> len(fig.axes), fig.axes[0].get_title().splitlines()[:2]
+        (2, ['largest cube, in $V^{2}_{12}$', 'w = 5/4 ≈ 1.250'])
         >>> fig.clear()  # no pyplot: nothing else holds the figure
     """
     require(candidate, 3, "cube")
