@@ -15,7 +15,28 @@ __all__ = ["box3d", "draw_piece3d", "sphere", "draw_cube3d"]
 
 
 def box3d(ax, c: Candidate, *, full_labels: bool = True, zoom: float = 0.95) -> None:
-    """The box 0 <= l_i <= L_i as the 3-D axes' frame: its edges, limits, labels and view."""
+    """The box 0 <= l_i <= L_i as the 3-D axes' frame: its edges, limits, labels and view.
+
+    Args:
+        ax: A 3-D matplotlib axes.
+        c: The 3-finger candidate (its edge labels and lengths L_i).
+        full_labels: Axis labels with their unit and ticks (else only each axis's far end, for the
+            small panels).
+        zoom: The axes' box zoom (matplotlib's ``set_box_aspect``).
+
+    Returns:
+        None; ``ax`` holds the box's 12 edges.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.solids import box3d
+        >>> from exactgrasp.outputs.plot.style import new_figure
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> ax = new_figure("cube").add_subplot(projection="3d")
+        >>> box3d(ax, analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4)))
+        >>> len(ax.lines), ax.get_xlabel(), ax.get_zlabel()
+        (12, '$l_{1}$ (arc length)', '$l_{4}$ (arc length)')
+    """
     L = lengths(c)
     corners = list(itertools.product(*[(0.0, x) for x in L]))
     for a, b in itertools.combinations(corners, 2):
@@ -68,7 +89,30 @@ def _end_labels(ax, labs: Sequence[int], L: Sequence[float]) -> None:
 
 
 def draw_piece3d(ax, pr: PieceResult, colour, *, alpha: float, edge="0.15", lw=0.6) -> None:
-    """A piece in 3-D: its facets when full-dimensional, else its point, segment or polygon."""
+    """A piece in 3-D: its facets when full-dimensional, else its point, segment or polygon.
+
+    Args:
+        ax: A 3-D matplotlib axes.
+        pr: The piece's result (its piece's vertices and facets are drawn).
+        colour: The fill colour.
+        alpha: The fill's opacity.
+        edge: The colour of the facets' edges.
+        lw: The width of the facets' edges.
+
+    Returns:
+        None; ``ax`` holds one more collection (or line, for a segment).
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.outputs.plot.solids import draw_piece3d
+        >>> from exactgrasp.outputs.plot.style import new_figure
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> ax = new_figure("cube").add_subplot(projection="3d")
+        >>> draw_piece3d(ax, c.stable, "green", alpha=0.3)
+        >>> [type(a).__name__ for a in ax.collections]
+        ['Poly3DCollection']
+    """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     p = pr.piece
@@ -103,7 +147,25 @@ def _padded(polygons):
 
 def sphere(ax, centre: Sequence[float], r: float, colour) -> None:
     """The ball of radius r at ``centre``, as a shaded surface; a dot when it is too small to
-    be seen at the axes' scale (mu = 1e-150 makes balls of radius 1e-150 in a box of 10)."""
+    be seen at the axes' scale (mu = 1e-150 makes balls of radius 1e-150 in a box of 10).
+
+    Args:
+        ax: A 3-D matplotlib axes, its limits set (:func:`box3d`).
+        centre: The ball's centre, in arc length.
+        r: The ball's radius.
+        colour: Its colour.
+
+    Returns:
+        None; ``ax`` holds one more collection: a surface, or a dot.
+
+    Example:
+        >>> from exactgrasp.outputs.plot.solids import sphere
+        >>> from exactgrasp.outputs.plot.style import new_figure
+        >>> ax = new_figure("cube").add_subplot(projection="3d")  # limits 0 to 1
+        >>> sphere(ax, [0.5, 0.5, 0.5], 0.25, "red"); sphere(ax, [0.5, 0.5, 0.5], 1e-9, "red")
+        >>> [type(a).__name__ for a in ax.collections]
+        ['Poly3DCollection', 'Path3DCollection']
+    """
     import numpy as np
 
     span = min(hi - lo for lo, hi in (ax.get_xlim(), ax.get_ylim(), ax.get_zlim()))
@@ -142,7 +204,27 @@ def _shaded(colour, nx, ny, nz):
 
 
 def draw_cube3d(ax, centre: Sequence[float], w: float, colour, alpha: float = 0.8) -> None:
-    """The solid cube |l_i - c_i| <= w: its 6 faces."""
+    """The solid cube |l_i - c_i| <= w: its 6 faces.
+
+    Args:
+        ax: A 3-D matplotlib axes.
+        centre: The cube's centre c, in arc length.
+        w: Its half width.
+        colour: The faces' colour.
+        alpha: The faces' opacity.
+
+    Returns:
+        None; ``ax`` holds one more collection, of 6 quadrilaterals.
+
+    Example:
+        >>> from exactgrasp.outputs.plot.solids import draw_cube3d
+        >>> from exactgrasp.outputs.plot.style import new_figure
+        >>> fig = new_figure("cube")
+        >>> ax = fig.add_subplot(projection="3d")
+        >>> draw_cube3d(ax, [0.5, 0.5, 0.5], 0.25, "blue"); fig.canvas.draw()
+        >>> [len(p.vertices) for p in ax.collections[0].get_paths()]
+        [5, 5, 5, 5, 5, 5]
+    """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     quads = []
