@@ -111,9 +111,9 @@ def write_figures(polygon: Polygon, candidate: Candidate, out_dir: str | Path, s
         >>> from exactgrasp.outputs.plot.writing import write_figures
         >>> sq = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
         >>> with tempfile.TemporaryDirectory() as d:
-        ...     c = analyze_candidate(sq, friction_coefficients("1/3", 4), (1, 3))
-        ...     [p.name for p, _ in write_figures(sq, c, d, "square", "svg")]
-        ['square_object.svg', 'square_region.svg']
+        ...     c = analyze_candidate(sq, friction_coefficients("1/3", 4), (1, 2))  # not graspable
+        ...     [(p.name, c.graspable) for p, _ in write_figures(sq, c, d, "square", "svg")]
+        [('square_object.svg', False)]
     """
     if fmt not in FORMATS:
         raise InputError(f"--format: {fmt!r} is not one of {', '.join(FORMATS)}")
