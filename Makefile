@@ -9,7 +9,8 @@
 #   make screenshot  the browser test retakes docs/img/html_paper_1-2-4.png (look at it, commit)
 #   make proofs   python -m proofs (when proofs/__main__.py exists)
 #   make corpus   regenerate the shipped corpus tests/corpus (inputs, golden files, manifest)
-#   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers),
+#   make bench    bench/run.py (stages), bench/facade.py (exact vs float), bench/scale.py (3-6 fingers:
+#                 exact, float facade and the scipy baseline bench/scipy_baseline.py, their ratios),
 #                 bench/estimate.py (the work estimate beside the measured CPU and memory)
 #   make clean    remove .venv and stamp files
 
