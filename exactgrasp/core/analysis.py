@@ -525,9 +525,11 @@ def _worker_job(labels) -> tuple[Candidate, object]:
 def _candidate_job(labels, shared: tuple) -> tuple[Candidate, object]:
     polygon, mus, opts, render, keep_pieces = shared
     cand = _build_candidate(polygon, mus, labels, opts)
-    out = None if render is None else render(cand)
+    # its text could depend on this worker's history: the caller renders it (not made here
+    # when that is known before: it would be thrown away)
+    out = None if render is None or not numbers.printing_is_canonical() else render(cand)
     if out is not None and not numbers.printing_is_canonical():
-        out = None  # its text could depend on this worker's history: the caller renders it
+        out = None
     if out is not None and not keep_pieces:
         cand = dataclasses.replace(cand, pieces=())  # piece_count keeps their number
     return cand, out

@@ -95,39 +95,80 @@ def _vec(vs: Iterable) -> list[dict]:
 DETAILS = ("full", "pieces", "summary")
 
 
-def piece_fields(p, volume, detail: str, number) -> dict:
+def piece_fields(p, volume, detail: str, number, vertices=None) -> dict:
     """The fields every piece writer shares: q, r, side, empty, full_dimensional and, when not
     empty, dimension, vertices (at detail full) and volume. ``p`` is an exact regions.Piece or
-    a facade.FloatPiece; ``number`` makes a JSON number of one value (the only converter)."""
+    a facade.FloatPiece; ``number`` makes a JSON number of one value (the only converter);
+    ``vertices`` (optional) makes the list of vertices of ``p`` at once."""
     d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty,
                "full_dimensional": p.full_dimensional}
     if p.empty:
         return d
     d["dimension"] = p.dimension
     if detail == "full":
-        d["vertices"] = [[number(x) for x in v] for v in p.vertices_l]
+        d["vertices"] = (vertices(p) if vertices is not None
+                         else [[number(x) for x in v] for v in p.vertices_l])
     d["volume"] = number(volume)
     return d
 
 
-def _piece_dict(pr: PieceResult, detail: str = "full") -> dict:
-    p = pr.piece
-    d = piece_fields(p, pr.volume, detail, num)
-    if p.empty:
-        return d
-    Ls = [sqrt(L2) for L2 in p.lengths2]
+class _Shared:
+    """What the pieces of one candidate share in JSON: the box and the hyperplanes (the same
+    Constraint objects in every piece, regions.BoxCuts) and the vertex coordinates (a cube
+    vertex or a crossing of P_j is a vertex of many pieces), each number object made once."""
 
-    def half(i):
+    def __init__(self):
+        self.Ls: dict = {}
+        self.coords: dict = {}
+        self.halves: dict = {}
+
+    def _L(self, L2):
+        L = self.Ls.get(L2)
+        if L is None:
+            L = self.Ls[L2] = sqrt(L2)
+        return L
+
+    def vertices(self, p) -> list[list[dict]]:
+        """[[num(l_i) for i] for each vertex], l_i = L_i s_i (Polytope.vertices_l)."""
+        Ls = [self._L(L2) for L2 in p.lengths2]
+        coords = self.coords
+        out = []
+        for v in p.vertices_s:
+            row = []
+            for i, x in enumerate(v):
+                key = (i, x)
+                n = coords.get(key)
+                if n is None:
+                    n = coords[key] = num(Ls[i] * x)
+                row.append(n)
+            out.append(row)
+        return out
+
+    def half(self, p, i: int) -> dict:
         # constraints: P_q, P_r, then l_1 >= 0, l_1 <= L_1, l_2 >= 0, ... (regions.Piece); a
         # box side's name carries the edge label, "coordinate" its place in the candidate
         con = p.constraints[i]
-        return {"name": con.name, "coordinate": None if i < 2 else (i - 2) // 2 + 1,
-                "normal": _vec(ci / L for ci, L in zip(con.c, Ls)), "offset": num(con.c0)}
+        key = (id(con), i)
+        hit = self.halves.get(key)
+        if hit is not None and hit[0] is con:
+            return hit[1]
+        Ls = [self._L(L2) for L2 in p.lengths2]
+        d = {"name": con.name, "coordinate": None if i < 2 else (i - 2) // 2 + 1,
+             "normal": _vec(ci / L for ci, L in zip(con.c, Ls)), "offset": num(con.c0)}
+        self.halves[key] = (con, d)  # con kept: its id stays its own
+        return d
 
+
+def _piece_dict(pr: PieceResult, detail: str = "full", shared: _Shared | None = None) -> dict:
+    p = pr.piece
+    shared = _Shared() if shared is None else shared
+    d = piece_fields(p, pr.volume, detail, num, shared.vertices)
+    if p.empty:
+        return d
     # exact irredundant H-representation in l: normal . l + offset >= 0 (or = 0)
     if detail == "full":
-        d["inequalities"] = [half(i) for i in p.facets]
-        d["equalities"] = [half(i) for i in p.equalities]
+        d["inequalities"] = [shared.half(p, i) for i in p.facets]
+        d["equalities"] = [shared.half(p, i) for i in p.equalities]
     if pr.ball is not None:
         d["inscribed_ball"] = {"radius": num(pr.ball.radius), "center": _vec(pr.ball.center_l)}
     if pr.cube is not None:
@@ -152,7 +193,8 @@ def candidate_dict(c: Candidate, detail: str = "full") -> dict:
     # schema 2: always both, also for a single span vector (no pair q < r, so no piece): a
     # missing key would read as "not computed"
     if detail != "summary":
-        d["pieces"] = [_piece_dict(p, detail) for p in c.pieces]
+        shared = _Shared()
+        d["pieces"] = [_piece_dict(p, detail, shared) for p in c.pieces]
     s = c.stable
     if s is not None:
         d["stable"] = {"q": s.piece.q, "r": s.piece.r, "side": s.piece.side,
@@ -318,19 +360,57 @@ def _leaf(obj) -> str:
         return obj.json()
     if isinstance(obj, list):
         return "[" + ", ".join(_leaf(x) for x in obj) + "]"
+    return _scalar(obj)
+
+
+#: json.dumps of the strings met (keys and names recur in every piece); bounded
+_STRINGS: dict[str, str] = {}
+
+
+def _scalar(obj) -> str:
+    """json.dumps(obj, ensure_ascii=True) of a value that is neither a list nor a dict of the
+    layout (the common scalars without the encoder's set-up)."""
+    t = type(obj)
+    if t is str:
+        text = _STRINGS.get(obj)
+        if text is None:
+            text = json.dumps(obj, ensure_ascii=True)
+            if len(_STRINGS) < 1 << 14:
+                _STRINGS[obj] = text
+        return text
+    if t is bool:
+        return "true" if obj else "false"
+    if t is int:
+        return int.__repr__(obj)
+    if obj is None:
+        return "null"
     return json.dumps(obj, ensure_ascii=True)
+
+
+def _encode(obj, indent: int) -> tuple[str, bool]:
+    """(the text of :func:`dumps`, whether it is a leaf): one pass, each value visited once."""
+    t = type(obj)
+    if t is _Num:
+        return obj.json(), True
+    if isinstance(obj, dict):
+        if _is_leaf(obj):
+            return _leaf(obj), True
+        pad = " " * (indent + 1)
+        items = [f"{pad}{_scalar(k)}: {_encode(v, indent + 1)[0]}" for k, v in obj.items()]
+        return "{\n" + ",\n".join(items) + "\n" + " " * indent + "}", False
+    if isinstance(obj, list):
+        parts = [_encode(v, indent + 1) for v in obj]
+        if all(leaf for _, leaf in parts):
+            return "[" + ", ".join(text for text, _ in parts) + "]", True
+        pad = " " * (indent + 1)
+        return ("[\n" + ",\n".join(pad + text for text, _ in parts) + "\n" + " " * indent
+                + "]"), False
+    return _scalar(obj), True
 
 
 def dumps(obj, indent: int = 0) -> str:
     """Deterministic JSON: objects one key a line, numbers and short vectors on one line."""
-    pad = " " * (indent + 1)
-    if _is_leaf(obj):
-        return _leaf(obj)
-    if isinstance(obj, dict):
-        items = [f"{pad}{json.dumps(k)}: {dumps(v, indent + 1)}" for k, v in obj.items()]
-        return "{\n" + ",\n".join(items) + "\n" + " " * indent + "}"
-    items = [pad + dumps(v, indent + 1) for v in obj]
-    return "[\n" + ",\n".join(items) + "\n" + " " * indent + "]"
+    return _encode(obj, indent)[0]
 
 
 def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full") -> str:
