@@ -89,10 +89,22 @@ def _exact(prob, fingers: int, jobs: int) -> dict:
     stats["json_cpu"] = 0.0
     render = report.candidate_json if jobs > 1 else timed_json
     texts = tempfile.TemporaryFile("w+", encoding="utf-8", newline="")
-    sink = lambda i, text: texts.write(("  " if i == 0 else ",\n  ") + text)  # noqa: E731
+    pending: list = []  # as the CLI: from the first text not made at once, made at the end
+
+    def sink(i, text):
+        if text is None or pending:
+            pending.append((i, text))
+        else:
+            texts.write(("  " if i == 0 else ",\n  ") + text)
+
     res = analysis.analyze(prob.polygon, prob.mus, fingers,
                            limits=Limits(max_fingers=6, max_combinations=10**6), jobs=jobs,
                            render=functools.partial(render), sink=sink, keep_pieces=False)
+    t0 = time.process_time()
+    for i, text in pending:
+        text = text if text is not None else report.candidate_json(res.candidates[i])
+        texts.write(("  " if i == 0 else ",\n  ") + text)
+    stats["json_cpu"] += time.process_time() - t0
     texts.seek(0)
     size, t0 = 0, time.process_time()
     with tempfile.TemporaryFile("w", encoding="utf-8", newline="") as out:

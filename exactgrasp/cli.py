@@ -640,7 +640,7 @@ def _analyze(args, limits) -> str:
     if args.tol is not None:
         raise InputError("--tol: only with --engine float (the exact engine has no tolerance)")
     jobs = _jobs(args)
-    if args.format == "json" and jobs > 1:
+    if args.format == "json":  # each candidate's text made as it is done: its pieces dropped
         return _json_in_workers(args, req, limits, jobs)
     res = _exact_analysis(args, req, limits, jobs)
     if args.format == "json":
@@ -663,8 +663,9 @@ def _exact_analysis(args, req, limits, jobs: int, **kw):
 
 
 def _json_in_workers(args, req, limits, jobs: int):
-    """analyze --format json with worker processes: each candidate's JSON is made in its
-    worker too and collected in order (in a temporary file beyond 64 MB); the JSON chunks."""
+    """analyze --format json: each candidate's JSON is made as soon as the candidate is (in
+    its worker process with --jobs > 1) and collected in order (in a temporary file beyond
+    64 MB), so that memory holds the pieces of one candidate, not of all; the JSON chunks."""
     import functools
 
     from exactgrasp.outputs import report
