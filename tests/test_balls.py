@@ -322,3 +322,40 @@ def _candidate_pieces(fingers, convex):
 @pytest.mark.parametrize("fingers,convex", [(2, True), (2, False), (3, True), (3, False)])
 def test_methods_agree_random_polygons(fingers, convex):
     _candidate_pieces(fingers, convex)()
+
+
+def test_implicit_active_rows_agree_with_cddlib():
+    """The implicit equalities of the LP stages' optimal cones decided in one dimension or for
+    two rows (balls._implicit_active) are cddlib's, on random small rational cones (many of
+    them degenerate: repeated, opposite and zero rows)."""
+    import random
+
+    from exactgrasp.core import balls
+    from exactgrasp.core.cddlib import implicit_equalities
+    from exactgrasp.core.linalg import rank
+
+    F = Fraction
+    rng = random.Random(7)
+    decided = 0
+    for _ in range(600):
+        d = rng.randint(1, 4)
+        base = [[F(rng.randint(-2, 2)) for _ in range(d)] for _ in range(3)]
+        rows = []
+        for _ in range(rng.randint(2, 6)):  # new rows, or multiples (of either sign) of others
+            if rows and rng.random() < 0.4:
+                rows.append(tuple(F(rng.choice([-2, -1, 1, 3])) * x for x in rng.choice(rows)))
+            else:
+                rows.append(tuple(rng.choice(base + [[F(rng.randint(-3, 3)) for _ in range(d)]])))
+        active = sorted(rng.sample(range(len(rows)), rng.randint(1, len(rows))))
+        surely = set(rng.sample(active, rng.randint(0, len(active))))
+        expected = set(surely)
+        if len(surely) < len(active) and rank([rows[i] for i in sorted(surely)] or
+                                              [[F(0)] * d]) < d:
+            lin = {k for k, i in enumerate(active) if i in surely}
+            expected |= {active[k] for k in implicit_equalities([rows[i] for i in active], lin)}
+        got = set(surely)
+        if len(surely) < len(active):
+            got |= balls._implicit_active(rows, active, surely, d)
+        assert got == expected, (rows, active, surely)
+        decided += got != set(surely)
+    assert decided > 50  # the cases met include implicit equalities beyond the fixed rows

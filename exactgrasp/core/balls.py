@@ -247,10 +247,8 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
                 return tuple(x.u), r1
         surely = {basis[k] for k, wi in enumerate(x.w) if wi}   # y_j > 0: tight at every optimum
         tight = set(surely)
-        if len(surely) < len(active) and rank([A[i] for i in sorted(surely)]) < d:
-            rows = [A[i] for i in active]
-            lin = {k for k, i in enumerate(active) if i in surely}
-            tight |= {active[k] for k in implicit_equalities(rows, lin)}
+        if len(surely) < len(active):
+            tight |= _implicit_active(A, active, surely, d)
         if M is None:
             p = list(x.u)
         else:
@@ -265,6 +263,41 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
         free = [j for i, j in enumerate(free) if i not in tight]
         if not free:  # cannot happen for a bounded piece (the optimal set would be unbounded)
             raise NoCertificate
+
+
+def _implicit_active(A, active: Sequence[int], surely: set[int], d: int) -> set[int]:
+    """The rows of ``active`` not in ``surely`` that are implicit equalities of the cone
+    {x : a_i . x = 0 (i in surely), a_i . x >= 0 (the others)} (cddlib.implicit_equalities).
+
+    With x = N z over a basis N of the null space of the surely rows the cone is
+    {z : alpha_i . z >= 0}, alpha_i = a_i N, and a row is an implicit equality iff some
+    nonnegative combination of the alphas with a positive weight on it is 0 (Gordan). Two
+    cases are decided here, exactly: z of one dimension (a row is implicit iff alpha_i = 0 or
+    alphas of both signs exist), and at most two rows (alpha_i = 0, or two alphas pointing
+    opposite ways); cddlib decides the rest."""
+    N = nullspace([A[i] for i in sorted(surely)], d) if surely else [
+        [Fraction(int(i == k)) for i in range(d)] for k in range(d)]
+    if not N:
+        return set()  # x = 0 only: nothing is left free (no row is added, as before)
+    others = [i for i in active if i not in surely]
+    alpha = {i: tuple(sum((a * v for a, v in zip(A[i], col) if a and v), Fraction(0))
+                      for col in N) for i in others}
+    zero = {i for i in others if not any(alpha[i])}
+    live = [i for i in others if i not in zero]
+    if len(N) == 1:
+        signs = {alpha[i][0] > 0 for i in live}
+        return zero | (set(live) if len(signs) == 2 else set())
+    if len(live) <= 1:
+        return zero
+    if len(live) == 2:
+        a, b = alpha[live[0]], alpha[live[1]]
+        k = len(a)
+        opposite = (all(a[i] * b[j] == a[j] * b[i] for i in range(k) for j in range(i + 1, k))
+                    and sum(x * y for x, y in zip(a, b)) < 0)
+        return zero | (set(live) if opposite else set())
+    rows = [A[i] for i in active]
+    lin = {k for k, i in enumerate(active) if i in surely}
+    return {active[k] for k in implicit_equalities(rows, lin)} - set(surely)
 
 
 class _ArbFilter:

@@ -81,15 +81,19 @@ def _inverse_lengths(lengths2: Sequence[Fraction]) -> list[Radical]:
 
 def l1_column(constraints: Sequence[Constraint], lengths2: Sequence[Fraction]) -> list[Radical]:
     """m_j = sum_i |c_ji| / L_i for every constraint: the l1 norm of its arc-length normal."""
-    inv = _inverse_lengths(lengths2)
-    out = []
-    for con in constraints:
-        m = Radical(0)
-        for ci, Li in zip(con.c, inv):
-            if ci:
-                m = m + abs(ci) * Li
-        out.append(m)
-    return out
+    L2 = tuple(lengths2)
+    return [_l1_norm(con.c, L2) for con in constraints]
+
+
+@functools.lru_cache(maxsize=1 << 12)
+def _l1_norm(c: tuple[Fraction, ...], lengths2: tuple[Fraction, ...]) -> Radical:
+    # cached: the pieces of a candidate share its box sides and hyperplanes (exact values, so
+    # a hit is the same number)
+    m = Radical(0)
+    for ci, Li in zip(c, _inverse_lengths(lengths2)):
+        if ci:
+            m = m + abs(ci) * Li
+    return m
 
 
 def _cube(lengths2, s, w, method) -> Cube:
