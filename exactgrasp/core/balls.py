@@ -38,6 +38,7 @@ is a point, that point is the centre.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from dataclasses import dataclass, field
@@ -157,12 +158,18 @@ def _float_basis(A, Bf, nuf) -> list[int] | None:
     """cddlib's float LP on max rho s.t. a_j.u + b_j - nu_j rho >= 0: a proposed basis (Bf and
     nuf are float copies of b and nu, for the proposal only)."""
     try:
-        rows = [[b] + [float(x) for x in a] + [-nu] for a, b, nu in zip(A, Bf, nuf)]
+        rows = [[b, *_floats(a), -nu] for a, b, nu in zip(A, Bf, nuf)]
     except OverflowError:  # beyond the double range: no float guess, the exact fallback decides
         return None
     if not all(math.isfinite(x) for r in rows for x in r):
         return None
     return lp_basis_float(rows, [0.0] * len(A[0]) + [1.0])
+
+
+@functools.lru_cache(maxsize=1 << 12)
+def _floats(a: tuple[Fraction, ...]) -> tuple[float, ...]:
+    # the stages' rows recur: every piece of a candidate has its box sides and hyperplanes
+    return tuple(float(x) for x in a)
 
 
 def _float(x) -> float:

@@ -346,6 +346,9 @@ class BoxCuts:
                     for a0, a in self.rows]
         self._edges = [self._crossings(j) for j in range(len(self.hyperplanes))]
         self._meet_cache: tuple = (None, None)
+        # each point's s-coordinates, made once: a cube vertex or a crossing of P_j is a vertex
+        # of many pieces (which then share the tuple)
+        self._fractions: dict[tuple[int, ...], tuple[Fraction, ...]] = {}
 
     def _crossings(self, j: int) -> list[tuple[int, ...]]:
         """Points where P_j crosses a cube edge strictly inside it (homogeneous)."""
@@ -443,7 +446,9 @@ class BoxCuts:
         pts = self._points(a, b, sq, sr)
         if not pts:
             return Piece(cons, self.lengths2, (), -1, (), (), **_label(key))
-        pairs = sorted((_as_fractions(p), p) for p in pts)
+        fr = self._fractions
+        pairs = sorted((fr[p] if p in fr else fr.setdefault(p, _as_fractions(p)), p)
+                       for p in pts)
         verts = tuple(v for v, _ in pairs)
         order = [p for _, p in pairs]
         dim = flint.fmpz_mat([list(p) for p in order]).rank() - 1
