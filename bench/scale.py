@@ -58,7 +58,14 @@ def _text(source: str) -> str:
     return (ROOT / source).read_text()
 
 
-def _exact(prob, fingers: int, jobs: int) -> dict:
+def _output(name: str) -> Path:
+    """Where the exact child leaves the document for the floor child (removed after it)."""
+    import tempfile
+
+    return Path(tempfile.gettempdir()) / f"exactgrasp-bench-{name.replace('/', '-')}.json"
+
+
+def _exact(name: str, prob, fingers: int, jobs: int) -> dict:
     """The exact analysis and its full JSON as ``analyze --format json`` makes it: each
     candidate's text made as soon as the candidate is (its pieces then dropped), the texts
     collected in a temporary file, the document written to another; sizes counted."""
@@ -107,29 +114,22 @@ def _exact(prob, fingers: int, jobs: int) -> dict:
     stats["json_cpu"] += time.process_time() - t0
     texts.seek(0)
     size, t0 = 0, time.process_time()
-    with tempfile.TemporaryFile("w", encoding="utf-8", newline="") as out:
+    with open(_output(name), "w", encoding="utf-8", newline="") as out:
         for chunk in report.analysis_json_chunks(res, candidates_text=iter(
                 lambda: texts.read(1 << 20), "")):
             out.write(chunk)
             size += len(chunk)
     stats["json_cpu"] += time.process_time() - t0
+    stats["at_once"] = len(res.candidates) - len(pending)  # texts made as their candidate
     return {"bytes": size, "candidates": len(res.candidates), **stats}
 
 
-def _json_floor(text: str, fingers: int) -> float:
-    """CPU seconds of json.dumps (the C encoder, no indent) of the same document, read back
-    from analyze's own output: what writing that much JSON costs at the least."""
-    import subprocess as sp
-    import tempfile
-
-    with tempfile.NamedTemporaryFile("w", suffix=".json") as f:
-        f.write(text)
-        f.flush()
-        r = sp.run([sys.executable, "-m", "exactgrasp", "analyze", f.name, "--fingers",
-                    str(fingers), "--format", "json", "--jobs", "1", "--max-combinations",
-                    "1000000"], capture_output=True, text=True, cwd=ROOT, check=True)
-    doc = json.loads(r.stdout)
-    del r
+def _json_floor(name: str) -> float:
+    """CPU seconds of json.dumps (the C encoder, no indent) of the exact child's document, read
+    back: what writing that much JSON costs at the least."""
+    path = _output(name)
+    doc = json.loads(path.read_text(encoding="utf-8"))
+    path.unlink()
     c0 = time.process_time()
     json.dumps(doc)
     return time.process_time() - c0
@@ -141,7 +141,7 @@ def _child(name: str, mode: str) -> dict:
     from exactgrasp.outputs.inputs import parse_problem
 
     source, fingers = WORKLOADS[name]
-    prob = parse_problem(_text(source))
+    prob = parse_problem(_text(source)) if mode != "floor" else None
     out: dict = {}
     c0, w0 = time.process_time(), time.perf_counter()
     if mode == "float":
@@ -155,9 +155,9 @@ def _child(name: str, mode: str) -> dict:
 
         out = run(prob.polygon, prob.mus, fingers)
     elif mode == "floor":
-        out["json_floor"] = _json_floor(_text(source), fingers)
+        out["json_floor"] = _json_floor(name)
     else:
-        out = _exact(prob, fingers, 2 if mode == "exact2" else 1)
+        out = _exact(name, prob, fingers, 2 if mode == "exact2" else 1)
     out["wall"] = time.perf_counter() - w0
     out.setdefault("cpu", time.process_time() - c0)
     ch = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -199,13 +199,14 @@ def _row(name: str, ex: dict, j2: dict | None, fl: dict, sp: dict) -> list:
             f"{ex['peak_mb']:.0f}/{fl['peak_mb']:.0f}/{sp['peak_mb']:.0f}",
             _ms(ex["cpu"], ex["full"]), _ms(sp["cpu"], sp["full"]),
             f"{ex['solves'] / max(ex['full'], 1):.2f}", f"{ex['stages'] / max(ex['full'], 1):.2f}",
-            ex["fallbacks"], f"{ex['bytes'] / 1e6:.2f}", _goals(name, ex, sp)]
+            ex["fallbacks"], f"{ex['bytes'] / 1e6:.2f}", f"{ex['at_once']}/{ex['candidates']}",
+            _goals(name, ex, sp)]
 
 
 HEAD = ["workload", "cand", "pieces", "full", "exact cpu", "(its JSON)", "jobs2 wall",
         "jobs2 cpu", "facade cpu", "scipy cpu", "exact/scipy", "exact/facade",
         "peak MB ex/fa/sp", "exact ms/full", "scipy ms/full", "solves/piece", "stages/piece",
-        "fallbacks", "JSON MB", "goals"]
+        "fallbacks", "JSON MB", "texts at once", "goals"]
 
 
 def _print_table(rows: list) -> None:
@@ -274,7 +275,10 @@ def main() -> int:
           "bench/scipy_baseline.py (per ordered pair one HiGHS Chebyshev LP, HalfspaceIntersection "
           "+ ConvexHull for the volume of a full-dimensional piece). peak MB: ru_maxrss of each "
           "child process. solves/piece: exact basic solves per full-dimensional piece (LP "
-          "stages + any fallback enumeration). CPU of a shared machine varies between runs; "
+          "stages + any fallback enumeration). texts at once: candidates whose JSON was made as soon as "
+          "the candidate was (the others, from the first radicand of 2^64 or more left unsplit "
+          "on, are made at the end, their pieces kept until then: "
+          "numbers.printing_is_canonical). CPU of a shared machine varies between runs; "
           "the ratios within one run are what count.")
     return 0
 
