@@ -109,7 +109,10 @@ def _exact(name: str, prob, fingers: int, jobs: int) -> dict:
                            render=functools.partial(render), sink=sink, keep_pieces=False)
     t0 = time.process_time()
     for i, text in pending:
-        text = text if text is not None else report.candidate_json(res.candidates[i])
+        if text is None:  # not rendered, so not counted yet
+            if jobs == 1:
+                count(res.candidates[i])
+            text = report.candidate_json(res.candidates[i])
         texts.write(("  " if i == 0 else ",\n  ") + text)
     stats["json_cpu"] += time.process_time() - t0
     texts.seek(0)
