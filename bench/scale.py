@@ -2,6 +2,7 @@
 fingers (``make bench``).
 
     .venv/bin/python bench/scale.py [--quick] [--only NAME[,NAME...]] [--no-jobs2]
+                                    [--no-facade NAME[,NAME...]] [--parallel N]
 
 Not a test: it prints its figures. Each workload runs in fresh processes (so peak memory,
 ru_maxrss, is the workload's own): the exact analysis and its full JSON as ``analyze --format
@@ -78,7 +79,12 @@ def _exact(name: str, prob, fingers: int, jobs: int) -> dict:
 
     stats = {"pieces": 0, "full": 0, "solves": 0, "stages": 0, "fallbacks": 0}
 
+    counted: set = set()
+
     def count(c):  # the work figures, read off each candidate before its pieces go
+        if c.labels in counted:  # rendered in vain, then again at the end
+            return
+        counted.add(c.labels)
         balls = [pr.ball for pr in c.pieces if pr.ball is not None]
         stats["pieces"] += len(c.pieces)
         stats["full"] += len(balls)
@@ -109,7 +115,7 @@ def _exact(name: str, prob, fingers: int, jobs: int) -> dict:
                            render=functools.partial(render), sink=sink, keep_pieces=False)
     t0 = time.process_time()
     for i, text in pending:
-        if text is None:  # not rendered, so not counted yet
+        if text is None:  # not rendered (or in vain), so maybe not counted yet
             if jobs == 1:
                 count(res.candidates[i])
             text = report.candidate_json(res.candidates[i])
@@ -248,6 +254,10 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", default=None)
     ap.add_argument("--no-jobs2", action="store_true")
+    ap.add_argument("--no-facade", default=None, metavar="NAME[,NAME...]",
+                    help="rows without the float facade (its CPU printed as nan)")
+    ap.add_argument("--parallel", type=int, default=1, metavar="N",
+                    help="measure N rows at once (each child's CPU and memory are its own)")
     ap.add_argument("--child", nargs=2, metavar=("NAME", "MODE"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
@@ -260,14 +270,25 @@ def main() -> int:
         names.remove("12-gon/4")
     print(f"exact at scale on {platform.node()} ({platform.machine()}, "
           f"{len(__import__('os').sched_getaffinity(0))} cores), Python {platform.python_version()}")
-    rows, runs = [], {}
-    for name in names:
+    no_facade = set(filter(None, (args.no_facade or "").split(",")))
+
+    def measure(name):  # one row's children, one after another
         ex = _run(name, "exact")
         j2 = None if args.no_jobs2 else _run(name, "exact2")
-        fl, sp = _run(name, "float"), _run(name, "scipy")
-        runs[name] = (ex, sp, _run(name, "floor"))
-        rows.append(_row(name, ex, j2, fl, sp))
-        print("  " + "  ".join(str(x) for x in rows[-1]), flush=True)
+        fl = {"cpu": float("nan"), "peak_mb": float("nan")} if name in no_facade else \
+            _run(name, "float")
+        sp = _run(name, "scipy")
+        row = _row(name, ex, j2, fl, sp)
+        print("  " + "  ".join(str(x) for x in row), flush=True)
+        return row, (ex, sp, _run(name, "floor"))
+
+    from concurrent.futures import ThreadPoolExecutor
+
+    # rows side by side (--parallel): each child's CPU is its own, whatever runs beside it
+    with ThreadPoolExecutor(max(1, args.parallel)) as pool:
+        done = list(pool.map(measure, names))
+    rows = [row for row, _ in done]
+    runs = {name: r for name, (_, r) in zip(names, done)}
     _print_table(rows)
     _print_dimensions({n: r[:2] for n, r in runs.items()})
     _print_floors(runs)
