@@ -154,11 +154,13 @@ def _dot(a: Sequence[Fraction], x: Sequence) -> object:
     return v
 
 
-def _float_basis(A, Bf, nuf) -> list[int] | None:
+def _float_basis(A, Bf, nuf, shared: bool = False) -> list[int] | None:
     """cddlib's float LP on max rho s.t. a_j.u + b_j - nu_j rho >= 0: a proposed basis (Bf and
-    nuf are float copies of b and nu, for the proposal only)."""
+    nuf are float copies of b and nu, for the proposal only; ``shared``: the rows of A are the
+    constraints' own, whose copies are kept)."""
     try:
-        rows = [[b, *_floats(a), -nu] for a, b, nu in zip(A, Bf, nuf)]
+        rows = [[b, *(_float_copy(a, _floats) if shared else _floats(a)), -nu]
+                for a, b, nu in zip(A, Bf, nuf)]
     except OverflowError:  # beyond the double range: no float guess, the exact fallback decides
         return None
     if not all(math.isfinite(x) for r in rows for x in r):
@@ -166,9 +168,25 @@ def _float_basis(A, Bf, nuf) -> list[int] | None:
     return lp_basis_float(rows, [0.0] * len(A[0]) + [1.0])
 
 
-@functools.lru_cache(maxsize=1 << 12)
-def _floats(a: tuple[Fraction, ...]) -> tuple[float, ...]:
-    # the stages' rows recur: every piece of a candidate has its box sides and hyperplanes
+#: float copies of the rows and norms the LP stages meet again, by identity (id -> (object,
+#: copy)): the pieces of a candidate share their constraint objects (regions.BoxCuts) and
+#: their norms (numbers.sqrt and icr.l1_column cache them); hashing Fractions would cost more
+#: than converting them again
+_FLOAT_COPIES: dict[int, tuple] = {}
+
+
+def _float_copy(x, make):
+    hit = _FLOAT_COPIES.get(id(x))
+    if hit is not None and hit[0] is x:
+        return hit[1]
+    f = make(x)
+    if len(_FLOAT_COPIES) >= 1 << 14:
+        _FLOAT_COPIES.clear()
+    _FLOAT_COPIES[id(x)] = (x, f)  # x kept: its id stays its own
+    return f
+
+
+def _floats(a: Sequence[Fraction]) -> tuple[float, ...]:
     return tuple(float(x) for x in a)
 
 
@@ -197,7 +215,7 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
     M = None                                            # None: the identity (stage 1)
     r1 = None
     filt = _ArbFilter()
-    nuf_all = {j: _float(nus[j]) for j in free}
+    nuf_all = {j: _float_copy(nus[j], _float) for j in free}
     while True:
         work.stages += 1
         nu = [nus[j] for j in free]
@@ -223,7 +241,7 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
                 B[i] = cons[free[i]].c0 + _dot(cons[free[i]].c, p)
             return B[i]
 
-        basis = _float_basis(A, Bf, nuf)
+        basis = _float_basis(A, Bf, nuf, M is None)
         if (basis is None or len(set(basis)) != d + 1
                 or not all(0 <= i < len(free) for i in basis)):
             raise NoCertificate

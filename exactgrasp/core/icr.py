@@ -81,18 +81,27 @@ def _inverse_lengths(lengths2: Sequence[Fraction]) -> list[Radical]:
 
 def l1_column(constraints: Sequence[Constraint], lengths2: Sequence[Fraction]) -> list[Radical]:
     """m_j = sum_i |c_ji| / L_i for every constraint: the l1 norm of its arc-length normal."""
-    L2 = tuple(lengths2)
-    return [_l1_norm(con.c, L2) for con in constraints]
+    return [_l1_norm(con, lengths2) for con in constraints]
 
 
-@functools.lru_cache(maxsize=1 << 12)
-def _l1_norm(c: tuple[Fraction, ...], lengths2: tuple[Fraction, ...]) -> Radical:
-    # cached: the pieces of a candidate share its box sides and hyperplanes (exact values, so
-    # a hit is the same number)
+#: m_j by the identity of the constraint and the lengths (id pair -> (objects, m_j)): the
+#: pieces of a candidate share their box sides' and hyperplanes' Constraint objects and
+#: lengths (regions.BoxCuts), so each m_j is made once per candidate
+_L1_NORMS: dict[tuple[int, int], tuple] = {}
+
+
+def _l1_norm(con: Constraint, lengths2: Sequence[Fraction]) -> Radical:
+    key = (id(con), id(lengths2))
+    hit = _L1_NORMS.get(key)
+    if hit is not None and hit[0] is con and hit[1] is lengths2:
+        return hit[2]
     m = Radical(0)
-    for ci, Li in zip(c, _inverse_lengths(lengths2)):
+    for ci, Li in zip(con.c, _inverse_lengths(lengths2)):
         if ci:
             m = m + abs(ci) * Li
+    if len(_L1_NORMS) >= 1 << 12:
+        _L1_NORMS.clear()
+    _L1_NORMS[key] = (con, lengths2, m)  # both kept: their ids stay their own
     return m
 
 
