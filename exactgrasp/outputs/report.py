@@ -120,6 +120,7 @@ class _Shared:
     def __init__(self):
         self.Ls: dict = {}
         self.coords: dict = {}
+        self.rows: dict = {}
         self.halves: dict = {}
 
     def _L(self, L2):
@@ -131,9 +132,13 @@ class _Shared:
     def vertices(self, p) -> list[list[dict]]:
         """[[num(l_i) for i] for each vertex], l_i = L_i s_i (Polytope.vertices_l)."""
         Ls = [self._L(L2) for L2 in p.lengths2]
-        coords = self.coords
+        coords, rows = self.coords, self.rows
         out = []
         for v in p.vertices_s:
+            hit = rows.get(id(v))  # the pieces' vertex tuples are shared (regions.BoxCuts)
+            if hit is not None and hit[0] is v:
+                out.append(hit[1])
+                continue
             row = []
             for i, x in enumerate(v):
                 key = (i, x)
@@ -141,6 +146,7 @@ class _Shared:
                 if n is None:
                     n = coords[key] = num(Ls[i] * x)
                 row.append(n)
+            rows[id(v)] = (v, row)  # v kept: its id stays its own
             out.append(row)
         return out
 
