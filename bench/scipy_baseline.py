@@ -9,7 +9,8 @@ for q > r: every piece of eq. (31) once) gets
 * one Chebyshev LP, max rho s.t. c_j . s + c0_j - nu_j rho >= 0 (eqs. 39-47 in s-coordinates,
   nu_j the normal's length in arc length), solved by HiGHS (``scipy.optimize.linprog``);
 * when rho > 0 (a full-dimensional piece), its volume: ``HalfspaceIntersection`` from the
-  Chebyshev centre, then ``ConvexHull`` of the intersection points, times prod L_i.
+  Chebyshev centre, then ``ConvexHull`` of the intersection points, times prod L_i (again with
+  joggled input, qhull's ``QJ``, when qhull gives up on a nearly degenerate hull).
 
 Nothing else: no canonical centre, no vertices kept, no ICR, no epsilon, no JSON. The
 hyperplanes P_j themselves come from the exact package (span vectors, eqs. 4-21) and are
@@ -27,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 from scipy.optimize import linprog
-from scipy.spatial import ConvexHull, HalfspaceIntersection
+from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
@@ -74,7 +75,11 @@ def piece(c: np.ndarray, c0: np.ndarray, L: np.ndarray, q: int, r: int) -> float
         return None
     centre = res.x[:n]
     hs = HalfspaceIntersection(np.hstack([-A, -b[:, None]]), centre)  # -a . s - b <= 0
-    return ConvexHull(hs.intersections).volume * float(np.prod(L))
+    try:
+        hull = ConvexHull(hs.intersections)
+    except QhullError:  # a nearly degenerate hull (qhull's "wide merge"): joggled input, as a
+        hull = ConvexHull(hs.intersections, qhull_options="QJ")  # float user would retry
+    return hull.volume * float(np.prod(L))
 
 
 def run(polygon, mus, fingers: int) -> dict:
