@@ -692,12 +692,9 @@ def _analyze(args, limits) -> str:
         raise InputError("--tol: only with --engine float (the exact engine has no tolerance)")
     jobs = _jobs(args)
     with _executor(args) as executor:
-        if args.format == "json" and (jobs > 1 or executor is not None):
+        if args.format == "json":  # each candidate's text made as it is done: its pieces dropped
             return _json_in_workers(args, req, limits, jobs, executor=executor)
         res = _exact_analysis(args, req, limits, jobs, executor=executor)
-    if args.format == "json":
-        return report.analysis_json_chunks(res, detail=args.detail,
-                                           certificates=args.certificates)
     return report.analysis_table(res, name=req.problem.name)
 
 
@@ -732,8 +729,10 @@ def _exact_analysis(args, req, limits, jobs: int, **kw):
 
 
 def _json_in_workers(args, req, limits, jobs: int, executor=None):
-    """analyze --format json with worker processes: each candidate's JSON is made in its
-    worker too and collected in order (in a temporary file beyond 64 MB); the JSON chunks."""
+    """analyze --format json: each candidate's JSON is made as soon as the candidate is (in
+    its worker process with --jobs > 1 or on the cluster with --scheduler) and collected in
+    order (in a temporary file beyond 64 MB), so that memory holds the pieces of one
+    candidate, not of all; the JSON chunks."""
     import functools
 
     from exactgrasp.outputs import report

@@ -38,6 +38,7 @@ is a point, that point is the centre.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from dataclasses import dataclass, field
@@ -158,16 +159,40 @@ def _dot(a: Sequence[Fraction], x: Sequence) -> object:
     return v
 
 
-def _float_basis(A, Bf, nuf) -> list[int] | None:
+def _float_basis(A, Bf, nuf, shared: bool = False) -> list[int] | None:
     """cddlib's float LP on max rho s.t. a_j.u + b_j - nu_j rho >= 0: a proposed basis (Bf and
-    nuf are float copies of b and nu, for the proposal only)."""
+    nuf are float copies of b and nu, for the proposal only; ``shared``: the rows of A are the
+    constraints' own, whose copies are kept)."""
     try:
-        rows = [[b] + [float(x) for x in a] + [-nu] for a, b, nu in zip(A, Bf, nuf)]
+        rows = [[b, *(_float_copy(a, _floats) if shared else _floats(a)), -nu]
+                for a, b, nu in zip(A, Bf, nuf)]
     except OverflowError:  # beyond the double range: no float guess, the exact fallback decides
         return None
     if not all(math.isfinite(x) for r in rows for x in r):
         return None
     return lp_basis_float(rows, [0.0] * len(A[0]) + [1.0])
+
+
+#: float copies of the rows and norms the LP stages meet again, by identity (id -> (object,
+#: copy)): the pieces of a candidate share their constraint objects (regions.BoxCuts) and
+#: their norms (numbers.sqrt and icr.l1_column cache them); hashing Fractions would cost more
+#: than converting them again
+_FLOAT_COPIES: dict[int, tuple] = {}
+
+
+def _float_copy(x, make):
+    hit = _FLOAT_COPIES.get(id(x))
+    if hit is not None and hit[0] is x:
+        return hit[1]
+    f = make(x)
+    if len(_FLOAT_COPIES) >= 1 << 14:
+        _FLOAT_COPIES.clear()
+    _FLOAT_COPIES[id(x)] = (x, f)  # x kept: its id stays its own
+    return f
+
+
+def _floats(a: Sequence[Fraction]) -> tuple[float, ...]:
+    return tuple(float(x) for x in a)
 
 
 def _float(x) -> float:
@@ -195,7 +220,7 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
     M = None                                            # None: the identity (stage 1)
     r1 = None
     filt = _ArbFilter()
-    nuf_all = {j: _float(nus[j]) for j in free}
+    nuf_all = {j: _float_copy(nus[j], _float) for j in free}
     while True:
         work.stages += 1
         nu = [nus[j] for j in free]
@@ -221,7 +246,7 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
                 B[i] = cons[free[i]].c0 + _dot(cons[free[i]].c, p)
             return B[i]
 
-        basis = _float_basis(A, Bf, nuf)
+        basis = _float_basis(A, Bf, nuf, M is None)
         if (basis is None or len(set(basis)) != d + 1
                 or not all(0 <= i < len(free) for i in basis)):
             raise NoCertificate
@@ -252,10 +277,8 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
                 return tuple(x.u), r1
         surely = {basis[k] for k, wi in enumerate(x.w) if wi}   # y_j > 0: tight at every optimum
         tight = set(surely)
-        if len(surely) < len(active) and rank([A[i] for i in sorted(surely)]) < d:
-            rows = [A[i] for i in active]
-            lin = {k for k, i in enumerate(active) if i in surely}
-            tight |= {active[k] for k in implicit_equalities(rows, lin)}
+        if len(surely) < len(active):
+            tight |= _implicit_active(A, active, surely, d)
         if M is None:
             p = list(x.u)
         else:
@@ -271,6 +294,41 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
         free = [j for i, j in enumerate(free) if i not in tight]
         if not free:  # cannot happen for a bounded piece (the optimal set would be unbounded)
             raise NoCertificate
+
+
+def _implicit_active(A, active: Sequence[int], surely: set[int], d: int) -> set[int]:
+    """The rows of ``active`` not in ``surely`` that are implicit equalities of the cone
+    {x : a_i . x = 0 (i in surely), a_i . x >= 0 (the others)} (cddlib.implicit_equalities).
+
+    With x = N z over a basis N of the null space of the surely rows the cone is
+    {z : alpha_i . z >= 0}, alpha_i = a_i N, and a row is an implicit equality iff some
+    nonnegative combination of the alphas with a positive weight on it is 0 (Gordan). Two
+    cases are decided here, exactly: z of one dimension (a row is implicit iff alpha_i = 0 or
+    alphas of both signs exist), and at most two rows (alpha_i = 0, or two alphas pointing
+    opposite ways); cddlib decides the rest."""
+    N = nullspace([A[i] for i in sorted(surely)], d) if surely else [
+        [Fraction(int(i == k)) for i in range(d)] for k in range(d)]
+    if not N:
+        return set()  # x = 0 only: nothing is left free (no row is added, as before)
+    others = [i for i in active if i not in surely]
+    alpha = {i: tuple(sum((a * v for a, v in zip(A[i], col) if a and v), Fraction(0))
+                      for col in N) for i in others}
+    zero = {i for i in others if not any(alpha[i])}
+    live = [i for i in others if i not in zero]
+    if len(N) == 1:
+        signs = {alpha[i][0] > 0 for i in live}
+        return zero | (set(live) if len(signs) == 2 else set())
+    if len(live) <= 1:
+        return zero
+    if len(live) == 2:
+        a, b = alpha[live[0]], alpha[live[1]]
+        k = len(a)
+        opposite = (all(a[i] * b[j] == a[j] * b[i] for i in range(k) for j in range(i + 1, k))
+                    and sum(x * y for x, y in zip(a, b)) < 0)
+        return zero | (set(live) if opposite else set())
+    rows = [A[i] for i in active]
+    lin = {k for k, i in enumerate(active) if i in surely}
+    return {active[k] for k in implicit_equalities(rows, lin)} - set(surely)
 
 
 class _ArbFilter:
