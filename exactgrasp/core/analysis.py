@@ -62,7 +62,38 @@ def check_work(edges: int, fingers: int, limits: Limits = DEFAULT_LIMITS, *,
     ``mus`` the estimate is the polygon's (workload.estimate_work: its span vectors, the size
     of its numbers), else that of typical candidates (workload.estimate). ``threads``: the
     work runs on a cluster of that many threads in all, so the CPU-time limit is
-    MAX_ESTIMATED_SECONDS on each of them (the combination and memory limits stay)."""
+    MAX_ESTIMATED_SECONDS on each of them (the combination and memory limits stay).
+
+    Args:
+        edges: the number of edges of the polygon.
+        fingers: the number of fingers (edges per combination).
+        limits: the size limits (:class:`~exactgrasp.core.limits.Limits`).
+        pieces: whether the pieces, balls and volumes are to be computed (else only the
+            combination limit applies).
+        polygon: the polygon, for an estimate from its own span vectors and numbers.
+        mus: its friction coefficients (with ``polygon``).
+        threads: the threads of the cluster the work runs on, or None.
+
+    Returns:
+        None: the work is within the limits.
+
+    Raises:
+        LimitError: too many combinations, or an estimated CPU time or memory beyond the
+            limits (the message gives the estimate and how to raise the limit).
+
+    Example:
+        Four combinations of three of four edges pass; every ten of forty edges do not:
+
+        >>> from exactgrasp.core.analysis import check_work
+        >>> from exactgrasp.errors import LimitError
+        >>> check_work(4, 3) is None
+        True
+        >>> try:
+        ...     check_work(40, 10)
+        ... except LimitError as e:
+        ...     print(str(e)[:46])
+        fingers: 847660528 combinations of 10 of 40 ed
+    """
     count = math.comb(edges, fingers)
     max_combinations = limits.max_combinations
     limit = MAX_COMBINATIONS if max_combinations is None else max_combinations
@@ -99,7 +130,32 @@ def _work_message(count: int, fingers: int, edges: int, est: float, limit: int,
 
 def check_memory(work: "workload.WorkEstimate", limits: Limits, what: str) -> None:
     """Raise LimitError when the estimated peak memory ``work.megabytes`` exceeds
-    ``limits.max_memory``; ``what`` names the work in the message."""
+    ``limits.max_memory``; ``what`` names the work in the message.
+
+    Args:
+        work: the estimate (workload.estimate or workload.estimate_work).
+        limits: the size limits; ``limits.max_memory`` is in megabytes.
+        what: the work, as the message names it (e.g. "4 combinations of 3 of 4 edges").
+
+    Returns:
+        None: the estimated memory is within the limit.
+
+    Raises:
+        LimitError: the estimate exceeds ``limits.max_memory``.
+
+    Example:
+        The four candidates of three fingers on four edges need about 51 MB, more than a
+        limit of 10 MB:
+
+        >>> from exactgrasp.core import workload
+        >>> from exactgrasp.core.analysis import check_memory
+        >>> from exactgrasp.core.limits import Limits
+        >>> try:
+        ...     check_memory(workload.estimate(3, 4), Limits(max_memory=10), "4 combinations")
+        ... except Exception as e:
+        ...     print(type(e).__name__, str(e)[:46])
+        LimitError fingers: 4 combinations would need about 51 MB
+    """
     if work.megabytes > limits.max_memory:
         raise LimitError(f"fingers: {what} would need about {work.megabytes:,.0f} MB of memory "
                          f"for their {work.pieces:,.0f} pieces (the limit is "
@@ -415,7 +471,28 @@ def _gfpr_fields(polygon: Polygon, mus: tuple[Fraction, ...], labels: Sequence[i
 def piece_result(piece: Piece, method: str) -> PieceResult:
     """The PieceResult of a piece: its exact volume (eq. 54), largest inscribed ball (by
     ``method``, "lp" or "paper": eqs. 39-52) and largest cube (icr.piece_cube); an empty
-    piece gets volume 0 and no ball."""
+    piece gets volume 0 and no ball.
+
+    Args:
+        piece: a piece V^s_qr (regions.make_pieces).
+        method: ``"lp"`` (certified LP stages, balls.lp_ball) or ``"paper"`` (the paper's
+            enumeration, balls.paper_ball, which also gives its EnumerationCounts).
+
+    Returns:
+        The :class:`~exactgrasp.core.stable.PieceResult`: piece, volume, ball, counts, cube.
+
+    Example:
+        The piece V^2_12 of candidate (1, 2, 4) of the paper's object:
+
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.analysis import piece_result
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> r = piece_result(make_pieces(c.hyperplanes)[1], "lp")
+        >>> print(r.piece.name, r.volume, r.ball.radius, r.cube.half_width)
+        V^2_12 1075/8 5*sqrt(2)/4 5/4
+    """
     if piece.empty:
         return PieceResult(piece, Radical(0), None)
     volume = volume_l(piece)
