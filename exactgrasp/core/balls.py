@@ -63,6 +63,20 @@ class Ball:
     ``method`` says how it was found ("enumeration", "lp" or "lp-fallback"); ``solves`` counts
     the exact basic solves it took and ``stages`` the LP stages of the canonical centre (work
     figures for the benchmark, not part of the value: they do not take part in ``==``).
+
+    Example:
+        The ball of the piece V^2_12 of candidate (1, 2, 4) of the paper's object, the
+        Stable GFPR of that candidate:
+
+        >>> from exactgrasp.core.balls import lp_ball
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> b = lp_ball(piece)
+        >>> print(b.radius, [str(x) for x in b.center_l], [str(x) for x in b.center_s], b.method)
+        5*sqrt(2)/4 ['5/2', '3', '3'] ['1/2', '3/11', '1/2'] lp
     """
 
     radius: Radical
@@ -78,7 +92,21 @@ class Ball:
 
 @dataclass
 class EnumerationCounts:
-    """How the paper's enumeration went: (n+1)-subsets tried, solvable, inscribed (eq. 51)."""
+    """How the paper's enumeration went: (n+1)-subsets tried, solvable, inscribed (eq. 51).
+
+    Example:
+        Of the C(8, 4) = 70 subsets of the eight hyperplanes of V^2_12 (candidate (1, 2, 4) of
+        the paper's object), 52 have a solution of (48)-(50) and 10 of those satisfy (51):
+
+        >>> from exactgrasp.core.balls import paper_ball
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> paper_ball(piece)[1]
+        EnumerationCounts(tried=70, solvable=52, inscribed=10)
+    """
 
     tried: int = 0
     solvable: int = 0
@@ -137,13 +165,49 @@ def _solve_basic(C: Sequence[Sequence[Fraction]], nu_col: Sequence[Radical],
 
 class NoCertificate(Exception):
     """Raised by :func:`lp_stages` when the exact certificate rejects cddlib's float proposal
-    (or there is none): the caller lets the enumeration decide (:func:`enumeration_centre`)."""
+    (or there is none): the caller lets the enumeration decide (:func:`enumeration_centre`).
+
+    Example:
+        The fallback as :func:`lp_ball` makes it (here the certificate holds):
+
+        >>> from exactgrasp.core.balls import NoCertificate, enumeration_centre, lp_stages
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> nus = [sqrt(con.nu2) for con in piece.constraints]
+        >>> try:
+        ...     s, r = lp_stages(piece, nus)
+        ... except NoCertificate:
+        ...     s, r = enumeration_centre(piece, nus)
+        >>> print(r, [str(x) for x in s])
+        5*sqrt(2)/4 ['1/2', '3/11', '1/2']
+    """
 
 
 @dataclass
 class Work:
     """Work counts of one canonical centre: exact basic solves and LP stages (``Ball.solves``,
-    ``Ball.stages``; figures for the benchmark, not part of any value)."""
+    ``Ball.stages``; figures for the benchmark, not part of any value).
+
+    Example:
+        The canonical centre of V^2_12 (candidate (1, 2, 4) of the paper's object) takes
+        three stages of one solve each; they fix the facets (0, 1), (2, 3), (4, 6):
+
+        >>> from exactgrasp.core.balls import Work, lp_stages
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> work = Work()
+        >>> _ = lp_stages(piece, [sqrt(con.nu2) for con in piece.constraints], work)
+        >>> work.solves, work.stages, [(str(r), fixed) for r, fixed in work.trace]
+        (3, 3, [('5*sqrt(2)/4', (0, 1)), ('5/2', (2, 3)), ('3', (4, 6))])
+    """
 
     solves: int = 0
     stages: int = 0
@@ -211,7 +275,33 @@ def lp_stages(piece: Piece, nus: Sequence[Radical], work: Work | None = None,
     positive column (icr.py solves the largest cube with the l1 norms). ``first_only`` stops
     after the first stage: (an optimal vertex, the certified optimum r_1). ``work`` (optional)
     counts the solves and stages. Raises :class:`NoCertificate` when a float proposal is
-    rejected: the caller falls back to :func:`enumeration_centre`."""
+    rejected: the caller falls back to :func:`enumeration_centre`.
+
+    Args:
+        piece: the region: a :class:`~exactgrasp.core.regions.Piece` (or any object with
+            ``constraints``, ``facets`` and ``lengths2``).
+        nus: one positive exact norm per constraint (nu_j = |a_j| for balls).
+        work: a :class:`Work` to count the solves, stages and the trace in, or None.
+        first_only: stop after the first stage.
+
+    Returns:
+        (s, r_1): the centre in s-coordinates (a tuple of Radicals) and the largest radius.
+
+    Raises:
+        NoCertificate: the exact certificate rejects cddlib's float proposal.
+
+    Example:
+        >>> from exactgrasp.core.balls import lp_stages
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> s, r = lp_stages(piece, [sqrt(con.nu2) for con in piece.constraints])
+        >>> print(r, [str(x) for x in s])
+        5*sqrt(2)/4 ['1/2', '3/11', '1/2']
+    """
     work = Work() if work is None else work
     cons = piece.constraints
     n = len(piece.lengths2)
@@ -388,7 +478,37 @@ def stage_solutions(piece: Piece, nus: Sequence[Radical], rows: Sequence[int],
     (every basis enumerated: the paper's (n+1)-subsets, eqs. 47-51, when nothing is fixed).
     ``nus`` is the column of norms (nu_j for balls, icr.l1_column for cubes). A negative rho
     (no ball, no cube) is left out unless ``negative``: an LP's optimum may be below 0 (icr's
-    separation LPs, whose rows no cube of half-width >= 0 satisfies), and it is still exact."""
+    separation LPs, whose rows no cube of half-width >= 0 satisfies), and it is still exact.
+
+    Args:
+        piece: the region (a :class:`~exactgrasp.core.regions.Piece`).
+        nus: the column of norms, one per constraint of the piece.
+        rows: the indices of the constraints that take part.
+        fixed: constraint index -> the radius it is held at (earlier stages).
+        counts: an :class:`EnumerationCounts` to count the subsets in, or None.
+        work: a :class:`Work` to count the solves in, or None.
+        negative: keep solutions with rho < 0.
+
+    Returns:
+        A list of (s, rho, subset): each feasible basic solution, its radius and the
+        constraint indices of its subset, in the order of the subsets.
+
+    Example:
+        Over the facets of V^2_12 (candidate (1, 2, 4) of the paper's object), 10 bases are
+        feasible and the best radius is that of the Stable GFPR:
+
+        >>> from exactgrasp.core.balls import stage_solutions
+        >>> from exactgrasp.core.numbers import sqrt
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> nus = [sqrt(con.nu2) for con in piece.constraints]
+        >>> sols = stage_solutions(piece, nus, piece.facets, {})
+        >>> print(len(sols), max(rho for _, rho, _ in sols))
+        10 5*sqrt(2)/4
+    """
     cons = piece.constraints
     n = len(piece.lengths2)
     free = [j for j in rows if j not in fixed]
@@ -432,6 +552,28 @@ def enumeration_centre(piece: Piece, nus: Sequence[Radical] | None = None,
 
     Each stage's optimal set is the convex hull of its optimal basic solutions, so "at distance
     r_k from every optimal centre" is "tight at every optimal basic solution".
+
+    Args:
+        piece: a full-dimensional piece (:class:`~exactgrasp.core.regions.Piece`).
+        nus: the column of norms (None: nu_j = sqrt(nu2_j), the ball's).
+        work: a :class:`Work` to count the solves and stages in, or None.
+        negative: allow an optimum below 0.
+
+    Returns:
+        (s, r_1): the centre in s-coordinates and the largest radius.
+
+    Example:
+        The same centre as the LP stages give (:func:`lp_stages`):
+
+        >>> from exactgrasp.core.balls import enumeration_centre
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> s, r = enumeration_centre(piece)
+        >>> print(r, [str(x) for x in s])
+        5*sqrt(2)/4 ['1/2', '3/11', '1/2']
     """
     nus = _nus(piece) if nus is None else nus
     rows = list(piece.facets)
@@ -464,7 +606,26 @@ def _ball(piece: Piece, s, rho, method, work: Work | None = None) -> Ball:
 def paper_ball(piece: Piece) -> tuple[Ball | None, EnumerationCounts]:
     """Method (a): the paper's (n+1)-hyperplane enumeration over all J hyperplanes of the piece,
     eqs. (47)-(52), for the radius (and the counts); the canonical centre by enumeration on the
-    irredundant H-representation."""
+    irredundant H-representation.
+
+    Args:
+        piece: a piece V^s_qr (:class:`~exactgrasp.core.regions.Piece`).
+
+    Returns:
+        (ball, counts): the :class:`Ball` (method "enumeration"), None for a piece that is not
+        full-dimensional, and the :class:`EnumerationCounts`.
+
+    Example:
+        >>> from exactgrasp.core.balls import paper_ball
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> ball, counts = paper_ball(piece)
+        >>> print(ball.radius, [str(x) for x in ball.center_l], ball.method, counts.tried)
+        5*sqrt(2)/4 ['5/2', '3', '3'] enumeration 70
+    """
     counts = EnumerationCounts()
     if not piece.full_dimensional:
         return None, counts
@@ -481,7 +642,26 @@ def paper_ball(piece: Piece) -> tuple[Ball | None, EnumerationCounts]:
 
 
 def lp_ball(piece: Piece) -> Ball | None:
-    """Method (b): certified LP stages; the enumeration decides where a certificate fails."""
+    """Method (b): certified LP stages; the enumeration decides where a certificate fails.
+
+    Args:
+        piece: a piece V^s_qr (:class:`~exactgrasp.core.regions.Piece`).
+
+    Returns:
+        The :class:`Ball` (method "lp", or "lp-fallback" where the enumeration decided), or
+        None for a piece that is not full-dimensional.
+
+    Example:
+        >>> from exactgrasp.core.balls import lp_ball
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> ball = lp_ball(piece)
+        >>> print(ball.radius, [str(x) for x in ball.center_l], ball.method)
+        5*sqrt(2)/4 ['5/2', '3', '3'] lp
+    """
     if not piece.full_dimensional:
         return None
     nus = _nus(piece)
@@ -497,7 +677,30 @@ def lp_ball(piece: Piece) -> Ball | None:
 
 
 def inscribed_ball(piece: Piece, method: str = "lp") -> Ball | None:
-    """The largest inscribed ball with the canonical centre, by ``method`` "lp" or "paper"."""
+    """The largest inscribed ball with the canonical centre, by ``method`` "lp" or "paper".
+
+    Args:
+        piece: a piece V^s_qr (:class:`~exactgrasp.core.regions.Piece`).
+        method: ``"lp"`` (:func:`lp_ball`) or ``"paper"`` (:func:`paper_ball`, eqs. 47-52).
+
+    Returns:
+        The :class:`Ball`, or None for a piece that is not full-dimensional.
+
+    Example:
+        Both methods give the same ball of V^2_12; the empty piece V^1_12 has none:
+
+        >>> from exactgrasp.core.balls import inscribed_ball
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> from exactgrasp.core.regions import make_pieces
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> piece = make_pieces(c.hyperplanes)[1]  # V^2_12
+        >>> a, b = inscribed_ball(piece), inscribed_ball(piece, "paper")
+        >>> (a.radius, a.center_s) == (b.radius, b.center_s), str(a.radius)
+        (True, '5*sqrt(2)/4')
+        >>> inscribed_ball(make_pieces(c.hyperplanes)[0]) is None
+        True
+    """
     if method == "paper":
         return paper_ball(piece)[0]
     return lp_ball(piece)
