@@ -68,7 +68,19 @@ class Cube:
     """The cube Q(c, w): half-width ``half_width`` (arc length, the same for every finger) and
     centre c in s- and arc-length coordinates. ``method`` says how it was found: "lp",
     "lp-fallback" (the enumeration decided), "enumeration", "ball" (the cube inside a ball) or
-    "gfpr" (gfpr_cube)."""
+    "gfpr" (gfpr_cube).
+
+    Example:
+        The best piece's cube of candidate (1, 2, 4) of the paper's object: each finger may
+        land anywhere within 5/4 of (5/2, 3, 3):
+
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> cube = c.icr.cube
+        >>> print(cube.half_width, [str(x) for x in cube.center_l], cube.method)
+        5/4 ['5/2', '3', '3'] lp
+    """
 
     half_width: Radical
     center_s: tuple[Radical, ...]
@@ -85,7 +97,26 @@ def _inverse_lengths(lengths2: Sequence[Fraction]) -> list[Radical]:
 
 
 def l1_column(constraints: Sequence[Constraint], lengths2: Sequence[Fraction]) -> list[Radical]:
-    """m_j = sum_i |c_ji| / L_i for every constraint: the l1 norm of its arc-length normal."""
+    """m_j = sum_i |c_ji| / L_i for every constraint: the l1 norm of its arc-length normal.
+
+    Args:
+        constraints: the constraints c_j . s + c0_j >= 0 (``Piece.constraints``).
+        lengths2: the squared edge lengths L_i^2 (``Piece.lengths2``).
+
+    Returns:
+        The m_j, exact, in the order of ``constraints``.
+
+    Example:
+        The box sides of V^2_12 (candidate (1, 2, 4), edges of lengths 5, 11, 6) give 1/L_i:
+
+        >>> from exactgrasp.core.icr import l1_column
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> p = c.pieces[1].piece
+        >>> [str(m) for m in l1_column(p.constraints, p.lengths2)]
+        ['132', '132', '1/5', '1/5', '1/11', '1/11', '1/6', '1/6']
+    """
     return [_l1_norm(con, lengths2) for con in constraints]
 
 
@@ -152,7 +183,23 @@ def piece_cube(piece: Piece) -> Cube | None:
 def piece_cube_enumerated(piece: Piece) -> Cube | None:
     """The same cube by enumerating every basis of all J constraints (the half-width, as the
     paper enumerates balls, eqs. 47-52) and of every stage (the centre): the independent check
-    of :func:`piece_cube`."""
+    of :func:`piece_cube`.
+
+    Args:
+        piece: a piece V^s_qr (``PieceResult.piece``).
+
+    Returns:
+        The Cube (method "enumeration"), or None for a piece that is not full-dimensional.
+
+    Example:
+        >>> from exactgrasp.core.icr import piece_cube_enumerated
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> cube = piece_cube_enumerated(c.stable.piece)
+        >>> print(cube.half_width, [str(x) for x in cube.center_l], cube.method)
+        5/4 ['5/2', '3', '3'] enumeration
+    """
     if not piece.full_dimensional:
         return None
     ms = l1_column(piece.constraints, piece.lengths2)
@@ -168,13 +215,55 @@ def ball_cube(center_s: Sequence[Radical], radius: Radical,
               lengths2: Sequence[Fraction]) -> Cube:
     """The largest cube inside the ball B(c, r) of n dimensions: the same centre,
     w = r / sqrt(n) (its corners c ± w(1, ..., 1) are at distance w sqrt(n) = r). This is all
-    that the stable ball guarantees each finger independently."""
+    that the stable ball guarantees each finger independently.
+
+    Args:
+        center_s: the ball's centre in s-coordinates.
+        radius: its radius r (arc length).
+        lengths2: the squared edge lengths L_i^2.
+
+    Returns:
+        The Cube (method "ball") of half-width r / sqrt(n).
+
+    Example:
+        The stable ball of candidate (1, 2, 4) of the paper's object, r = 5 sqrt(2) / 4,
+        n = 3, guarantees each finger less than the best piece's cube (5/4):
+
+        >>> from exactgrasp.core.icr import ball_cube
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> b = c.stable.ball
+        >>> print(ball_cube(b.center_s, b.radius, c.stable.piece.lengths2).half_width)
+        5*sqrt(6)/12
+    """
     n = len(lengths2)
     return _cube(lengths2, center_s, radius * sqrt(Fraction(1, n)), "ball")
 
 
 def cube_in_piece(piece: Piece, center_s: Sequence, w) -> bool:
-    """Exact test of Q(c, w) ⊂ piece: every constraint has slack >= m_j w."""
+    """Exact test of Q(c, w) ⊂ piece: every constraint has slack >= m_j w.
+
+    Args:
+        piece: a piece V^s_qr.
+        center_s: the cube's centre c in s-coordinates.
+        w: its half-width (arc length).
+
+    Returns:
+        True iff the closed cube lies in the piece (False for an empty piece).
+
+    Example:
+        The largest cube of V^2_12 (candidate (1, 2, 4) of the paper's object) fits, one of
+        twice its half-width does not:
+
+        >>> from exactgrasp.core.icr import cube_in_piece
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> cube = c.stable.cube
+        >>> [cube_in_piece(c.stable.piece, cube.center_s, k * cube.half_width) for k in (1, 2)]
+        [True, False]
+    """
     if piece.empty:
         return False
     ms = l1_column(piece.constraints, piece.lengths2)
@@ -182,7 +271,24 @@ def cube_in_piece(piece: Piece, center_s: Sequence, w) -> bool:
 
 
 def cube_corners_l(cube: Cube) -> list[tuple[Radical, ...]]:
-    """The 2^n corners of the cube in arc length, c_i ± w, in lexicographic sign order."""
+    """The 2^n corners of the cube in arc length, c_i ± w, in lexicographic sign order.
+
+    Args:
+        cube: the cube Q(c, w).
+
+    Returns:
+        The 2^n corners, each a tuple of n exact arc lengths; the signs of w run through
+        (-1, ..., -1), (-1, ..., -1, 1), ..., (1, ..., 1).
+
+    Example:
+        >>> from exactgrasp.core.icr import cube_corners_l
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> corners = cube_corners_l(c.icr.cube)
+        >>> len(corners), [str(x) for x in corners[0]], [str(x) for x in corners[-1]]
+        (8, ['5/4', '7/4', '7/4'], ['15/4', '17/4', '17/4'])
+    """
     w = cube.half_width
     return [tuple(c + sg * w for c, sg in zip(cube.center_l, signs))
             for signs in itertools.product((-1, 1), repeat=len(cube.center_l))]
@@ -233,7 +339,23 @@ def _compare(x: PieceResult, y: PieceResult) -> int:
 
 
 def best_piece(pieces: Sequence[PieceResult]) -> PieceResult | None:
-    """The piece with the largest cube (then larger volume, then smaller (q, r, side))."""
+    """The piece with the largest cube (then larger volume, then smaller (q, r, side)).
+
+    Args:
+        pieces: the PieceResults of one candidate (``Candidate.pieces``).
+
+    Returns:
+        The best PieceResult, or None when no piece has a cube.
+
+    Example:
+        >>> from exactgrasp.core.icr import best_piece
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> best = best_piece(c.pieces)
+        >>> best.piece.name, str(best.cube.half_width), best_piece([]) is None
+        ('V^2_12', '5/4', True)
+    """
     full = [p for p in pieces if p.cube is not None]
     if not full:
         return None
@@ -257,7 +379,28 @@ class Direction:
 
 def separating_directions(K: SignRegion, lengths2: Sequence[Fraction]) -> list[Direction]:
     """Every extreme ray of every cone C_sigma = {rho >= 0 : sigma_i (G^T rho)_i >= 0}, sigma
-    in {-1, 1}^n, with N > 0 (cddlib's exact double description), without repeats, in order."""
+    in {-1, 1}^n, with N > 0 (cddlib's exact double description), without repeats, in order.
+
+    Args:
+        K: the closure of C+ or C- (regions.sign_regions).
+        lengths2: the squared edge lengths L_i^2.
+
+    Returns:
+        The Directions in the order of their canonical rays rho.
+
+    Example:
+        The obstacle C+ of candidate (1, 2, 4) of the paper's object has four, one ray per
+        hyperplane P_j:
+
+        >>> from exactgrasp.core.icr import separating_directions
+        >>> from exactgrasp.core.regions import sign_regions
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> ds = separating_directions(sign_regions(c.hyperplanes)[0], c.hyperplanes[0].lengths2)
+        >>> [tuple(map(int, d.rho)) for d in ds], [str(d.N) for d in ds]
+        ([(0, 0, 0, 1), (0, 0, 1, 0), (0, 1, 0, 0), (1, 0, 0, 0)], ['1320', '3960', '132', '132'])
+    """
     m = len(K.c0)
     n = len(lengths2)
     inv = _inverse_lengths(lengths2)
@@ -285,7 +428,28 @@ def separating_directions(K: SignRegion, lengths2: Sequence[Fraction]) -> list[D
 
 def linf_distance(directions: Sequence[Direction], s: Sequence) -> Radical:
     """d_inf(c, K) = max(0, max_rho (a . c + a0) / N): the l_inf (arc-length) distance from
-    c to the obstacle K, exact (the dual of min ||x - c||_inf over x in K; gfpr_cube's doc)."""
+    c to the obstacle K, exact (the dual of min ||x - c||_inf over x in K; gfpr_cube's doc).
+
+    Args:
+        directions: the obstacle's separating directions (:func:`separating_directions`).
+        s: the point c in s-coordinates.
+
+    Returns:
+        The distance, exact; 0 for a point of K.
+
+    Example:
+        The centre of the best cube of candidate (1, 2, 4) of the paper's object is at
+        distance 5/4, its half-width, from C+:
+
+        >>> from exactgrasp.core.icr import linf_distance, separating_directions
+        >>> from exactgrasp.core.regions import sign_regions
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> ds = separating_directions(sign_regions(c.hyperplanes)[0], c.hyperplanes[0].lengths2)
+        >>> print(linf_distance(ds, c.icr.cube.center_s), linf_distance(ds, [0, 0, 0]))
+        5/4 17/4
+    """
     best = Radical(0)
     for d in directions:
         v = d.a0
@@ -318,6 +482,18 @@ class GFPRCube:
     separating directions (indices into ``directions_plus`` / ``directions_minus``) that
     certify the cube misses C+ / C- (None when that set is empty); ``lps`` counts the LPs
     solved and ``pairs`` the pairs of directions there were.
+
+    Example:
+        For candidate (1, 2, 4) of the paper's object the largest cube of the GFPR is the
+        best piece's (V^2_12, key (1, 2, 2)), as for every grasp:
+
+        >>> from exactgrasp.core.icr import gfpr_cube
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> poly = make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]])
+        >>> c = analyze_candidate(poly, friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> g = gfpr_cube(c.hyperplanes, c.pieces)
+        >>> print(g.cube.half_width, g.piece, g.exceeds_pieces, g.certify(c.hyperplanes))
+        5/4 (1, 2, 2) False True
     """
 
     cube: Cube
