@@ -50,6 +50,18 @@ class Constraint:
 
     ``nu2`` is the squared norm of its normal in arc-length coordinates, so that the distance
     in l-space from a point to the hyperplane is (c . s + c0) / sqrt(nu2) (eq. 46).
+
+    Args:
+        name: how reports name it (``P1+``, ``l2>=0``, ``l2<=L2``).
+        c: the normal in s-coordinates.
+        c0: the constant term.
+        nu2: the squared l-norm of the normal, sum_i c_i^2 / L_i^2.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> con = Constraint("x", (Fraction(1), Fraction(-1)), Fraction(0), Fraction(2))
+        >>> con.slack([3, 1]), con.nu, con.row()
+        (Fraction(2, 1), Radical('sqrt(2)'), (Fraction(0, 1), Fraction(1, 1), Fraction(-1, 1)))
     """
 
     name: str
@@ -79,6 +91,18 @@ def box_constraints(lengths2: Sequence[Fraction],
 
     Named by the edge labels when given (the finger on edge 4 has l4 >= 0, l4 <= L4), else
     by position.
+
+    Args:
+        lengths2: the squared edge lengths L_i^2.
+        labels: the fingers' edge labels, one per length (else the names use 1, 2, ...).
+
+    Returns:
+        The 2n constraints l_1 >= 0, l_1 <= L_1, l_2 >= 0, ... in this order.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> [con.name for con in box_constraints([Fraction(25), Fraction(121)], (1, 4))]
+        ['l1>=0', 'l1<=L1', 'l4>=0', 'l4<=L4']
     """
     n = len(lengths2)
     names = list(labels) if len(labels) == n else list(range(1, n + 1))
@@ -92,7 +116,22 @@ def box_constraints(lengths2: Sequence[Fraction],
 
 
 def half_space(h: Hyperplane, sign: int) -> Constraint:
-    """P_j^+ (sign +1: g_j >= 0) or P_j^- (sign -1: g_j <= 0) as a Constraint (eqs. 20-21)."""
+    """P_j^+ (sign +1: g_j >= 0) or P_j^- (sign -1: g_j <= 0) as a Constraint (eqs. 20-21).
+
+    Args:
+        h: the boundary hyperplane P_j.
+        sign: +1 for P_j^+, -1 for P_j^-.
+
+    Returns:
+        The half-space, named ``P<label>+`` or ``P<label>-``.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> half_space(hs[0], 1).name, half_space(hs[0], -1).c0
+        ('P1+', Fraction(561, 1))
+    """
     c = h.c if sign > 0 else tuple(-x for x in h.c)
     c0 = h.c0 if sign > 0 else -h.c0
     return Constraint(f"P{h.label}{'+' if sign > 0 else '-'}", c, c0, h.norm2_l)
@@ -105,6 +144,21 @@ class Polytope:
     ``vertices_s`` are sorted lexicographically; ``dimension`` is -1 for an empty polytope.
     ``facets`` and ``equalities`` index ``constraints``: an irredundant H-representation
     (cddlib's canonical form).
+
+    Args:
+        constraints: the half-spaces c . s + c0 >= 0.
+        lengths2: the squared edge lengths L_i^2 (s_i = l_i / L_i).
+        vertices_s: the vertices in s-coordinates, sorted.
+        dimension: the affine dimension (-1: empty).
+        facets: indices of the constraints that are facets.
+        equalities: indices of the constraints that hold with equality on the polytope.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> L2 = [Fraction(4), Fraction(9)]
+        >>> P = make_polytope(box_constraints(L2), L2)
+        >>> P.dimension, P.full_dimensional, P.vertices_l[3], P.contains_s([Fraction(1, 2), 2])
+        (2, True, (Radical('2'), Radical('3')), False)
     """
 
     constraints: tuple[Constraint, ...]
@@ -148,6 +202,19 @@ class Piece(PieceLabel, Polytope):
 
     ``constraints`` are the J = 2n + 2 half-spaces of eqs. (37)-(38): the two boundary
     half-spaces first, then l_1 >= 0, l_1 <= L_1, l_2 >= 0, ...
+
+    Args:
+        q: the label of the first hyperplane P_q.
+        r: the label of the second hyperplane P_r (q < r).
+        side: 1 for V^1_qr = P_q^+ ∩ P_r^-, 2 for V^2_qr = P_q^- ∩ P_r^+.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> p = make_piece(hs[0], hs[1], 2)
+        >>> (p.q, p.r, p.side), p.dimension, len(p.vertices_s), p.constraints[p.facets[0]].name
+        ((1, 2, 2), 3, 10, 'P1-')
     """
 
     q: int = field(kw_only=True)
