@@ -230,6 +230,20 @@ class SignRegion:
 
     ``halves`` are the m half-spaces sign g_j >= 0 (P_j^+ or P_j^-) in the hyperplanes' order,
     ``box`` the box constraints. K± itself is not clipped to the box; ``in_box`` is K± ∩ box.
+
+    Args:
+        sign: +1 for K+, -1 for K-.
+        halves: the half-spaces sign g_j >= 0, one per hyperplane.
+        box: the box constraints (eq. 38).
+        lengths2: the squared edge lengths L_i^2.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> Kp, Km = sign_regions(hs)
+        >>> Kp.contains([1, 1, 1]), Km.contains([1, 1, 1]), Kp.nonempty, Kp.in_box.dimension
+        (True, False, True, 3)
     """
 
     sign: int
@@ -283,7 +297,18 @@ def _open_nonempty(c: Sequence[Sequence[Fraction]], c0: Sequence[Fraction]) -> b
 
 
 def affine_dimension(points: Sequence[Sequence[Fraction]]) -> int:
-    """Dimension of the affine hull of the points (-1 for none)."""
+    """Dimension of the affine hull of the points (-1 for none).
+
+    Args:
+        points: exact points, all of one dimension.
+
+    Returns:
+        The affine dimension, exact (a rank of differences).
+
+    Example:
+        >>> affine_dimension([(0, 0), (1, 1), (2, 2)]), affine_dimension([(0, 0), (1, 0), (0, 1)])
+        (1, 2)
+    """
     if not points:
         return -1
     p0 = points[0]
@@ -293,7 +318,20 @@ def affine_dimension(points: Sequence[Sequence[Fraction]]) -> int:
 
 def vertex_masks(piece: Polytope) -> tuple[int, ...]:
     """Per constraint, the bit mask of the vertices (indices into ``vertices_s``) where it is
-    tight: the face lattice of the polytope (exact; BoxCuts leaves it ready, else slacks decide)."""
+    tight: the face lattice of the polytope (exact; BoxCuts leaves it ready, else slacks decide).
+
+    Args:
+        piece: a Polytope (or Piece).
+
+    Returns:
+        One int per constraint; bit i is set when vertex i lies on it.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> L2 = [Fraction(1), Fraction(1)]
+        >>> vertex_masks(make_polytope(box_constraints(L2), L2))
+        (3, 12, 5, 10)
+    """
     if piece.tight_masks:
         return piece.tight_masks
     verts = piece.vertices_s
@@ -302,7 +340,20 @@ def vertex_masks(piece: Polytope) -> tuple[int, ...]:
 
 
 def facet_vertices(piece: Polytope) -> tuple[tuple[int, ...], ...]:
-    """Per facet (in the order of ``piece.facets``), the indices of the vertices on it."""
+    """Per facet (in the order of ``piece.facets``), the indices of the vertices on it.
+
+    Args:
+        piece: a Polytope (or Piece).
+
+    Returns:
+        Tuples of indices into ``piece.vertices_s``, increasing.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> L2 = [Fraction(1), Fraction(1)]
+        >>> facet_vertices(make_polytope(box_constraints(L2), L2))
+        ((0, 1), (2, 3), (0, 2), (1, 3))
+    """
     masks = vertex_masks(piece)
     return tuple(tuple(i for i in range(len(piece.vertices_s)) if masks[f] >> i & 1)
                  for f in piece.facets)
@@ -310,7 +361,21 @@ def facet_vertices(piece: Polytope) -> tuple[tuple[int, ...], ...]:
 
 def section(h: Hyperplane) -> tuple[tuple[Radical, ...], ...]:
     """Vertices (arc length, exact, in the lexicographic order of s) of the section P_j ∩ box
-    (eqs. 20-21 with the box of eq. 38); none when P_j has a zero normal."""
+    (eqs. 20-21 with the box of eq. 38); none when P_j has a zero normal.
+
+    Args:
+        h: the hyperplane P_j.
+
+    Returns:
+        The vertices of P_j ∩ box in arc length (Radicals).
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> len(section(hs[0])), section(hs[0])[1]
+        (4, (Radical('0'), Radical('17/2'), Radical('0')))
+    """
     if all(x == 0 for x in h.c):
         return ()
     rows = [con.row() for con in box_constraints(h.lengths2)] + [(h.c0,) + h.c]
@@ -320,12 +385,48 @@ def section(h: Hyperplane) -> tuple[tuple[Radical, ...], ...]:
 
 
 def make_piece(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
-    """V^1_qr (side 1: P_q^+ ∩ P_r^-) or V^2_qr (side 2: P_q^- ∩ P_r^+), with the box."""
+    """V^1_qr (side 1: P_q^+ ∩ P_r^-) or V^2_qr (side 2: P_q^- ∩ P_r^+), with the box.
+
+    The convex pieces of eqs. (22)-(30), with the constraints of eqs. (37)-(38).
+
+    Args:
+        hq: the hyperplane P_q.
+        hr: the hyperplane P_r (q < r).
+        side: 1 or 2.
+
+    Returns:
+        The exact Piece, labelled (q, r, side); empty (dimension -1) when the cut misses the box.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> pieces = [make_piece(hs[0], hs[1], side) for side in (1, 2)]
+        >>> [(p.dimension, len(p.vertices_s)) for p in pieces]
+        [(-1, 0), (3, 10)]
+    """
     return BoxCuts([hq, hr]).piece(0, 1, side, (hq.label, hr.label, side))
 
 
 def make_piece_cdd(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
-    """The same piece by cddlib's double description (the independent method of the tests)."""
+    """The same piece by cddlib's double description (the independent method of the tests).
+
+    Args:
+        hq: the hyperplane P_q.
+        hr: the hyperplane P_r (q < r).
+        side: 1 (V^1_qr) or 2 (V^2_qr).
+
+    Returns:
+        The exact Piece, equal to ``make_piece(hq, hr, side)``.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> p = make_piece_cdd(hs[0], hs[2], 1)
+        >>> p == make_piece(hs[0], hs[2], 1), p.dimension, p.vertices_s[0]
+        (True, 3, (Fraction(0, 1), Fraction(5, 22), Fraction(1, 1)))
+    """
     sq, sr = (1, -1) if side == 1 else (-1, 1)
     cons = ([half_space(hq, sq), half_space(hr, sr)]
             + box_constraints(hq.lengths2, hq.edge_labels))
@@ -335,7 +436,24 @@ def make_piece_cdd(hq: Hyperplane, hr: Hyperplane, side: int) -> Piece:
 def make_polytope(cons: Sequence[Constraint], lengths2: Sequence[Fraction],
                   key: tuple[int, int, int] | None = None) -> Polytope:
     """The bounded polytope {c . s + c0 >= 0 for every constraint} (exact V- and irredundant
-    H-representation); a Piece labelled ``key`` = (q, r, side) when given."""
+    H-representation); a Piece labelled ``key`` = (q, r, side) when given.
+
+    Args:
+        cons: the half-spaces c . s + c0 >= 0; they must bound the polytope (include the box).
+        lengths2: the squared edge lengths L_i^2.
+        key: the label (q, r, side) of a piece, or None for a plain Polytope.
+
+    Returns:
+        The Polytope (or Piece), its vertices sorted, facets and equalities indexing ``cons``.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> L2 = [Fraction(1), Fraction(1)]
+        >>> cut = Constraint("x+y<=1", (Fraction(-1), Fraction(-1)), Fraction(1), Fraction(2))
+        >>> P = make_polytope([cut] + box_constraints(L2), L2)
+        >>> [tuple(str(x) for x in v) for v in P.vertices_s], P.facets
+        ([('0', '0'), ('0', '1'), ('1', '0')], (0, 1, 3))
+    """
     rows = [con.row() for con in cons]
     verts, rays, lines = matrix_vertices(rows)
     if rays or lines:
@@ -358,7 +476,21 @@ def _label(key: tuple[int, int, int]) -> dict:
 
 def sign_regions(hyperplanes: Sequence[Hyperplane]) -> tuple[SignRegion, SignRegion]:
     """K+ (all g_j >= 0) and K- (all g_j <= 0) of the hyperplanes P_j: the GFPR (m >= 2) is the
-    box minus the interiors-relative-to-the-box of K± ∩ box, by the membership criterion above."""
+    box minus the interiors-relative-to-the-box of K± ∩ box, by the membership criterion above.
+
+    Args:
+        hyperplanes: a candidate's boundary hyperplanes P_j (at least one).
+
+    Returns:
+        (K+, K-), SignRegions sharing the box constraints.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> [(K.sign, len(K.in_box.vertices_s)) for K in sign_regions(hs)]
+        [(1, 9), (-1, 7)]
+    """
     h0 = hyperplanes[0]
     box = tuple(box_constraints(h0.lengths2, h0.edge_labels))
     return tuple(SignRegion(sign, tuple(half_space(h, sign) for h in hyperplanes), box,
@@ -371,7 +503,22 @@ def _lin_of(i: int, kept: list[int], lin: set[int]) -> bool:
 
 
 def make_pieces(hyperplanes: Sequence[Hyperplane]) -> list[Piece]:
-    """Every piece V^1_qr, V^2_qr for q < r, ordered by (q, r, side)."""
+    """Every piece V^1_qr, V^2_qr for q < r, ordered by (q, r, side) (eqs. 22-31).
+
+    Args:
+        hyperplanes: a candidate's boundary hyperplanes P_j.
+
+    Returns:
+        The m (m - 1) pieces, empty ones included.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> ps = make_pieces(hs)
+        >>> len(ps), [(p.q, p.r, p.side) for p in ps if p.empty]
+        (12, [(1, 2, 1)])
+    """
     cuts = BoxCuts(hyperplanes)
     out = []
     for a in range(len(hyperplanes)):
@@ -397,6 +544,17 @@ class BoxCuts:
     vertices (every proper face lies in a facet, and a facet is the tight set of some
     constraint). Where two constraints share a facet, and for flat pieces (both rare), the
     H-representation is cddlib's, so that it is the same whichever way a piece is built.
+
+    Args:
+        hyperplanes: a candidate's boundary hyperplanes P_j (``Candidate.hyperplanes``).
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> p = BoxCuts(hs).piece(0, 1, 2)
+        >>> p == make_piece_cdd(hs[0], hs[1], 2), len(p.vertices_s), len(p.facets)
+        (True, 10, 7)
     """
 
     def __init__(self, hyperplanes: Sequence[Hyperplane]):
@@ -632,6 +790,21 @@ def gfpr_boundary(hyperplanes: Sequence[Hyperplane]) -> list[Polygon3]:
     its half-spaces one after another). Up to sets of area 0 (where two polygons meet), the
     union of the polygons is the boundary; a picture of the union's boundary, with no interior
     face of two pieces in it.
+
+    Args:
+        hyperplanes: a candidate's boundary hyperplanes P_j.
+
+    Returns:
+        The polygons (tuples of s-points); none for fewer than two hyperplanes or other than
+        three fingers.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> hs = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                        friction_coefficients("1/2", 4), (1, 2, 4)).hyperplanes
+        >>> polygons = gfpr_boundary(hs)
+        >>> len(polygons), polygons[0][0]
+        (14, (Fraction(1, 1), Fraction(5, 22), Fraction(1, 1)))
     """
     if len(hyperplanes) < 2 or len(hyperplanes[0].c) != 3:
         return []
