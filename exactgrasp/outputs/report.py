@@ -51,6 +51,22 @@ def num(v) -> dict:
     returned dict is shared, so callers must not change it. Not cached once a printed form may
     depend on what the process met before (numbers.printing_is_canonical): a cached text would
     keep an older form.
+
+    Args:
+        v: an exact value (int, Fraction or Radical).
+
+    Returns:
+        The dict with the exact text and its float copy.
+
+    Raises:
+        TypeError: ``v`` is a float (the exact report takes exact values only).
+        LimitError: the float copy is beyond the range of a double.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import sqrt
+        >>> num(Fraction(1, 2)), num(sqrt(8))["exact"]
+        ({'exact': '1/2', 'float': 0.5}, '2*sqrt(2)')
     """
     if isinstance(v, float):
         raise TypeError("a float reached the exact report")
@@ -105,7 +121,27 @@ def piece_fields(p, volume, detail: str, number, vertices=None) -> dict:
     """The fields every piece writer shares: q, r, side, empty, full_dimensional and, when not
     empty, dimension, vertices (at detail full) and volume. ``p`` is an exact regions.Piece or
     a facade.FloatPiece; ``number`` makes a JSON number of one value (the only converter);
-    ``vertices`` (optional) makes the list of vertices of ``p`` at once."""
+    ``vertices`` (optional) makes the list of vertices of ``p`` at once.
+
+    Args:
+        p: the piece (regions.Piece or facade.FloatPiece).
+        volume: its volume.
+        detail: ``full``, ``pieces`` or ``summary`` (vertices only at ``full``).
+        number: makes the JSON number of one value (:func:`num` in the exact report).
+        vertices: makes the list of vertices at once, or None for ``number`` per coordinate.
+
+    Returns:
+        The dict of the shared fields, in the schema's key order.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> pr = c.pieces[1]
+        >>> d = piece_fields(pr.piece, pr.volume, "pieces", num)
+        >>> list(d), d["volume"]
+        (['q', 'r', 'side', 'empty', 'full_dimensional', 'dimension', 'volume'], {'exact': '1075/8', 'float': 134.375})
+    """
     d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty,
                "full_dimensional": p.full_dimensional}
     if p.empty:
@@ -462,7 +498,24 @@ def _encode(obj, indent: int) -> tuple[str, bool]:
 
 
 def dumps(obj, indent: int = 0) -> str:
-    """Deterministic JSON: objects one key a line, numbers and short vectors on one line."""
+    """Deterministic JSON: objects one key a line, numbers and short vectors on one line.
+
+    Args:
+        obj: the JSON tree (dicts, lists, strings, numbers, None, number objects).
+        indent: the depth at which the text stands (spaces before the closing brace).
+
+    Returns:
+        The JSON text, the same bytes run to run.
+
+    Example:
+        >>> print(dumps({"a": [1, 2], "b": {"c": None}}))
+        {
+         "a": [1, 2],
+         "b": {
+          "c": null
+         }
+        }
+    """
     return _encode(obj, indent)[0]
 
 
