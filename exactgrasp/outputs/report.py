@@ -139,8 +139,8 @@ def piece_fields(p, volume, detail: str, number, vertices=None) -> dict:
         ...                       friction_coefficients("1/2", 4), (1, 2, 4))
         >>> pr = c.pieces[1]
         >>> d = piece_fields(pr.piece, pr.volume, "pieces", num)
-        >>> list(d), d["volume"]
-        (['q', 'r', 'side', 'empty', 'full_dimensional', 'dimension', 'volume'], {'exact': '1075/8', 'float': 134.375})
+        >>> d["side"], d["dimension"], d["volume"]["exact"], "vertices" in d
+        (2, 3, '1075/8', False)
     """
     d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty,
                "full_dimensional": p.full_dimensional}
@@ -398,7 +398,29 @@ def _gfpr_ball_dict(tb) -> dict | None:
 def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
                   _candidates: bool = True, certificates: bool = False) -> dict:
     """The analysis ``a`` as the JSON tree of schema ``exactgrasp.analysis/2`` (dicts and
-    lists); ``certificates`` adds the certificate of every claim (docs/certificates.md)."""
+    lists); ``certificates`` adds the certificate of every claim (docs/certificates.md).
+
+    Args:
+        a: the analysis (:func:`exactgrasp.analyze`).
+        pieces: False leaves out the pieces and the best candidate.
+        detail: ``full``, ``pieces`` or ``summary``.
+        certificates: add the certificate of every claim (only with ``detail`` full and the
+            pieces).
+
+    Returns:
+        The JSON tree; numbers are :func:`num` objects.
+
+    Raises:
+        ValueError: an unknown ``detail``, or certificates without the full detail.
+
+    Example:
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> a = analyze(square, friction_coefficients("1/3", 4), 2)
+        >>> d = analysis_dict(a, detail="summary")
+        >>> list(d), d["best"]["edges"], d["best"]["icr_half_width"]["exact"]
+        (['schema', 'input', 'edges', 'candidates', 'detail', 'best'], [1, 3], '1/6')
+    """
     if detail not in DETAILS:
         raise ValueError(f"detail: {detail!r} is not one of {DETAILS}")
     if certificates and (detail != "full" or not pieces):
@@ -552,7 +574,28 @@ def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full",
 
 def candidate_json(c: Candidate, detail: str = "full", certificates: bool = False) -> str:
     """One candidate's JSON text as it stands in the document (analyze --jobs renders it in the
-    worker that made the candidate)."""
+    worker that made the candidate).
+
+    Args:
+        c: the candidate (:func:`exactgrasp.analyze_candidate` or ``Analysis.candidates``).
+        detail: ``full``, ``pieces`` or ``summary``.
+        certificates: add the certificate of every claim (only with ``detail`` full).
+
+    Returns:
+        The candidate's JSON object as text, indented as in the document.
+
+    Raises:
+        ValueError: certificates without the full detail.
+
+    Example:
+        >>> import json
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> doc = json.loads(candidate_json(c))
+        >>> doc["edges"], doc["stable"]["radius"]["exact"]
+        ([1, 2, 4], '5*sqrt(2)/4')
+    """
     return dumps(candidate_dict(c, detail, certificates), 2)
 
 
@@ -561,7 +604,29 @@ def analysis_json_chunks(a: Analysis, *, pieces: bool = True, detail: str = "ful
     """The text of :func:`analysis_json` in pieces, one candidate at a time, so that a large
     analysis is written without holding its whole JSON tree (or text) in memory.
     ``candidates_text``: the candidates' part already rendered (texts of candidate_json joined
-    by ",\n  ", in pieces), as analyze --jobs makes it."""
+    by ",\n  ", in pieces), as analyze --jobs makes it.
+
+    Args:
+        a: the analysis (:func:`exactgrasp.analyze`).
+        pieces: False leaves out the pieces (an analysis made without them).
+        detail: ``full``, ``pieces`` or ``summary``.
+        candidates_text: the candidates' texts already rendered, or None to render them here.
+        certificates: add the certificate of every claim (only with ``detail`` full).
+
+    Returns:
+        An iterator of texts; joined, they are :func:`analysis_json`.
+
+    Raises:
+        ValueError: an unknown ``detail``, or certificates without the full detail.
+
+    Example:
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> a = analyze(square, friction_coefficients("1/3", 4), 2)
+        >>> chunks = list(analysis_json_chunks(a))
+        >>> chunks[1], "".join(chunks) == analysis_json(a)
+        (' "schema": "exactgrasp.analysis/2"', True)
+    """
     top = analysis_dict(a, pieces=pieces, detail=detail, _candidates=False,
                         certificates=certificates)
     yield "{\n"
@@ -600,7 +665,23 @@ CUT_NOTE = (f"({CUT} marks an exact value shortened to fit a line of {WIDTH} cha
 
 
 def dec(v, places: int = 3) -> str:
-    """A decimal copy for people: fixed 3 places, or scientific for tiny or huge magnitudes."""
+    """A decimal copy for people: fixed 3 places, or scientific for tiny or huge magnitudes.
+
+    Args:
+        v: an exact value.
+        places: the decimal places (digits after the point in scientific notation).
+
+    Returns:
+        The text of the value's float copy, rounded to ``places``.
+
+    Raises:
+        LimitError: the value is beyond the range of a double.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> dec(Fraction(1, 3)), dec(Fraction(1, 10 ** 6)), dec(Fraction(5, 4), 1)
+        ('0.333', '1.000e-06', '1.2')
+    """
     f = _float(v)
     if f != 0 and (abs(f) < 10 ** -places or abs(f) >= _SCIENTIFIC_ABOVE):
         return f"{f:.{places}e}"
@@ -644,7 +725,27 @@ def dec_directed(v, places: int = 3, *, up: bool, scientific: bool | None = None
     """A decimal of ``places`` places (scientific with ``places`` digits after the point for tiny
     or huge magnitudes, as :func:`dec`, or when ``scientific`` says so) rounded exactly towards
     -inf (``up=False``: the printed number is <= v) or +inf (``up=True``: >= v). For printing
-    certified lower and upper bounds."""
+    certified lower and upper bounds.
+
+    Args:
+        v: an exact value.
+        places: the decimal places.
+        up: round towards +inf (True) or -inf (False).
+        scientific: force scientific notation (True) or fixed (False); None: as :func:`dec`.
+
+    Returns:
+        The text, a decimal that bounds ``v`` on the side ``up`` names (equal when exact).
+
+    Raises:
+        LimitError: the value is beyond the range of a double.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> dec_directed(Fraction(2, 3), up=False), dec_directed(Fraction(2, 3), up=True)
+        ('0.666', '0.667')
+        >>> dec_directed(Fraction(1, 7 * 10 ** 6), up=True)
+        '1.429e-07'
+    """
     if v == 0:
         return f"{0:.{places}f}"
     f = _float(v)
@@ -671,7 +772,19 @@ def _bound(v, up: bool) -> str:
 
 def shorten(text: str, width: int) -> str:
     """``text`` itself when it has at most ``width`` characters, else its first characters and
-    CUT, ``width`` characters in all."""
+    CUT, ``width`` characters in all.
+
+    Args:
+        text: the text.
+        width: the most characters to keep (at least 1 of ``text`` is kept).
+
+    Returns:
+        The text, shortened when it is longer than ``width``.
+
+    Example:
+        >>> shorten("sqrt(2)/6", 20), shorten("1234567890/3", 5)
+        ('sqrt(2)/6', '1234…')
+    """
     if len(text) <= width:
         return text
     return text[:max(width - 1, 1)].rstrip() + CUT
@@ -697,6 +810,22 @@ def format_table(header: Sequence[str] | None, rows: Sequence[Sequence[str]], in
     The last ``exact`` columns hold exact values: when a row would be wider than ``width``
     characters, they are shortened (:func:`shorten`) to share what the other columns leave.
     ``header`` None prints no header row.
+
+    Args:
+        header: the column titles, or None.
+        rows: the rows of cells (converted with ``str``).
+        indent: the text before every line.
+        exact: how many of the last columns hold exact values that may be shortened.
+        width: the widest line when ``exact`` columns are shortened.
+
+    Returns:
+        The lines joined by newlines (no trailing spaces); empty for no rows and no header.
+
+    Example:
+        >>> print(format_table(["edge", "length"], [["1", "5"], ["12", "sqrt(61)"]]))
+          edge  length
+          1     5
+          12    sqrt(61)
     """
     table = [list(map(str, r)) for r in ([header] if header is not None else []) + list(rows)]
     if not table:
@@ -999,7 +1128,26 @@ def _piece_name(key) -> str:
 def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None) -> str:
     """The analysis for people: one section per candidate, decimal columns first and exact
     values last (shortened with CUT when a line would pass WIDTH; see the note it then ends
-    with). ``name`` is the input file's ``name`` field, shown in the header."""
+    with). ``name`` is the input file's ``name`` field, shown in the header.
+
+    Args:
+        a: the analysis (:func:`exactgrasp.analyze`).
+        pieces: False leaves out the pieces, the Stable GFPR and the best candidate.
+        name: the input's name, or None.
+
+    Returns:
+        The text, as ``analyze`` prints it, ending with a newline.
+
+    Example:
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> a = analyze(square, friction_coefficients("1/3", 4), 2)
+        >>> lines = analysis_table(a, name="unit square").splitlines()
+        >>> print(lines[0])
+        exactgrasp analysis: 4 vertices (counter-clockwise), mu = 1/3, 2 fingers
+        >>> lines[1]
+        'name: unit square'
+    """
     poly = a.polygon
     out = [f"exactgrasp analysis: {len(poly.vertices)} vertices "
            f"({'counter-clockwise' if poly.orientation > 0 else 'clockwise'}), "
