@@ -902,7 +902,21 @@ def _mu_text(mus: Sequence) -> str:
 
 def hyperplane_rows(c: Candidate) -> list[list[str]]:
     """Per boundary hyperplane P_j in unit normal form (eqs. 58-61): [P, normal ~, offset ~,
-    normal, offset], decimals first (the text table and the html page share these cells)."""
+    normal, offset], decimals first (the text table and the html page share these cells).
+
+    Args:
+        c: a graspable candidate.
+
+    Returns:
+        One row of five cells per hyperplane, in the order of their labels.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> hyperplane_rows(c)[0]
+        ['P1', '[0.000 0.707 0.707]', '-6.010', '[0, sqrt(2)/2, sqrt(2)/2]', '-17*sqrt(2)/4']
+    """
     return [[f"P{h.label}", _dlist(normal), dec(offset), _elist(normal), str(offset)]
             for h, (normal, offset) in zip(c.hyperplanes, c.unit_hyperplanes)]
 
@@ -910,7 +924,22 @@ def hyperplane_rows(c: Candidate) -> list[list[str]]:
 def piece_rows(ranked: Sequence[PieceResult]) -> list[list[str]]:
     """Per full-dimensional piece (in the order given, e.g. tie_ranked): [piece, vertices,
     radius ~, cube w ~, volume ~, centre l ~, radius, volume] (w: the half-width of its
-    largest cube, icr.py)."""
+    largest cube, icr.py).
+
+    Args:
+        ranked: the pieces with their balls, cubes and volumes (full-dimensional ones).
+
+    Returns:
+        One row of eight cells per piece, in the order given.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> from exactgrasp.core.stable import tie_ranked
+        >>> piece_rows(tie_ranked(c.pieces))[0][:4], piece_rows(tie_ranked(c.pieces))[0][6:]
+        (['V^2_12', '10', '1.768', '1.250'], ['5*sqrt(2)/4', '1075/8'])
+    """
     return [[p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius), dec(p.cube.half_width),
              dec(p.volume), _dtuple(p.ball.center_l), str(p.radius), str(p.volume)]
             for p in ranked]
@@ -919,7 +948,23 @@ def piece_rows(ranked: Sequence[PieceResult]) -> list[list[str]]:
 def stable_rows(c: Candidate) -> list[list[str]]:
     """The Stable GFPR of a candidate that has one: [quantity, ~, exact] for its radius, volume,
     finger positions (the ball's centre), contact points (eq. 9) and, when computed, the
-    epsilon quality there."""
+    epsilon quality there.
+
+    Args:
+        c: a candidate with a Stable GFPR (``c.stable`` not None).
+
+    Returns:
+        The rows: radius, volume, finger positions, one contact point per finger, then epsilon
+        when computed.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> rows = stable_rows(c)
+        >>> len(rows), rows[0], rows[2][0], rows[2][2]
+        (7, ['radius', '1.768', '5*sqrt(2)/4'], 'finger positions l', '(5/2, 3, 3)')
+    """
     s = c.stable
     rows = [["radius", dec(s.radius), str(s.radius)], ["volume", dec(s.volume), str(s.volume)],
             ["finger positions l", _dtuple(s.ball.center_l), _tuple(s.ball.center_l)]]
@@ -1091,13 +1136,42 @@ def _icr_table(c: Candidate) -> list[str]:
 
 def icr_cube(c: Candidate):
     """The cube whose intervals a candidate's independent contact regions are: the whole GFPR's
-    (analyze --true-icr) when computed, else the best piece's (icr.py)."""
+    (analyze --true-icr) when computed, else the best piece's (icr.py).
+
+    Args:
+        c: a candidate with an ICR (a full-dimensional piece).
+
+    Returns:
+        The cube (its ``center_l`` and ``half_width`` w, exact).
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> cube = icr_cube(c)
+        >>> cube.half_width, cube.center_l
+        (Radical('5/4'), (Radical('5/2'), Radical('3'), Radical('3')))
+    """
     return c.gfpr_icr.cube if c.gfpr_icr is not None else c.icr.cube
 
 
 def icr_rows(c: Candidate) -> list[list[str]]:
     """[cube, w ~, centre l ~, w] of a candidate with an ICR: its best piece's cube, the cube in
-    the stable ball (r/sqrt(n)) and, with analyze --true-icr, the whole GFPR's."""
+    the stable ball (r/sqrt(n)) and, with analyze --true-icr, the whole GFPR's.
+
+    Args:
+        c: a candidate with an ICR.
+
+    Returns:
+        Two rows of four cells, three with the whole GFPR's cube.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> icr_rows(c)[0]
+        ['best piece V^2_12', '1.250', '(2.500, 3.000, 3.000)', '5/4']
+    """
     n = len(c.edges)
     b = c.icr
     rows = [[f"best piece {b.piece.name}", dec(b.cube.half_width), _dtuple(b.cube.center_l),
@@ -1114,7 +1188,21 @@ def icr_rows(c: Candidate) -> list[list[str]]:
 
 def icr_interval_rows(c: Candidate) -> list[list[str]]:
     """Per finger [edge, l ~, from ~, to ~, l]: the interval of :func:`icr_cube` on its edge
-    and its end points as contact points (eq. 9)."""
+    and its end points as contact points (eq. 9).
+
+    Args:
+        c: a candidate with an ICR.
+
+    Returns:
+        One row of five cells per finger, in the order of its edges.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> icr_interval_rows(c)[0]
+        ['edge 1', '[1.250, 3.750]', '(2.000, 5.750)', '(2.000, 3.250)', '[5/4, 15/4]']
+    """
     return [[f"edge {r['label']}", f"[{dec(r['from'])}, {dec(r['to'])}]",
              _dtuple(r["from_point"]), _dtuple(r["to_point"]), f"[{r['from']}, {r['to']}]"]
             for r in finger_intervals(c.edges, icr_cube(c))]
