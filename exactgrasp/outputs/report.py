@@ -51,6 +51,22 @@ def num(v) -> dict:
     returned dict is shared, so callers must not change it. Not cached once a printed form may
     depend on what the process met before (numbers.printing_is_canonical): a cached text would
     keep an older form.
+
+    Args:
+        v: an exact value (int, Fraction or Radical).
+
+    Returns:
+        The dict with the exact text and its float copy.
+
+    Raises:
+        TypeError: ``v`` is a float (the exact report takes exact values only).
+        LimitError: the float copy is beyond the range of a double.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> from exactgrasp import sqrt
+        >>> num(Fraction(1, 2)), num(sqrt(8))["exact"]
+        ({'exact': '1/2', 'float': 0.5}, '2*sqrt(2)')
     """
     if isinstance(v, float):
         raise TypeError("a float reached the exact report")
@@ -105,7 +121,27 @@ def piece_fields(p, volume, detail: str, number, vertices=None) -> dict:
     """The fields every piece writer shares: q, r, side, empty, full_dimensional and, when not
     empty, dimension, vertices (at detail full) and volume. ``p`` is an exact regions.Piece or
     a facade.FloatPiece; ``number`` makes a JSON number of one value (the only converter);
-    ``vertices`` (optional) makes the list of vertices of ``p`` at once."""
+    ``vertices`` (optional) makes the list of vertices of ``p`` at once.
+
+    Args:
+        p: the piece (regions.Piece or facade.FloatPiece).
+        volume: its volume.
+        detail: ``full``, ``pieces`` or ``summary`` (vertices only at ``full``).
+        number: makes the JSON number of one value (:func:`num` in the exact report).
+        vertices: makes the list of vertices at once, or None for ``number`` per coordinate.
+
+    Returns:
+        The dict of the shared fields, in the schema's key order.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> pr = c.pieces[1]
+        >>> d = piece_fields(pr.piece, pr.volume, "pieces", num)
+        >>> d["side"], d["dimension"], d["volume"]["exact"], "vertices" in d
+        (2, 3, '1075/8', False)
+    """
     d: dict = {"q": p.q, "r": p.r, "side": p.side, "empty": p.empty,
                "full_dimensional": p.full_dimensional}
     if p.empty:
@@ -362,7 +398,29 @@ def _gfpr_ball_dict(tb) -> dict | None:
 def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
                   _candidates: bool = True, certificates: bool = False) -> dict:
     """The analysis ``a`` as the JSON tree of schema ``exactgrasp.analysis/2`` (dicts and
-    lists); ``certificates`` adds the certificate of every claim (docs/certificates.md)."""
+    lists); ``certificates`` adds the certificate of every claim (docs/certificates.md).
+
+    Args:
+        a: the analysis (:func:`exactgrasp.analyze`).
+        pieces: False leaves out the pieces and the best candidate.
+        detail: ``full``, ``pieces`` or ``summary``.
+        certificates: add the certificate of every claim (only with ``detail`` full and the
+            pieces).
+
+    Returns:
+        The JSON tree; numbers are :func:`num` objects.
+
+    Raises:
+        ValueError: an unknown ``detail``, or certificates without the full detail.
+
+    Example:
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> a = analyze(square, friction_coefficients("1/3", 4), 2)
+        >>> d = analysis_dict(a, detail="summary")
+        >>> list(d), d["best"]["edges"], d["best"]["icr_half_width"]["exact"]
+        (['schema', 'input', 'edges', 'candidates', 'detail', 'best'], [1, 3], '1/6')
+    """
     if detail not in DETAILS:
         raise ValueError(f"detail: {detail!r} is not one of {DETAILS}")
     if certificates and (detail != "full" or not pieces):
@@ -462,7 +520,24 @@ def _encode(obj, indent: int) -> tuple[str, bool]:
 
 
 def dumps(obj, indent: int = 0) -> str:
-    """Deterministic JSON: objects one key a line, numbers and short vectors on one line."""
+    """Deterministic JSON: objects one key a line, numbers and short vectors on one line.
+
+    Args:
+        obj: the JSON tree (dicts, lists, strings, numbers, None, number objects).
+        indent: the depth at which the text stands (spaces before the closing brace).
+
+    Returns:
+        The JSON text, the same bytes run to run.
+
+    Example:
+        >>> print(dumps({"a": [1, 2], "b": {"c": None}}))
+        {
+         "a": [1, 2],
+         "b": {
+          "c": null
+         }
+        }
+    """
     return _encode(obj, indent)[0]
 
 
@@ -499,7 +574,28 @@ def analysis_json(a: Analysis, *, pieces: bool = True, detail: str = "full",
 
 def candidate_json(c: Candidate, detail: str = "full", certificates: bool = False) -> str:
     """One candidate's JSON text as it stands in the document (analyze --jobs renders it in the
-    worker that made the candidate)."""
+    worker that made the candidate).
+
+    Args:
+        c: the candidate (:func:`exactgrasp.analyze_candidate` or ``Analysis.candidates``).
+        detail: ``full``, ``pieces`` or ``summary``.
+        certificates: add the certificate of every claim (only with ``detail`` full).
+
+    Returns:
+        The candidate's JSON object as text, indented as in the document.
+
+    Raises:
+        ValueError: certificates without the full detail.
+
+    Example:
+        >>> import json
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> doc = json.loads(candidate_json(c))
+        >>> doc["edges"], doc["stable"]["radius"]["exact"]
+        ([1, 2, 4], '5*sqrt(2)/4')
+    """
     return dumps(candidate_dict(c, detail, certificates), 2)
 
 
@@ -508,7 +604,29 @@ def analysis_json_chunks(a: Analysis, *, pieces: bool = True, detail: str = "ful
     """The text of :func:`analysis_json` in pieces, one candidate at a time, so that a large
     analysis is written without holding its whole JSON tree (or text) in memory.
     ``candidates_text``: the candidates' part already rendered (texts of candidate_json joined
-    by ",\n  ", in pieces), as analyze --jobs makes it."""
+    by ",\n  ", in pieces), as analyze --jobs makes it.
+
+    Args:
+        a: the analysis (:func:`exactgrasp.analyze`).
+        pieces: False leaves out the pieces (an analysis made without them).
+        detail: ``full``, ``pieces`` or ``summary``.
+        candidates_text: the candidates' texts already rendered, or None to render them here.
+        certificates: add the certificate of every claim (only with ``detail`` full).
+
+    Returns:
+        An iterator of texts; joined, they are :func:`analysis_json`.
+
+    Raises:
+        ValueError: an unknown ``detail``, or certificates without the full detail.
+
+    Example:
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> a = analyze(square, friction_coefficients("1/3", 4), 2)
+        >>> chunks = list(analysis_json_chunks(a))
+        >>> chunks[1], "".join(chunks) == analysis_json(a)
+        (' "schema": "exactgrasp.analysis/2"', True)
+    """
     top = analysis_dict(a, pieces=pieces, detail=detail, _candidates=False,
                         certificates=certificates)
     yield "{\n"
@@ -547,7 +665,23 @@ CUT_NOTE = (f"({CUT} marks an exact value shortened to fit a line of {WIDTH} cha
 
 
 def dec(v, places: int = 3) -> str:
-    """A decimal copy for people: fixed 3 places, or scientific for tiny or huge magnitudes."""
+    """A decimal copy for people: fixed 3 places, or scientific for tiny or huge magnitudes.
+
+    Args:
+        v: an exact value.
+        places: the decimal places (digits after the point in scientific notation).
+
+    Returns:
+        The text of the value's float copy, rounded to ``places``.
+
+    Raises:
+        LimitError: the value is beyond the range of a double.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> dec(Fraction(1, 3)), dec(Fraction(1, 10 ** 6)), dec(Fraction(5, 4), 1)
+        ('0.333', '1.000e-06', '1.2')
+    """
     f = _float(v)
     if f != 0 and (abs(f) < 10 ** -places or abs(f) >= _SCIENTIFIC_ABOVE):
         return f"{f:.{places}e}"
@@ -591,7 +725,27 @@ def dec_directed(v, places: int = 3, *, up: bool, scientific: bool | None = None
     """A decimal of ``places`` places (scientific with ``places`` digits after the point for tiny
     or huge magnitudes, as :func:`dec`, or when ``scientific`` says so) rounded exactly towards
     -inf (``up=False``: the printed number is <= v) or +inf (``up=True``: >= v). For printing
-    certified lower and upper bounds."""
+    certified lower and upper bounds.
+
+    Args:
+        v: an exact value.
+        places: the decimal places.
+        up: round towards +inf (True) or -inf (False).
+        scientific: force scientific notation (True) or fixed (False); None: as :func:`dec`.
+
+    Returns:
+        The text, a decimal that bounds ``v`` on the side ``up`` names (equal when exact).
+
+    Raises:
+        LimitError: the value is beyond the range of a double.
+
+    Example:
+        >>> from fractions import Fraction
+        >>> dec_directed(Fraction(2, 3), up=False), dec_directed(Fraction(2, 3), up=True)
+        ('0.666', '0.667')
+        >>> dec_directed(Fraction(1, 7 * 10 ** 6), up=True)
+        '1.429e-07'
+    """
     if v == 0:
         return f"{0:.{places}f}"
     f = _float(v)
@@ -618,7 +772,19 @@ def _bound(v, up: bool) -> str:
 
 def shorten(text: str, width: int) -> str:
     """``text`` itself when it has at most ``width`` characters, else its first characters and
-    CUT, ``width`` characters in all."""
+    CUT, ``width`` characters in all.
+
+    Args:
+        text: the text.
+        width: the most characters to keep (at least 1 of ``text`` is kept).
+
+    Returns:
+        The text, shortened when it is longer than ``width``.
+
+    Example:
+        >>> shorten("sqrt(2)/6", 20), shorten("1234567890/3", 5)
+        ('sqrt(2)/6', '1234…')
+    """
     if len(text) <= width:
         return text
     return text[:max(width - 1, 1)].rstrip() + CUT
@@ -644,6 +810,22 @@ def format_table(header: Sequence[str] | None, rows: Sequence[Sequence[str]], in
     The last ``exact`` columns hold exact values: when a row would be wider than ``width``
     characters, they are shortened (:func:`shorten`) to share what the other columns leave.
     ``header`` None prints no header row.
+
+    Args:
+        header: the column titles, or None.
+        rows: the rows of cells (converted with ``str``).
+        indent: the text before every line.
+        exact: how many of the last columns hold exact values that may be shortened.
+        width: the widest line when ``exact`` columns are shortened.
+
+    Returns:
+        The lines joined by newlines (no trailing spaces); empty for no rows and no header.
+
+    Example:
+        >>> print(format_table(["edge", "length"], [["1", "5"], ["12", "sqrt(61)"]]))
+          edge  length
+          1     5
+          12    sqrt(61)
     """
     table = [list(map(str, r)) for r in ([header] if header is not None else []) + list(rows)]
     if not table:
@@ -720,7 +902,21 @@ def _mu_text(mus: Sequence) -> str:
 
 def hyperplane_rows(c: Candidate) -> list[list[str]]:
     """Per boundary hyperplane P_j in unit normal form (eqs. 58-61): [P, normal ~, offset ~,
-    normal, offset], decimals first (the text table and the html page share these cells)."""
+    normal, offset], decimals first (the text table and the html page share these cells).
+
+    Args:
+        c: a graspable candidate.
+
+    Returns:
+        One row of five cells per hyperplane, in the order of their labels.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> hyperplane_rows(c)[0]
+        ['P1', '[0.000 0.707 0.707]', '-6.010', '[0, sqrt(2)/2, sqrt(2)/2]', '-17*sqrt(2)/4']
+    """
     return [[f"P{h.label}", _dlist(normal), dec(offset), _elist(normal), str(offset)]
             for h, (normal, offset) in zip(c.hyperplanes, c.unit_hyperplanes)]
 
@@ -728,7 +924,22 @@ def hyperplane_rows(c: Candidate) -> list[list[str]]:
 def piece_rows(ranked: Sequence[PieceResult]) -> list[list[str]]:
     """Per full-dimensional piece (in the order given, e.g. tie_ranked): [piece, vertices,
     radius ~, cube w ~, volume ~, centre l ~, radius, volume] (w: the half-width of its
-    largest cube, icr.py)."""
+    largest cube, icr.py).
+
+    Args:
+        ranked: the pieces with their balls, cubes and volumes (full-dimensional ones).
+
+    Returns:
+        One row of eight cells per piece, in the order given.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> from exactgrasp.core.stable import tie_ranked
+        >>> piece_rows(tie_ranked(c.pieces))[0][:4], piece_rows(tie_ranked(c.pieces))[0][6:]
+        (['V^2_12', '10', '1.768', '1.250'], ['5*sqrt(2)/4', '1075/8'])
+    """
     return [[p.piece.name, str(len(p.piece.vertices_s)), dec(p.radius), dec(p.cube.half_width),
              dec(p.volume), _dtuple(p.ball.center_l), str(p.radius), str(p.volume)]
             for p in ranked]
@@ -737,7 +948,23 @@ def piece_rows(ranked: Sequence[PieceResult]) -> list[list[str]]:
 def stable_rows(c: Candidate) -> list[list[str]]:
     """The Stable GFPR of a candidate that has one: [quantity, ~, exact] for its radius, volume,
     finger positions (the ball's centre), contact points (eq. 9) and, when computed, the
-    epsilon quality there."""
+    epsilon quality there.
+
+    Args:
+        c: a candidate with a Stable GFPR (``c.stable`` not None).
+
+    Returns:
+        The rows: radius, volume, finger positions, one contact point per finger, then epsilon
+        when computed.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> rows = stable_rows(c)
+        >>> len(rows), rows[0], rows[2][0], rows[2][2]
+        (7, ['radius', '1.768', '5*sqrt(2)/4'], 'finger positions l', '(5/2, 3, 3)')
+    """
     s = c.stable
     rows = [["radius", dec(s.radius), str(s.radius)], ["volume", dec(s.volume), str(s.volume)],
             ["finger positions l", _dtuple(s.ball.center_l), _tuple(s.ball.center_l)]]
@@ -909,13 +1136,42 @@ def _icr_table(c: Candidate) -> list[str]:
 
 def icr_cube(c: Candidate):
     """The cube whose intervals a candidate's independent contact regions are: the whole GFPR's
-    (analyze --true-icr) when computed, else the best piece's (icr.py)."""
+    (analyze --true-icr) when computed, else the best piece's (icr.py).
+
+    Args:
+        c: a candidate with an ICR (a full-dimensional piece).
+
+    Returns:
+        The cube (its ``center_l`` and ``half_width`` w, exact).
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> cube = icr_cube(c)
+        >>> cube.half_width, cube.center_l
+        (Radical('5/4'), (Radical('5/2'), Radical('3'), Radical('3')))
+    """
     return c.gfpr_icr.cube if c.gfpr_icr is not None else c.icr.cube
 
 
 def icr_rows(c: Candidate) -> list[list[str]]:
     """[cube, w ~, centre l ~, w] of a candidate with an ICR: its best piece's cube, the cube in
-    the stable ball (r/sqrt(n)) and, with analyze --true-icr, the whole GFPR's."""
+    the stable ball (r/sqrt(n)) and, with analyze --true-icr, the whole GFPR's.
+
+    Args:
+        c: a candidate with an ICR.
+
+    Returns:
+        Two rows of four cells, three with the whole GFPR's cube.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> icr_rows(c)[0]
+        ['best piece V^2_12', '1.250', '(2.500, 3.000, 3.000)', '5/4']
+    """
     n = len(c.edges)
     b = c.icr
     rows = [[f"best piece {b.piece.name}", dec(b.cube.half_width), _dtuple(b.cube.center_l),
@@ -932,7 +1188,21 @@ def icr_rows(c: Candidate) -> list[list[str]]:
 
 def icr_interval_rows(c: Candidate) -> list[list[str]]:
     """Per finger [edge, l ~, from ~, to ~, l]: the interval of :func:`icr_cube` on its edge
-    and its end points as contact points (eq. 9)."""
+    and its end points as contact points (eq. 9).
+
+    Args:
+        c: a candidate with an ICR.
+
+    Returns:
+        One row of five cells per finger, in the order of its edges.
+
+    Example:
+        >>> from exactgrasp import analyze_candidate, friction_coefficients, make_polygon
+        >>> c = analyze_candidate(make_polygon([[2, 7], [2, 2], [13, 2], [8, 7]]),
+        ...                       friction_coefficients("1/2", 4), (1, 2, 4))
+        >>> icr_interval_rows(c)[0]
+        ['edge 1', '[1.250, 3.750]', '(2.000, 5.750)', '(2.000, 3.250)', '[5/4, 15/4]']
+    """
     return [[f"edge {r['label']}", f"[{dec(r['from'])}, {dec(r['to'])}]",
              _dtuple(r["from_point"]), _dtuple(r["to_point"]), f"[{r['from']}, {r['to']}]"]
             for r in finger_intervals(c.edges, icr_cube(c))]
@@ -946,7 +1216,26 @@ def _piece_name(key) -> str:
 def analysis_table(a: Analysis, *, pieces: bool = True, name: str | None = None) -> str:
     """The analysis for people: one section per candidate, decimal columns first and exact
     values last (shortened with CUT when a line would pass WIDTH; see the note it then ends
-    with). ``name`` is the input file's ``name`` field, shown in the header."""
+    with). ``name`` is the input file's ``name`` field, shown in the header.
+
+    Args:
+        a: the analysis (:func:`exactgrasp.analyze`).
+        pieces: False leaves out the pieces, the Stable GFPR and the best candidate.
+        name: the input's name, or None.
+
+    Returns:
+        The text, as ``analyze`` prints it, ending with a newline.
+
+    Example:
+        >>> from exactgrasp import analyze, friction_coefficients, make_polygon
+        >>> square = make_polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+        >>> a = analyze(square, friction_coefficients("1/3", 4), 2)
+        >>> lines = analysis_table(a, name="unit square").splitlines()
+        >>> print(lines[0])
+        exactgrasp analysis: 4 vertices (counter-clockwise), mu = 1/3, 2 fingers
+        >>> lines[1]
+        'name: unit square'
+    """
     poly = a.polygon
     out = [f"exactgrasp analysis: {len(poly.vertices)} vertices "
            f"({'counter-clockwise' if poly.orientation > 0 else 'clockwise'}), "
