@@ -81,3 +81,21 @@ def test_every_public_name_has_a_docstring():
     undocumented = [f"{mod}.{name}" for mod, name, obj in _public() if not written(obj)]
     assert undocumented == []
     assert len(_public()) > 200  # the check sees the whole API
+
+
+def test_every_public_name_has_an_example_that_runs():
+    """Each function and class of a module's ``__all__`` shows a doctest example (the doctests
+    above run them), and a function's docstring describes every parameter under Args."""
+    bare, undescribed = [], []
+    for mod, name, obj in _public():
+        doc = inspect.getdoc(obj) or ""
+        if ">>>" not in doc:
+            bare.append(f"{mod}.{name}")
+        if inspect.isfunction(obj) and "Args:" in doc:
+            args = doc.split("Args:", 1)[1].split("Returns:", 1)[0]
+            params = [p for p in inspect.signature(obj).parameters if p not in ("self", "cls")]
+            if any(p not in args for p in params):
+                undescribed.append(f"{mod}.{name}")
+    assert bare == []
+    assert undescribed == []
+    assert len(_public()) > 300

@@ -406,6 +406,8 @@ def analysis_dict(a: Analysis, *, pieces: bool = True, detail: str = "full",
         detail: ``full``, ``pieces`` or ``summary``.
         certificates: add the certificate of every claim (only with ``detail`` full and the
             pieces).
+        _candidates: False leaves the candidates out (the caller writes their texts itself,
+            as analysis_json_chunks does).
 
     Returns:
         The JSON tree; numbers are :func:`num` objects.
