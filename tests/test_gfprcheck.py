@@ -498,11 +498,11 @@ def _certified_copies(out: Path, golden_files) -> list[Path]:
 
 @pytest.mark.slow
 def test_every_shipped_golden_file_with_certificates_is_certified(tmp_path):
-    """tests/golden (30 files) and every tenth file of tests/corpus, written again with
-    certificates: the checker certifies every claim of every file."""
-    corpus = sorted((ROOT / "tests" / "corpus").glob("s*.json"))[::10]
+    """tests/golden (30 files) and the shipped corpus tests/corpus (200 files), written again
+    with certificates: the checker certifies every claim of every file."""
+    corpus = sorted((ROOT / "tests" / "corpus").glob("s*.json"))
     files = _certified_copies(tmp_path, sorted((ROOT / "tests" / "golden").glob("*.json")) + corpus)
     r = _run(*files)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr
     assert f"{len(files)} file(s)" in r.stdout and " 0 failed" in r.stdout
-    assert len(files) == 30 + len(corpus) and len(corpus) >= 19
+    assert len(files) == 30 + len(corpus) and len(corpus) == 200
