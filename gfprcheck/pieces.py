@@ -51,6 +51,36 @@ def slack(row, s):
     return v
 
 
+def side_signs(rows, s) -> list[int]:
+    """The sign of c . s + c0 for every row at a rational point s, on integers: with s = S / D
+    and a row times the positive lcm e of its denominators, e D (c . s + c0) = (e c) . S + e c0 D
+    has the same sign, and no Fraction is made (the vertex tests' inner loop)."""
+    D = lcm(*(x.denominator for x in s))
+    S = [x.numerator * (D // x.denominator) for x in s]
+    out = []
+    for C, C0 in _integer_rows(rows):
+        v = C0 * D
+        for c, x in zip(C, S):
+            if c:
+                v += c * x
+        out.append((v > 0) - (v < 0))
+    return out
+
+
+def _integer_rows(rows) -> list:
+    key = id(rows)
+    if _ROWS_CACHE.get(key, (None,))[0] is not rows:
+        e = [lcm(*(x.denominator for x in c), c0.denominator) for c, c0 in rows]
+        ints = [([x.numerator * (k // x.denominator) for x in c], c0.numerator * (k // c0.denominator))
+                for (c, c0), k in zip(rows, e)]
+        _ROWS_CACHE.clear()  # one piece's rows at a time
+        _ROWS_CACHE[key] = (rows, ints)
+    return _ROWS_CACHE[key][1]
+
+
+_ROWS_CACHE: dict = {}
+
+
 def combination(rows, y):
     """(sum_j y_j c_j, sum_j y_j c0_j) of a list of rows and multipliers."""
     n = len(rows[0][0])
@@ -117,8 +147,7 @@ def check_class(ctx: Ctx, piece, cert, rows, n: int) -> tuple[list, int]:
     """
     p = rats(get(cert, "point_s", "certificate"), "point_s", n)
     imp = indices(get(cert, "implicit", "certificate"), "implicit", len(rows))
-    good = len(p) == n and all((slack(r, p) == 0) if j in imp else (slack(r, p) > 0)
-                               for j, r in enumerate(rows))
+    good = len(p) == n and all((g == 0) if j in imp else (g > 0) for j, g in enumerate(side_signs(rows, p)))
     ctx.ok(good, "nonempty", "point_s is not a (relatively) interior point of the piece")
     if imp:
         y = rats(get(cert, "implicit_multipliers", "certificate"), "implicit_multipliers")
@@ -150,9 +179,9 @@ def check_vertices(ctx: Ctx, piece, cert, rows, lens, n: int) -> list:
             s = [x.over(L).rational() for x, L in zip(lv, lens)]
         except ValueError:
             s = None
-        good = s is not None and len(s) == n == len(lv) and \
-            all(slack(r, s) >= 0 for r in rows) and len(tv) == n and \
-            all(slack(rows[j], s) == 0 for j in tv) and det([rows[j][0] for j in tv]) != 0
+        g = side_signs(rows, s) if s is not None and len(s) == n else None
+        good = g is not None and len(lv) == n and all(x >= 0 for x in g) and len(tv) == n and \
+            all(g[j] == 0 for j in tv) and det([rows[j][0] for j in tv]) != 0
         ctx.ok(good, "vertices", f"vertex {v} is not a vertex of the piece (feasible, n independent tight rows)")
         out.append(s if s is not None else [Fraction(0)] * n)
     # listed once each, in lexicographic order (in l as in s, since every L_i > 0)
@@ -181,10 +210,10 @@ def check_facets(ctx: Ctx, piece, cert, rows, verts, facets, eqs, dim: int, n: i
     if dim == n:
         fv = get(cert, "facet_vertices", "certificate", list)
         ctx.ok(len(fv) == len(facets), "facets", "facet_vertices does not match the inequalities")
-        seen = set()
+        seen, sg = set(), [side_signs(rows, s) for s in verts]
         for k, (vi, ci) in enumerate(zip(fv, facets)):
             vi = indices(vi, f"facet_vertices[{k}]", len(verts))
-            on = frozenset(v for v, s in enumerate(verts) if slack(rows[ci], s) == 0)
+            on = frozenset(v for v, g in enumerate(sg) if g[ci] == 0)
             good = len(vi) == n and set(vi) <= on and affine_rank_is([verts[v] for v in vi], n - 1) \
                 and on not in seen
             seen.add(on)
@@ -209,9 +238,10 @@ def check_facets(ctx: Ctx, piece, cert, rows, verts, facets, eqs, dim: int, n: i
     ok = ok and len(wit) == len(listed)
     for k, (pt, ci) in enumerate(zip(wit, listed)):
         s = rats(pt, f"witnesses[{k}]", n)
-        ok = ok and len(s) == n and all((slack(rows[i], s) >= 0) if m < len(facets) else (slack(rows[i], s) == 0)
+        g = side_signs(rows, s)
+        ok = ok and len(s) == n and all((g[i] >= 0) if m < len(facets) else (g[i] == 0)
                                         for m, i in enumerate(listed) if i != ci)
-        ok = ok and ((slack(rows[ci], s) < 0) if k < len(facets) else (slack(rows[ci], s) != 0))
+        ok = ok and ((g[ci] < 0) if k < len(facets) else (g[ci] != 0))
     ctx.ok(ok, "facets", "the implied rows and witnesses do not certify an irredundant H-representation")
 
 
@@ -252,6 +282,7 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
     D = lcm(*(x.denominator for p in verts + [apex] for x in p))
     proj = [[int(p[i] * D) for i in K] for p in verts]
     a = [int(apex[i] * D) for i in K]
+    sg = [side_signs(rows, s) for s in verts]
     ridges: dict = {}
     total = 0
     dets = []
@@ -266,7 +297,7 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
         dets.append((vi, d))
         sign = 1 if d > 0 else -1
         ok = ok and d != 0 and (d > 0 or dim == 1) and facets[fi] not in imp and \
-            all(slack(rows[facets[fi]], verts[v]) == 0 for v in vi)
+            all(sg[v][facets[fi]] == 0 for v in vi)
         total += d
         for r, o in _ridges(list(vi), sign):
             ridges.setdefault(r, []).append(o)
@@ -277,7 +308,7 @@ def check_boundary(ctx: Ctx, piece, cert, rows, verts, facets, imp, dim: int, le
         p = [sum(proj[v][k] for v in vi0) - dim * a[k] for k in range(dim)]  # dim * (centroid - apex)
         mid = [sum(verts[v][i] for v in vi0) / dim for i in range(n)]
         for (vi, d), s in zip(dets[1:], simp[1:]):
-            if slack(rows[facets[s["facet"]]], mid) != 0:
+            if side_signs(rows, mid)[facets[s["facet"]]] != 0:
                 continue  # not on that simplex's facet plane, so not in the simplex
             cols = [[proj[v][k] - a[k] for k in range(dim)] for v in vi]
             inside = all(det([list(r) for r in zip(*(cols[:i] + [p] + cols[i + 1:]))]) >= 0 for i in range(dim))
