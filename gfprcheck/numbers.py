@@ -90,9 +90,22 @@ class Num:
             raise ValueError(f"{self} is not rational")
         return c.t.get(1, Fraction(0))
 
+    @staticmethod
+    def _raw(t) -> "Num":
+        """A Num from terms known to have nonzero coefficients (the fast paths' constructor)."""
+        x = object.__new__(Num)
+        x.t = t
+        return x
+
     def __add__(self, o):
-        o = _num(o)
         t = dict(self.t)
+        if not isinstance(o, Num):  # a rational: one coefficient changes
+            c = t.get(1, 0) + o
+            if c:
+                t[1] = c
+            else:
+                t.pop(1, None)
+            return Num._raw(t)
         for m, c in o.t.items():
             t[m] = t.get(m, 0) + c
         return Num(t)
@@ -100,16 +113,17 @@ class Num:
     __radd__ = __add__
 
     def __neg__(self):
-        return Num({m: -c for m, c in self.t.items()})
+        return Num._raw({m: -c for m, c in self.t.items()})
 
     def __sub__(self, o):
-        return self + (-_num(o))
+        return self + (-o)
 
     def __rsub__(self, o):
         return _num(o) - self
 
     def __mul__(self, o):
-        o = _num(o)
+        if not isinstance(o, Num):  # scaling by a rational
+            return Num._raw({m: c * o for m, c in self.t.items()}) if o else Num()
         t: dict[int, Fraction] = {}
         for m1, c1 in self.t.items():
             for m2, c2 in o.t.items():
@@ -149,6 +163,9 @@ class Num:
         c = self.canonical()
         if not c.t:
             return 0
+        if len(c.t) == 1:  # q sqrt(m) has the sign of q
+            q, = c.t.values()
+            return 1 if q > 0 else -1
         k = 32
         while True:
             lo = hi = Fraction(0)
