@@ -94,25 +94,26 @@ def _hull(ctx, claim, eps, cert, w, e2, rho2, names) -> bool:
         i, j, k = t
         N = cross3(sub(w[j], w[i]), sub(w[k], w[i]))
         h = dot(N, w[i])
-        ok = ok and sgn(h) > 0 and all(sgn(dot(N, v) - h) <= 0 for v in w)
-        planes.append((N, h))
+        side = [sgn(dot(N, v) - h) for v in w] if ok else [1]
+        ok = ok and sgn(h) > 0 and all(g <= 0 for g in side)
+        planes.append((N, h, frozenset(m for m, g in enumerate(side) if g == 0)))  # the wrenches on it
         for a, b in ((i, j), (j, k), (k, i)):
             edges.setdefault((min(a, b), max(a, b)), []).append(1 if a < b else -1)
     ok = ok and all(len(o) == 2 and sum(o) == 0 for o in edges.values())
     if not ctx.ok(ok, claim + "_hull", "the triangles are not a closed supporting boundary of the hull"):
         return False
-    Nn, hn = planes[near]
+    Nn, hn, on_near = planes[near]
     nn2 = dot(Nn, Nn)
-    ok = all(hn * hn * dot(N, N) <= h * h * nn2 for N, h in planes)  # (h/|N|)^2 minimal
+    ok = all(hn * hn * dot(N, N) <= h * h * nn2 for N, h, _ in planes)  # (h/|N|)^2 minimal
     ok = ok and e2 * nn2 * rho2 == hn * hn  # w was scaled by rho: distances too
-    on = {names[m] for m, v in enumerate(w) if dot(Nn, v) == hn}
+    on = {names[m] for m in on_near}
     fac = get(eps, "facet", claim, list)
     idx = [names.index(x) for x in fac if x in names]
     ok = ok and set(fac) <= on and len(idx) == len(fac) and \
         has_rank([sub(w[m], w[idx[0]]) for m in idx[1:]], 2)
-    distinct = []
-    for t, (N, h) in zip(tris, planes):
-        if not any(all(dot(N2, w[m]) == h2 for m in t) for N2, h2 in distinct):
-            distinct.append((N, h))
+    distinct = []  # two triangles' planes are one when each triangle lies on the other's plane
+    for t, (N, h, on_t) in zip(tris, planes):
+        if not any(on2.issuperset(t) for on2 in distinct):
+            distinct.append(on_t)
     ok = ok and get(eps, "facets", claim, int) == len(distinct)
     return ctx.ok(ok, claim + "_nearest", "epsilon^2 is not the squared distance to the nearest facet plane")
