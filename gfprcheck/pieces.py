@@ -83,9 +83,14 @@ _ROWS_CACHE: dict = {}
 
 def combination(rows, y):
     """(sum_j y_j c_j, sum_j y_j c0_j) of a list of rows and multipliers."""
-    n = len(rows[0][0])
-    c = [sum((yj * r[0][i] for yj, r in zip(y, rows)), Fraction(0)) for i in range(n)]
-    return c, sum((yj * r[1] for yj, r in zip(y, rows)), Fraction(0))
+    c, c0 = [0] * len(rows[0][0]), 0
+    for yj, (cj, c0j) in zip(y, rows):
+        if yj:  # most multipliers are 0 and most box coefficients too
+            for i, x in enumerate(cj):
+                if x:
+                    c[i] += yj * x
+            c0 += yj * c0j
+    return c, c0
 
 
 def defining_rows(hs, q: int, r: int, side: int, labels) -> list:
