@@ -124,6 +124,10 @@ class Num:
     def __mul__(self, o):
         if not isinstance(o, Num):  # scaling by a rational
             return Num._raw({m: c * o for m, c in self.t.items()}) if o else Num()
+        if len(o.t) == 1 and 1 in o.t:  # o is rational: no radicands to combine
+            return self * o.t[1]
+        if len(self.t) == 1 and 1 in self.t:
+            return o * self.t[1]
         t: dict[int, Fraction] = {}
         for m1, c1 in self.t.items():
             for m2, c2 in o.t.items():
