@@ -85,6 +85,8 @@ class Num:
 
     def rational(self) -> Fraction:
         """The value as a Fraction; ValueError when it is irrational."""
+        if not self.t or len(self.t) == 1 and 1 in self.t:
+            return self.t.get(1, Fraction(0))
         c = self.canonical()
         if not c.is_rational():
             raise ValueError(f"{self} is not rational")
@@ -148,6 +150,8 @@ class Num:
         if len(c.t) != 1:
             raise ValueError(f"{L} is not a rational multiple of one square root")
         (m, q), = c.t.items()
+        if len(self.t) == 1 and m in self.t:  # p sqrt(m) / (q sqrt(m)) = p / q
+            return Num._raw({1: self.t[m] / q})
         return self * Num({m: Fraction(1)}) * Fraction(1, q * m)
 
     def canonical(self) -> "Num":
