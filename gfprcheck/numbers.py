@@ -102,7 +102,7 @@ class Num:
     def __add__(self, o):
         t = dict(self.t)
         if not isinstance(o, Num):  # a rational: one coefficient changes
-            c = t.get(1, 0) + o
+            c = t.get(1, Fraction(0)) + o  # coefficients stay Fractions
             if c:
                 t[1] = c
             else:
@@ -151,7 +151,7 @@ class Num:
             raise ValueError(f"{L} is not a rational multiple of one square root")
         (m, q), = c.t.items()
         if len(self.t) == 1 and m in self.t:  # p sqrt(m) / (q sqrt(m)) = p / q
-            return Num._raw({1: self.t[m] / q})
+            return Num._raw({1: Fraction(self.t[m]) / q})
         return self * Num({m: Fraction(1)}) * Fraction(1, q * m)
 
     def canonical(self) -> "Num":
