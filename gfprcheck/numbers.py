@@ -85,14 +85,29 @@ class Num:
 
     def rational(self) -> Fraction:
         """The value as a Fraction; ValueError when it is irrational."""
+        if not self.t or len(self.t) == 1 and 1 in self.t:
+            return self.t.get(1, Fraction(0))
         c = self.canonical()
         if not c.is_rational():
             raise ValueError(f"{self} is not rational")
         return c.t.get(1, Fraction(0))
 
+    @staticmethod
+    def _raw(t) -> "Num":
+        """A Num from terms known to have nonzero coefficients (the fast paths' constructor)."""
+        x = object.__new__(Num)
+        x.t = t
+        return x
+
     def __add__(self, o):
-        o = _num(o)
         t = dict(self.t)
+        if not isinstance(o, Num):  # a rational: one coefficient changes
+            c = t.get(1, Fraction(0)) + o  # coefficients stay Fractions
+            if c:
+                t[1] = c
+            else:
+                t.pop(1, None)
+            return Num._raw(t)
         for m, c in o.t.items():
             t[m] = t.get(m, 0) + c
         return Num(t)
@@ -100,16 +115,21 @@ class Num:
     __radd__ = __add__
 
     def __neg__(self):
-        return Num({m: -c for m, c in self.t.items()})
+        return Num._raw({m: -c for m, c in self.t.items()})
 
     def __sub__(self, o):
-        return self + (-_num(o))
+        return self + (-o)
 
     def __rsub__(self, o):
         return _num(o) - self
 
     def __mul__(self, o):
-        o = _num(o)
+        if not isinstance(o, Num):  # scaling by a rational
+            return Num._raw({m: c * o for m, c in self.t.items()}) if o else Num()
+        if len(o.t) == 1 and 1 in o.t:  # o is rational: no radicands to combine
+            return self * o.t[1]
+        if len(self.t) == 1 and 1 in self.t:
+            return o * self.t[1]
         t: dict[int, Fraction] = {}
         for m1, c1 in self.t.items():
             for m2, c2 in o.t.items():
@@ -130,6 +150,8 @@ class Num:
         if len(c.t) != 1:
             raise ValueError(f"{L} is not a rational multiple of one square root")
         (m, q), = c.t.items()
+        if len(self.t) == 1 and m in self.t:  # p sqrt(m) / (q sqrt(m)) = p / q
+            return Num._raw({1: Fraction(self.t[m]) / q})
         return self * Num({m: Fraction(1)}) * Fraction(1, q * m)
 
     def canonical(self) -> "Num":
@@ -149,6 +171,9 @@ class Num:
         c = self.canonical()
         if not c.t:
             return 0
+        if len(c.t) == 1:  # q sqrt(m) has the sign of q
+            q, = c.t.values()
+            return 1 if q > 0 else -1
         k = 32
         while True:
             lo = hi = Fraction(0)
